@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(wheelsoil VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WHEELSOIL_WERROR "Treat compiler warnings as errors" OFF)
+option(WHEELSOIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WHEELSOIL_BENCHMARKS "Build the Google Benchmark executable" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 REQUIRED)
+
+add_library(wheelsoil_warnings INTERFACE)
+target_compile_options(wheelsoil_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(WHEELSOIL_WERROR)
+  target_compile_options(wheelsoil_warnings INTERFACE -Werror)
+endif()
+if(WHEELSOIL_SANITIZE)
+  target_compile_options(wheelsoil_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(wheelsoil_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/wheelsoil/version.hpp @ONLY)
+
+file(GLOB_RECURSE WHEELSOIL_LIB_SOURCES CONFIGURE_DEPENDS
+  src/mesh/*.cpp src/material/*.cpp src/boundary/*.cpp src/solver/*.cpp
+  src/wheel/*.cpp src/grid/*.cpp src/scenario/*.cpp src/output/*.cpp)
+add_library(wheelsoil_core STATIC ${WHEELSOIL_LIB_SOURCES})
+target_include_directories(wheelsoil_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(wheelsoil_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP
+  PRIVATE wheelsoil_warnings)
+
+file(GLOB WHEELSOIL_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(wheelsoil ${WHEELSOIL_APP_SOURCES})
+target_link_libraries(wheelsoil PRIVATE wheelsoil_core CLI11::CLI11 wheelsoil_warnings)
+
+enable_testing()
+find_package(GTest REQUIRED)
+file(GLOB WHEELSOIL_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(wheelsoil_tests ${WHEELSOIL_TEST_SOURCES})
+target_link_libraries(wheelsoil_tests PRIVATE wheelsoil_core GTest::gtest_main wheelsoil_warnings)
+target_compile_definitions(wheelsoil_tests PRIVATE
+  WHEELSOIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WHEELSOIL_BINARY="$<TARGET_FILE:wheelsoil>")
+include(GoogleTest)
+gtest_discover_tests(wheelsoil_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+
+if(WHEELSOIL_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB WHEELSOIL_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(wheelsoil_bench ${WHEELSOIL_BENCH_SOURCES})
+  target_link_libraries(wheelsoil_bench PRIVATE wheelsoil_core benchmark::benchmark wheelsoil_warnings)
+endif()

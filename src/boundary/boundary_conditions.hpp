@@ -1,0 +1,51 @@
+#pragma once
+// Boundary conditions of the four sides of the soil domain (SPEC 4).
+#include <array>
+#include <string>
+
+namespace wheelsoil {
+
+enum class Side { surface = 0, bottom = 1, rear = 2, front = 3 };  // j = 0, j = jmax, i = 0, i = imax
+inline constexpr std::array<Side, 4> kAllSides{Side::surface, Side::bottom, Side::rear, Side::front};
+const char* side_name(Side side);
+
+enum class BoundaryType {
+  free,          // zero traction, optional surface load (4.2)
+  fixed,         // both displacement components zero (4.3)
+  roller,        // normal component zero, tangential free (4.3); sides are axis-aligned here
+  transmitting,  // convective viscous non-reflecting boundary (4.4)
+};
+
+// Forms of the transmitting boundary traction (SPEC 4.4), for outward normal velocity vn:
+//   exact:        sigma_n = -rho c_d vn / (1 - vn/c_d)
+//   second-order: sigma_n = -rho c_d vn - rho vn^2    (the source's choice, (3.95)-(3.98))
+//   linear:       sigma_n = -rho c_d vn              (Lysmer & Kuhlemeyer 1969)
+// and the same with c_s and the tangential velocity vt for sigma_t.
+enum class TransmittingForm { linear, second_order, exact };
+
+struct SurfaceLoad {
+  bool enabled = false;
+  double pressure = 0.0;  // Pa, positive pushes into the soil
+  double x_min = -1e300;  // m, loaded strip (initial x of the surface)
+  double x_max = 1e300;
+  double t_start = 0.0;   // s, step on
+  double t_end = 1e300;   // s, step off
+  bool active(double t) const { return enabled && t >= t_start && t < t_end; }
+};
+
+struct BoundaryConditions {
+  // Default domain: free surface on top, transmitting rear, front and bottom (SPEC 4.4).
+  std::array<BoundaryType, 4> type{BoundaryType::free, BoundaryType::transmitting,
+                                   BoundaryType::transmitting, BoundaryType::transmitting};
+  TransmittingForm transmitting = TransmittingForm::second_order;
+  SurfaceLoad surface_load;
+  BoundaryType& operator[](Side s) { return type[std::size_t(s)]; }
+  BoundaryType operator[](Side s) const { return type[std::size_t(s)]; }
+};
+
+BoundaryType parse_boundary_type(const std::string& word);          // throws std::invalid_argument
+TransmittingForm parse_transmitting_form(const std::string& word);  // throws std::invalid_argument
+const char* to_string(BoundaryType type);
+const char* to_string(TransmittingForm form);
+
+}  // namespace wheelsoil

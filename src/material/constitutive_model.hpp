@@ -1,0 +1,61 @@
+#pragma once
+// Interface of the soil constitutive models (SPEC 3).
+//
+// A model advances the stress of a contiguous block of elements from the strain increment of
+// the step. Models are called once per block (not once per element) so that the virtual call
+// costs nothing in the time loop. A new constitutive law is a new file implementing this
+// interface, plus one line in make_constitutive_model (material/model_factory.cpp).
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace wheelsoil {
+
+// Per-element fields shared by the kinematics and the models: one array per component
+// (structure of arrays), indexed by element. Stress is total (initial stress included),
+// continuum sign convention (tension positive); strains are tensor components.
+struct ElementFields {
+  double* exx = nullptr;  // total strain
+  double* eyy = nullptr;
+  double* exy = nullptr;  // tensor shear strain (half the engineering strain)
+  double* sxx = nullptr;  // total stress, Pa
+  double* syy = nullptr;
+  double* sxy = nullptr;
+  double* szz = nullptr;  // out-of-plane stress (plane strain), Pa
+};
+
+// One block of elements [begin, end): strain increments of the step, indexed from 0 for
+// `begin`; the total strain in ElementFields already holds the new value.
+struct StrainIncrementBlock {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  const double* dexx = nullptr;
+  const double* deyy = nullptr;
+  const double* dexy = nullptr;
+  // Rotation increment w dt of the material (w = spin W_xy = (dvx/dy - dvy/dx)/2) for the
+  // Jaumann rate in the updated-Lagrangian kinematics, or nullptr for small strain. Models rotate
+  // their tensor-valued history with it; the stress itself is rotated by the caller.
+  const double* spin_dt = nullptr;
+  double dt = 0.0;  // s
+};
+
+class ConstitutiveModel {
+ public:
+  virtual ~ConstitutiveModel() = default;
+  virtual std::string name() const = 0;
+  // Allocates the history of `element_count` elements (called once, before the time loop).
+  virtual void allocate_history(std::size_t element_count) = 0;
+  // Advances the stress of the elements of `block` (SPEC 3.1, 3.2).
+  virtual void update_stress(const StrainIncrementBlock& block, ElementFields& fields) = 0;
+  // Instantaneous constrained (P-wave) modulus C11, Pa: gives c_d for the stable time step
+  // (SPEC 2.6) and for the transmitting boundaries (SPEC 4.4).
+  virtual double constrained_modulus() const = 0;
+  // Shear modulus G, Pa: gives c_s for the transmitting boundaries.
+  virtual double shear_modulus() const = 0;
+  virtual double poisson_ratio() const = 0;
+  // History variables, for checkpoints: size and raw access.
+  virtual std::size_t history_size() const = 0;
+  virtual double* history_data() = 0;
+};
+
+}  // namespace wheelsoil

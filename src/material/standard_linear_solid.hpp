@@ -1,0 +1,59 @@
+#pragma once
+// Three-element viscoelastic soil, the "standard linear solid" of the source (SPEC 3.2).
+//
+// Spring E1 in parallel with dashpot eta1, in series with spring E2. Uniaxially
+//   sigma + T dsigma/dt = (E1 E2/(E1+E2)) eps + (E2 eta1/(E1+E2)) deps/dt,  T = eta1/(E1+E2),
+// i.e. sigma = E2 (eps - I) with the hereditary integral I of hereditary_integral.hpp.
+// Plane strain: volumetric strain elastic, deviatoric strain viscoelastic (the source ignores the
+// time dependence of the volumetric strain):
+//   sxx = sxx0 + C11 { exx + nu/(1-nu) eyy - (1-2nu)/(1-nu) (2 Ixx - Iyy)/3 }
+//   syy = syy0 + C11 { eyy + nu/(1-nu) exx - (1-2nu)/(1-nu) (2 Iyy - Ixx)/3 }
+//   sxy = sxy0 + 2 G (exy - Ixy)
+//   szz = szz0 + C12 (exx + eyy) + C11 (1-2nu)/(1-nu) (Ixx + Iyy)/3   (ours: the same split for zz)
+// C11, C12 from E2 and nu. With `shear_modulus` given, G is independent of E2 and nu (the
+// source's reproduction mode after Pi 1988; not frame-indifferent); otherwise G = E2/(2(1+nu)).
+//
+// The model is applied in incremental form (stress += increment of the law), which equals the
+// total form above to round-off. Unloading (our reading of the source's remark that unloading
+// "may be modelled by a smaller E2"): while the element's volumetric strain is compressive and
+// its magnitude decreases during the step, the whole increment is scaled by unloading_ratio.
+#include <optional>
+#include <vector>
+
+#include "material/constitutive_model.hpp"
+
+namespace wheelsoil {
+
+struct StandardLinearSolidParameters {
+  double e2 = 11.03e6;                 // instantaneous Young's modulus E2, Pa (soil A: 1600 psi)
+  double poisson_ratio = 0.185;        // nu, -
+  std::optional<double> shear_modulus = 2.069e6;  // G, Pa (soil A: 300 psi); nullopt: isotropic
+  double e2_over_e1 = 1.0;             // E2/E1, -
+  double e2_over_eta1 = 0.7;           // E2/eta1, 1/s
+  double unloading_ratio = 1.0;        // E2_unload/E2, in (0, 1]
+};
+
+class StandardLinearSolid final : public ConstitutiveModel {
+ public:
+  explicit StandardLinearSolid(const StandardLinearSolidParameters& p);
+  std::string name() const override { return "sls"; }
+  void allocate_history(std::size_t element_count) override;
+  void update_stress(const StrainIncrementBlock& block, ElementFields& fields) override;
+  double constrained_modulus() const override { return c11_; }
+  double shear_modulus() const override { return g_; }
+  double poisson_ratio() const override { return nu_; }
+  std::size_t history_size() const override { return history_.size(); }
+  double* history_data() override { return history_.data(); }
+
+  double relaxation_time() const { return relaxation_time_; }  // T, s
+  // Long-term Young's modulus E1 E2/(E1+E2), Pa.
+  double relaxed_modulus() const { return e2_ * e1_ / (e1_ + e2_); }
+
+ private:
+  double e2_, e1_, nu_, g_, e2_over_eta1_, unloading_ratio_;
+  double c11_, c12_, relaxation_time_;
+  std::size_t n_ = 0;
+  std::vector<double> history_;  // Ixx[n], Iyy[n], Ixy[n]
+};
+
+}  // namespace wheelsoil

@@ -1,0 +1,124 @@
+#include "solver/integrator.hpp"
+
+#include <stdexcept>
+
+namespace wheelsoil {
+
+IntegratorKind parse_integrator_kind(const std::string& word) {
+  if (word == "central-difference") return IntegratorKind::central_difference;
+  if (word == "newmark-explicit") return IntegratorKind::newmark_explicit;
+  if (word == "predictor-corrector") return IntegratorKind::predictor_corrector;
+  throw std::invalid_argument(
+      "expected one of central-difference, newmark-explicit, predictor-corrector; found \"" + word + "\"");
+}
+
+const char* to_string(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::central_difference: return "central-difference";
+    case IntegratorKind::newmark_explicit: return "newmark-explicit";
+    case IntegratorKind::predictor_corrector: return "predictor-corrector";
+  }
+  return "?";
+}
+
+double Integrator::choose_dt(double stable) const {
+  return control_.fixed_dt ? *control_.fixed_dt : control_.safety * stable;
+}
+
+void CentralDifference::initialize(ExplicitSystem& system, double t0) {
+  blocks_ = system.dof_blocks();
+  v_half_.clear();
+  for (const DofBlock& b : blocks_) v_half_.emplace_back(b.v, b.v + b.size);  // v^0
+  v_half_ptr_.clear();
+  v_half_cptr_.clear();
+  for (auto& v : v_half_) v_half_ptr_.push_back(v.data()), v_half_cptr_.push_back(v.data());
+  time_ = t0;
+  stable_dt_ = system.compute_forces(t0, 0.0);
+  next_dt_ = choose_dt(stable_dt_);
+  kick_dt_ = 0.5 * next_dt_;  // starting formula v^{1/2} = v^0 + (dt/2) a^0 (3.24)
+  system.compute_accelerations(t0, kick_dt_, v_half_cptr_);
+}
+
+void CentralDifference::step(ExplicitSystem& system) {
+  const double dt = next_dt_;
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const DofBlock& blk = blocks_[b];
+    double* vh = v_half_[b].data();
+    for (std::size_t i = 0; i < blk.size; ++i) vh[i] += kick_dt_ * blk.a[i];
+  }
+  system.correct_velocities(v_half_ptr_);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const DofBlock& blk = blocks_[b];
+    const double* vh = v_half_[b].data();
+    for (std::size_t i = 0; i < blk.size; ++i) {
+      blk.d[i] += dt * vh[i];
+      blk.v[i] = vh[i] + 0.5 * dt * blk.a[i];  // extrapolation (3.25)
+    }
+  }
+  time_ += dt;
+  last_dt_ = dt;
+  stable_dt_ = system.compute_forces(time_, dt);
+  next_dt_ = choose_dt(stable_dt_);
+  kick_dt_ = 0.5 * (dt + next_dt_);  // dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2
+  system.compute_accelerations(time_, kick_dt_, v_half_cptr_);
+}
+
+PredictorCorrector::PredictorCorrector(TimeStepControl control, double beta, double gamma)
+    : Integrator(control), beta_(beta), gamma_(gamma) {
+  if (!(beta >= 0.0 && beta <= 0.5)) throw std::invalid_argument("beta must lie in [0, 0.5]");
+  if (!(gamma >= 0.5 && gamma <= 1.0)) throw std::invalid_argument("gamma must lie in [0.5, 1]");
+}
+
+void PredictorCorrector::initialize(ExplicitSystem& system, double t0) {
+  blocks_ = system.dof_blocks();
+  v_pred_.clear();
+  for (const DofBlock& b : blocks_) v_pred_.emplace_back(b.v, b.v + b.size);
+  v_pred_cptr_.clear();
+  v_ptr_.clear();
+  for (const auto& v : v_pred_) v_pred_cptr_.push_back(v.data());
+  for (const DofBlock& b : blocks_) v_ptr_.push_back(b.v);
+  time_ = t0;
+  stable_dt_ = system.compute_forces(t0, 0.0);
+  next_dt_ = choose_dt(stable_dt_);
+  // a^0; the first velocity update v~ + gamma dt a follows the first predictor.
+  system.compute_accelerations(t0, gamma_ * next_dt_, v_pred_cptr_);
+}
+
+void PredictorCorrector::step(ExplicitSystem& system) {
+  const double dt = next_dt_;
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const DofBlock& blk = blocks_[b];
+    double* vp = v_pred_[b].data();
+    for (std::size_t i = 0; i < blk.size; ++i) {
+      blk.d[i] += dt * blk.v[i] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * blk.a[i];  // d~
+      vp[i] = blk.v[i] + dt * (1.0 - gamma_) * blk.a[i];                           // v~
+      blk.v[i] = vp[i];
+    }
+  }
+  time_ += dt;
+  last_dt_ = dt;
+  stable_dt_ = system.compute_forces(time_, dt);
+  system.compute_accelerations(time_, gamma_ * dt, v_pred_cptr_);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const DofBlock& blk = blocks_[b];
+    for (std::size_t i = 0; i < blk.size; ++i) {
+      blk.d[i] += beta_ * dt * dt * blk.a[i];
+      blk.v[i] = v_pred_[b][i] + gamma_ * dt * blk.a[i];
+    }
+  }
+  system.correct_velocities(v_ptr_);
+  next_dt_ = choose_dt(stable_dt_);
+}
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, TimeStepControl control,
+                                            double beta, double gamma) {
+  switch (kind) {
+    case IntegratorKind::central_difference: return std::make_unique<CentralDifference>(control);
+    case IntegratorKind::newmark_explicit: return std::make_unique<PredictorCorrector>(control, 0.0, 0.5);
+    case IntegratorKind::predictor_corrector:
+      return std::make_unique<PredictorCorrector>(control, beta, gamma);
+  }
+  throw std::invalid_argument("unknown integrator");
+}
+
+}  // namespace wheelsoil

@@ -1,0 +1,479 @@
+#include "solver/soil_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "boundary/transmitting_boundary.hpp"
+
+namespace wheelsoil {
+
+InvertedElementError::InvertedElementError(std::size_t e, int ei, int ej, double a)
+    : std::runtime_error("element " + std::to_string(e) + " (i=" + std::to_string(ei) +
+                         ", j=" + std::to_string(ej) + ") is inverted (area " + std::to_string(a) +
+                         " m^2)"),
+      element(e), i(ei), j(ej), area(a) {}
+
+namespace {
+
+// Shoelace area of the quadrilateral 1-2-3-4 (3.71).
+inline double quad_area(const double* x, const double* y) {
+  return 0.5 * ((x[2] - x[0]) * (y[3] - y[1]) - (x[3] - x[1]) * (y[2] - y[0]));
+}
+
+inline double sq(double v) { return v * v; }
+
+// Smallest squared inter-nodal distance: 4 sides and 2 diagonals (SPEC 2.6).
+inline double min_distance2(const double* x, const double* y) {
+  double d = sq(x[1] - x[0]) + sq(y[1] - y[0]);
+  d = std::min(d, sq(x[2] - x[1]) + sq(y[2] - y[1]));
+  d = std::min(d, sq(x[3] - x[2]) + sq(y[3] - y[2]));
+  d = std::min(d, sq(x[0] - x[3]) + sq(y[0] - y[3]));
+  d = std::min(d, sq(x[2] - x[0]) + sq(y[2] - y[0]));
+  d = std::min(d, sq(x[3] - x[1]) + sq(y[3] - y[1]));
+  return d;
+}
+
+}  // namespace
+
+SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model,
+                     SoilSettings settings, BoundaryConditions boundaries)
+    : mesh_(std::move(mesh)),
+      model_(std::move(model)),
+      settings_(settings),
+      boundaries_(boundaries) {
+  if (mesh_.imax < 1 || mesh_.jmax < 1) throw std::invalid_argument("mesh has no elements");
+  if (!(settings_.density > 0.0)) throw std::invalid_argument("soil density must be positive");
+  if (!(settings_.hourglass_strength >= 0.0 && settings_.hourglass_strength <= 1.0))
+    throw std::invalid_argument("hourglass_strength must lie in [0, 1]");
+  const std::size_t nn = mesh_.node_count(), ne = mesh_.element_count();
+  for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay,
+                  &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_, &fres_y_, &fbnd_x_, &fbnd_y_,
+                  &ux_prev_, &uy_prev_})
+    v->assign(nn, 0.0);
+  nodes_.fixed_x.assign(nn, 0);
+  nodes_.fixed_y.assign(nn, 0);
+  for (auto* v : {&area0_, &area_, &density_, &gx13_, &gx24_, &gy13_, &gy24_, &exx_, &eyy_, &exy_,
+                  &sxx_, &syy_, &sxy_, &szz_, &sxx0_, &syy0_, &sxy0_, &szz0_, &f1x_, &f1y_, &f2x_,
+                  &f2y_, &hgx_, &hgy_})
+    v->assign(ne, 0.0);
+  for (auto& m : mk_) m.assign(ne, 0.0);
+  const std::size_t blocks = (ne + kBlock - 1) / kBlock;
+  block_min_dt2_.assign(blocks, 0.0);
+  block_work_.assign(blocks, 0.0);
+  block_inverted_.assign(blocks, -1);
+  row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
+  model_->allocate_history(ne);
+  compute_initial_state();
+}
+
+ElementFields SoilModel::fields_view() {
+  return {exx_.data(), eyy_.data(), exy_.data(), sxx_.data(), syy_.data(), sxy_.data(), szz_.data()};
+}
+
+void SoilModel::compute_initial_state() {
+  const std::size_t ne = element_count();
+  const double rho0 = settings_.density;
+  const double nu = model_->poisson_ratio();
+  const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
+  // Element geometry, CV mass parts (3.10)-(3.13), mean-gradient coefficients (3.62)-(3.70).
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto nd = mesh_.element_nodes(e);
+    double x[4], y[4];
+    for (int k = 0; k < 4; ++k) x[k] = mesh_.x[nd[k]], y[k] = mesh_.y[nd[k]];
+    const double a = quad_area(x, y);
+    if (!(a > 0.0)) {
+      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)), int(e / std::size_t(mesh_.imax)), a);
+    }
+    area0_[e] = area_[e] = a;
+    density_[e] = rho0;
+    const double x0 = 0.25 * (x[0] + x[1] + x[2] + x[3]), y0 = 0.25 * (y[0] + y[1] + y[2] + y[3]);
+    for (int k = 0; k < 4; ++k) {
+      const int kp = (k + 1) % 4, km = (k + 3) % 4;
+      mk_[std::size_t(k)][e] =
+          rho0 * ((x[k] - x0) * (y[kp] - y[km]) - (y[k] - y0) * (x[kp] - x[km])) / 4.0;
+      nodes_.mass[nd[k]] += mk_[std::size_t(k)][e];
+    }
+    gx13_[e] = (y[1] - y[3]) / (2.0 * a);
+    gx24_[e] = (y[2] - y[0]) / (2.0 * a);
+    gy13_[e] = -(x[1] - x[3]) / (2.0 * a);
+    gy24_[e] = -(x[2] - x[0]) / (2.0 * a);
+    // Geostatic initial stress at the centroid depth (SPEC 2.4); y = 0 is the undisturbed surface.
+    if (settings_.initial_stress == InitialStress::geostatic) {
+      syy0_[e] = -rho0 * settings_.gravity * y0;
+      sxx0_[e] = szz0_[e] = k0 * syy0_[e];
+    }
+    sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
+  }
+  // Prescribed components of fixed and roller sides (corners combine both sides).
+  auto prescribe_side = [&](Side side) {
+    const BoundaryType type = boundaries_[side];
+    if (type != BoundaryType::fixed && type != BoundaryType::roller) return;
+    const bool horizontal = side == Side::surface || side == Side::bottom;
+    const int count = horizontal ? mesh_.imax : mesh_.jmax;
+    for (int s = 0; s <= count; ++s) {
+      std::size_t n = 0;
+      switch (side) {
+        case Side::surface: n = mesh_.node(s, 0); break;
+        case Side::bottom: n = mesh_.node(s, mesh_.jmax); break;
+        case Side::rear: n = mesh_.node(0, s); break;
+        case Side::front: n = mesh_.node(mesh_.imax, s); break;
+      }
+      if (type == BoundaryType::fixed || !horizontal) nodes_.fixed_x[n] = 1;
+      if (type == BoundaryType::fixed || horizontal) nodes_.fixed_y[n] = 1;
+    }
+  };
+  for (Side s : kAllSides) prescribe_side(s);
+  // Boundary edges: transmitting sides and the surface (for the surface load).
+  auto add_edges = [&](Side side, std::vector<BoundaryEdge>& out) {
+    if (side == Side::surface || side == Side::bottom) {
+      const int j = side == Side::surface ? 0 : mesh_.jmax;
+      const int je = side == Side::surface ? 0 : mesh_.jmax - 1;
+      for (int i = 0; i < mesh_.imax; ++i)
+        out.push_back({mesh_.node(i, j), mesh_.node(i + 1, j), mesh_.element(i, je), side});
+    } else {
+      const int i = side == Side::rear ? 0 : mesh_.imax;
+      const int ie = side == Side::rear ? 0 : mesh_.imax - 1;
+      for (int j = 0; j < mesh_.jmax; ++j)
+        out.push_back({mesh_.node(i, j), mesh_.node(i, j + 1), mesh_.element(ie, j), side});
+    }
+  };
+  for (Side s : kAllSides)
+    if (boundaries_[s] == BoundaryType::transmitting) add_edges(s, transmitting_edges_);
+  if (boundaries_[Side::surface] == BoundaryType::free && boundaries_.surface_load.enabled)
+    add_edges(Side::surface, surface_edges_);
+  for (const auto* edges : {&transmitting_edges_, &surface_edges_})
+    for (const auto& edge : *edges) boundary_nodes_.push_back(edge.n1), boundary_nodes_.push_back(edge.n2);
+  std::sort(boundary_nodes_.begin(), boundary_nodes_.end());
+  boundary_nodes_.erase(std::unique(boundary_nodes_.begin(), boundary_nodes_.end()), boundary_nodes_.end());
+
+  // Residual force (3.18): the discrete right-hand side of the initial state at rest.
+  if (settings_.residual_force) {
+    element_pass(0.0);
+    std::fill(fbnd_x_.begin(), fbnd_x_.end(), 0.0);
+    std::fill(fbnd_y_.begin(), fbnd_y_.end(), 0.0);
+    std::fill(fres_x_.begin(), fres_x_.end(), 0.0);
+    std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
+    const double damping = settings_.damping;
+    settings_.damping = 0.0;
+    node_pass(0.0);
+    settings_.damping = damping;
+    for (std::size_t n = 0; n < node_count(); ++n) {
+      fres_x_[n] = -nodes_.fx[n];
+      fres_y_[n] = -nodes_.fy[n];
+    }
+    energies_ = SoilEnergies{};
+  }
+}
+
+double SoilModel::evaluate_forces(double t, double dt_since_last) {
+  element_pass(dt_since_last);
+  for (std::size_t b = 0; b < block_inverted_.size(); ++b) {
+    if (block_inverted_[b] >= 0) {
+      const std::size_t e = std::size_t(block_inverted_[b]);
+      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)), int(e / std::size_t(mesh_.imax)), area_[e]);
+    }
+  }
+  double min_dt2 = std::numeric_limits<double>::infinity();
+  for (std::size_t b = 0; b < block_work_.size(); ++b) {
+    energies_.internal_work += block_work_[b];
+    min_dt2 = std::min(min_dt2, block_min_dt2_[b]);
+  }
+  boundary_pass(t, dt_since_last);
+  node_pass(dt_since_last);
+  first_evaluation_ = false;
+  element_updates_ += element_count();
+  return std::sqrt(min_dt2);
+}
+
+void SoilModel::element_pass(double dt_since_last) {
+  const std::size_t ne = element_count();
+  const std::size_t blocks = block_work_.size();
+  const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
+  const double c11 = model_->constrained_modulus();
+  const double* X = mesh_.x.data();
+  const double* Y = mesh_.y.data();
+  const double* UX = nodes_.ux.data();
+  const double* UY = nodes_.uy.data();
+  const double* PX = ux_prev_.data();
+  const double* PY = uy_prev_.data();
+  ElementFields f = fields_view();
+  const int imax = mesh_.imax;
+  const std::size_t row = std::size_t(imax + 1);
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = b * kBlock, end = std::min(ne, begin + kBlock);
+    double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];
+    double s_old[4][kBlock];
+    double min_dt2 = std::numeric_limits<double>::infinity();
+    std::int64_t inverted = -1;
+    // Kinematics: geometry, density and strain increment of each element.
+    for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
+      const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
+      const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
+      double x[4], y[4], ux[4], uy[4];
+      for (int q = 0; q < 4; ++q) {
+        ux[q] = UX[nd[q]], uy[q] = UY[nd[q]];
+        x[q] = X[nd[q]] + ux[q], y[q] = Y[nd[q]] + uy[q];
+      }
+      const double a = quad_area(x, y);
+      area_[e] = a;
+      if (!(a > 0.0) && inverted < 0) inverted = std::int64_t(e);
+      const double rho = settings_.density * area0_[e] / a;  // mass conservation (2.24)
+      density_[e] = rho;
+      min_dt2 = std::min(min_dt2, min_distance2(x, y) * rho / c11);
+      s_old[0][k] = f.sxx[e], s_old[1][k] = f.syy[e], s_old[2][k] = f.sxy[e], s_old[3][k] = f.szz[e];
+      if (!updated_lagrangian) {
+        // Small strain: gradient of the displacement w.r.t. the initial coordinates (2.64)-(2.66).
+        const double dux13 = ux[0] - ux[2], dux24 = ux[1] - ux[3];
+        const double duy13 = uy[0] - uy[2], duy24 = uy[1] - uy[3];
+        const double exx = dux13 * gx13_[e] + dux24 * gx24_[e];
+        const double eyy = duy13 * gy13_[e] + duy24 * gy24_[e];
+        const double exy = 0.5 * (dux13 * gy13_[e] + dux24 * gy24_[e] + duy13 * gx13_[e] + duy24 * gx24_[e]);
+        dexx[k] = exx - f.exx[e], deyy[k] = eyy - f.eyy[e], dexy[k] = exy - f.exy[e];
+        f.exx[e] = exx, f.eyy[e] = eyy, f.exy[e] = exy;
+      } else {
+        // Updated Lagrangian: increment D dt = sym grad(du) and rotation W dt = skw grad(du) of the
+        // displacement increment since the previous evaluation, on the mid-step configuration.
+        double dx[4], dy[4], xm[4], ym[4];
+        for (int q = 0; q < 4; ++q) {
+          dx[q] = ux[q] - PX[nd[q]], dy[q] = uy[q] - PY[nd[q]];
+          xm[q] = x[q] - 0.5 * dx[q], ym[q] = y[q] - 0.5 * dy[q];
+        }
+        const double inv2a = 1.0 / (2.0 * quad_area(xm, ym));
+        const double gx13 = (ym[1] - ym[3]) * inv2a, gx24 = (ym[2] - ym[0]) * inv2a;
+        const double gy13 = -(xm[1] - xm[3]) * inv2a, gy24 = -(xm[2] - xm[0]) * inv2a;
+        const double dxdx = (dx[0] - dx[2]) * gx13 + (dx[1] - dx[3]) * gx24;
+        const double dxdy = (dx[0] - dx[2]) * gy13 + (dx[1] - dx[3]) * gy24;
+        const double dydx = (dy[0] - dy[2]) * gx13 + (dy[1] - dy[3]) * gx24;
+        const double dydy = (dy[0] - dy[2]) * gy13 + (dy[1] - dy[3]) * gy24;
+        const double w = 0.5 * (dxdy - dydx);
+        spin[k] = w;
+        dexx[k] = dxdx, deyy[k] = dydy, dexy[k] = 0.5 * (dxdy + dydx);
+        // Jaumann rotation of stress and strain: dA = (W A - A W) dt.
+        const double rs = 2.0 * w * f.sxy[e], rsxy = w * (f.syy[e] - f.sxx[e]);
+        f.sxx[e] += rs, f.syy[e] -= rs, f.sxy[e] += rsxy;
+        const double re = 2.0 * w * f.exy[e], rexy = w * (f.eyy[e] - f.exx[e]);
+        f.exx[e] += re + dexx[k], f.eyy[e] += -re + deyy[k], f.exy[e] += rexy + dexy[k];
+        s_old[0][k] = f.sxx[e], s_old[1][k] = f.syy[e], s_old[2][k] = f.sxy[e];
+      }
+    }
+    // Constitutive update of the block (SPEC 3).
+    StrainIncrementBlock inc{begin, end, dexx, deyy, dexy, updated_lagrangian ? spin : nullptr, dt_since_last};
+    model_->update_stress(inc, f);
+    // Element nodal forces (3.80)-(3.87) on the current geometry and internal work.
+    double work = 0.0;
+    for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
+      const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
+      const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
+      double x[4], y[4];
+      for (int q = 0; q < 4; ++q) x[q] = X[nd[q]] + UX[nd[q]], y[q] = Y[nd[q]] + UY[nd[q]];
+      const double sxx = f.sxx[e], syy = f.syy[e], sxy = f.sxy[e];
+      // Local node 1: k-1 = 4, k+1 = 2; local node 2: k-1 = 1, k+1 = 3; f3 = -f1, f4 = -f2.
+      f1x_[e] = 0.5 * (sxx * (y[3] - y[1]) - sxy * (x[3] - x[1]));
+      f1y_[e] = 0.5 * (sxy * (y[3] - y[1]) - syy * (x[3] - x[1]));
+      f2x_[e] = 0.5 * (sxx * (y[0] - y[2]) - sxy * (x[0] - x[2]));
+      f2y_[e] = 0.5 * (sxy * (y[0] - y[2]) - syy * (x[0] - x[2]));
+      const double a_ref = updated_lagrangian ? area_[e] : area0_[e];
+      work += a_ref * 0.5 *
+              ((s_old[0][k] + sxx) * dexx[k] + (s_old[1][k] + syy) * deyy[k] +
+               2.0 * (s_old[2][k] + sxy) * dexy[k]);
+    }
+    block_min_dt2_[b] = min_dt2;
+    block_work_[b] = work;
+    block_inverted_[b] = inverted;
+  }
+  if (updated_lagrangian) {
+    std::copy(nodes_.ux.begin(), nodes_.ux.end(), ux_prev_.begin());
+    std::copy(nodes_.uy.begin(), nodes_.uy.end(), uy_prev_.begin());
+  }
+}
+
+void SoilModel::boundary_pass(double t, double dt_since_last) {
+  for (std::size_t n : boundary_nodes_) fbnd_x_[n] = 0.0, fbnd_y_[n] = 0.0;
+  const double c11 = model_->constrained_modulus(), g = model_->shear_modulus();
+  const auto& vx = nodes_.vx;
+  const auto& vy = nodes_.vy;
+  double boundary_power = 0.0;
+  // Transmitting edges (4.4): outward normal from the edge direction, oriented away from the
+  // adjacent element's centroid.
+  for (const BoundaryEdge& edge : transmitting_edges_) {
+    const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
+    const double length = std::hypot(x2 - x1, y2 - y1);
+    double nx = -(y2 - y1) / length, ny = (x2 - x1) / length;
+    const auto nd = mesh_.element_nodes(edge.element);
+    double xc = 0.0, yc = 0.0;
+    for (std::size_t n : nd) xc += 0.25 * x(n), yc += 0.25 * y(n);
+    if (nx * (0.5 * (x1 + x2) - xc) + ny * (0.5 * (y1 + y2) - yc) < 0.0) nx = -nx, ny = -ny;
+    const double rho = density_[edge.element];
+    const double cd = std::sqrt(c11 / rho), cs = std::sqrt(g / rho);
+    const EdgeForces ef = transmitting_edge_forces(boundaries_.transmitting, rho, cd, cs, x1, y1, x2,
+                                                   y2, nx, ny, vx[edge.n1], vy[edge.n1],
+                                                   vx[edge.n2], vy[edge.n2]);
+    fbnd_x_[edge.n1] += ef.f1x, fbnd_y_[edge.n1] += ef.f1y;
+    fbnd_x_[edge.n2] += ef.f2x, fbnd_y_[edge.n2] += ef.f2y;
+    boundary_power -= ef.f1x * vx[edge.n1] + ef.f1y * vy[edge.n1] + ef.f2x * vx[edge.n2] + ef.f2y * vy[edge.n2];
+  }
+  // Surface load (4.2, SPEC 12): uniform pressure on the part of each half edge (the CV boundary
+  // segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the inward
+  // normal of the current surface.
+  double load_power = 0.0;
+  const SurfaceLoad& load = boundaries_.surface_load;
+  if (load.active(t)) {
+    for (const BoundaryEdge& edge : surface_edges_) {
+      const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
+      // Surface edges run in +x; the inward normal (into the soil, +y for a flat surface).
+      const double inx = -(y2 - y1), iny = (x2 - x1);  // scaled by the edge length
+      const double xa = mesh_.x[edge.n1], xb = mesh_.x[edge.n2], xm = 0.5 * (xa + xb);
+      auto covered = [&](double lo, double hi) {
+        const double overlap = std::max(0.0, std::min(hi, load.x_max) - std::max(lo, load.x_min));
+        return hi > lo ? overlap / (xb - xa) : 0.0;  // fraction of the whole edge
+      };
+      const double w1 = covered(xa, xm), w2 = covered(xm, xb);
+      fbnd_x_[edge.n1] += load.pressure * w1 * inx, fbnd_y_[edge.n1] += load.pressure * w1 * iny;
+      fbnd_x_[edge.n2] += load.pressure * w2 * inx, fbnd_y_[edge.n2] += load.pressure * w2 * iny;
+      load_power += load.pressure * (w1 * (inx * vx[edge.n1] + iny * vy[edge.n1]) +
+                                     w2 * (inx * vx[edge.n2] + iny * vy[edge.n2]));
+    }
+  }
+  if (!first_evaluation_) {
+    energies_.boundary += 0.5 * (boundary_power_prev_ + boundary_power) * dt_since_last;
+    energies_.surface_load_work += 0.5 * (load_power_prev_ + load_power) * dt_since_last;
+  }
+  boundary_power_prev_ = boundary_power;
+  load_power_prev_ = load_power;
+}
+
+void SoilModel::node_pass(double dt_since_last) {
+  const int imax = mesh_.imax, jmax = mesh_.jmax;
+  const double c = settings_.damping, g = settings_.gravity;
+  double* row_power = row_sums_.data();
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= jmax; ++j) {
+    double damping_power = 0.0;
+    for (int i = 0; i <= imax; ++i) {
+      const std::size_t n = mesh_.node(i, j);
+      // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
+      // (i,j-1) as 4 (f3 = -f1, f4 = -f2).
+      double fx = 0.0, fy = 0.0;
+      if (i < imax && j < jmax) { const std::size_t e = mesh_.element(i, j); fx += f1x_[e], fy += f1y_[e]; }
+      if (i > 0 && j < jmax) { const std::size_t e = mesh_.element(i - 1, j); fx += f2x_[e], fy += f2y_[e]; }
+      if (i > 0 && j > 0) { const std::size_t e = mesh_.element(i - 1, j - 1); fx -= f1x_[e], fy -= f1y_[e]; }
+      if (i < imax && j > 0) { const std::size_t e = mesh_.element(i, j - 1); fx -= f2x_[e], fy -= f2y_[e]; }
+      const double m = nodes_.mass[n];
+      const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+      fx += fres_x_[n] + fbnd_x_[n] - c * m * vx;
+      fy += m * g + fres_y_[n] + fbnd_y_[n] - c * m * vy;
+      damping_power += c * m * (vx * vx + vy * vy);
+      nodes_.fx[n] = fx;
+      nodes_.fy[n] = fy;
+    }
+    row_power[j] = damping_power;
+  }
+  const double damping_power = sum_rows();
+  if (!first_evaluation_) energies_.damping += 0.5 * (damping_power_prev_ + damping_power) * dt_since_last;
+  damping_power_prev_ = damping_power;
+}
+
+void SoilModel::accelerations_from_forces() {
+  const std::size_t nn = node_count();
+#pragma omp parallel for schedule(static)
+  for (std::size_t n = 0; n < nn; ++n) {
+    const double inv_m = 1.0 / nodes_.mass[n];
+    nodes_.ax[n] = nodes_.fixed_x[n] ? 0.0 : nodes_.fx[n] * inv_m;
+    nodes_.ay[n] = nodes_.fixed_y[n] ? 0.0 : nodes_.fy[n] * inv_m;
+  }
+}
+
+void SoilModel::enforce_prescribed(double* vx, double* vy) const {
+  const std::size_t nn = node_count();
+  for (std::size_t n = 0; n < nn; ++n) {
+    if (nodes_.fixed_x[n]) vx[n] = 0.0;
+    if (nodes_.fixed_y[n]) vy[n] = 0.0;
+  }
+}
+
+void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
+  if (settings_.hourglass == HourglassControl::none || settings_.hourglass_strength == 0.0) return;
+  const std::size_t ne = element_count();
+  const int imax = mesh_.imax, jmax = mesh_.jmax;
+  const std::size_t row = std::size_t(imax + 1);
+  const double* X = mesh_.x.data();
+  const double* Y = mesh_.y.data();
+  const double* UX = nodes_.ux.data();
+  const double* UY = nodes_.uy.data();
+  // Element hour-glass amplitudes (SPEC 2.7): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
+  // G = (+1, -1, +1, -1), the mean gradient on the current geometry.
+#pragma omp parallel for schedule(static)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
+    const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
+    double x[4], y[4], u[4], v[4];
+    for (int q = 0; q < 4; ++q) {
+      x[q] = X[nd[q]] + UX[nd[q]], y[q] = Y[nd[q]] + UY[nd[q]];
+      u[q] = vx[nd[q]], v[q] = vy[nd[q]];
+    }
+    const double inv2a = 1.0 / (2.0 * quad_area(x, y));
+    const double gx13 = (y[1] - y[3]) * inv2a, gx24 = (y[2] - y[0]) * inv2a;
+    const double gy13 = -(x[1] - x[3]) * inv2a, gy24 = -(x[2] - x[0]) * inv2a;
+    const double gam_x = x[0] - x[1] + x[2] - x[3], gam_y = y[0] - y[1] + y[2] - y[3];
+    const double dudx = (u[0] - u[2]) * gx13 + (u[1] - u[3]) * gx24;
+    const double dudy = (u[0] - u[2]) * gy13 + (u[1] - u[3]) * gy24;
+    const double dvdx = (v[0] - v[2]) * gx13 + (v[1] - v[3]) * gx24;
+    const double dvdy = (v[0] - v[2]) * gy13 + (v[1] - v[3]) * gy24;
+    hgx_[e] = (u[0] - u[1] + u[2] - u[3]) - gam_x * dudx - gam_y * dudy;
+    hgy_[e] = (v[0] - v[1] + v[2] - v[3]) - gam_x * dvdx - gam_y * dvdy;
+  }
+  // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k.
+  const double kappa = settings_.hourglass_strength;
+  double* row_removed = row_sums_.data();
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= jmax; ++j) {
+    double removed = 0.0;
+    for (int i = 0; i <= imax; ++i) {
+      const std::size_t n = mesh_.node(i, j);
+      double sx = 0.0, sy = 0.0;
+      if (i < imax && j < jmax) { const std::size_t e = mesh_.element(i, j); sx += mk_[0][e] * hgx_[e], sy += mk_[0][e] * hgy_[e]; }
+      if (i > 0 && j < jmax) { const std::size_t e = mesh_.element(i - 1, j); sx -= mk_[1][e] * hgx_[e], sy -= mk_[1][e] * hgy_[e]; }
+      if (i > 0 && j > 0) { const std::size_t e = mesh_.element(i - 1, j - 1); sx += mk_[2][e] * hgx_[e], sy += mk_[2][e] * hgy_[e]; }
+      if (i < imax && j > 0) { const std::size_t e = mesh_.element(i, j - 1); sx -= mk_[3][e] * hgx_[e], sy -= mk_[3][e] * hgy_[e]; }
+      const double m = nodes_.mass[n];
+      const double scale = -0.25 * kappa / m;
+      const double ox = vx[n], oy = vy[n];
+      if (!nodes_.fixed_x[n]) vx[n] += scale * sx;
+      if (!nodes_.fixed_y[n]) vy[n] += scale * sy;
+      removed += 0.5 * m * (ox * ox + oy * oy - vx[n] * vx[n] - vy[n] * vy[n]);
+    }
+    row_removed[j] = removed;
+  }
+  energies_.hourglass += sum_rows();
+}
+
+double SoilModel::sum_rows() const {
+  double total = 0.0;  // in row order: the same result for any thread count
+  for (double r : row_sums_) total += r;
+  return total;
+}
+
+double SoilModel::kinetic_energy() const {
+  double ke = 0.0;
+  for (std::size_t n = 0; n < node_count(); ++n)
+    ke += 0.5 * nodes_.mass[n] * (nodes_.vx[n] * nodes_.vx[n] + nodes_.vy[n] * nodes_.vy[n]);
+  return ke;
+}
+
+double SoilModel::constant_force_work() const {
+  double w = 0.0;
+  for (std::size_t n = 0; n < node_count(); ++n)
+    w += fres_x_[n] * nodes_.ux[n] + (nodes_.mass[n] * settings_.gravity + fres_y_[n]) * nodes_.uy[n];
+  return w;
+}
+
+double SoilModel::dilatational_wave_speed() const {
+  return std::sqrt(model_->constrained_modulus() / settings_.density);
+}
+double SoilModel::shear_wave_speed() const { return std::sqrt(model_->shear_modulus() / settings_.density); }
+
+}  // namespace wheelsoil

@@ -1,0 +1,183 @@
+#pragma once
+// The soil as a discrete dynamical system: nodal state, element state, and the evaluation of
+// nodal forces and accelerations (SPEC 2-4). Time integration is separate (solver/integrator.hpp):
+// the integrators move displacements and velocities; this class turns them into accelerations
+// and a stable time step.
+//
+// One evaluation (evaluate_forces, then accelerations_from_forces):
+//   1. element pass over blocks of elements (threads): current geometry, density (2.24), strain
+//      (small-strain or updated-Lagrangian), stress through the constitutive model, element
+//      nodal forces (3.80)-(3.87), stable time step (3.32)-(3.44), internal work;
+//   2. boundary edges: transmitting tractions (4.4) and the surface load (4.2);
+//   3. node pass (threads): gather of element forces (race-free: every node reads its <= 4
+//      elements in a fixed order, the same result for any thread count), gravity,
+//      mass-proportional damping, residual force (3.18), boundary forces;
+//   4. (a coupling such as the wheel may add forces to contact nodes here);
+//   5. accelerations a = F/m, zero for prescribed components.
+// No heap allocation happens after construction.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "boundary/boundary_conditions.hpp"
+#include "material/constitutive_model.hpp"
+#include "mesh/structured_mesh.hpp"
+
+namespace wheelsoil {
+
+enum class Kinematics { small_strain, updated_lagrangian };
+enum class HourglassControl { last_harkness, none };
+enum class InitialStress { geostatic, none };
+
+struct SoilSettings {
+  double density = 1218.0;  // rho_0, kg/m^3 (soil A)
+  double damping = 0.0;     // mass-proportional damping c, 1/s
+  double gravity = 9.81;    // m/s^2, acting in +y (down)
+  InitialStress initial_stress = InitialStress::geostatic;
+  std::optional<double> k0;  // lateral earth pressure coefficient; nu/(1-nu) when absent
+  bool residual_force = true;  // add -r of the initial state (3.18) at all times
+  Kinematics kinematics = Kinematics::small_strain;
+  HourglassControl hourglass = HourglassControl::last_harkness;
+  double hourglass_strength = 1.0;  // kappa in [0, 1]
+};
+
+// Nodal arrays (structure of arrays), index n = j*(imax+1) + i.
+struct NodalState {
+  std::vector<double> ux, uy;  // displacement, m
+  std::vector<double> vx, vy;  // velocity at the evaluation time, m/s
+  std::vector<double> ax, ay;  // acceleration, m/s^2
+  std::vector<double> fx, fy;  // total force of the last evaluation, N per unit width
+  std::vector<double> mass;    // lumped CV mass (constant), kg per unit width
+  std::vector<std::uint8_t> fixed_x, fixed_y;  // prescribed (zero) velocity components
+};
+
+// Cumulative energies, J per unit width, from t = 0 (SPEC 12 history columns).
+struct SoilEnergies {
+  double internal_work = 0.0;      // strain_energy: work of the stresses (stored + viscous)
+  double boundary = 0.0;           // absorbed by transmitting boundaries
+  double damping = 0.0;            // mass-proportional damping
+  double hourglass = 0.0;          // kinetic energy removed by hour-glass control
+  double surface_load_work = 0.0;  // work of the surface load
+};
+
+class SoilModel {
+ public:
+  SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model, SoilSettings settings,
+            BoundaryConditions boundaries);
+
+  const StructuredMesh& mesh() const { return mesh_; }
+  const SoilSettings& settings() const { return settings_; }
+  const BoundaryConditions& boundaries() const { return boundaries_; }
+  const ConstitutiveModel& constitutive_model() const { return *model_; }
+  ConstitutiveModel& constitutive_model() { return *model_; }
+  NodalState& nodes() { return nodes_; }
+  const NodalState& nodes() const { return nodes_; }
+  std::size_t node_count() const { return mesh_.node_count(); }
+  std::size_t element_count() const { return mesh_.element_count(); }
+
+  // Steps 1-3 above for the current displacement and velocity at time t; `dt_since_last` is the
+  // time since the previous evaluation (0 for the first), the step of the material update and of
+  // the energy accumulation. Returns the stable time step of the current geometry, without the
+  // safety factor. Throws InvertedElementError when an element has A <= 0.
+  double evaluate_forces(double t, double dt_since_last);
+  // Step 5: a = F/m, zero on prescribed components.
+  void accelerations_from_forces();
+  // Hour-glass correction of SPEC 2.7 applied to the velocities (vx, vy) in place, on the current
+  // geometry. Accumulates the kinetic energy it removes.
+  void apply_hourglass_correction(double* vx, double* vy);
+  // Sets prescribed velocity components of (vx, vy) to zero.
+  void enforce_prescribed(double* vx, double* vy) const;
+
+  // Element fields (constant per element).
+  const std::vector<double>& density() const { return density_; }      // current, kg/m^3
+  const std::vector<double>& area() const { return area_; }            // current, m^2
+  const std::vector<double>& initial_area() const { return area0_; }
+  ElementFields fields() { return fields_view(); }
+  const std::vector<double>& sxx() const { return sxx_; }
+  const std::vector<double>& syy() const { return syy_; }
+  const std::vector<double>& sxy() const { return sxy_; }
+  const std::vector<double>& szz() const { return szz_; }
+  const std::vector<double>& exx() const { return exx_; }
+  const std::vector<double>& eyy() const { return eyy_; }
+  const std::vector<double>& exy() const { return exy_; }
+  // Mass of the part of CV(k) inside element e (3.10)-(3.13), k = 0..3 for local nodes 1..4.
+  double cv_mass_part(std::size_t e, int k) const { return mk_[std::size_t(k)][e]; }
+  // Initial stress of element e (SPEC 2.4).
+  double initial_syy(std::size_t e) const { return syy0_[e]; }
+
+  const std::vector<double>& residual_force_x() const { return fres_x_; }
+  const std::vector<double>& residual_force_y() const { return fres_y_; }
+
+  const SoilEnergies& energies() const { return energies_; }
+  SoilEnergies& energies() { return energies_; }
+  double kinetic_energy() const;  // 1/2 sum m |v|^2 with the evaluation velocities
+  // Work of the constant forces (gravity and residual force) up to the current displacement:
+  // exact because the forces are constant, W = sum (m g + f_res) . u.
+  double constant_force_work() const;
+  // Current nodal position.
+  double x(std::size_t n) const { return mesh_.x[n] + nodes_.ux[n]; }
+  double y(std::size_t n) const { return mesh_.y[n] + nodes_.uy[n]; }
+  // Wave speeds of the undeformed soil, m/s.
+  double dilatational_wave_speed() const;
+  double shear_wave_speed() const;
+  // Number of element updates done so far (for the speed report).
+  std::uint64_t element_updates() const { return element_updates_; }
+
+ private:
+  struct BoundaryEdge {
+    std::size_t n1, n2, element;
+    Side side;
+  };
+  static constexpr std::size_t kBlock = 128;
+
+  ElementFields fields_view();
+  void compute_initial_state();
+  void element_pass(double dt_since_last);
+  void boundary_pass(double t, double dt_since_last);
+  void node_pass(double dt_since_last);
+
+  StructuredMesh mesh_;
+  std::unique_ptr<ConstitutiveModel> model_;
+  SoilSettings settings_;
+  BoundaryConditions boundaries_;
+  NodalState nodes_;
+
+  // Element arrays.
+  std::vector<double> area0_, area_, density_;
+  std::array<std::vector<double>, 4> mk_;              // CV mass parts m_k,e
+  std::vector<double> gx13_, gx24_, gy13_, gy24_;       // initial mean-gradient coefficients
+  std::vector<double> exx_, eyy_, exy_, sxx_, syy_, sxy_, szz_;
+  std::vector<double> sxx0_, syy0_, sxy0_, szz0_;      // initial stress
+  std::vector<double> f1x_, f1y_, f2x_, f2y_;          // element nodal forces of local nodes 1, 2
+  std::vector<double> hgx_, hgy_;                      // hour-glass amplitudes h of SPEC 2.7
+
+  // Nodal arrays beyond NodalState.
+  std::vector<double> fres_x_, fres_y_;     // residual force -r (3.18)
+  std::vector<double> fbnd_x_, fbnd_y_;     // boundary and surface-load forces
+  std::vector<double> ux_prev_, uy_prev_;   // displacement of the previous evaluation (UL)
+  std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
+  std::vector<std::size_t> boundary_nodes_;
+
+  // Per-block results of the element pass (reduced in block order: deterministic).
+  std::vector<double> block_min_dt2_, block_work_;
+  std::vector<std::int64_t> block_inverted_;
+  std::vector<double> row_sums_;  // per grid row j partial sums of the node passes
+  double sum_rows() const;
+
+  SoilEnergies energies_;
+  double boundary_power_prev_ = 0.0, damping_power_prev_ = 0.0, load_power_prev_ = 0.0;
+  bool first_evaluation_ = true;
+  std::uint64_t element_updates_ = 0;
+};
+
+// Thrown by SoilModel::evaluate_forces for an element whose area is not positive (SPEC 2.2, 11).
+struct InvertedElementError : std::runtime_error {
+  InvertedElementError(std::size_t e, int i, int j, double a);
+  std::size_t element;
+  int i, j;
+  double area;
+};
+
+}  // namespace wheelsoil

@@ -1,0 +1,50 @@
+#pragma once
+// Small builders shared by the physics tests.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "material/linear_elastic.hpp"
+#include "material/standard_linear_solid.hpp"
+#include "mesh/structured_mesh.hpp"
+#include "solver/soil_model.hpp"
+
+namespace wheelsoil::testing {
+
+// Moves every interior node by a random offset of at most `fraction` of the smallest spacing
+// (deterministic seed), so that elements are general convex quadrilaterals.
+inline StructuredMesh distort(StructuredMesh mesh, double fraction, unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double hx = (mesh.x[mesh.node(1, 0)] - mesh.x[mesh.node(0, 0)]);
+  const double hy = (mesh.y[mesh.node(0, 1)] - mesh.y[mesh.node(0, 0)]);
+  const double h = std::min(std::abs(hx), std::abs(hy));
+  for (int j = 1; j < mesh.jmax; ++j)
+    for (int i = 1; i < mesh.imax; ++i) {
+      mesh.x[mesh.node(i, j)] += fraction * h * u(rng);
+      mesh.y[mesh.node(i, j)] += fraction * h * u(rng);
+    }
+  return mesh;
+}
+
+inline std::unique_ptr<ConstitutiveModel> elastic(double e, double nu) {
+  return std::make_unique<LinearElastic>(LinearElasticParameters{e, nu});
+}
+
+// Soil settings of a weightless, undamped elastic test body.
+inline SoilSettings weightless(double density = 2000.0) {
+  SoilSettings s;
+  s.density = density;
+  s.gravity = 0.0;
+  s.initial_stress = InitialStress::none;
+  s.residual_force = false;
+  return s;
+}
+
+inline BoundaryConditions all_sides(BoundaryType type) {
+  BoundaryConditions b;
+  b.type = {type, type, type, type};
+  return b;
+}
+
+}  // namespace wheelsoil::testing
