@@ -4,12 +4,12 @@
 
 namespace wheelsoil {
 
-const char* side_name(Side side) {
+const char* boundary_side_name(BoundarySide side) {
   switch (side) {
-    case Side::surface: return "surface";
-    case Side::bottom: return "bottom";
-    case Side::rear: return "rear";
-    case Side::front: return "front";
+    case BoundarySide::surface: return "surface";
+    case BoundarySide::bottom: return "bottom";
+    case BoundarySide::rear: return "rear";
+    case BoundarySide::front: return "front";
   }
   return "?";
 }

@@ -5,9 +5,9 @@
 
 namespace wheelsoil {
 
-enum class Side { surface = 0, bottom = 1, rear = 2, front = 3 };  // j = 0, j = jmax, i = 0, i = imax
-inline constexpr std::array<Side, 4> kAllSides{Side::surface, Side::bottom, Side::rear, Side::front};
-const char* side_name(Side side);
+enum class BoundarySide { surface = 0, bottom = 1, rear = 2, front = 3 };  // j = 0, j = jmax, i = 0, i = imax
+inline constexpr std::array<BoundarySide, 4> kAllSides{BoundarySide::surface, BoundarySide::bottom, BoundarySide::rear, BoundarySide::front};
+const char* boundary_side_name(BoundarySide side);
 
 enum class BoundaryType {
   free,          // zero traction, optional surface load (4.2)
@@ -39,8 +39,8 @@ struct BoundaryConditions {
                                    BoundaryType::transmitting, BoundaryType::transmitting};
   TransmittingForm transmitting = TransmittingForm::second_order;
   SurfaceLoad surface_load;
-  BoundaryType& operator[](Side s) { return type[std::size_t(s)]; }
-  BoundaryType operator[](Side s) const { return type[std::size_t(s)]; }
+  BoundaryType& operator[](BoundarySide s) { return type[std::size_t(s)]; }
+  BoundaryType operator[](BoundarySide s) const { return type[std::size_t(s)]; }
 };
 
 BoundaryType parse_boundary_type(const std::string& word);          // throws std::invalid_argument

@@ -107,42 +107,42 @@ void SoilModel::compute_initial_state() {
     sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
   }
   // Prescribed components of fixed and roller sides (corners combine both sides).
-  auto prescribe_side = [&](Side side) {
+  auto prescribe_side = [&](BoundarySide side) {
     const BoundaryType type = boundaries_[side];
     if (type != BoundaryType::fixed && type != BoundaryType::roller) return;
-    const bool horizontal = side == Side::surface || side == Side::bottom;
+    const bool horizontal = side == BoundarySide::surface || side == BoundarySide::bottom;
     const int count = horizontal ? mesh_.imax : mesh_.jmax;
     for (int s = 0; s <= count; ++s) {
       std::size_t n = 0;
       switch (side) {
-        case Side::surface: n = mesh_.node(s, 0); break;
-        case Side::bottom: n = mesh_.node(s, mesh_.jmax); break;
-        case Side::rear: n = mesh_.node(0, s); break;
-        case Side::front: n = mesh_.node(mesh_.imax, s); break;
+        case BoundarySide::surface: n = mesh_.node(s, 0); break;
+        case BoundarySide::bottom: n = mesh_.node(s, mesh_.jmax); break;
+        case BoundarySide::rear: n = mesh_.node(0, s); break;
+        case BoundarySide::front: n = mesh_.node(mesh_.imax, s); break;
       }
       if (type == BoundaryType::fixed || !horizontal) nodes_.fixed_x[n] = 1;
       if (type == BoundaryType::fixed || horizontal) nodes_.fixed_y[n] = 1;
     }
   };
-  for (Side s : kAllSides) prescribe_side(s);
+  for (BoundarySide s : kAllSides) prescribe_side(s);
   // Boundary edges: transmitting sides and the surface (for the surface load).
-  auto add_edges = [&](Side side, std::vector<BoundaryEdge>& out) {
-    if (side == Side::surface || side == Side::bottom) {
-      const int j = side == Side::surface ? 0 : mesh_.jmax;
-      const int je = side == Side::surface ? 0 : mesh_.jmax - 1;
+  auto add_edges = [&](BoundarySide side, std::vector<BoundaryEdge>& out) {
+    if (side == BoundarySide::surface || side == BoundarySide::bottom) {
+      const int j = side == BoundarySide::surface ? 0 : mesh_.jmax;
+      const int je = side == BoundarySide::surface ? 0 : mesh_.jmax - 1;
       for (int i = 0; i < mesh_.imax; ++i)
         out.push_back({mesh_.node(i, j), mesh_.node(i + 1, j), mesh_.element(i, je), side});
     } else {
-      const int i = side == Side::rear ? 0 : mesh_.imax;
-      const int ie = side == Side::rear ? 0 : mesh_.imax - 1;
+      const int i = side == BoundarySide::rear ? 0 : mesh_.imax;
+      const int ie = side == BoundarySide::rear ? 0 : mesh_.imax - 1;
       for (int j = 0; j < mesh_.jmax; ++j)
         out.push_back({mesh_.node(i, j), mesh_.node(i, j + 1), mesh_.element(ie, j), side});
     }
   };
-  for (Side s : kAllSides)
+  for (BoundarySide s : kAllSides)
     if (boundaries_[s] == BoundaryType::transmitting) add_edges(s, transmitting_edges_);
-  if (boundaries_[Side::surface] == BoundaryType::free && boundaries_.surface_load.enabled)
-    add_edges(Side::surface, surface_edges_);
+  if (boundaries_[BoundarySide::surface] == BoundaryType::free && boundaries_.surface_load.enabled)
+    add_edges(BoundarySide::surface, surface_edges_);
   for (const auto* edges : {&transmitting_edges_, &surface_edges_})
     for (const auto& edge : *edges) boundary_nodes_.push_back(edge.n1), boundary_nodes_.push_back(edge.n2);
   std::sort(boundary_nodes_.begin(), boundary_nodes_.end());

@@ -128,7 +128,7 @@ class SoilModel {
  private:
   struct BoundaryEdge {
     std::size_t n1, n2, element;
-    Side side;
+    BoundarySide side;
   };
   static constexpr std::size_t kBlock = 128;
 
