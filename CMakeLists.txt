@@ -18,7 +18,8 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 REQUIRED)
 
 add_library(wheelsoil_warnings INTERFACE)
-target_compile_options(wheelsoil_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-restrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329).
+target_compile_options(wheelsoil_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
 if(WHEELSOIL_WERROR)
   target_compile_options(wheelsoil_warnings INTERFACE -Werror)
 endif()
@@ -31,7 +32,7 @@ configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/wheelsoil/versio
 
 file(GLOB_RECURSE WHEELSOIL_LIB_SOURCES CONFIGURE_DEPENDS
   src/mesh/*.cpp src/material/*.cpp src/boundary/*.cpp src/solver/*.cpp
-  src/wheel/*.cpp src/grid/*.cpp src/scenario/*.cpp src/output/*.cpp)
+  src/wheel/*.cpp src/grid/*.cpp src/scenario/*.cpp src/output/*.cpp src/run/*.cpp)
 add_library(wheelsoil_core STATIC ${WHEELSOIL_LIB_SOURCES})
 target_include_directories(wheelsoil_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(wheelsoil_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP

@@ -1,0 +1,99 @@
+// `wheelsoil run` and `wheelsoil info` (SPEC 12).
+#include <unistd.h>
+
+#include <iostream>
+#include <optional>
+
+#include "app/commands.hpp"
+#include "output/output_files.hpp"
+#include "run/simulation.hpp"
+#include "scenario/input_error.hpp"
+
+namespace wheelsoil::app {
+
+namespace {
+
+struct ScenarioOptions {
+  std::string file;
+  std::vector<std::string> overrides;
+  std::optional<std::filesystem::path> path() const {
+    return file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file);
+  }
+};
+
+void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
+  cmd.add_option("scenario", o.file, "Scenario file (TOML); none: the reference landing on soil A")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--set", o.overrides, "Override a scenario key, e.g. --set wheel.radius=0.8 (repeatable)")
+      ->type_name("KEY=VALUE");
+}
+
+void print_warnings(const Scenario& s) {
+  for (const auto& w : s.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_status) {
+  auto* cmd = app.add_subcommand("run", "Run a scenario and write its outputs (history, fields, summary, figures)");
+  auto scenario = std::make_shared<ScenarioOptions>();
+  auto directory = std::make_shared<std::string>();
+  auto overwrite = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  auto threads = std::make_shared<int>(0);
+  add_scenario_options(*cmd, *scenario);
+  cmd->add_option("-o,--output", *directory, "Run directory (default: output.directory, or out/<scenario name>)");
+  cmd->add_flag("--overwrite", *overwrite, "Replace the outputs of a previous run in the run directory");
+  cmd->add_flag("-q,--quiet", *quiet, "No progress line and no summary on the terminal");
+  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->callback([=, &exit_status] {
+    try {
+      Scenario s = load_scenario(scenario->path(), scenario->overrides);
+      if (!*quiet) print_warnings(s);
+      if (s.wheel.enabled)
+        throw InputError("the rigid wheel (SPEC 5) is not part of this build yet; run the soil alone with "
+                         "--set wheel.enabled=false");
+      Simulation sim(std::move(s));
+      RunOptions opt;
+      opt.directory = *directory;
+      opt.overwrite = *overwrite;
+      opt.threads = *threads;
+      opt.progress = !*quiet && isatty(STDERR_FILENO);
+      const RunOutcome r = sim.run(opt);
+      if (!*quiet)
+        std::cout << "wheelsoil: " << r.status << ": " << r.steps << " steps to t = " << r.end_time << " s in "
+                  << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
+      if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
+      exit_status = r.ok() ? kExitSuccess : kExitRunFailed;
+    } catch (const InputError& e) {
+      std::cerr << "wheelsoil: error: " << e.what() << "\n";
+      exit_status = kExitBadInput;
+    } catch (const OutputDirectoryInUse& e) {
+      std::cerr << "wheelsoil: error: " << e.what() << "\n";
+      exit_status = kExitBadInput;
+    }
+  });
+}
+
+void add_info_command(CLI::App& app, int& exit_status) {
+  auto* cmd = app.add_subcommand("info", "Echo the scenario's inputs in SI and its derived quantities; no run");
+  auto scenario = std::make_shared<ScenarioOptions>();
+  add_scenario_options(*cmd, *scenario);
+  cmd->callback([=, &exit_status] {
+    try {
+      Scenario s = load_scenario(scenario->path(), scenario->overrides);
+      print_warnings(s);
+      nlohmann::json info;
+      info["inputs"] = s.inputs;
+      Simulation sim(std::move(s));
+      info["derived"] = sim.derived();
+      std::cout << info.dump(2) << "\n";
+      exit_status = kExitSuccess;
+    } catch (const InputError& e) {
+      std::cerr << "wheelsoil: error: " << e.what() << "\n";
+      exit_status = kExitBadInput;
+    }
+  });
+}
+
+}  // namespace wheelsoil::app

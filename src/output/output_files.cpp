@@ -1,0 +1,50 @@
+#include "output/output_files.hpp"
+
+#include <fstream>
+#include <system_error>
+
+namespace wheelsoil {
+
+namespace {
+// Files whose presence marks a directory as holding a previous run.
+constexpr const char* kRunMarkers[] = {"summary.json", "history.csv", "probes.csv", "contacts.csv"};
+}  // namespace
+
+void prepare_run_directory(const std::filesystem::path& dir, bool overwrite) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw OutputDirectoryInUse(dir.string() + " exists and is not a directory");
+  for (const char* marker : kRunMarkers) {
+    if (!fs::exists(dir / marker)) continue;
+    if (!overwrite)
+      throw OutputDirectoryInUse(dir.string() + " holds a previous run (" + marker +
+                                 "); choose another directory with -o DIR or pass --overwrite");
+  }
+  if (overwrite && fs::exists(dir)) {
+    // Remove what a previous run wrote; other files of the user stay.
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      const std::string name = entry.path().filename().string();
+      const bool run_file = name == "summary.json" || name == "history.csv" || name == "probes.csv" ||
+                            name == "contacts.csv" || name == "fields.pvd" || name == "report.html" ||
+                            name == "fields" || name == "figures";
+      if (run_file) fs::remove_all(entry.path(), ec);
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputDirectoryInUse("cannot create the output directory " + dir.string() + ": " + ec.message());
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("error while writing " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace wheelsoil

@@ -1,0 +1,23 @@
+#pragma once
+// File-system side of the outputs: the run directory (never overwrite a previous run unless
+// asked) and atomic writes (temporary name, then rename), so a crash never leaves a truncated
+// summary or snapshot.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace wheelsoil {
+
+// Creates `dir` if needed. If it already holds the outputs of a run (summary.json, history.csv
+// or probes.csv) and `overwrite` is false, throws OutputDirectoryInUse; with `overwrite` those
+// files are removed first.
+void prepare_run_directory(const std::filesystem::path& dir, bool overwrite);
+
+struct OutputDirectoryInUse : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `text` to `path` atomically: `path`.tmp, flushed, then renamed over `path`.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace wheelsoil

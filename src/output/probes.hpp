@@ -1,0 +1,39 @@
+#pragma once
+// Virtual gauges (SPEC 12): at initial positions (x, y); per probe and output step, the nearest
+// node's displacement and velocity and the containing element's stress, in probes.csv with the
+// columns time, probe, x, y, ux, uy, vx, vy, sxx, syy, sxy.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "solver/soil_model.hpp"
+
+namespace wheelsoil {
+
+class ProbeWriter {
+ public:
+  // Locates the probes in the initial mesh. Throws std::invalid_argument for a probe outside it.
+  ProbeWriter(const SoilModel& soil, const std::vector<std::array<double, 2>>& probes);
+  ~ProbeWriter();
+  ProbeWriter(const ProbeWriter&) = delete;
+  ProbeWriter& operator=(const ProbeWriter&) = delete;
+  void open(const std::filesystem::path& file);  // writes the header
+  void write(const SoilModel& soil, double time);
+  void flush();
+  bool empty() const { return probes_.empty(); }
+
+ private:
+  struct Probe {
+    double x, y;
+    std::size_t node, element;
+  };
+  std::vector<Probe> probes_;
+  std::FILE* file_ = nullptr;
+};
+
+// Index of the element of the initial mesh that contains (x, y), or the one with the nearest
+// centroid when none does (a point on the boundary).
+std::size_t locate_element(const StructuredMesh& mesh, double x, double y);
+
+}  // namespace wheelsoil

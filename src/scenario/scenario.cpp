@@ -1,0 +1,302 @@
+#include "scenario/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "grid/grid_spec.hpp"
+#include "scenario/table_reader.hpp"
+
+namespace wheelsoil {
+
+namespace D = dimensions;
+
+namespace {
+
+// SPEC 8, Table 6.2: soil A.
+constexpr double kPsi = 6894.757293168361;
+
+void read_meta(TableReader& r, Scenario& s) {
+  if (auto t = r.optional_string("title")) s.title = *t;
+  r.finish();
+}
+
+void read_domain(TableReader& r, Scenario& s) {
+  DomainParameters& d = s.domain;
+  d.length = r.quantity("length", D::length, d.length, Range::positive());
+  d.depth = r.quantity("depth", D::length, d.depth, Range::positive());
+  d.nodes_x = int(r.integer("nodes_x", d.nodes_x, 2, 100000));
+  d.nodes_y = int(r.integer("nodes_y", d.nodes_y, 2, 100000));
+  d.packing_x = r.quantity("packing_x", D::dimensionless, d.packing_x, Range::closed(0.0, 20.0));
+  d.packing_y = r.quantity("packing_y", D::dimensionless, d.packing_y, Range::closed(0.0, 20.0));
+  if (auto g = r.optional_string("grid")) {
+    std::filesystem::path p(*g);
+    if (p.is_relative() && s.file) p = s.file->parent_path() / p;
+    d.grid_file = p;
+  }
+  if (const toml::table* surface = r.sub_table("surface")) {
+    if (d.grid_file) r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
+    d.surface_curve = *surface;
+  }
+  r.finish();
+}
+
+void read_soil(TableReader& r, Scenario& s) {
+  SoilModelParameters& m = s.soil_model;
+  SoilSettings& st = s.soil;
+  m.model = r.word("model", m.model, {"sls", "elastic"});
+  st.density = r.quantity("density", D::density, st.density, Range::positive());
+  const Range nu_range{-1.0, 0.5, false, false};
+  const double nu = r.quantity("poisson", D::dimensionless, m.sls.poisson_ratio, nu_range);
+  if (m.model == "sls") {
+    m.sls.e2 = r.quantity("E2", D::pressure, m.sls.e2, Range::positive());
+    m.sls.poisson_ratio = nu;
+    // Default: soil A's measured G (the source's reproduction mode); "isotropic" gives
+    // G = E2 / (2 (1 + nu)) (SPEC 3.2).
+    if (r.has("shear_modulus") && r.optional_string_if("shear_modulus") == "isotropic") {
+      m.sls.shear_modulus.reset();
+      r.mark_known("shear_modulus");
+      r.echo_value("shear_modulus", "isotropic");
+    } else {
+      m.sls.shear_modulus = r.quantity("shear_modulus", D::pressure, 300.0 * kPsi, Range::positive());
+    }
+    m.sls.e2_over_e1 = r.quantity("E2_over_E1", D::dimensionless, m.sls.e2_over_e1, Range::positive());
+    m.sls.e2_over_eta1 = r.quantity("E2_over_eta1", D::rate, m.sls.e2_over_eta1, Range::positive());
+    m.sls.unloading_ratio = r.quantity("unloading_ratio", D::dimensionless, m.sls.unloading_ratio,
+                                       Range{0.0, 1.0, false, true});
+    if (r.has("E")) r.fail("E", "E only with model = \"elastic\" (the sls model uses E2)", "E");
+  } else {
+    m.elastic.youngs_modulus = r.quantity("E", D::pressure, m.sls.e2, Range::positive());
+    m.elastic.poisson_ratio = nu;
+    for (const char* k : {"E2", "shear_modulus", "E2_over_E1", "E2_over_eta1", "unloading_ratio"})
+      if (r.has(k)) r.fail(k, std::string(k) + " only with model = \"sls\"", "model = \"elastic\"");
+  }
+  st.damping = r.quantity("damping", D::rate, st.damping, Range::non_negative());
+  const std::string init = r.word("initial_stress", "geostatic", {"geostatic", "none"});
+  st.initial_stress = init == "geostatic" ? InitialStress::geostatic : InitialStress::none;
+  st.k0 = r.optional_quantity("k0", D::dimensionless, Range::non_negative());
+  r.finish();
+}
+
+BoundaryType read_side(TableReader& r, const char* key, BoundaryType fallback) {
+  const std::string w = r.word(key, to_string(fallback), {"free", "fixed", "roller", "transmitting"});
+  return parse_boundary_type(w);
+}
+
+void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
+  BoundaryConditions& b = s.boundaries;
+  for (BoundarySide side : kAllSides) b[side] = read_side(r, boundary_side_name(side), b[side]);
+  b.transmitting = parse_transmitting_form(
+      r.word("transmitting", to_string(b.transmitting), {"second-order", "exact", "linear"}));
+  if (const toml::table* t = r.sub_table("surface_load")) {
+    TableReader lr(t, "boundaries.surface_load", r.file(), echo["surface_load"]);
+    SurfaceLoad& l = b.surface_load;
+    l.enabled = true;
+    l.pressure = lr.quantity("pressure", D::pressure, 0.0);
+    l.x_min = lr.quantity("x_min", D::length, -1e30);
+    l.x_max = lr.quantity("x_max", D::length, 1e30);
+    l.t_start = lr.quantity("t_start", D::time, 0.0, Range::non_negative());
+    l.t_end = lr.quantity("t_end", D::time, 1e30, Range::non_negative());
+    if (l.x_max <= l.x_min) lr.fail("x_max", "x_max > x_min", std::to_string(l.x_max));
+    if (l.t_end <= l.t_start) lr.fail("t_end", "t_end > t_start", std::to_string(l.t_end));
+    if (b[BoundarySide::surface] != BoundaryType::free)
+      lr.fail("pressure", "a free surface (boundaries.surface = \"free\") to carry the load",
+              std::string("boundaries.surface = \"") + to_string(b[BoundarySide::surface]) + "\"");
+    lr.finish();
+  }
+  r.finish();
+}
+
+void read_wheel(TableReader& r, Scenario& s) {
+  WheelParameters& w = s.wheel;
+  w.enabled = r.boolean("enabled", w.enabled);
+  w.radius = r.quantity("radius", D::length, w.radius, Range::positive());
+  w.width = r.quantity("width", D::length, w.width, Range::positive());
+  w.mass = r.quantity("mass", D::mass, w.mass, Range::positive());
+  w.inertia = r.optional_quantity("inertia", D::moment_of_inertia, Range::positive());
+  r.echo_value("inertia", w.moment_of_inertia());
+  w.load = r.pair("load", D::force, w.load);
+  w.torque = r.quantity("torque", D::torque, w.torque);
+  w.speed = r.quantity("speed", D::velocity, w.speed, Range::non_negative());
+  constexpr double kDeg = M_PI / 180.0;
+  w.angle_deg = r.quantity("angle", D::angle, w.angle_deg * kDeg, Range::closed(-M_PI / 2, M_PI / 2), "deg", kDeg) / kDeg;
+  w.omega = r.quantity("omega", D::angular_velocity, w.omega, {}, "rad/s");
+  const auto node = r.optional_integer("touchdown_node", 0, s.domain.nodes_x - 1);
+  w.touchdown_x = r.optional_quantity("touchdown_x", D::length);
+  if (node && w.touchdown_x)
+    r.fail("touchdown_x", "either touchdown_node or touchdown_x, not both", "both");
+  if (w.touchdown_x) {
+    w.touchdown_node.reset();
+    if (*w.touchdown_x < 0.0 || *w.touchdown_x > s.domain.length)
+      r.fail("touchdown_x", "a point of the surface, in [0, domain.length]", std::to_string(*w.touchdown_x) + " m");
+  } else if (node) {
+    w.touchdown_node = int(*node);
+  }
+  w.motion = parse_wheel_motion(r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
+  w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
+  r.finish();
+}
+
+void read_contact(TableReader& r, Scenario& s) {
+  ContactParameters& c = s.contact;
+  c.friction = r.quantity("friction", D::dimensionless, c.friction, Range::non_negative());
+  c.adhesion = r.quantity("adhesion", D::pressure, c.adhesion, Range::non_negative());
+  const std::string law = r.word("law", "mohr-coulomb", {"mohr-coulomb", "rate-dependent"});
+  c.law = law == "mohr-coulomb" ? FrictionLaw::mohr_coulomb : FrictionLaw::rate_dependent;
+  c.rate_a = r.quantity("rate_A", D::pressure, c.rate_a);
+  c.rate_v0 = r.quantity("rate_v0", D::velocity, c.rate_v0, Range::positive());
+  c.centripetal = r.boolean("centripetal", c.centripetal);
+  c.max_iterations = int(r.integer("max_iterations", c.max_iterations, 1, 10000));
+  r.finish();
+}
+
+void read_solver(TableReader& r, Scenario& s) {
+  SolverParameters& p = s.solver;
+  SoilSettings& st = s.soil;
+  p.integrator = parse_integrator_kind(r.word(
+      "integrator", to_string(p.integrator), {"central-difference", "newmark-explicit", "predictor-corrector"}));
+  p.beta = r.quantity("beta", D::dimensionless, p.beta, Range::closed(0.0, 0.5));
+  p.gamma = r.quantity("gamma", D::dimensionless, p.gamma, Range::closed(0.5, 1.0));
+  p.time_step.safety = r.quantity("safety", D::dimensionless, p.time_step.safety, Range{0.0, 10.0, false, true});
+  if (p.time_step.safety > 1.0)
+    s.warnings.push_back(r.where("safety") + ": a safety factor above 1 exceeds the stability limit of "
+                         "SPEC 2.6; the run will probably become unstable");
+  p.time_step.fixed_dt = r.optional_quantity("dt", D::time, Range::positive());
+  p.end_time = r.quantity("end_time", D::time, p.end_time, Range::positive());
+  p.max_steps = r.integer("max_steps", p.max_steps, 1, 1'000'000'000'000LL);
+  st.gravity = r.quantity("gravity", D::acceleration, st.gravity, Range::non_negative());
+  const std::string kin = r.word("kinematics", "small-strain", {"small-strain", "updated-lagrangian"});
+  st.kinematics = kin == "small-strain" ? Kinematics::small_strain : Kinematics::updated_lagrangian;
+  const std::string hg = r.word("hourglass", "last-harkness", {"last-harkness", "none"});
+  st.hourglass = hg == "none" ? HourglassControl::none : HourglassControl::last_harkness;
+  st.hourglass_strength = r.quantity("hourglass_strength", D::dimensionless, st.hourglass_strength, Range::closed(0.0, 1.0));
+  st.residual_force = r.boolean("residual_force", st.residual_force);
+  r.finish();
+}
+
+void read_output(TableReader& r, Scenario& s) {
+  OutputParameters& o = s.output;
+  if (auto d = r.optional_string("directory")) o.directory = *d;
+  o.history_every = int(r.integer("history_every", o.history_every, 1, 1'000'000'000));
+  if (r.has("snapshot_times")) o.snapshot_times = r.quantities("snapshot_times", D::time, Range::non_negative());
+  else r.echo_value("snapshot_times", o.snapshot_times);
+  o.snapshot_every = r.optional_quantity("snapshot_every", D::time, Range::positive());
+  o.probes = r.points("probes");
+  o.vtk = r.boolean("vtk", o.vtk);
+  o.figures = r.boolean("figures", o.figures);
+  r.finish();
+}
+
+Scenario read_root(const toml::table& root, Scenario s) {
+  nlohmann::json& in = s.inputs;
+  const std::filesystem::path file = s.file ? *s.file : std::filesystem::path();
+  TableReader top(&root, "", file, in);
+  auto section = [&](const char* name) { return TableReader(top.sub_table(name), name, file, in[name]); };
+  { TableReader r = section("meta"); read_meta(r, s); }
+  { TableReader r = section("domain"); read_domain(r, s); }
+  { TableReader r = section("soil"); read_soil(r, s); }
+  { TableReader r = section("boundaries"); read_boundaries(r, s, in["boundaries"]); }
+  { TableReader r = section("wheel"); read_wheel(r, s); }
+  { TableReader r = section("contact"); read_contact(r, s); }
+  { TableReader r = section("solver"); read_solver(r, s); }
+  { TableReader r = section("output"); read_output(r, s); }
+  top.finish();
+  if (s.output.directory.empty()) s.output.directory = std::filesystem::path("out") / s.name;
+  in["meta"]["title"] = s.title;
+  in["output"]["directory"] = s.output.directory.string();
+  return s;
+}
+
+toml::table parse_toml(const std::string& text, const std::string& source_name) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw InputError(source_name + ":" + std::to_string(src.begin.line) + ":" +
+                     std::to_string(src.begin.column) + ": malformed TOML: " + std::string(e.description()));
+  }
+}
+
+}  // namespace
+
+void apply_override(toml::table& root, const std::string& assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected KEY=VALUE with a dotted key such as wheel.radius=0.8");
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  std::vector<std::string> path;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    path.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (path.back().empty()) throw InputError("--set " + assignment + ": empty part in the key \"" + key + "\"");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  // VALUE as a TOML value; a bare word that is not one is a string.
+  const std::string source = "--set " + assignment;
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, source);
+  } catch (const toml::parse_error&) {
+    std::ostringstream quoted;
+    quoted << toml::value<std::string>(value);
+    parsed = toml::parse("v = " + quoted.str(), source);
+  }
+  toml::table* t = &root;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    toml::node* n = t->get(path[k]);
+    if (!n) {
+      t->insert(path[k], toml::table{});
+      n = t->get(path[k]);
+    }
+    if (!n->is_table())
+      throw InputError(source + ": '" + path[k] + "' is a value, not a section, so it cannot hold '" + path[k + 1] + "'");
+    t = n->as_table();
+  }
+  t->insert_or_assign(path.back(), *parsed.get("v"));
+}
+
+Scenario parse_scenario(const std::string& toml_text, const std::string& source_name,
+                        const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(toml_text, source_name);
+  for (const auto& o : overrides) apply_override(root, o);
+  Scenario s;
+  s.file = source_name;
+  s.name = std::filesystem::path(source_name).stem().string();
+  return read_root(root, s);
+}
+
+Scenario load_scenario(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& overrides) {
+  toml::table root;
+  Scenario s;
+  if (file) {
+    std::ifstream in(*file, std::ios::binary);
+    if (!in) throw InputError(file->string() + ": cannot read the scenario file (does it exist?)");
+    std::stringstream text;
+    text << in.rdbuf();
+    root = parse_toml(text.str(), file->string());
+    s.file = *file;
+    s.name = file->stem().string();
+  }
+  for (const auto& o : overrides) apply_override(root, o);
+  return read_root(root, s);
+}
+
+StructuredMesh build_mesh(const Scenario& s) {
+  const DomainParameters& d = s.domain;
+  try {
+    if (d.grid_file) return generate_grid(load_grid_file(*d.grid_file)).mesh;
+    if (d.surface_curve) {
+      const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");
+      return generate_grid(grid_spec_for_surface(d.length, d.depth, d.nodes_x, d.nodes_y, d.packing_x,
+                                                 d.packing_y, *d.surface_curve, source))
+          .mesh;
+    }
+  } catch (const GridInputError& e) {
+    throw InputError(e.what());
+  }
+  return make_rectangular_mesh(d.length, d.depth, d.nodes_x, d.nodes_y, d.packing_x, d.packing_y);
+}
+
+}  // namespace wheelsoil

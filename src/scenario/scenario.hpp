@@ -1,0 +1,82 @@
+#pragma once
+// A run described by one TOML scenario file (SPEC 9, 12). Every key has a default, so an empty
+// file (or no file) is the reference landing of SPEC 8 on soil A. docs/scenario.md lists the keys.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "boundary/boundary_conditions.hpp"
+#include "material/model_factory.hpp"
+#include "mesh/structured_mesh.hpp"
+#include "solver/integrator.hpp"
+#include "solver/soil_model.hpp"
+#include "wheel/wheel_parameters.hpp"
+
+namespace wheelsoil {
+
+struct DomainParameters {
+  double length = 3.658;  // m (12 ft)
+  double depth = 1.219;   // m (4 ft)
+  int nodes_x = 45;       // grid lines along x (i = 0..44)
+  int nodes_y = 10;       // grid lines along y (j = 0..9)
+  double packing_x = 0.0;
+  double packing_y = 0.3;  // sinh intensity, packing toward the surface
+  std::optional<std::filesystem::path> grid_file;  // a grid file (SPEC 6.4) instead of the rectangle
+  std::optional<toml::table> surface_curve;        // [domain.surface]: uneven surface curve
+};
+
+struct SolverParameters {
+  IntegratorKind integrator = IntegratorKind::central_difference;
+  double beta = 0.0, gamma = 0.5;
+  TimeStepControl time_step;
+  double end_time = 0.06;  // s; the source's results run to about 0.06 s
+  long long max_steps = 10'000'000;
+};
+
+struct OutputParameters {
+  std::filesystem::path directory;  // out/<scenario name> unless given
+  int history_every = 1;
+  std::vector<double> snapshot_times{0.02};  // s: field and contact snapshots (the source's 0.02 s)
+  std::optional<double> snapshot_every;      // s
+  std::vector<std::array<double, 2>> probes; // initial positions of virtual gauges, m
+  bool vtk = true;
+  bool figures = true;
+};
+
+struct Scenario {
+  std::string title = "Boeing 367-80 main-gear tire landing on unpaved soil A (SPEC 8)";
+  std::string name = "reference";  // scenario file stem
+  std::optional<std::filesystem::path> file;
+  DomainParameters domain;
+  SoilModelParameters soil_model;
+  SoilSettings soil;
+  BoundaryConditions boundaries;
+  WheelParameters wheel;
+  ContactParameters contact;
+  SolverParameters solver;
+  OutputParameters output;
+  std::vector<std::string> warnings;  // accepted but unusual values
+  nlohmann::json inputs;              // every value in SI, as read (summary.json `inputs`)
+};
+
+// Reads a scenario file (none: the defaults) and applies --set KEY=VALUE overrides. Throws
+// InputError with file, line, key, expectation and finding.
+Scenario load_scenario(const std::optional<std::filesystem::path>& file,
+                       const std::vector<std::string>& overrides = {});
+// Same from TOML text (tests); `source_name` appears in messages.
+Scenario parse_scenario(const std::string& toml_text, const std::string& source_name,
+                        const std::vector<std::string>& overrides = {});
+
+// Applies one "dotted.key=VALUE" override to a TOML table: VALUE is read as a TOML value, a
+// bare word that is not one is taken as a string (SPEC 12).
+void apply_override(toml::table& root, const std::string& assignment);
+
+// The soil mesh the scenario describes (rectangle, or generated grid).
+StructuredMesh build_mesh(const Scenario& scenario);
+
+}  // namespace wheelsoil

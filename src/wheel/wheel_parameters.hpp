@@ -1,0 +1,50 @@
+#pragma once
+// Parameters of the rigid wheel and of the wheel-soil interface (SPEC 5, 8, 9). Defaults: the
+// Boeing 367-80 main-gear tire of the reference landing (SPEC 8).
+#include <array>
+#include <optional>
+#include <string>
+
+namespace wheelsoil {
+
+enum class WheelMotion {
+  free,    // all three accelerations from the equations of motion (landing)
+  towed,   // v_x prescribed constant; vertical motion and rotation free (towed soil-bin test)
+  driven,  // v_x prescribed and omega prescribed to impose a slip ratio
+  torque,  // torque prescribed, v_x free
+};
+WheelMotion parse_wheel_motion(const std::string& word);  // throws std::invalid_argument
+const char* to_string(WheelMotion motion);
+
+struct WheelParameters {
+  bool enabled = true;
+  double radius = 0.5842;  // r, m (23 in)
+  double width = 0.4064;   // b, m (16 in)
+  double mass = 4.5359;    // m_w, kg (10 lb), whole tire
+  std::optional<double> inertia;  // I, kg m^2, whole tire; solid disc m r^2 / 2 when absent
+  std::array<double, 2> load{0.0, 41366.0};  // axle load (P_x, P_y), N, whole tire (9300 lbf)
+  double torque = 0.0;     // T, N m, whole tire (positive driving)
+  double speed = 42.4;     // touch-down speed, m/s (95 mph)
+  double angle_deg = 13.9; // touch-down path angle below the horizontal, deg
+  double omega = 0.0;      // initial angular velocity, rad/s (positive clockwise = rolling in +x)
+  std::optional<int> touchdown_node = 11;  // surface node i of first contact
+  std::optional<double> touchdown_x;       // or x of first contact, m
+  WheelMotion motion = WheelMotion::free;
+  double slip = 0.0;       // imposed slip ratio for `driven`
+
+  double moment_of_inertia() const { return inertia ? *inertia : 0.5 * mass * radius * radius; }
+};
+
+enum class FrictionLaw { mohr_coulomb, rate_dependent };
+
+struct ContactParameters {
+  double friction = 0.33;  // mu, -
+  double adhesion = 0.0;   // C_a, Pa
+  FrictionLaw law = FrictionLaw::mohr_coulomb;
+  double rate_a = 0.0;     // A of sigma_t = C_a + mu sigma_n + A ln(1 + v_s/v0), Pa
+  double rate_v0 = 1.0;    // v0, m/s
+  bool centripetal = true; // include kappa_i = ((v_i - v_w).t_i)^2 / r (SPEC 5.3)
+  int max_iterations = 50; // stick-slip iterations per step
+};
+
+}  // namespace wheelsoil
