@@ -15,44 +15,69 @@ namespace {
 struct Relaxation {
   OrthogonalGrid grid;
   const RelaxationSettings& settings;
-  std::vector<double> fx, fy, vx, vy, mass, dx, dy;
+  double damping = 0.0;   // c / m
+  std::vector<double> fx, fy, vx, vy, mass, dx, dy, previous_fx, previous_fy;
   double scale = 0.0;
-  double change = 0.0;    // last iteration, / size
-  double residual = 0.0;  // at the current grid, / size
+  double change = 0.0;    // largest coordinate change of the last iteration, / size
+  double residual = 0.0;  // largest |I| dt^2 / m at the current grid, / size
+  double theta2 = 4.0;    // (omega dt)^2 of the slowest mode seen so far; 4 = the stability bound
   bool at_rest = true;
+  bool moved = false;     // the grid moved since the last evaluation
 
-  Relaxation(const OrthogonalGrid& g, const RelaxationSettings& s) : grid(g), settings(s) {
+  Relaxation(const OrthogonalGrid& g, const RelaxationSettings& s, double c_over_m)
+      : grid(g), settings(s), damping(c_over_m) {
     const std::size_t n = grid.mesh().node_count();
     vx.assign(n, 0.0), vy.assign(n, 0.0), dx.assign(n, 0.0), dy.assign(n, 0.0), mass.assign(n, 0.0);
   }
 
-  // Scale factor, masses (4.85) and forces at the current grid; the residual test quantity.
+  // Scale factor, masses (4.85) and forces at the current grid; the residual test quantity; and
+  // the Rayleigh quotient (omega dt)^2 = -dx . dI / (dx . (m/dt^2) dx) of the last step, whose
+  // smallest value tends to the slowest mode's as the motion settles into it.
   void evaluate() {
+    previous_fx.swap(fx), previous_fy.swap(fy);
     scale = grid.scale_factor();
     grid.generalised_forces(scale, fx, fy);
     const StructuredMesh& m = grid.mesh();
+    const double dt2 = settings.dt * settings.dt;
     residual = 0.0;
+    double work = 0.0, inertia = 0.0;
     for (int j = 0; j <= m.jmax; ++j)
       for (int i = 0; i <= m.imax; ++i) {
         const std::size_t k = m.node(i, j);
-        mass[k] = settings.alpha * (1.0 + std::pow(grid.delta(i, j, scale), 2)) * settings.dt * settings.dt;
-        residual = std::max(residual, std::hypot(fx[k], fy[k]) * settings.dt * settings.dt / mass[k]);
+        mass[k] = settings.alpha * (1.0 + std::pow(grid.delta(i, j, scale), 2)) * dt2;
+        residual = std::max(residual, std::hypot(fx[k], fy[k]) * dt2 / mass[k]);
+        if (moved) {
+          work -= dx[k] * (fx[k] - previous_fx[k]) + dy[k] * (fy[k] - previous_fy[k]);
+          inertia += mass[k] / dt2 * (dx[k] * dx[k] + dy[k] * dy[k]);
+        }
       }
     residual /= grid.domain().size;
+    if (moved && inertia > 0.0 && work > 0.0) theta2 = std::clamp(work / inertia, 1e-12, theta2);
+    moved = false;
   }
 
-  bool converged() const { return residual < settings.tolerance && change < settings.tolerance; }
+  // Estimated distance to the static solution, / size: a mode of frequency omega moving at the
+  // observed speed has amplitude change / (omega dt) (underdamped) or change / (rate dt) with the
+  // slow overdamped rate; the residual stands for a static error r / (omega dt)^2.
+  double error_estimate() const {
+    const double theta = std::sqrt(theta2);
+    const double d = damping * settings.dt;
+    const double rate = d > 2.0 * theta ? 0.5 * d - std::sqrt(0.25 * d * d - theta2) : theta;
+    return std::max(change / rate, residual / theta2);
+  }
+
+  bool converged() const { return error_estimate() < settings.tolerance; }
 
   // New velocities (4.80)/(4.81) with c = damping m. Returns the kinetic energy (4.93).
-  double update_velocities(double damping) {
+  double update_velocities() {
     const double dt = settings.dt;
     double kinetic = 0.0;
+    const double keep = (1.0 / dt - 0.5 * damping) / (1.0 / dt + 0.5 * damping);
     for (std::size_t k = 0; k < mass.size(); ++k) {
       if (at_rest) {
         vx[k] = fx[k] * dt / (2.0 * mass[k]);
         vy[k] = fy[k] * dt / (2.0 * mass[k]);
       } else {
-        const double keep = (1.0 / dt - 0.5 * damping) / (1.0 / dt + 0.5 * damping);
         const double push = 1.0 / (mass[k] * (1.0 / dt + 0.5 * damping));
         vx[k] = keep * vx[k] + push * fx[k];
         vy[k] = keep * vy[k] + push * fy[k];
@@ -74,6 +99,7 @@ struct Relaxation {
     for (std::size_t k = 0; k < mass.size(); ++k) dx[k] = settings.dt * vx[k], dy[k] = settings.dt * vy[k];
     change = grid.displace(dx, dy) / grid.domain().size;
     at_rest = false;
+    moved = true;
     return std::isfinite(change);
   }
 };
@@ -90,7 +116,7 @@ std::string format_number(double v) {
 // `budget` iterations; `used` is the iteration count.
 double estimate_critical_damping(const OrthogonalGrid& initial, const RelaxationSettings& settings, int budget,
                                  int& used, bool& converged_while_estimating) {
-  Relaxation run(initial, settings);
+  Relaxation run(initial, settings, 0.0);
   const std::vector<double> x0 = initial.mesh().x, y0 = initial.mesh().y;
   run.evaluate();
   const std::vector<double> f0x = run.fx, f0y = run.fy;
@@ -104,7 +130,7 @@ double estimate_critical_damping(const OrthogonalGrid& initial, const Relaxation
       converged_while_estimating = true;
       return 0.0;
     }
-    const double kinetic = run.update_velocities(0.0);
+    const double kinetic = run.update_velocities();
     if (settings.method == RelaxationMethod::critical_energy && used > 0 && kinetic < previous_kinetic) {
       // First kinetic-energy peak after M = used iterations: a quarter of a cycle (4.91).
       used += 1;
@@ -156,7 +182,7 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
   int iteration = 0;
   bool estimated_converged = false;
   if (settings.method == RelaxationMethod::critical_cycle || settings.method == RelaxationMethod::critical_energy) {
-    Relaxation probe(grid, settings);
+    Relaxation probe(grid, settings, 0.0);
     probe.evaluate();
     if (!probe.converged()) {
       damping = estimate_critical_damping(grid, settings, settings.max_iterations, result.estimation_iterations,
@@ -174,7 +200,7 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
   }
   result.damping = damping;
 
-  Relaxation run(grid, settings);
+  Relaxation run(grid, settings, damping);
   run.evaluate();
   double previous_kinetic = 0.0;
   bool finite = true;
@@ -185,7 +211,7 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
     }
     if (iteration >= settings.max_iterations) break;
     ++iteration;
-    const double kinetic = run.update_velocities(damping);
+    const double kinetic = run.update_velocities();
     if (settings.method == RelaxationMethod::kinetic && !run.at_rest && kinetic < previous_kinetic) {
       // Kinetic damping: the energy peak has passed, the grid is near the peak; stop it there.
       run.stop();
@@ -202,6 +228,7 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
   result.iterations = iteration;
   result.final_change = run.change;
   result.final_residual = run.residual;
+  result.final_error_estimate = run.error_estimate();
   result.scale_factor = run.scale;
   const std::string how = std::string("method ") + relaxation_method_name(settings.method) +
                           (damping > 0.0 ? ", damping c/m = " + format_number(damping) : std::string()) + ", tolerance " +
@@ -213,8 +240,9 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
                      ": a coordinate became non-finite (" + how + "); raise alpha";
   } else {
     result.message = "did not converge within max_iterations = " + std::to_string(settings.max_iterations) +
-                     " (" + how + "): largest change " + format_number(run.change) + ", largest residual " +
-                     format_number(run.residual) + " of the domain size; raise max_iterations or the tolerance";
+                     " (" + how + "): estimated distance to the solution " + format_number(run.error_estimate()) +
+                     " of the domain size (largest change " + format_number(run.change) + ", largest residual " +
+                     format_number(run.residual) + "); raise max_iterations or the tolerance";
   }
   return result;
 }

@@ -24,11 +24,18 @@
 // For the two critical methods the undamped estimation run starts from the initial grid and
 // its iterations are counted in the total; the damped run then restarts from the initial grid.
 //
-// Convergence (SPEC 6.3): at the current grid, the largest change of a coordinate in the last
-// iteration and the largest residual expressed as a displacement, |I| dt^2 / m (twice the first
-// step from rest (4.80)), both below tolerance x domain size (GridDomain::size). Measuring
-// against the domain size makes the tolerance independent of the length unit. A grid at rest
-// (the start, after a kinetic-energy reset) has no last change, only the residual test.
+// Convergence (SPEC 6.3: "the largest change of a coordinate between iterations (or the largest
+// residual) falls below the tolerance"), made a measure of the distance still to go: a change
+// per iteration of `change` in the slowest mode, of frequency omega, is an amplitude of
+// change / (omega dt); a residual r (the largest |I| dt^2 / m, twice the first step from rest
+// (4.80)) is a static error r / (omega dt)^2. omega is the smallest Rayleigh quotient
+// -dx.dI / (dx.m dx) of the steps so far (4 / dt^2 at the start, the stability bound), which
+// tends to the slowest mode's. The run has converged when
+//   max(change / (omega dt), r / (omega dt)^2) < tolerance x domain size (GridDomain::size).
+// Measuring against the domain size makes the tolerance independent of the length unit; the
+// scaling by omega makes the tolerance bound the distance to the converged grid, so that grids
+// from different damping methods agree to a few tolerances. (The plain change criterion stops
+// tens of tolerances short of the solution on the example domains, where omega dt ~ 0.05.)
 #include <string>
 
 #include "grid/orthogonal_grid.hpp"
@@ -55,6 +62,7 @@ struct RelaxationResult {
   double damping = 0.0;            // c / m used (0 for kinetic)
   double final_change = 0.0;       // largest coordinate change of the last iteration / size
   double final_residual = 0.0;     // largest |I| dt^2 / m / size at the final grid
+  double final_error_estimate = 0.0;  // the convergence measure (see above) at the end
   double scale_factor = 0.0;       // S at the final grid
   int kinetic_energy_resets = 0;   // kinetic damping only
   std::string message;             // one line: how it ended (converged, or why not)
