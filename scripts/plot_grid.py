@@ -36,7 +36,7 @@ def main():
     imax, jmax = report["imax"], report["jmax"]
     row = imax + 1
 
-    fig, ax = plt.subplots(figsize=(5.0, 3.6), dpi=100)
+    fig, ax = plt.subplots(figsize=(5.0, 3.6), dpi=80)
     for j in range(jmax + 1):
         ax.plot(x[j * row:(j + 1) * row], y[j * row:(j + 1) * row], color="k", lw=0.6)
     for i in range(imax + 1):
