@@ -66,6 +66,7 @@ class TableReader {
   }
 
   std::string full_key(std::string_view key) const {
+    if (key.empty()) return "[" + prefix_ + "]";
     return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
   }
 
