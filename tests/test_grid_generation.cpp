@@ -16,11 +16,18 @@
 namespace wheelsoil {
 namespace {
 
-const std::filesystem::path kExamples = std::filesystem::path(WHEELSOIL_SOURCE_DIR) / "examples" / "grids";
-const char* const kExampleNames[] = {"inclined-slope-1-10", "inclined-slope-3-10", "sinusoid-r1-n3",
-                                     "sinusoid-r10-n1",     "circle",              "triangle"};
+const std::filesystem::path kExamples =
+    std::filesystem::path(WHEELSOIL_SOURCE_DIR) / "examples" / "grids";
+const char* const kExampleNames[] = {"inclined-slope-1-10",
+                                     "inclined-slope-3-10",
+                                     "sinusoid-r1-n3",
+                                     "sinusoid-r10-n1",
+                                     "circle",
+                                     "triangle"};
 
-GridSpec example(const std::string& name) { return load_grid_file(kExamples / (name + ".toml")); }
+GridSpec example(const std::string& name) {
+  return load_grid_file(kExamples / (name + ".toml"));
+}
 
 GridSpec rectangle_spec(double length, double depth, int nodes_x, int nodes_y, double packing_y) {
   const Point2 a{0, 0}, b{length, 0}, c{length, depth}, d{0, depth};
@@ -28,14 +35,15 @@ GridSpec rectangle_spec(double length, double depth, int nodes_x, int nodes_y, d
   spec.nodes_x = nodes_x;
   spec.nodes_y = nodes_y;
   spec.packing_y = packing_y;
-  spec.domain = assemble_domain(BoundaryCurve::line(a, b), BoundaryCurve::line(b, c), BoundaryCurve::line(d, c),
-                                BoundaryCurve::line(a, d));
+  spec.domain = assemble_domain(BoundaryCurve::line(a, b), BoundaryCurve::line(b, c),
+                                BoundaryCurve::line(d, c), BoundaryCurve::line(a, d));
   return spec;
 }
 
 double max_node_distance(const StructuredMesh& a, const StructuredMesh& b) {
   double d = 0.0;
-  for (std::size_t n = 0; n < a.node_count(); ++n) d = std::max(d, std::hypot(a.x[n] - b.x[n], a.y[n] - b.y[n]));
+  for (std::size_t n = 0; n < a.node_count(); ++n)
+    d = std::max(d, std::hypot(a.x[n] - b.x[n], a.y[n] - b.y[n]));
   return d;
 }
 
@@ -139,7 +147,8 @@ TEST(GridGeneration, IterationsGrowAndOrthogonalityImprovesAsToleranceFalls) {
     const GridResult r = generate_grid(spec);
     ASSERT_TRUE(r.converged) << r.message;
     EXPECT_GE(r.iterations, previous_iterations) << "tolerance " << tol;
-    EXPECT_LE(r.quality.mean_orthogonality_deviation_deg, previous_mean + 1e-3) << "tolerance " << tol;
+    EXPECT_LE(r.quality.mean_orthogonality_deviation_deg, previous_mean + 1e-3)
+        << "tolerance " << tol;
     previous_iterations = r.iterations;
     previous_mean = r.quality.mean_orthogonality_deviation_deg;
   }
@@ -156,7 +165,8 @@ TEST(GridGeneration, KineticAndCriticalDampingGiveTheSameGrid) {
     spec.relaxation.tolerance = 1e-6;
     spec.relaxation.method = RelaxationMethod::kinetic;
     const GridResult kinetic = generate_grid(spec);
-    for (const RelaxationMethod method : {RelaxationMethod::critical_cycle, RelaxationMethod::critical_energy}) {
+    for (const RelaxationMethod method :
+         {RelaxationMethod::critical_cycle, RelaxationMethod::critical_energy}) {
       spec.relaxation.method = method;
       const GridResult critical = generate_grid(spec);
       ASSERT_TRUE(kinetic.converged && critical.converged) << name << ": " << critical.message;
@@ -168,7 +178,8 @@ TEST(GridGeneration, KineticAndCriticalDampingGiveTheSameGrid) {
     spec.relaxation.damping = 0.2;
     const GridResult damped = generate_grid(spec);
     ASSERT_TRUE(damped.converged) << damped.message;
-    EXPECT_LT(max_node_distance(kinetic.mesh, damped.mesh), 10 * 1e-6 * spec.domain.size) << name << " damped";
+    EXPECT_LT(max_node_distance(kinetic.mesh, damped.mesh), 10 * 1e-6 * spec.domain.size)
+        << name << " damped";
   }
 }
 
@@ -178,7 +189,8 @@ TEST(GridGeneration, NonConvergenceIsReported) {
   const GridResult r = generate_grid(spec);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
-  EXPECT_NE(r.message.find("did not converge within max_iterations = 3"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("did not converge within max_iterations = 3"), std::string::npos)
+      << r.message;
 }
 
 TEST(GridGeneration, SurfaceCurveOfAScenarioDomain) {
@@ -186,18 +198,22 @@ TEST(GridGeneration, SurfaceCurveOfAScenarioDomain) {
   // RectangleReturnsTheAlgebraicGridAtOnce); a sinusoid gives a converged grid whose surface
   // nodes lie on y = R (1 - cos(2 pi n x / L)) (Dirichlet condition; tolerance: rounding).
   const toml::table flat = toml::parse("type = \"line\"\nfrom = [0.0, 0.0]\nto = [3.658, 0.0]\n");
-  const GridResult rect = generate_grid(grid_spec_for_surface(3.658, 1.219, 45, 10, 0.0, 0.3, flat, "scenario.toml"));
+  const GridResult rect =
+      generate_grid(grid_spec_for_surface(3.658, 1.219, 45, 10, 0.0, 0.3, flat, "scenario.toml"));
   EXPECT_EQ(rect.iterations, 0);
-  EXPECT_LT(max_node_distance(rect.mesh, make_rectangular_mesh(3.658, 1.219, 45, 10, 0.0, 0.3)), 1e-12 * 3.658);
+  EXPECT_LT(max_node_distance(rect.mesh, make_rectangular_mesh(3.658, 1.219, 45, 10, 0.0, 0.3)),
+            1e-12 * 3.658);
 
-  const toml::table wavy =
-      toml::parse("type = \"sinusoid\"\nfrom = [0.0, 0.0]\nto = [3.658, 0.0]\namplitude = 0.02\nwaves = 2\n");
-  const GridResult r = generate_grid(grid_spec_for_surface(3.658, 1.219, 45, 10, 0.0, 0.3, wavy, "scenario.toml"));
+  const toml::table wavy = toml::parse(
+      "type = \"sinusoid\"\nfrom = [0.0, 0.0]\nto = [3.658, 0.0]\namplitude = 0.02\nwaves = 2\n");
+  const GridResult r =
+      generate_grid(grid_spec_for_surface(3.658, 1.219, 45, 10, 0.0, 0.3, wavy, "scenario.toml"));
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_EQ(r.quality.inverted_cells, 0);
   for (int i = 0; i <= r.mesh.imax; ++i) {
     const double x = r.mesh.x[r.mesh.node(i, 0)];
-    EXPECT_NEAR(r.mesh.y[r.mesh.node(i, 0)], 0.02 * (1 - std::cos(2 * std::numbers::pi * 2 * x / 3.658)), 1e-12);
+    EXPECT_NEAR(r.mesh.y[r.mesh.node(i, 0)],
+                0.02 * (1 - std::cos(2 * std::numbers::pi * 2 * x / 3.658)), 1e-12);
   }
 }
 

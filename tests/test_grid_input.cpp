@@ -43,11 +43,14 @@ std::string error_of(const std::string& text, const std::filesystem::path& file 
   return "";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 TEST(GridInput, ReadsTheKeysOfSpec64) {
-  const GridSpec spec = read(std::string("[grid]\nnodes_x = 9\nnodes_y = 5\npacking_y = 0.4\n") + kSquareSides +
-                             "[relaxation]\nmethod = \"damped\"\ndamping = 0.3\ntolerance = 1e-6\nmax_iterations = 50\n");
+  const GridSpec spec = read(
+      std::string("[grid]\nnodes_x = 9\nnodes_y = 5\npacking_y = 0.4\n") + kSquareSides +
+      "[relaxation]\nmethod = \"damped\"\ndamping = 0.3\ntolerance = 1e-6\nmax_iterations = 50\n");
   EXPECT_EQ(spec.nodes_x, 9);
   EXPECT_EQ(spec.nodes_y, 5);
   EXPECT_DOUBLE_EQ(spec.packing_y, 0.4);
@@ -78,9 +81,11 @@ TEST(GridInput, CornersThatDoNotMatchAreRefused) {
 TEST(GridInput, CurvesThatCrossAreRefused) {
   // A bottom that bulges up through the surface.
   std::string text = kSquareSides;
-  const std::string bottom = "[boundary.bottom]\ntype = \"line\"\nfrom = [0.0, 4.0]\nto = [4.0, 4.0]";
-  text.replace(text.find(bottom), bottom.size(),
-               "[boundary.bottom]\ntype = \"polyline\"\npoints = [[0.0, 4.0], [2.0, -1.0], [4.0, 4.0]]");
+  const std::string bottom =
+      "[boundary.bottom]\ntype = \"line\"\nfrom = [0.0, 4.0]\nto = [4.0, 4.0]";
+  text.replace(
+      text.find(bottom), bottom.size(),
+      "[boundary.bottom]\ntype = \"polyline\"\npoints = [[0.0, 4.0], [2.0, -1.0], [4.0, 4.0]]");
   const std::string e = error_of(text);
   EXPECT_TRUE(contains(e, "curves cross")) << e;
   EXPECT_TRUE(contains(e, "bottom")) << e;
@@ -89,8 +94,10 @@ TEST(GridInput, CurvesThatCrossAreRefused) {
 
 TEST(GridInput, UnreadableProfileFileIsRefused) {
   std::string text = kSquareSides;
-  const std::string surface = "[boundary.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [4.0, 0.0]";
-  text.replace(text.find(surface), surface.size(), "[boundary.surface]\ntype = \"profile\"\nfile = \"no-such-file.csv\"");
+  const std::string surface =
+      "[boundary.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [4.0, 0.0]";
+  text.replace(text.find(surface), surface.size(),
+               "[boundary.surface]\ntype = \"profile\"\nfile = \"no-such-file.csv\"");
   const std::string e = error_of(text, "/tmp/grid.toml");
   EXPECT_TRUE(contains(e, "/tmp/grid.toml:")) << e;
   EXPECT_TRUE(contains(e, "boundary.surface.file")) << e;
@@ -99,15 +106,18 @@ TEST(GridInput, UnreadableProfileFileIsRefused) {
 }
 
 TEST(GridInput, ProfileFileIsReadBesideTheGridFile) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wheelsoil_test_grid_profile";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "wheelsoil_test_grid_profile";
   std::filesystem::create_directories(dir);
   {
     std::ofstream csv(dir / "surface.csv");
     csv << "x,y\n0,0\n1,0.1\n2,0\n3,0.1\n4,0\n";
   }
   std::string text = kSquareSides;
-  const std::string surface = "[boundary.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [4.0, 0.0]";
-  text.replace(text.find(surface), surface.size(), "[boundary.surface]\ntype = \"profile\"\nfile = \"surface.csv\"");
+  const std::string surface =
+      "[boundary.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [4.0, 0.0]";
+  text.replace(text.find(surface), surface.size(),
+               "[boundary.surface]\ntype = \"profile\"\nfile = \"surface.csv\"");
   GridSpec spec = read("[grid]\nnodes_x = 9\nnodes_y = 5\n" + text, dir / "grid.toml");
   EXPECT_EQ(spec.domain.side(Side::surface).kind(), CurveKind::profile);
   const GridResult r = generate_grid(spec);
@@ -134,8 +144,10 @@ TEST(GridInput, UnknownKeysAreRefusedWithAHint) {
 
 TEST(GridInput, WrongTypesNameFileLineKeyExpectedAndFound) {
   const std::string e = error_of(std::string("[grid]\nnodes_x = \"many\"\n") + kSquareSides);
-  EXPECT_TRUE(contains(e, "test.toml:2: grid.nodes_x: expected an integer, found string \"many\"")) << e;
-  const std::string t = error_of(std::string(kSquareSides).replace(std::string(kSquareSides).find("\"line\""), 6, "\"lien\""));
+  EXPECT_TRUE(contains(e, "test.toml:2: grid.nodes_x: expected an integer, found string \"many\""))
+      << e;
+  const std::string t = error_of(
+      std::string(kSquareSides).replace(std::string(kSquareSides).find("\"line\""), 6, "\"lien\""));
   EXPECT_TRUE(contains(t, "boundary.surface.type")) << t;
   EXPECT_TRUE(contains(t, "did you mean 'line'")) << t;
   const std::string m = error_of(std::string(kSquareSides) + "[relaxation]\nmethod = \"fast\"\n");
@@ -147,7 +159,8 @@ TEST(GridInput, WrongTypesNameFileLineKeyExpectedAndFound) {
 }
 
 TEST(GridInput, UnparsableFileNamesFileAndLine) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "wheelsoil_test_bad_grid.toml";
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "wheelsoil_test_bad_grid.toml";
   {
     std::ofstream out(file);
     out << "[grid]\nnodes_x = = 3\n";
@@ -163,7 +176,8 @@ TEST(GridInput, UnparsableFileNamesFileAndLine) {
 }
 
 TEST(GridInput, SurfaceCurveMustSpanTheScenarioDomain) {
-  const toml::table short_line = toml::parse("type = \"line\"\nfrom = [0.0, 0.0]\nto = [2.0, 0.0]\n");
+  const toml::table short_line =
+      toml::parse("type = \"line\"\nfrom = [0.0, 0.0]\nto = [2.0, 0.0]\n");
   try {
     grid_spec_for_surface(3.0, 1.0, 10, 5, 0.0, 0.0, short_line, "scenario.toml");
     FAIL() << "no error";

@@ -40,10 +40,12 @@ std::filesystem::path find_plot_script() {
   std::error_code ec;
   if (env && std::filesystem::exists(std::filesystem::path(env) / "plot_grid.py", ec))
     return std::filesystem::path(env) / "plot_grid.py";
-  if (std::filesystem::exists("scripts/plot_grid.py", ec)) return std::filesystem::absolute("scripts/plot_grid.py", ec);
+  if (std::filesystem::exists("scripts/plot_grid.py", ec))
+    return std::filesystem::absolute("scripts/plot_grid.py", ec);
   std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
   for (int up = 0; up < 5 && !ec && !dir.empty(); ++up, dir = dir.parent_path()) {
-    if (std::filesystem::exists(dir / "scripts" / "plot_grid.py", ec)) return dir / "scripts" / "plot_grid.py";
+    if (std::filesystem::exists(dir / "scripts" / "plot_grid.py", ec))
+      return dir / "scripts" / "plot_grid.py";
     if (dir == dir.parent_path()) break;
   }
   return {};
@@ -59,30 +61,35 @@ std::string shell_quote(const std::string& s) {
 void plot_grid(const std::filesystem::path& directory) {
   const std::filesystem::path script = find_plot_script();
   if (script.empty()) {
-    std::cerr << "wheelsoil grid: warning: scripts/plot_grid.py not found (set WHEELSOIL_SCRIPTS); no grid.png\n";
+    std::cerr << "wheelsoil grid: warning: scripts/plot_grid.py not found (set WHEELSOIL_SCRIPTS); "
+                 "no grid.png\n";
     return;
   }
-  const std::string command =
-      "/usr/bin/python3 " + shell_quote(script.string()) + " " + shell_quote(directory.string()) + " 2>&1";
+  const std::string command = "/usr/bin/python3 " + shell_quote(script.string()) + " " +
+                              shell_quote(directory.string()) + " 2>&1";
   if (std::system(command.c_str()) != 0)
-    std::cerr << "wheelsoil grid: warning: the plot script failed (" << command << "); no grid.png\n";
+    std::cerr << "wheelsoil grid: warning: the plot script failed (" << command
+              << "); no grid.png\n";
 }
 
 // The tolerance study of the source's Table 6.1, as a Markdown table on standard output.
 int print_convergence_table(GridSpec spec) {
   constexpr std::array<double, 5> tolerances{1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
-  constexpr std::array<int, 5> source_steps{16, 132, 337, 706, 1311};  // Table 6.1, triangular domain
-  std::cout << "| tolerance | source time steps (Table 6.1) | iterations | converged | "
-               "mean orthogonality deviation (deg) | max orthogonality deviation (deg) | scale factor |\n"
-            << "|---|---|---|---|---|---|---|\n";
+  constexpr std::array<int, 5> source_steps{16, 132, 337, 706,
+                                            1311};  // Table 6.1, triangular domain
+  std::cout
+      << "| tolerance | source time steps (Table 6.1) | iterations | converged | "
+         "mean orthogonality deviation (deg) | max orthogonality deviation (deg) | scale factor |\n"
+      << "|---|---|---|---|---|---|---|\n";
   bool all = true;
   for (std::size_t k = 0; k < tolerances.size(); ++k) {
     spec.relaxation.tolerance = tolerances[k];
     const GridResult r = generate_grid(spec);
     all = all && r.converged;
     char line[256];
-    std::snprintf(line, sizeof line, "| %.0e | %d | %d | %s | %.3f | %.3f | %.4f |\n", tolerances[k], source_steps[k],
-                  r.iterations, r.converged ? "yes" : "no", r.quality.mean_orthogonality_deviation_deg,
+    std::snprintf(line, sizeof line, "| %.0e | %d | %d | %s | %.3f | %.3f | %.4f |\n",
+                  tolerances[k], source_steps[k], r.iterations, r.converged ? "yes" : "no",
+                  r.quality.mean_orthogonality_deviation_deg,
                   r.quality.max_orthogonality_deviation_deg, r.scale_factor);
     std::cout << line;
   }
@@ -101,8 +108,9 @@ int run_grid(const GridOptions& o) {
     if (o.convergence_table) return print_convergence_table(spec);
 
     const std::filesystem::path directory =
-        o.directory.empty() ? std::filesystem::path("out") / "grid" / std::filesystem::path(o.file).stem()
-                            : std::filesystem::path(o.directory);
+        o.directory.empty()
+            ? std::filesystem::path("out") / "grid" / std::filesystem::path(o.file).stem()
+            : std::filesystem::path(o.directory);
     if (std::filesystem::exists(directory / "grid.json") && !o.overwrite) {
       std::cerr << "wheelsoil grid: error: " << directory.string()
                 << " already holds a grid (grid.json); use --overwrite or another -o DIR\n";
@@ -121,9 +129,10 @@ int run_grid(const GridOptions& o) {
               << "  scale factor " << result.scale_factor << ", orthogonality deviation mean "
               << result.quality.mean_orthogonality_deviation_deg << " deg, max "
               << result.quality.max_orthogonality_deviation_deg << " deg, min cell area "
-              << result.quality.min_cell_area << " m^2, inverted cells " << result.quality.inverted_cells << "\n"
-              << "  wrote " << (directory / "grid.vtu").string() << ", grid.json" << (o.no_plot ? "" : ", grid.png")
-              << "\n";
+              << result.quality.min_cell_area << " m^2, inverted cells "
+              << result.quality.inverted_cells << "\n"
+              << "  wrote " << (directory / "grid.vtu").string() << ", grid.json"
+              << (o.no_plot ? "" : ", grid.png") << "\n";
     std::cout.flush();
     if (!o.no_plot) plot_grid(directory);
     if (!result.converged) {
@@ -143,16 +152,18 @@ int run_grid(const GridOptions& o) {
 }  // namespace
 
 void add_grid_command(CLI::App& app, int& exit_status) {
-  auto* cmd = app.add_subcommand(
-      "grid", "Generate a body-fitted orthogonal grid from a grid file (SPEC 6.4): grid.vtu, grid.json, grid.png");
+  auto* cmd = app.add_subcommand("grid",
+                                 "Generate a body-fitted orthogonal grid from a grid file (SPEC "
+                                 "6.4): grid.vtu, grid.json, grid.png");
   auto o = std::make_shared<GridOptions>();
   cmd->add_option("grid_file", o->file, "Grid file (TOML, SPEC 6.4)")->required();
   cmd->add_option("-o,--output", o->directory, "Output directory (default out/grid/<file stem>)");
   cmd->add_flag("--overwrite", o->overwrite, "Write into a directory that already holds a grid");
   cmd->add_flag("--no-plot", o->no_plot, "Do not draw grid.png");
-  cmd->add_flag("--convergence-table", o->convergence_table,
-                "Print the tolerance study of the source's Table 6.1 (tolerances 1e-1 to 1e-5) as a Markdown "
-                "table instead of writing files");
+  cmd->add_flag(
+      "--convergence-table", o->convergence_table,
+      "Print the tolerance study of the source's Table 6.1 (tolerances 1e-1 to 1e-5) as a Markdown "
+      "table instead of writing files");
   cmd->callback([o, &exit_status] { exit_status = run_grid(*o); });
 }
 

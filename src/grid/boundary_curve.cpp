@@ -25,22 +25,30 @@ Point2 chord_normal(Point2 chord) {
 
 }  // namespace
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(Point2 a, Point2 b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 const char* curve_kind_name(CurveKind kind) {
   switch (kind) {
-    case CurveKind::line: return "line";
-    case CurveKind::sinusoid: return "sinusoid";
-    case CurveKind::arc: return "arc";
-    case CurveKind::polyline: return "polyline";
-    case CurveKind::profile: return "profile";
+    case CurveKind::line:
+      return "line";
+    case CurveKind::sinusoid:
+      return "sinusoid";
+    case CurveKind::arc:
+      return "arc";
+    case CurveKind::polyline:
+      return "polyline";
+    case CurveKind::profile:
+      return "profile";
   }
   return "?";
 }
 
 BoundaryCurve BoundaryCurve::line(Point2 from, Point2 to) {
   if (distance(from, to) == 0.0)
-    throw std::invalid_argument("a line needs two different end points, got " + format_point(from) + " twice");
+    throw std::invalid_argument("a line needs two different end points, got " + format_point(from) +
+                                " twice");
   BoundaryCurve c;
   c.kind_ = CurveKind::line;
   c.from_ = from;
@@ -76,8 +84,8 @@ BoundaryCurve BoundaryCurve::polyline(std::vector<Point2> points) {
   for (std::size_t k = 1; k < points.size(); ++k) {
     const double step = distance(points[k - 1], points[k]);
     if (step == 0.0)
-      throw std::invalid_argument("polyline points " + std::to_string(k - 1) + " and " + std::to_string(k) +
-                                  " coincide at " + format_point(points[k]));
+      throw std::invalid_argument("polyline points " + std::to_string(k - 1) + " and " +
+                                  std::to_string(k) + " coincide at " + format_point(points[k]));
     c.arc_length_[k] = c.arc_length_[k - 1] + step;
   }
   const double total = c.arc_length_.back();
@@ -108,7 +116,8 @@ BoundaryCurve BoundaryCurve::profile(const std::filesystem::path& csv_file) {
     points.push_back(p);
   }
   if (points.size() < 2)
-    throw std::runtime_error("profile file '" + csv_file.string() + "' holds " + std::to_string(points.size()) +
+    throw std::runtime_error("profile file '" + csv_file.string() + "' holds " +
+                             std::to_string(points.size()) +
                              " points; at least 2 (columns x, y) are needed");
   BoundaryCurve c;
   try {
@@ -124,7 +133,8 @@ BoundaryCurve BoundaryCurve::profile(const std::filesystem::path& csv_file) {
 Point2 BoundaryCurve::point(double t) const {
   const double s = local_parameter(std::clamp(t, 0.0, 1.0));
   switch (kind_) {
-    case CurveKind::line: return from_ + s * (to_ - from_);
+    case CurveKind::line:
+      return from_ + s * (to_ - from_);
     case CurveKind::sinusoid: {
       const Point2 chord = to_ - from_;
       const double bulge = amplitude_ * (1.0 - std::cos(2.0 * std::numbers::pi * waves_ * s));
@@ -137,8 +147,8 @@ Point2 BoundaryCurve::point(double t) const {
     case CurveKind::polyline:
     case CurveKind::profile: {
       const auto it = std::upper_bound(arc_length_.begin(), arc_length_.end(), s);
-      const std::size_t k = std::min<std::size_t>(std::size_t(std::max<std::ptrdiff_t>(it - arc_length_.begin(), 1)),
-                                                  points_.size() - 1);
+      const std::size_t k = std::min<std::size_t>(
+          std::size_t(std::max<std::ptrdiff_t>(it - arc_length_.begin(), 1)), points_.size() - 1);
       const double w = (s - arc_length_[k - 1]) / (arc_length_[k] - arc_length_[k - 1]);
       return points_[k - 1] + w * (points_[k] - points_[k - 1]);
     }
@@ -151,7 +161,9 @@ Point2 BoundaryCurve::derivative(double t) const {
   const double sign = reversed_ ? -1.0 : 1.0;  // d s / d t
   Point2 d{};
   switch (kind_) {
-    case CurveKind::line: d = to_ - from_; break;
+    case CurveKind::line:
+      d = to_ - from_;
+      break;
     case CurveKind::sinusoid: {
       const Point2 chord = to_ - from_;
       const double w = 2.0 * std::numbers::pi * waves_;
@@ -167,8 +179,8 @@ Point2 BoundaryCurve::derivative(double t) const {
     case CurveKind::polyline:
     case CurveKind::profile: {
       const auto it = std::upper_bound(arc_length_.begin(), arc_length_.end(), s);
-      const std::size_t k = std::min<std::size_t>(std::size_t(std::max<std::ptrdiff_t>(it - arc_length_.begin(), 1)),
-                                                  points_.size() - 1);
+      const std::size_t k = std::min<std::size_t>(
+          std::size_t(std::max<std::ptrdiff_t>(it - arc_length_.begin(), 1)), points_.size() - 1);
       d = (1.0 / (arc_length_[k] - arc_length_[k - 1])) * (points_[k] - points_[k - 1]);
       break;
     }

@@ -26,9 +26,15 @@ struct Point2 {
   double y = 0.0;
 };
 
-inline Point2 operator+(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Point2 operator-(Point2 a, Point2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Point2 operator*(double s, Point2 a) { return {s * a.x, s * a.y}; }
+inline Point2 operator+(Point2 a, Point2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Point2 operator-(Point2 a, Point2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Point2 operator*(double s, Point2 a) {
+  return {s * a.x, s * a.y};
+}
 double distance(Point2 a, Point2 b);
 
 enum class CurveKind { line, sinusoid, arc, polyline, profile };
@@ -63,13 +69,13 @@ class BoundaryCurve {
 
   CurveKind kind_ = CurveKind::line;
   bool reversed_ = false;
-  Point2 from_{}, to_{};                    // line, sinusoid
-  double amplitude_ = 0.0, waves_ = 0.0;    // sinusoid
-  Point2 center_{};                         // arc
+  Point2 from_{}, to_{};                  // line, sinusoid
+  double amplitude_ = 0.0, waves_ = 0.0;  // sinusoid
+  Point2 center_{};                       // arc
   double radius_ = 0.0, from_rad_ = 0.0, to_rad_ = 0.0;
-  std::vector<Point2> points_;              // polyline, profile
-  std::vector<double> arc_length_;          // cumulative, normalised to [0, 1]
-  std::string source_;                      // profile file name, for messages
+  std::vector<Point2> points_;      // polyline, profile
+  std::vector<double> arc_length_;  // cumulative, normalised to [0, 1]
+  std::string source_;              // profile file name, for messages
 };
 
 }  // namespace wheelsoil

@@ -15,14 +15,14 @@ namespace {
 struct Relaxation {
   OrthogonalGrid grid;
   const RelaxationSettings& settings;
-  double damping = 0.0;   // c / m
+  double damping = 0.0;  // c / m
   std::vector<double> fx, fy, vx, vy, mass, dx, dy, previous_fx, previous_fy;
   double scale = 0.0;
   double change = 0.0;    // largest coordinate change of the last iteration, / size
   double residual = 0.0;  // largest |I| dt^2 / m at the current grid, / size
   double theta2 = 4.0;    // (omega dt)^2 of the slowest mode seen so far; 4 = the stability bound
   bool at_rest = true;
-  bool moved = false;     // the grid moved since the last evaluation
+  bool moved = false;  // the grid moved since the last evaluation
 
   Relaxation(const OrthogonalGrid& g, const RelaxationSettings& s, double c_over_m)
       : grid(g), settings(s), damping(c_over_m) {
@@ -96,7 +96,8 @@ struct Relaxation {
 
   // (4.82). Returns false when a coordinate is no longer finite.
   bool move() {
-    for (std::size_t k = 0; k < mass.size(); ++k) dx[k] = settings.dt * vx[k], dy[k] = settings.dt * vy[k];
+    for (std::size_t k = 0; k < mass.size(); ++k)
+      dx[k] = settings.dt * vx[k], dy[k] = settings.dt * vy[k];
     change = grid.displace(dx, dy) / grid.domain().size;
     at_rest = false;
     moved = true;
@@ -114,8 +115,8 @@ std::string format_number(double v) {
 // Undamped run from the initial grid to measure the fundamental period (4.89)-(4.92).
 // Returns the damping c/m, or 0 when the run converged or no period was seen within
 // `budget` iterations; `used` is the iteration count.
-double estimate_critical_damping(const OrthogonalGrid& initial, const RelaxationSettings& settings, int budget,
-                                 int& used, bool& converged_while_estimating) {
+double estimate_critical_damping(const OrthogonalGrid& initial, const RelaxationSettings& settings,
+                                 int budget, int& used, bool& converged_while_estimating) {
   Relaxation run(initial, settings, 0.0);
   const std::vector<double> x0 = initial.mesh().x, y0 = initial.mesh().y;
   run.evaluate();
@@ -131,7 +132,8 @@ double estimate_critical_damping(const OrthogonalGrid& initial, const Relaxation
       return 0.0;
     }
     const double kinetic = run.update_velocities();
-    if (settings.method == RelaxationMethod::critical_energy && used > 0 && kinetic < previous_kinetic) {
+    if (settings.method == RelaxationMethod::critical_energy && used > 0 &&
+        kinetic < previous_kinetic) {
       // First kinetic-energy peak after M = used iterations: a quarter of a cycle (4.91).
       used += 1;
       return std::numbers::pi / (double(used - 1) * settings.dt);
@@ -144,7 +146,8 @@ double estimate_critical_damping(const OrthogonalGrid& initial, const Relaxation
       projection += ux[k] * f0x[k] + uy[k] * f0y[k];
     }
     if (settings.method == RelaxationMethod::critical_cycle && used > 0) {
-      if (rising && projection < previous_projection) rising = false;  // half a cycle
+      if (rising && projection < previous_projection)
+        rising = false;  // half a cycle
       else if (!rising && projection > previous_projection) {
         const int cycle = used;  // back at the minimum: one cycle N (4.89)
         used += 1;
@@ -161,39 +164,48 @@ double estimate_critical_damping(const OrthogonalGrid& initial, const Relaxation
 
 const char* relaxation_method_name(RelaxationMethod method) {
   switch (method) {
-    case RelaxationMethod::kinetic: return "kinetic";
-    case RelaxationMethod::critical_cycle: return "critical-cycle";
-    case RelaxationMethod::critical_energy: return "critical-energy";
-    case RelaxationMethod::damped: return "damped";
+    case RelaxationMethod::kinetic:
+      return "kinetic";
+    case RelaxationMethod::critical_cycle:
+      return "critical-cycle";
+    case RelaxationMethod::critical_energy:
+      return "critical-energy";
+    case RelaxationMethod::damped:
+      return "damped";
   }
   return "?";
 }
 
 RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings& settings) {
-  if (!(settings.tolerance > 0.0)) throw std::invalid_argument("relaxation tolerance must be positive");
+  if (!(settings.tolerance > 0.0))
+    throw std::invalid_argument("relaxation tolerance must be positive");
   if (!(settings.alpha >= 1.0))
-    throw std::invalid_argument("relaxation alpha must be >= 1 for stability (4.85), got " + format_number(settings.alpha));
+    throw std::invalid_argument("relaxation alpha must be >= 1 for stability (4.85), got " +
+                                format_number(settings.alpha));
   if (!(settings.dt > 0.0)) throw std::invalid_argument("relaxation dt must be positive");
-  if (settings.max_iterations < 0) throw std::invalid_argument("relaxation max_iterations must be >= 0");
+  if (settings.max_iterations < 0)
+    throw std::invalid_argument("relaxation max_iterations must be >= 0");
   if (!(settings.damping >= 0.0)) throw std::invalid_argument("relaxation damping must be >= 0");
 
   RelaxationResult result;
   double damping = settings.method == RelaxationMethod::damped ? settings.damping : 0.0;
   int iteration = 0;
   bool estimated_converged = false;
-  if (settings.method == RelaxationMethod::critical_cycle || settings.method == RelaxationMethod::critical_energy) {
+  if (settings.method == RelaxationMethod::critical_cycle ||
+      settings.method == RelaxationMethod::critical_energy) {
     Relaxation probe(grid, settings, 0.0);
     probe.evaluate();
     if (!probe.converged()) {
-      damping = estimate_critical_damping(grid, settings, settings.max_iterations, result.estimation_iterations,
-                                          estimated_converged);
+      damping = estimate_critical_damping(grid, settings, settings.max_iterations,
+                                          result.estimation_iterations, estimated_converged);
       iteration = result.estimation_iterations;
       if (damping == 0.0 && !estimated_converged) {
         result.mesh = grid.mesh();
         result.iterations = iteration;
         result.message = std::string("no period of the undamped problem found within ") +
                          std::to_string(settings.max_iterations) + " iterations (method " +
-                         relaxation_method_name(settings.method) + "); raise max_iterations or use kinetic";
+                         relaxation_method_name(settings.method) +
+                         "); raise max_iterations or use kinetic";
         return result;
       }
     }
@@ -212,7 +224,8 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
     if (iteration >= settings.max_iterations) break;
     ++iteration;
     const double kinetic = run.update_velocities();
-    if (settings.method == RelaxationMethod::kinetic && !run.at_rest && kinetic < previous_kinetic) {
+    if (settings.method == RelaxationMethod::kinetic && !run.at_rest &&
+        kinetic < previous_kinetic) {
       // Kinetic damping: the energy peak has passed, the grid is near the peak; stop it there.
       run.stop();
       previous_kinetic = 0.0;
@@ -230,19 +243,22 @@ RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings
   result.final_residual = run.residual;
   result.final_error_estimate = run.error_estimate();
   result.scale_factor = run.scale;
-  const std::string how = std::string("method ") + relaxation_method_name(settings.method) +
-                          (damping > 0.0 ? ", damping c/m = " + format_number(damping) : std::string()) + ", tolerance " +
-                          format_number(settings.tolerance);
+  const std::string how =
+      std::string("method ") + relaxation_method_name(settings.method) +
+      (damping > 0.0 ? ", damping c/m = " + format_number(damping) : std::string()) +
+      ", tolerance " + format_number(settings.tolerance);
   if (result.converged) {
     result.message = "converged after " + std::to_string(iteration) + " iterations (" + how + ")";
   } else if (!finite) {
     result.message = "diverged at iteration " + std::to_string(iteration) +
                      ": a coordinate became non-finite (" + how + "); raise alpha";
   } else {
-    result.message = "did not converge within max_iterations = " + std::to_string(settings.max_iterations) +
-                     " (" + how + "): estimated distance to the solution " + format_number(run.error_estimate()) +
-                     " of the domain size (largest change " + format_number(run.change) + ", largest residual " +
-                     format_number(run.residual) + "); raise max_iterations or the tolerance";
+    result.message =
+        "did not converge within max_iterations = " + std::to_string(settings.max_iterations) +
+        " (" + how + "): estimated distance to the solution " +
+        format_number(run.error_estimate()) + " of the domain size (largest change " +
+        format_number(run.change) + ", largest residual " + format_number(run.residual) +
+        "); raise max_iterations or the tolerance";
   }
   return result;
 }

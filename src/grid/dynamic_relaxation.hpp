@@ -57,15 +57,15 @@ struct RelaxationSettings {
 struct RelaxationResult {
   StructuredMesh mesh;
   bool converged = false;
-  int iterations = 0;              // iterations done, estimation run included
-  int estimation_iterations = 0;   // of the undamped run of the critical methods
-  double damping = 0.0;            // c / m used (0 for kinetic)
-  double final_change = 0.0;       // largest coordinate change of the last iteration / size
-  double final_residual = 0.0;     // largest |I| dt^2 / m / size at the final grid
+  int iterations = 0;                 // iterations done, estimation run included
+  int estimation_iterations = 0;      // of the undamped run of the critical methods
+  double damping = 0.0;               // c / m used (0 for kinetic)
+  double final_change = 0.0;          // largest coordinate change of the last iteration / size
+  double final_residual = 0.0;        // largest |I| dt^2 / m / size at the final grid
   double final_error_estimate = 0.0;  // the convergence measure (see above) at the end
-  double scale_factor = 0.0;       // S at the final grid
-  int kinetic_energy_resets = 0;   // kinetic damping only
-  std::string message;             // one line: how it ended (converged, or why not)
+  double scale_factor = 0.0;          // S at the final grid
+  int kinetic_energy_resets = 0;      // kinetic damping only
+  std::string message;                // one line: how it ended (converged, or why not)
 };
 
 // Relaxes `grid` (normally the algebraic initial grid of OrthogonalGrid) to the orthogonal grid.

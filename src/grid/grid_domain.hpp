@@ -34,7 +34,7 @@ struct GridDomain {
 //  - no side crosses another side or itself (apart from the shared corners);
 //  - the sides enclose the domain the right way round (the bottom on the +y side of the
 //    surface), so that the elements (SPEC 2.1) have positive area.
-GridDomain assemble_domain(const BoundaryCurve& surface, const BoundaryCurve& front, const BoundaryCurve& bottom,
-                           const BoundaryCurve& rear);
+GridDomain assemble_domain(const BoundaryCurve& surface, const BoundaryCurve& front,
+                           const BoundaryCurve& bottom, const BoundaryCurve& rear);
 
 }  // namespace wheelsoil

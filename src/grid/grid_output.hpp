@@ -2,7 +2,6 @@
 // Files of `wheelsoil grid` (SPEC 12): grid.vtu (VTK XML UnstructuredGrid, ASCII, VTK_QUAD cells,
 // for ParaView) and the grid.json report.
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "grid/grid_spec.hpp"

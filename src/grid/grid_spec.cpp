@@ -28,24 +28,33 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 // " (did you mean 'x'?)" for the closest candidate within a few edits, else "".
-std::string did_you_mean(std::string_view word, std::initializer_list<std::string_view> candidates) {
+std::string did_you_mean(std::string_view word,
+                         std::initializer_list<std::string_view> candidates) {
   std::string_view best;
   std::size_t best_distance = 1000;
   for (std::string_view c : candidates)
-    if (const std::size_t d = edit_distance(word, c); d < best_distance) best = c, best_distance = d;
+    if (const std::size_t d = edit_distance(word, c); d < best_distance)
+      best = c, best_distance = d;
   if (best.empty() || best_distance > std::max<std::size_t>(2, word.size() / 3)) return "";
   return " (did you mean '" + std::string(best) + "'?)";
 }
 
 std::string describe_value(const toml::node& node) {
   std::ostringstream s;
-  if (auto v = node.as_string()) s << "string \"" << v->get() << "\"";
-  else if (auto i = node.as_integer()) s << "integer " << i->get();
-  else if (auto f = node.as_floating_point()) s << "float " << f->get();
-  else if (auto b = node.as_boolean()) s << "boolean " << (b->get() ? "true" : "false");
-  else if (auto a = node.as_array()) s << "an array of " << a->size() << " element" << (a->size() == 1 ? "" : "s");
-  else if (node.is_table()) s << "a table";
-  else s << node.type();
+  if (auto v = node.as_string())
+    s << "string \"" << v->get() << "\"";
+  else if (auto i = node.as_integer())
+    s << "integer " << i->get();
+  else if (auto f = node.as_floating_point())
+    s << "float " << f->get();
+  else if (auto b = node.as_boolean())
+    s << "boolean " << (b->get() ? "true" : "false");
+  else if (auto a = node.as_array())
+    s << "an array of " << a->size() << " element" << (a->size() == 1 ? "" : "s");
+  else if (node.is_table())
+    s << "a table";
+  else
+    s << node.type();
   return s.str();
 }
 
@@ -55,13 +64,15 @@ class TableReader {
   TableReader(const toml::table& table, std::string prefix, const std::filesystem::path& file)
       : table_(table), prefix_(std::move(prefix)), file_(file) {}
 
-  [[noreturn]] void fail(const toml::node* node, std::string_view key, const std::string& what) const {
+  [[noreturn]] void fail(const toml::node* node, std::string_view key,
+                         const std::string& what) const {
     std::string where = file_.string();
     const auto line = node ? node->source().begin.line : table_.source().begin.line;
     if (line > 0) where += ":" + std::to_string(line);
     throw GridInputError(where + ": " + full_key(key) + ": " + what);
   }
-  [[noreturn]] void fail_expected(const toml::node& node, std::string_view key, const std::string& expected) const {
+  [[noreturn]] void fail_expected(const toml::node& node, std::string_view key,
+                                  const std::string& expected) const {
     fail(&node, key, "expected " + expected + ", found " + describe_value(node));
   }
 
@@ -76,7 +87,8 @@ class TableReader {
       if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
       std::string list;
       for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail(&node, name, "unknown key" + did_you_mean(name, allowed) + "; the keys here are " + list);
+      fail(&node, name,
+           "unknown key" + did_you_mean(name, allowed) + "; the keys here are " + list);
     }
   }
 
@@ -106,7 +118,8 @@ class TableReader {
     return int(v);
   }
 
-  std::string string(std::string_view key, std::optional<std::string> fallback = std::nullopt) const {
+  std::string string(std::string_view key,
+                     std::optional<std::string> fallback = std::nullopt) const {
     const toml::node* n = fallback ? find(key) : &require(key, "a string");
     if (!n) return *fallback;
     if (!n->is_string()) fail_expected(*n, key, "a string");
@@ -134,8 +147,10 @@ class TableReader {
     std::vector<Point2> out;
     for (const toml::node& item : *a) {
       const auto p = as_point(item);
-      if (!p) fail(&item, key, "expected point " + std::to_string(out.size()) + " as [x, y] of two numbers, found " +
-                                   describe_value(item));
+      if (!p)
+        fail(&item, key,
+             "expected point " + std::to_string(out.size()) + " as [x, y] of two numbers, found " +
+                 describe_value(item));
       out.push_back(*p);
     }
     return out;
@@ -166,13 +181,16 @@ BoundaryCurve read_curve(const TableReader& r) {
     }
     if (type == "sinusoid") {
       r.refuse_unknown_keys({"type", "from", "to", "amplitude", "waves"});
-      return BoundaryCurve::sinusoid(r.point("from"), r.point("to"), r.number("amplitude"), r.number("waves"));
+      return BoundaryCurve::sinusoid(r.point("from"), r.point("to"), r.number("amplitude"),
+                                     r.number("waves"));
     }
     if (type == "arc") {
       r.refuse_unknown_keys({"type", "center", "radius", "from_deg", "to_deg"});
       const double radius = r.number("radius");
-      if (!(radius > 0.0)) r.fail_expected(r.require("radius", ""), "radius", "a positive radius (m)");
-      return BoundaryCurve::arc(r.point("center"), radius, r.number("from_deg"), r.number("to_deg"));
+      if (!(radius > 0.0))
+        r.fail_expected(r.require("radius", ""), "radius", "a positive radius (m)");
+      return BoundaryCurve::arc(r.point("center"), radius, r.number("from_deg"),
+                                r.number("to_deg"));
     }
     if (type == "polyline") {
       r.refuse_unknown_keys({"type", "points"});
@@ -195,7 +213,8 @@ BoundaryCurve read_curve(const TableReader& r) {
   }
   const toml::node& n = r.require("type", "");
   r.fail(&n, "type",
-         "expected one of \"line\", \"sinusoid\", \"arc\", \"polyline\", \"profile\", found " + describe_value(n) +
+         "expected one of \"line\", \"sinusoid\", \"arc\", \"polyline\", \"profile\", found " +
+             describe_value(n) +
              did_you_mean(type, {"line", "sinusoid", "arc", "polyline", "profile"}));
 }
 
@@ -203,27 +222,36 @@ RelaxationSettings read_relaxation(const TableReader& r) {
   r.refuse_unknown_keys({"method", "tolerance", "alpha", "dt", "max_iterations", "damping"});
   RelaxationSettings s;
   const std::string method = r.string("method", std::string("kinetic"));
-  if (method == "kinetic") s.method = RelaxationMethod::kinetic;
-  else if (method == "critical-cycle") s.method = RelaxationMethod::critical_cycle;
-  else if (method == "critical-energy") s.method = RelaxationMethod::critical_energy;
-  else if (method == "damped") s.method = RelaxationMethod::damped;
+  if (method == "kinetic")
+    s.method = RelaxationMethod::kinetic;
+  else if (method == "critical-cycle")
+    s.method = RelaxationMethod::critical_cycle;
+  else if (method == "critical-energy")
+    s.method = RelaxationMethod::critical_energy;
+  else if (method == "damped")
+    s.method = RelaxationMethod::damped;
   else
-    r.fail_expected(*r.find("method"), "method",
-                    "one of \"kinetic\", \"critical-cycle\", \"critical-energy\", \"damped\"" +
-                        did_you_mean(method, {"kinetic", "critical-cycle", "critical-energy", "damped"}));
+    r.fail_expected(
+        *r.find("method"), "method",
+        "one of \"kinetic\", \"critical-cycle\", \"critical-energy\", \"damped\"" +
+            did_you_mean(method, {"kinetic", "critical-cycle", "critical-energy", "damped"}));
   s.tolerance = r.number("tolerance", s.tolerance);
-  if (!(s.tolerance > 0.0)) r.fail_expected(*r.find("tolerance"), "tolerance", "a positive tolerance");
+  if (!(s.tolerance > 0.0))
+    r.fail_expected(*r.find("tolerance"), "tolerance", "a positive tolerance");
   s.alpha = r.number("alpha", s.alpha);
-  if (!(s.alpha >= 1.0)) r.fail_expected(*r.find("alpha"), "alpha", "alpha >= 1 (stability, (4.85))");
+  if (!(s.alpha >= 1.0))
+    r.fail_expected(*r.find("alpha"), "alpha", "alpha >= 1 (stability, (4.85))");
   s.dt = r.number("dt", s.dt);
   if (!(s.dt > 0.0)) r.fail_expected(*r.find("dt"), "dt", "a positive time step");
   s.max_iterations = r.integer("max_iterations", s.max_iterations);
-  if (s.max_iterations < 0) r.fail_expected(*r.find("max_iterations"), "max_iterations", "an integer >= 0");
+  if (s.max_iterations < 0)
+    r.fail_expected(*r.find("max_iterations"), "max_iterations", "an integer >= 0");
   if (s.method == RelaxationMethod::damped) {
     s.damping = r.number("damping");
     if (!(s.damping >= 0.0)) r.fail_expected(*r.find("damping"), "damping", "a damping c/m >= 0");
   } else if (r.has("damping")) {
-    r.fail(r.find("damping"), "damping", "is only used with method = \"damped\", found method = \"" + method + "\"");
+    r.fail(r.find("damping"), "damping",
+           "is only used with method = \"damped\", found method = \"" + method + "\"");
   }
   return s;
 }
@@ -238,8 +266,9 @@ void read_grid_lines(const TableReader& r, GridSpec& spec) {
   spec.packing_y = r.number("packing_y", spec.packing_y);
 }
 
-GridDomain assemble(const BoundaryCurve& surface, const BoundaryCurve& front, const BoundaryCurve& bottom,
-                    const BoundaryCurve& rear, const TableReader& r, std::string_view where) {
+GridDomain assemble(const BoundaryCurve& surface, const BoundaryCurve& front,
+                    const BoundaryCurve& bottom, const BoundaryCurve& rear, const TableReader& r,
+                    std::string_view where) {
   try {
     return assemble_domain(surface, front, bottom, rear);
   } catch (const std::invalid_argument& e) {
@@ -254,20 +283,26 @@ GridSpec read_grid_spec(const toml::table& table, const std::filesystem::path& s
   root.refuse_unknown_keys({"grid", "boundary", "relaxation"});
   GridSpec spec;
   spec.source_file = source_file;
-  if (const toml::table* t = root.subtable("grid")) read_grid_lines(TableReader(*t, "grid", source_file), spec);
+  if (const toml::table* t = root.subtable("grid"))
+    read_grid_lines(TableReader(*t, "grid", source_file), spec);
   if (const toml::table* t = root.subtable("relaxation"))
     spec.relaxation = read_relaxation(TableReader(*t, "relaxation", source_file));
 
   const toml::table* boundary = root.subtable("boundary");
-  if (!boundary) root.fail(nullptr, "boundary", "missing; expected the tables [boundary.surface], [boundary.front], "
-                                               "[boundary.bottom] and [boundary.rear]");
+  if (!boundary)
+    root.fail(nullptr, "boundary",
+              "missing; expected the tables [boundary.surface], [boundary.front], "
+              "[boundary.bottom] and [boundary.rear]");
   const TableReader sides(*boundary, "boundary", source_file);
   sides.refuse_unknown_keys({"surface", "front", "bottom", "rear"});
   std::array<BoundaryCurve, 4> curves;
   for (Side s : {Side::surface, Side::front, Side::bottom, Side::rear}) {
     const toml::table* t = sides.subtable(side_name(s));
-    if (!t) sides.fail(nullptr, side_name(s), "missing; expected a curve table [boundary." + std::string(side_name(s)) + "]");
-    curves[std::size_t(s)] = read_curve(TableReader(*t, std::string("boundary.") + side_name(s), source_file));
+    if (!t)
+      sides.fail(nullptr, side_name(s),
+                 "missing; expected a curve table [boundary." + std::string(side_name(s)) + "]");
+    curves[std::size_t(s)] =
+        read_curve(TableReader(*t, std::string("boundary.") + side_name(s), source_file));
   }
   spec.domain = assemble(curves[0], curves[1], curves[2], curves[3], sides, "");
   return spec;
@@ -280,21 +315,23 @@ GridSpec load_grid_file(const std::filesystem::path& path) {
   } catch (const toml::parse_error& e) {
     std::string where = path.string();
     if (e.source().begin.line > 0)
-      where += ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column);
+      where += ":" + std::to_string(e.source().begin.line) + ":" +
+               std::to_string(e.source().begin.column);
     throw GridInputError(where + ": " + std::string(e.description()));
   }
   return read_grid_spec(table, path);
 }
 
-GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y, double packing_x,
-                               double packing_y, const toml::table& surface_curve,
+GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y,
+                               double packing_x, double packing_y, const toml::table& surface_curve,
                                const std::filesystem::path& source_file) {
   const TableReader r(surface_curve, "domain.surface", source_file);
   if (!(length > 0.0) || !(depth > 0.0))
     r.fail(nullptr, "", "the domain length and depth must be positive for a surface curve");
   if (nodes_x < 3 || nodes_y < 3)
-    r.fail(nullptr, "", "a surface curve needs at least 3 grid lines in each direction, got nodes_x = " +
-                            std::to_string(nodes_x) + ", nodes_y = " + std::to_string(nodes_y));
+    r.fail(nullptr, "",
+           "a surface curve needs at least 3 grid lines in each direction, got nodes_x = " +
+               std::to_string(nodes_x) + ", nodes_y = " + std::to_string(nodes_y));
   BoundaryCurve surface = read_curve(r);
   const double tol = 1e-9 * std::max(length, depth);
   if (surface.start().x > surface.end().x) surface = surface.reversed();
@@ -302,11 +339,13 @@ GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nod
   std::ostringstream found;
   found << "(" << a.x << ", " << a.y << ") to (" << b.x << ", " << b.y << ")";
   if (std::abs(a.x) > tol || std::abs(b.x - length) > tol)
-    r.fail(nullptr, "", "expected a surface from x = 0 to x = length = " + std::to_string(length) + ", found one from " +
-                            found.str());
+    r.fail(nullptr, "",
+           "expected a surface from x = 0 to x = length = " + std::to_string(length) +
+               ", found one from " + found.str());
   if (!(a.y < depth) || !(b.y < depth))
-    r.fail(nullptr, "", "expected the surface ends above the bottom y = depth = " + std::to_string(depth) +
-                            ", found " + found.str());
+    r.fail(nullptr, "",
+           "expected the surface ends above the bottom y = depth = " + std::to_string(depth) +
+               ", found " + found.str());
   GridSpec spec;
   spec.nodes_x = nodes_x;
   spec.nodes_y = nodes_y;
@@ -314,7 +353,8 @@ GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nod
   spec.packing_y = packing_y;
   spec.source_file = source_file;
   const Point2 bottom_rear{0.0, depth}, bottom_front{length, depth};
-  spec.domain = assemble(surface, BoundaryCurve::line(b, bottom_front), BoundaryCurve::line(bottom_rear, bottom_front),
+  spec.domain = assemble(surface, BoundaryCurve::line(b, bottom_front),
+                         BoundaryCurve::line(bottom_rear, bottom_front),
                          BoundaryCurve::line(a, bottom_rear), r, "");
   return spec;
 }
@@ -323,7 +363,8 @@ GridResult generate_grid(const GridSpec& spec) {
   GridResult out;
   RelaxationResult relaxed;
   try {
-    const OrthogonalGrid initial(spec.domain, spec.nodes_x, spec.nodes_y, spec.packing_x, spec.packing_y);
+    const OrthogonalGrid initial(spec.domain, spec.nodes_x, spec.nodes_y, spec.packing_x,
+                                 spec.packing_y);
     relaxed = relax_grid(initial, spec.relaxation);
   } catch (const std::invalid_argument& e) {
     throw GridInputError(spec.source_file.string() + ": " + e.what());

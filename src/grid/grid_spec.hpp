@@ -17,11 +17,11 @@
 //
 // Every error is a GridInputError whose message names the file, the line, the key, what was
 // expected and what was found; unknown keys are errors with a "did you mean" hint.
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-
-#include <toml++/toml.h>
 
 #include "grid/dynamic_relaxation.hpp"
 #include "grid/grid_domain.hpp"
@@ -47,16 +47,16 @@ struct GridSpec {
 };
 
 struct GridResult {
-  StructuredMesh mesh;             // node n = j*(imax+1) + i, j = 0 the surface, y down
+  StructuredMesh mesh;  // node n = j*(imax+1) + i, j = 0 the surface, y down
   bool converged = false;
-  int iterations = 0;              // relaxation iterations, estimation run included
-  double final_change = 0.0;       // largest coordinate change of the last iteration / domain size
-  double final_residual = 0.0;     // largest residual as a displacement / domain size
-  double scale_factor = 0.0;       // S of the final grid (4.44)-(4.47)
-  double damping = 0.0;            // c/m used by the damped methods, 1/time
-  int estimation_iterations = 0;   // undamped run of the critical methods
+  int iterations = 0;             // relaxation iterations, estimation run included
+  double final_change = 0.0;      // largest coordinate change of the last iteration / domain size
+  double final_residual = 0.0;    // largest residual as a displacement / domain size
+  double scale_factor = 0.0;      // S of the final grid (4.44)-(4.47)
+  double damping = 0.0;           // c/m used by the damped methods, 1/time
+  int estimation_iterations = 0;  // undamped run of the critical methods
   GridQuality quality;
-  std::string message;             // "converged after N iterations (...)" or why it did not
+  std::string message;  // "converged after N iterations (...)" or why it did not
 };
 
 // Reads a grid file's root table (SPEC 6.4). `source_file` names the file in messages and is the
@@ -73,8 +73,8 @@ GridSpec load_grid_file(const std::filesystem::path& path);
 // straight rear x = 0, front x = length and bottom y = depth, relaxed with the default
 // RelaxationSettings (change spec.relaxation before generate_grid to tune). Errors name
 // `source_file` and the keys as `domain.surface.<key>`. Throws GridInputError.
-GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y, double packing_x,
-                               double packing_y, const toml::table& surface_curve,
+GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y,
+                               double packing_x, double packing_y, const toml::table& surface_curve,
                                const std::filesystem::path& source_file);
 
 // Generates the grid: algebraic initial grid, dynamic relaxation, quality. Does not throw for

@@ -7,17 +7,25 @@
 
 namespace wheelsoil {
 
-double PackingFunction::value(int i) const { return double(n) * packing_fraction(i, n, intensity); }
+double PackingFunction::value(int i) const {
+  return double(n) * packing_fraction(i, n, intensity);
+}
 
-double PackingFunction::first_difference(int i) const { return 0.5 * (value(i + 1) - value(i - 1)); }
+double PackingFunction::first_difference(int i) const {
+  return 0.5 * (value(i + 1) - value(i - 1));
+}
 
-double PackingFunction::second_difference(int i) const { return value(i + 1) - 2.0 * value(i) + value(i - 1); }
+double PackingFunction::second_difference(int i) const {
+  return value(i + 1) - 2.0 * value(i) + value(i - 1);
+}
 
-OrthogonalGrid::OrthogonalGrid(GridDomain domain, int nodes_x, int nodes_y, double packing_x, double packing_y)
+OrthogonalGrid::OrthogonalGrid(GridDomain domain, int nodes_x, int nodes_y, double packing_x,
+                               double packing_y)
     : domain_(std::move(domain)), f_{nodes_x - 1, packing_x}, g_{nodes_y - 1, packing_y} {
   if (nodes_x < 3 || nodes_y < 3)
-    throw std::invalid_argument("a generated grid needs at least 3 grid lines in each direction (one interior node), got " +
-                                std::to_string(nodes_x) + " x " + std::to_string(nodes_y));
+    throw std::invalid_argument(
+        "a generated grid needs at least 3 grid lines in each direction (one interior node), got " +
+        std::to_string(nodes_x) + " x " + std::to_string(nodes_y));
   mesh_.imax = nodes_x - 1;
   mesh_.jmax = nodes_y - 1;
   const int imax = mesh_.imax, jmax = mesh_.jmax;
@@ -29,8 +37,10 @@ OrthogonalGrid::OrthogonalGrid(GridDomain domain, int nodes_x, int nodes_y, doub
   t_bottom_.resize(std::size_t(imax) + 1);
   t_rear_.resize(std::size_t(jmax) + 1);
   t_front_.resize(std::size_t(jmax) + 1);
-  for (int i = 0; i <= imax; ++i) t_surface_[std::size_t(i)] = t_bottom_[std::size_t(i)] = f_.fraction(i);
-  for (int j = 0; j <= jmax; ++j) t_rear_[std::size_t(j)] = t_front_[std::size_t(j)] = g_.fraction(j);
+  for (int i = 0; i <= imax; ++i)
+    t_surface_[std::size_t(i)] = t_bottom_[std::size_t(i)] = f_.fraction(i);
+  for (int j = 0; j <= jmax; ++j)
+    t_rear_[std::size_t(j)] = t_front_[std::size_t(j)] = g_.fraction(j);
   t_surface_.front() = t_bottom_.front() = t_rear_.front() = t_front_.front() = 0.0;
   t_surface_.back() = t_bottom_.back() = t_rear_.back() = t_front_.back() = 1.0;
 
@@ -47,7 +57,8 @@ OrthogonalGrid::OrthogonalGrid(GridDomain domain, int nodes_x, int nodes_y, doub
       const Point2 surface = domain_.side(Side::surface).point(xi);
       const Point2 bottom = domain_.side(Side::bottom).point(xi);
       Point2 p = (1.0 - eta) * surface + eta * bottom + (1.0 - xi) * rear + xi * front -
-                 ((1.0 - xi) * (1.0 - eta) * p00 + xi * (1.0 - eta) * p10 + (1.0 - xi) * eta * p01 + xi * eta * p11);
+                 ((1.0 - xi) * (1.0 - eta) * p00 + xi * (1.0 - eta) * p10 + (1.0 - xi) * eta * p01 +
+                  xi * eta * p11);
       if (j == 0) p = surface;
       if (j == jmax) p = bottom;
       if (i == 0 && j > 0 && j < jmax) p = rear;
@@ -103,7 +114,8 @@ double OrthogonalGrid::scale_factor() const {
   return sum / double(jmax - 1);
 }
 
-void OrthogonalGrid::residuals(double scale, std::vector<double>& ix, std::vector<double>& iy) const {
+void OrthogonalGrid::residuals(double scale, std::vector<double>& ix,
+                               std::vector<double>& iy) const {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   ix.assign(mesh_.node_count(), 0.0);
   iy.assign(mesh_.node_count(), 0.0);
@@ -126,7 +138,8 @@ void OrthogonalGrid::residuals(double scale, std::vector<double>& ix, std::vecto
   }
 }
 
-void OrthogonalGrid::generalised_forces(double scale, std::vector<double>& fx, std::vector<double>& fy) const {
+void OrthogonalGrid::generalised_forces(double scale, std::vector<double>& fx,
+                                        std::vector<double>& fy) const {
   residuals(scale, fx, fy);
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   auto project = [&](Side side, double t, std::size_t k) {

@@ -8,7 +8,8 @@
 //   delta = S f'(i) / g'(j),  F = f''(i) / f'(i),  G = g''(j) / g'(j)         (4.22)-(4.24)
 // and the Neumann orthogonality conditions x_i = delta y_j, y_i = -delta x_j (4.29)-(4.30) on the
 // sides, discretised with reflected ghost values (4.35)-(4.39), e.g. on i = 0
-//   y(-1,j) = y(1,j) + delta (x(0,j+1) - x(0,j-1)),  x(-1,j) = x(1,j) - delta (y(0,j+1) - y(0,j-1)).
+//   y(-1,j) = y(1,j) + delta (x(0,j+1) - x(0,j-1)),  x(-1,j) = x(1,j) - delta (y(0,j+1) -
+//   y(0,j-1)).
 //
 // Our choices where the source leaves things open (documented in docs/grid-generation.md):
 // - f', f'', g', g'' are the central differences of the packing functions on the lattice (the
@@ -38,9 +39,9 @@ struct PackingFunction {
   int n = 1;
   double intensity = 0.0;  // B, sinh intensity factor (0 = uniform)
 
-  double value(int i) const;                         // f(i), also for i = -1 and n + 1
-  double first_difference(int i) const;              // f'(i) ~ (f(i+1) - f(i-1)) / 2
-  double second_difference(int i) const;             // f''(i) ~ f(i+1) - 2 f(i) + f(i-1)
+  double value(int i) const;              // f(i), also for i = -1 and n + 1
+  double first_difference(int i) const;   // f'(i) ~ (f(i+1) - f(i-1)) / 2
+  double second_difference(int i) const;  // f''(i) ~ f(i+1) - 2 f(i) + f(i-1)
   double fraction(int i) const { return value(i) / double(n); }  // in [0, 1] for 0 <= i <= n
 };
 
