@@ -50,9 +50,6 @@ void add_run_command(CLI::App& app, int& exit_status) {
     try {
       Scenario s = load_scenario(scenario->path(), scenario->overrides);
       if (!*quiet) print_warnings(s);
-      if (s.wheel.enabled)
-        throw InputError("the rigid wheel (SPEC 5) is not part of this build yet; run the soil alone with "
-                         "--set wheel.enabled=false");
       Simulation sim(std::move(s));
       RunOptions opt;
       opt.directory = *directory;
@@ -61,7 +58,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
       opt.progress = !*quiet && isatty(STDERR_FILENO);
       const RunOutcome r = sim.run(opt);
       if (!*quiet)
-        std::cout << "wheelsoil: " << r.status << ": " << r.steps << " steps to t = " << r.end_time << " s in "
+        std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time << " s in "
                   << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
       if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
       exit_status = r.ok() ? kExitSuccess : kExitRunFailed;

@@ -15,6 +15,7 @@
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
 #include "solver/soil_system.hpp"
+#include "wheel/wheel_soil_contact.hpp"
 
 namespace wheelsoil {
 
@@ -27,6 +28,7 @@ struct RunOptions {
 
 struct RunOutcome {
   std::string status;  // "completed" or "stopped: <reason>"
+  std::string end_reason;  // why a completed run ended (end time, max steps, domain end)
   long long steps = 0;
   double end_time = 0.0;
   double wall_seconds = 0.0;
@@ -42,6 +44,8 @@ class Simulation {
 
   const Scenario& scenario() const { return scenario_; }
   SoilModel& soil() { return *soil_; }
+  const WheelSoilContact* wheel() const { return wheel_.get(); }
+  Integrator& integrator() { return *integrator_; }
   // Derived quantities of the summary (`derived`): time step, wave speeds, counts.
   nlohmann::json derived() const;
   RunOutcome run(const RunOptions& options);
@@ -49,6 +53,7 @@ class Simulation {
  private:
   Scenario scenario_;
   std::unique_ptr<SoilModel> soil_;
+  std::unique_ptr<WheelSoilContact> wheel_;
   std::unique_ptr<SoilSystem> system_;
   std::unique_ptr<Integrator> integrator_;
   double initial_stable_dt_ = 0.0;

@@ -1,0 +1,62 @@
+#pragma once
+// The wheel-soil interface equations (SPEC 5.3, (2.123)-(2.135), (3.129)-(3.176)) reduced to the
+// 3 x 3 linear system in the wheel accelerations (a_wx, a_wy, alpha_w), for a given set of
+// contact nodes in stick or slip. Pure functions of their arguments: no soil, no I/O.
+//
+// Per contact node i (unit normal n_i out of the wheel, tangent t_i = (-n_iy, n_ix)):
+//   normal:  p_i.n_i = m_i (a_w.n_i - kappa_i) - F_n,i
+//   stick:   p_i.t_i = m_i (a_w.t_i + r alpha_w) - F_t,i
+//   slip:    p_i.t_i = zeta_i (C_i + mu p_i.n_i),  C_i = C_a l_i (Mohr-Coulomb with adhesion; the
+//            rate-dependent law adds A ln(1 + |v_s,i|/v_0) l_i)
+// with F_n,i = f_i.n_i - m_i g_i/dt and F_t,i = f_i.t_i - m_i v_s,i/dt (the velocity-level
+// form; f_i all forces on the node except p_i). Wheel, per unit width:
+//   m_w a_w = P + W - sum p_i ,   I alpha_w = T - r sum p_i.t_i
+#include <array>
+#include <vector>
+
+namespace wheelsoil {
+
+enum class ContactState { stick, slip };
+
+struct ContactNodeEquation {
+  double mass;             // m_i, kg per unit width
+  double nx, ny;           // n_i
+  double fn, ft;           // F_n,i and F_t,i of the header, N per unit width
+  double kappa = 0.0;      // centripetal acceleration ((v_i - v_w).t_i)^2 / r, m/s^2
+  double cohesion = 0.0;   // C_i: the velocity-independent part of the slip strength, N per unit width
+  ContactState state = ContactState::stick;
+  double zeta = 1.0;       // direction of the slip force, +1 or -1
+  double tx() const { return -ny; }
+  double ty() const { return nx; }
+};
+
+struct WheelEquation {
+  double mass;      // m_w per unit width, kg/m
+  double inertia;   // I per unit width, kg m
+  double radius;    // r, m
+  double force_x, force_y;  // P + W per unit width, N/m
+  double torque;    // T per unit width, N
+  double friction;  // mu
+  // Prescribed accelerations (towed: a_wx; driven: a_wx and alpha); the constraint force or
+  // torque that realises them is returned.
+  std::array<bool, 3> prescribed{false, false, false};
+  std::array<double, 3> prescribed_value{0.0, 0.0, 0.0};
+};
+
+struct ContactSolution {
+  double ax = 0.0, ay = 0.0, alpha = 0.0;  // wheel accelerations
+  std::vector<double> pn, pt;              // p_i.n_i and p_i.t_i, force of the wheel on node i
+  std::array<double, 3> constraint{0.0, 0.0, 0.0};  // force x, force y (N/m), torque (N) added
+};
+
+// Assembles the 3 x 3 system of SPEC 5.3 (matrix row-major, right-hand side) for the given
+// states; exposed for the tests.
+void assemble_contact_system(const WheelEquation& wheel, const std::vector<ContactNodeEquation>& nodes,
+                             std::array<double, 9>& matrix, std::array<double, 3>& rhs);
+
+// Solves the system (with the prescribed accelerations) and evaluates every p_i into `out`
+// (its vectors keep their capacity: no allocation once they are large enough).
+void solve_contact_system(const WheelEquation& wheel, const std::vector<ContactNodeEquation>& nodes,
+                          ContactSolution& out);
+
+}  // namespace wheelsoil
