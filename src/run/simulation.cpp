@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
+#include "output/field_snapshots.hpp"
 #include "output/history.hpp"
 #include "output/output_files.hpp"
 #include "output/probes.hpp"
@@ -146,6 +148,8 @@ RunOutcome Simulation::run(const RunOptions& options) {
       snapshots.push_back(ts);
   std::sort(snapshots.begin(), snapshots.end());
   std::size_t next_snapshot = 0;
+  std::optional<FieldSnapshotWriter> fields;
+  if (o.vtk) fields.emplace(out.directory);
 
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t updates_start = soil_->element_updates();
@@ -160,6 +164,7 @@ RunOutcome Simulation::run(const RunOptions& options) {
   results.add(row);
   history.write(row);
   probes.write(*soil_, integrator_->time());
+  if (fields) fields->write(integrator_->time(), *soil_, wheel_.get());
   const double x_front = soil_->mesh().x[soil_->mesh().node(soil_->mesh().imax, 0)];
   try {
     while (true) {
@@ -189,6 +194,7 @@ RunOutcome Simulation::run(const RunOptions& options) {
       }
       if (snapshot) {
         if (wheel_) history.write_contacts(t, *wheel_);
+        if (fields) fields->write(t, *soil_, wheel_.get());
         while (next_snapshot < snapshots.size() && t >= snapshots[next_snapshot] * (1.0 - 1e-12)) ++next_snapshot;
       }
       progress.update(t, end_time, step);
@@ -205,6 +211,9 @@ RunOutcome Simulation::run(const RunOptions& options) {
     history.write(row);
   }
   if (wheel_) history.write_contacts(integrator_->time(), *wheel_);
+  // A last field snapshot at the end of the run (also after a failure: the state it stopped in).
+  if (fields && (fields->entries().empty() || fields->entries().back().first != integrator_->time()))
+    fields->write(integrator_->time(), *soil_, wheel_.get());
   history.flush();
   probes.flush();
   out.steps = step;

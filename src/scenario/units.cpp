@@ -110,6 +110,12 @@ Quantity parse_unit(std::string_view unit) {
         throw std::invalid_argument("malformed power in unit \"" + std::string(unit) + "\"");
       factor = trim(factor.substr(0, caret));
     }
+    if (factor == "1" && power == 1) {  // "1/s"
+      if (end == unit.size()) break;
+      sign = unit[end] == '/' ? -1 : +1;
+      pos = end + 1;
+      continue;
+    }
     const auto it = unit_table().find(factor);
     if (it == unit_table().end())
       throw std::invalid_argument("unknown unit \"" + std::string(factor) + "\" in \"" + std::string(unit) + "\"");

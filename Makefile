@@ -1,0 +1,35 @@
+# wheelsoil: the two commands of the README, and a few more.
+#   make demo   install dependencies, build, run the reference landing on soil A (outputs, figures, report)
+#   make test   install dependencies, build, run the test suite
+.PHONY: all deps build demo test test-sanitize bench clean
+
+JOBS ?= $(shell nproc)
+DEMO_DIR ?= out/demo-landing-soil-a
+
+all: build
+
+deps:
+	@bash scripts/install-deps
+
+build: deps
+	@cmake --preset release -DWHEELSOIL_WERROR=$${WHEELSOIL_WERROR:-OFF} >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+# The demo directory is the demo's own: each `make demo` replaces the previous demo's outputs.
+demo: build
+	@./build/release/wheelsoil run scenarios/landing-soil-a.toml -o $(DEMO_DIR) --overwrite
+	@echo "Report: $(DEMO_DIR)/report.html (figures in $(DEMO_DIR)/figures, ParaView: $(DEMO_DIR)/fields.pvd)"
+
+test: build
+	@ctest --preset release -j $(JOBS)
+
+test-sanitize: deps
+	@cmake --preset debug -DWHEELSOIL_WERROR=$${WHEELSOIL_WERROR:-OFF} >/dev/null
+	@cmake --build --preset debug -j $(JOBS)
+	@ctest --preset debug -j $(JOBS)
+
+bench: build
+	@./build/release/wheelsoil_bench --benchmark_counters_tabular=true
+
+clean:
+	rm -rf build

@@ -1,0 +1,47 @@
+#include "output/field_snapshots.hpp"
+
+#include <cstdio>
+
+#include "output/output_files.hpp"
+#include "output/vtu_writer.hpp"
+
+namespace wheelsoil {
+
+FieldSnapshotWriter::FieldSnapshotWriter(std::filesystem::path run_directory)
+    : directory_(std::move(run_directory)) {
+  std::filesystem::create_directories(directory_ / "fields");
+}
+
+void FieldSnapshotWriter::write(double time, const SoilModel& soil, const WheelSoilContact* wheel) {
+  const StructuredMesh& mesh = soil.mesh();
+  const NodalState& s = soil.nodes();
+  const std::size_t nn = soil.node_count(), ne = soil.element_count();
+  std::vector<double> x(nn), y(nn);
+  VtuArray disp{"displacement", 3, {}}, vel{"velocity", 3, {}}, acc{"acceleration", 3, {}};
+  VtuArray initial{"initial_position", 3, {}}, state{"contact_state", 1, std::vector<double>(nn, 0.0)};
+  for (std::size_t n = 0; n < nn; ++n) {
+    x[n] = soil.x(n), y[n] = soil.y(n);
+    disp.values.insert(disp.values.end(), {s.ux[n], s.uy[n], 0.0});
+    vel.values.insert(vel.values.end(), {s.vx[n], s.vy[n], 0.0});
+    acc.values.insert(acc.values.end(), {s.ax[n], s.ay[n], 0.0});
+    initial.values.insert(initial.values.end(), {mesh.x[n], mesh.y[n], 0.0});
+  }
+  if (wheel)
+    for (const ContactNodeReport& c : wheel->contact_nodes())
+      state.values[mesh.node(c.i, 0)] = c.state == ContactState::stick ? 1.0 : 2.0;
+  VtuArray stress{"stress", 6, {}}, strain{"strain", 6, {}}, density{"density", 1, soil.density()};
+  VtuArray pressure{"pressure", 1, {}};
+  for (std::size_t e = 0; e < ne; ++e) {
+    stress.values.insert(stress.values.end(), {soil.sxx()[e], soil.syy()[e], soil.szz()[e], soil.sxy()[e], 0.0, 0.0});
+    strain.values.insert(strain.values.end(), {soil.exx()[e], soil.eyy()[e], 0.0, soil.exy()[e], 0.0, 0.0});
+    pressure.values.push_back(-(soil.sxx()[e] + soil.syy()[e] + soil.szz()[e]) / 3.0);
+  }
+  char name[64];
+  std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
+  write_file_atomically(directory_ / name,
+                        make_vtu(mesh, x, y, {disp, vel, acc, initial, state}, {stress, strain, density, pressure}));
+  entries_.emplace_back(time, name);
+  write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
+}
+
+}  // namespace wheelsoil

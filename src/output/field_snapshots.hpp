@@ -1,0 +1,28 @@
+#pragma once
+// Field snapshots for ParaView (SPEC 10): fields/field_NNNN.vtu on the current (deformed) grid with
+// displacement, velocity, acceleration, contact_state (0 none, 1 stick, 2 slip; surface nodes),
+// initial_position (point data) and stress, strain (symmetric tensors xx yy zz xy yz xz),
+// density, pressure (cell data); fields.pvd, the time collection, rewritten after each snapshot.
+// Every file is written atomically.
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/soil_model.hpp"
+#include "wheel/wheel_soil_contact.hpp"
+
+namespace wheelsoil {
+
+class FieldSnapshotWriter {
+ public:
+  explicit FieldSnapshotWriter(std::filesystem::path run_directory);
+  void write(double time, const SoilModel& soil, const WheelSoilContact* wheel);
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+
+ private:
+  std::filesystem::path directory_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace wheelsoil
