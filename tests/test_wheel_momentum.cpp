@@ -1,0 +1,127 @@
+// Momentum of wheel plus soil through a landing (SPEC 2.3, 5.1-5.3).
+//
+// Setup: the reference landing (SPEC 8: soil A, geostatic stress, gravity, residual force, the
+// light wheel at 42.4 m/s) with every side of the soil free, so that every external force is
+// known: the axle load P and the weight W on the wheel, gravity m_k g and the residual force
+// -r_k on every soil node, all constant in time. Fixed or roller supports would exert unknown
+// reactions and transmitting boundaries velocity-dependent tractions; mass damping is zero.
+// The contact forces p_i, the first-contact and after-velocity-update impulses (wheel-soil
+// internal, equal and opposite) and the hour-glass correction (momentum-conserving per element,
+// m1 + m3 = m2 + m4) must not change the total momentum, so
+//     [sum_k m_k v_k + m_w v_w](t) - [same](0) = (P + W + sum_k (m_k g - r_k)) t_impulse
+// where t_impulse is the time over which the velocities have been kicked.
+//  - central difference: the velocities whose change is exactly an impulse are the half-step
+//    velocities v^{n+1/2} = v^{n-1/2} + dt^n a^n (then corrected); the DofBlock arrays hold the
+//    extrapolation v^{n+1} = v^{n+1/2} + (dt^{n+1/2}/2) a^n (3.25), so the test keeps a^n of the
+//    step and reconstructs v^{n+1/2} = v - (dt/2) a^n, and sums the kick lengths dt^n
+//    (dt^0 / 2 for the starting formula (3.24));
+//  - newmark-explicit (beta = 0, gamma = 1/2): v is the real velocity, v^{n+1} = v^n +
+//    dt (a^n + a^{n+1}) / 2, so with constant external forces the impulse is F t.
+// Meaning of the check: the momentum exchanged between wheel and soil is large (the soil gains
+// about as much as the axle load delivers, ~1000 N s/m over 0.02 s), nodes enter and leave
+// contact (counted), so a contact force not applied equally to both bodies, an impulse given to
+// one body only, or a momentum-violating hour-glass correction would show at order 1e-3 or
+// more. Tolerance 1e-9 relative to the external impulse: the round-off of summing ~500 nodal
+// momenta over ~1000 steps is about 1e-13 relative.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "test_wheel_helpers.hpp"
+
+namespace wheelsoil {
+namespace {
+
+struct MomentumResult {
+  double error = 0.0;          // max over steps of |dP - impulse| / |impulse|
+  double soil_gain = 0.0;      // |soil momentum change| / |external impulse| at the end
+  int entered = 0, left = 0;   // contact transitions of surface nodes
+  int max_contact = 0;
+};
+
+MomentumResult run(const std::string& integrator) {
+  testing::WheelRig rig(testing::wheel_scenario(
+      {"boundaries.bottom=free", "boundaries.rear=free", "boundaries.front=free", "solver.end_time=0.02",
+       "solver.integrator=" + integrator}));
+  const bool central = integrator == "central-difference";
+  SoilModel& soil = *rig.soil;
+  const WheelSoilContact& wheel = *rig.wheel;
+  const NodalState& s = soil.nodes();
+  const std::size_t nn = soil.node_count();
+  const int imax = soil.mesh().imax;
+  const double m_w = rig.scenario.wheel.mass / rig.scenario.wheel.width;
+  const double g = soil.settings().gravity;
+  // Constant external force, per unit width.
+  double fx_ext = wheel.load_x_per_width(), fy_ext = wheel.load_y_per_width() + m_w * g;
+  for (std::size_t n = 0; n < nn; ++n) {
+    fx_ext += soil.residual_force_x()[n];
+    fy_ext += s.mass[n] * g + soil.residual_force_y()[n];
+  }
+  std::vector<double> ax_old(nn), ay_old(nn);
+  double awx_old = 0.0, awy_old = 0.0;
+  // Momentum of the velocities whose change is impulse; `dt_extra` is the extrapolation step.
+  auto momentum = [&](double dt_extra, double& px, double& py, double& psx, double& psy) {
+    psx = psy = 0.0;
+    for (std::size_t n = 0; n < nn; ++n) {
+      psx += s.mass[n] * (s.vx[n] - 0.5 * dt_extra * ax_old[n]);
+      psy += s.mass[n] * (s.vy[n] - 0.5 * dt_extra * ay_old[n]);
+    }
+    px = psx + m_w * (wheel.vx() - 0.5 * dt_extra * awx_old);
+    py = psy + m_w * (wheel.vy() - 0.5 * dt_extra * awy_old);
+  };
+  double px0, py0, psx0, psy0;
+  momentum(0.0, px0, py0, psx0, psy0);  // v^0, before any kick
+  double kicked = 0.0;
+  std::vector<std::uint8_t> was(std::size_t(imax + 1), 0);
+  MomentumResult res;
+  int steps = 0;
+  while (!rig.done()) {
+    // Length of the coming kick (central difference: dt^0/2, then (dt^{n-1/2} + dt^{n+1/2})/2).
+    const double next = rig.integrator->next_dt();
+    kicked += central ? (steps == 0 ? 0.5 * next : 0.5 * (rig.integrator->last_dt() + next)) : next;
+    for (std::size_t n = 0; n < nn; ++n) ax_old[n] = s.ax[n], ay_old[n] = s.ay[n];
+    awx_old = wheel.ax(), awy_old = wheel.ay();
+    rig.step();
+    ++steps;
+    double px, py, psx, psy;
+    // Central difference: half-step velocities; Newmark: v itself. The Newmark velocity at the
+    // end of a step has received dt (a^n + a^{n+1})/2: with constant external forces that is
+    // the full step, which `kicked` already counts.
+    momentum(central ? rig.integrator->last_dt() : 0.0, px, py, psx, psy);
+    const double ix = fx_ext * kicked, iy = fy_ext * kicked;
+    res.error = std::max(res.error, std::hypot(px - px0 - ix, py - py0 - iy) / std::hypot(ix, iy));
+    res.soil_gain = std::hypot(psx - psx0, psy - psy0) / std::hypot(ix, iy);
+    for (int i = 0; i <= imax; ++i) {
+      const bool now = wheel.in_contact(i);
+      if (now && !was[std::size_t(i)]) ++res.entered;
+      if (!now && was[std::size_t(i)]) ++res.left;
+      was[std::size_t(i)] = now;
+    }
+    res.max_contact = std::max(res.max_contact, wheel.observables().n_contact);
+  }
+  std::printf("  %s: %d steps, momentum error %.3g of the external impulse, soil gained %.3f of it, "
+              "%d contact entries, %d separations, up to %d contact nodes\n",
+              integrator.c_str(), steps, res.error, res.soil_gain, res.entered, res.left, res.max_contact);
+  return res;
+}
+
+TEST(WheelMomentum, LandingConservesMomentumCentralDifference) {
+  const MomentumResult r = run("central-difference");
+  EXPECT_LT(r.error, 1e-9);
+  EXPECT_GT(r.soil_gain, 0.3);  // the soil took a large share: the check is not trivial
+  EXPECT_GE(r.entered, 5);
+  EXPECT_GE(r.left, 2);
+}
+
+TEST(WheelMomentum, LandingConservesMomentumNewmarkExplicit) {
+  const MomentumResult r = run("newmark-explicit");
+  EXPECT_LT(r.error, 1e-9);
+  EXPECT_GT(r.soil_gain, 0.3);
+  EXPECT_GE(r.entered, 5);
+  EXPECT_GE(r.left, 2);
+}
+
+}  // namespace
+}  // namespace wheelsoil
