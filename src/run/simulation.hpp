@@ -46,6 +46,7 @@ class Simulation {
   SoilModel& soil() { return *soil_; }
   const WheelSoilContact* wheel() const { return wheel_.get(); }
   Integrator& integrator() { return *integrator_; }
+  SoilSystem& system() { return *system_; }
   // Derived quantities of the summary (`derived`): time step, wave speeds, counts.
   nlohmann::json derived() const;
   RunOutcome run(const RunOptions& options);

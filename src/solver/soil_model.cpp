@@ -44,6 +44,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
       settings_(settings),
       boundaries_(boundaries) {
   if (mesh_.imax < 1 || mesh_.jmax < 1) throw std::invalid_argument("mesh has no elements");
+  parallel_ = mesh_.element_count() >= kParallelThreshold;
   if (!(settings_.density > 0.0)) throw std::invalid_argument("soil density must be positive");
   if (!(settings_.hourglass_strength >= 0.0 && settings_.hourglass_strength <= 1.0))
     throw std::invalid_argument("hourglass_strength must lie in [0, 1]");
@@ -77,6 +78,18 @@ void SoilModel::compute_initial_state() {
   const double rho0 = settings_.density;
   const double nu = model_->poisson_ratio();
   const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
+  // Initial surface profile (j = 0), ascending in x: the geostatic stress uses the depth below it.
+  auto surface_y = [&](double xq) {
+    const int imax = mesh_.imax;
+    for (int i = 0; i < imax; ++i) {
+      const double xa = mesh_.x[mesh_.node(i, 0)], xb = mesh_.x[mesh_.node(i + 1, 0)];
+      if (xq <= xb || i == imax - 1) {
+        const double s = std::clamp((xq - xa) / (xb - xa), 0.0, 1.0);
+        return mesh_.y[mesh_.node(i, 0)] + s * (mesh_.y[mesh_.node(i + 1, 0)] - mesh_.y[mesh_.node(i, 0)]);
+      }
+    }
+    return mesh_.y[mesh_.node(0, 0)];
+  };
   // Element geometry, CV mass parts (3.10)-(3.13), mean-gradient coefficients (3.62)-(3.70).
   for (std::size_t e = 0; e < ne; ++e) {
     const auto nd = mesh_.element_nodes(e);
@@ -99,9 +112,10 @@ void SoilModel::compute_initial_state() {
     gx24_[e] = (y[2] - y[0]) / (2.0 * a);
     gy13_[e] = -(x[1] - x[3]) / (2.0 * a);
     gy24_[e] = -(x[2] - x[0]) / (2.0 * a);
-    // Geostatic initial stress at the centroid depth (SPEC 2.4); y = 0 is the undisturbed surface.
+    // Geostatic initial stress at the centroid depth (SPEC 2.4): the depth below the initial
+    // surface above the centroid (y_c for a flat surface at y = 0).
     if (settings_.initial_stress == InitialStress::geostatic) {
-      syy0_[e] = -rho0 * settings_.gravity * y0;
+      syy0_[e] = -rho0 * settings_.gravity * (y0 - surface_y(x0));
       sxx0_[e] = szz0_[e] = k0 * syy0_[e];
     }
     sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
@@ -202,7 +216,7 @@ void SoilModel::element_pass(double dt_since_last) {
   const int imax = mesh_.imax;
   const std::size_t row = std::size_t(imax + 1);
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t begin = b * kBlock, end = std::min(ne, begin + kBlock);
     double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];
@@ -350,7 +364,7 @@ void SoilModel::node_pass(double dt_since_last) {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping, g = settings_.gravity;
   double* row_power = row_sums_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     double damping_power = 0.0;
     for (int i = 0; i <= imax; ++i) {
@@ -379,7 +393,7 @@ void SoilModel::node_pass(double dt_since_last) {
 
 void SoilModel::accelerations_from_forces() {
   const std::size_t nn = node_count();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (std::size_t n = 0; n < nn; ++n) {
     const double inv_m = 1.0 / nodes_.mass[n];
     nodes_.ax[n] = nodes_.fixed_x[n] ? 0.0 : nodes_.fx[n] * inv_m;
@@ -406,7 +420,7 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   const double* UY = nodes_.uy.data();
   // Element hour-glass amplitudes (SPEC 2.7): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
   // G = (+1, -1, +1, -1), the mean gradient on the current geometry.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (std::size_t e = 0; e < ne; ++e) {
     const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
     const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
@@ -429,7 +443,7 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k.
   const double kappa = settings_.hourglass_strength;
   double* row_removed = row_sums_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     double removed = 0.0;
     for (int i = 0; i <= imax; ++i) {

@@ -131,6 +131,9 @@ class SoilModel {
     BoundarySide side;
   };
   static constexpr std::size_t kBlock = 128;
+  // Meshes below this many elements run the kernels on one thread: a parallel region costs more
+  // than the work, and on a loaded machine OpenMP's barriers cost far more.
+  static constexpr std::size_t kParallelThreshold = 4096;
 
   ElementFields fields_view();
   void compute_initial_state();
@@ -169,6 +172,7 @@ class SoilModel {
   SoilEnergies energies_;
   double boundary_power_prev_ = 0.0, damping_power_prev_ = 0.0, load_power_prev_ = 0.0;
   bool first_evaluation_ = true;
+  bool parallel_ = false;
   std::uint64_t element_updates_ = 0;
 };
 

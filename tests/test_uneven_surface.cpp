@@ -1,0 +1,50 @@
+// A simulation on a body-fitted grid of an uneven soil surface (SPEC 6.4, issue 3): the
+// sinusoidal surface y = R (1 - cos(2 pi n x / L)) of the source's grid tests meshes, runs, and
+// an undisturbed domain under gravity with the residual force stays at rest.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "run/simulation.hpp"
+
+namespace wheelsoil {
+namespace {
+
+constexpr const char* kSinusoidScenario = R"(
+[domain]
+length = 10.0
+depth = 4.0
+nodes_x = 31
+nodes_y = 11
+packing_y = 0.4
+[domain.surface]
+type = "sinusoid"
+from = [0.0, 0.0]
+to = [10.0, 0.0]
+amplitude = 0.3
+waves = 2
+[wheel]
+enabled = false
+)";
+
+// The residual force (3.18) cancels the discrete imbalance of the piecewise-constant geostatic
+// stress exactly, so the domain must stay at rest to round-off: forces of order rho g h^2 ~ 1e4 N/m
+// times 1e-16 give accelerations ~1e-12 m/s^2; after 10 000 steps of ~1e-3 s the velocity stays
+// many orders below the 1e-8 m/s bound of the issue.
+TEST(UnevenSurface, SinusoidalSurfaceUnderGravityStaysAtRest) {
+  Simulation sim(parse_scenario(kSinusoidScenario, "sinusoid.toml"));
+  const StructuredMesh& mesh = sim.soil().mesh();
+  // The surface follows the curve: the middle surface node of the first wave is at its trough.
+  const double x_mid = mesh.x[mesh.node(mesh.imax / 4, 0)];
+  const double expected = 0.3 * (1.0 - std::cos(2.0 * M_PI * 2.0 * x_mid / 10.0));
+  EXPECT_NEAR(mesh.y[mesh.node(mesh.imax / 4, 0)], expected, 1e-9);
+  for (int step = 0; step < 10000; ++step) sim.integrator().step(sim.system());
+  const NodalState& s = sim.soil().nodes();
+  double vmax = 0.0;
+  for (std::size_t n = 0; n < sim.soil().node_count(); ++n) vmax = std::max({vmax, std::abs(s.vx[n]), std::abs(s.vy[n])});
+  EXPECT_LT(vmax, 1e-8);
+}
+
+}  // namespace
+}  // namespace wheelsoil
