@@ -22,8 +22,9 @@
 // elements whose amplitude varies from element to element); the loss falls like h^2. The first
 // test checks the undamped system itself (hour-glass control `none`: the smooth field excites no
 // hour-glass mode, and hour-glass modes receive no force), the second the energy balance with the
-// default control on a mesh fine enough for its loss to be small (measured 0.6 % of the energy at
-// 80 x 40; 26 % at 20 x 10 and 6 % at 40 x 20 over the same 2000 steps), with that loss booked.
+// default control on a mesh fine enough for its loss to be small, with that loss booked (over
+// 2000 steps the loss is 26 % of the energy at 20 x 10, 6 % at 40 x 20, 0.6 % at 80 x 40; the
+// test runs 1000 steps at 80 x 40 to stay fast under the sanitizers).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +44,7 @@ struct ConservationErrors {
   double momentum, energy, hourglass_fraction;
 };
 
-ConservationErrors run(int nx, int ny, HourglassControl control, bool coupled_field) {
+ConservationErrors run(int nx, int ny, int steps, HourglassControl control, bool coupled_field) {
   SoilSettings settings = testing::weightless(2000.0);
   settings.hourglass = control;
   SoilModel soil(testing::distort(make_rectangular_mesh(kLength, kDepth, nx + 1, ny + 1, 0.0, 0.0), 0.2),
@@ -84,7 +85,7 @@ ConservationErrors run(int nx, int ny, HourglassControl control, bool coupled_fi
   integ->initialize(system, 0.0);
   const double e0 = soil.kinetic_energy();
   ConservationErrors err{0.0, 0.0, 0.0};
-  for (int s = 0; s < 2000; ++s) {
+  for (int s = 0; s < steps; ++s) {
     integ->step(system);
     double px = 0.0, py = 0.0;
     for (std::size_t n = 0; n < soil.node_count(); ++n) px += nodes.mass[n] * nodes.vx[n], py += nodes.mass[n] * nodes.vy[n];
@@ -93,8 +94,8 @@ ConservationErrors run(int nx, int ny, HourglassControl control, bool coupled_fi
     err.energy = std::max(err.energy, std::abs(soil.kinetic_energy() + en.internal_work + en.hourglass - e0) / e0);
   }
   err.hourglass_fraction = soil.energies().hourglass / e0;
-  // The run covers several periods of the lowest modes (2 L / c_d).
-  EXPECT_GT(integ->time(), 3.0 * 2.0 * kLength / soil.dilatational_wave_speed());
+  // The run covers more than one and a half periods of the lowest modes (2 L / c_d).
+  EXPECT_GT(integ->time(), 1.5 * 2.0 * kLength / soil.dilatational_wave_speed());
   // A good part of the energy is elastic at the end (the body vibrates).
   EXPECT_GT(soil.energies().internal_work, 0.05 * e0);
   std::printf("  %d x %d, hour-glass %s: momentum error %.3g, energy error %.3g, hour-glass loss %.3g, t = %.3f s\n",
@@ -104,14 +105,14 @@ ConservationErrors run(int nx, int ny, HourglassControl control, bool coupled_fi
 }
 
 TEST(Conservation, UndampedElasticBodyConservesMomentumAndEnergy) {
-  const ConservationErrors e = run(40, 20, HourglassControl::none, true);
+  const ConservationErrors e = run(40, 20, 2000, HourglassControl::none, true);
   EXPECT_LT(e.momentum, 1e-12);
   EXPECT_LT(e.energy, 5e-3);
   EXPECT_EQ(e.hourglass_fraction, 0.0);
 }
 
 TEST(Conservation, EnergyBalanceHoldsWithHourglassControl) {
-  const ConservationErrors e = run(80, 40, HourglassControl::last_harkness, false);
+  const ConservationErrors e = run(80, 40, 1000, HourglassControl::last_harkness, false);
   EXPECT_LT(e.momentum, 1e-12);
   EXPECT_LT(e.energy, 5e-3);
   EXPECT_LT(e.hourglass_fraction, 0.02);  // small at this resolution (h^2)

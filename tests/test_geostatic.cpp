@@ -55,8 +55,9 @@ TEST(Geostatic, UndisturbedDomainStaysAtRestWithResidualForce) {
 }
 
 TEST(Geostatic, WithoutResidualForceTheDomainMoves) {
-  const double v = max_speed_after(10000, false);
-  std::printf("  without residual force: max |v| = %.3g m/s after 10000 steps\n", v);
+  // 1000 steps are plenty: the imbalance acts from the first step.
+  const double v = max_speed_after(1000, false);
+  std::printf("  without residual force: max |v| = %.3g m/s after 1000 steps\n", v);
   EXPECT_GT(v, 1e-4);  // four orders above the at-rest bound
 }
 
