@@ -1,0 +1,735 @@
+#!/usr/bin/python3
+"""Draw the standard figures of a wheelsoil run (SPEC 8 and 10) and write its report.
+
+Reads the run's own files in RUN_DIR (summary.json, history.csv, contacts.csv, fields.pvd with
+fields/*.vtu, probes.csv) and writes RUN_DIR/figures/*.png and RUN_DIR/report.html.
+
+Sample runs:
+  /usr/bin/python3 scripts/plot_run.py out/reference
+  /usr/bin/python3 scripts/plot_run.py out/b --time 0.03 --exaggeration 20
+  wheelsoil plot out/reference --time 0.02          # the same through the program
+
+Figures of a wheel run: drag ratio with its cubic fit, sinkage ratio, wheel velocities, distance,
+angular velocity, contact nodes and contact angles versus time; contact forces with stick/slip,
+the deformed grid, velocity contour maps and 3-D velocity surfaces at the chosen time (default
+0.02 s, the nearest snapshot); energies versus time; probes versus time when probes.csv exists.
+A soil-only run (wheel columns NaN) gets the energies, field and probe figures.
+y points down (SPEC 1): every x-y plot is drawn with down as down.
+
+Exit status: 0 every figure drawn (those whose files are missing are skipped and listed in the
+report), 2 RUN_DIR lacks a readable summary.json or history.csv, 1 a figure failed.
+"""
+import argparse
+import html
+import json
+import math
+import pathlib
+import sys
+import traceback
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.tri as mtri  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
+from matplotlib.colors import Normalize  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+
+DPI = 110
+
+
+class BadInput(Exception):
+    """RUN_DIR is not a run directory (exit status 2)."""
+
+
+class Skip(Exception):
+    """A figure that cannot be drawn from this run's files (listed in the report, not an error)."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading the run's files
+
+
+def read_history(path):
+    if not path.is_file():
+        raise BadInput(f"{path} not found")
+    with path.open() as f:
+        header = f.readline().strip().split(",")
+    if not header or header[0] != "time":
+        raise BadInput(f"{path}: not a wheelsoil history (first column is not 'time')")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1, dtype=float, ndmin=2)
+    if data.size == 0:
+        raise BadInput(f"{path}: no rows")
+    if data.shape[1] != len(header):
+        raise BadInput(f"{path}: {data.shape[1]} columns in the rows, {len(header)} in the header")
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def read_contacts(path):
+    """contacts.csv as a dict of arrays ('state' as strings), or None when absent or empty."""
+    if not path.is_file():
+        return None
+    rows = [line.strip().split(",") for line in path.read_text().splitlines() if line.strip()]
+    if len(rows) < 2:
+        return None
+    header, body = rows[0], rows[1:]
+    out = {}
+    for k, name in enumerate(header):
+        column = [r[k] for r in body]
+        out[name] = np.array(column) if name == "state" else np.array(column, dtype=float)
+    return out
+
+
+def read_pvd(path):
+    """[(time, vtu path)] of the field collection."""
+    root = ET.parse(path).getroot()
+    out = []
+    for ds in root.iter("DataSet"):
+        out.append((float(ds.get("timestep")), path.parent / ds.get("file")))
+    return out
+
+
+def read_vtu(path):
+    """Points, cells (quads as an index array) and the point and cell arrays of a VTU file."""
+    piece = ET.parse(path).getroot().find("./UnstructuredGrid/Piece")
+
+    def array(node):
+        values = np.array(node.text.split(), dtype=float)
+        ncomp = int(node.get("NumberOfComponents", "1"))
+        return values.reshape(-1, ncomp) if ncomp > 1 else values
+
+    points = array(piece.find("./Points/DataArray"))
+    cells = {a.get("Name"): array(a) for a in piece.find("./Cells")}
+    offsets = cells["offsets"].astype(int)
+    connectivity = cells["connectivity"].astype(int)
+    starts = np.concatenate(([0], offsets[:-1]))
+    polys = [connectivity[s:e] for s, e in zip(starts, offsets)]
+    point_data = {a.get("Name"): array(a) for a in piece.find("./PointData") or []}
+    cell_data = {a.get("Name"): array(a) for a in piece.find("./CellData") or []}
+    return {"points": points, "cells": polys, "point": point_data, "cell": cell_data}
+
+
+def finite(a):
+    return a[np.isfinite(a)]
+
+
+def has_wheel(hist):
+    return "x_w" in hist and np.isfinite(hist["x_w"]).any()
+
+
+def interp_history(hist, name, t):
+    good = np.isfinite(hist[name])
+    if not good.any():
+        return math.nan
+    return float(np.interp(t, hist["time"][good], hist[name][good]))
+
+
+def wheel_radius(summary):
+    try:
+        return float(summary["inputs"]["wheel"]["radius"])
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures. Each returns the caption; raises Skip when the run lacks what it needs.
+
+
+class Run:
+    def __init__(self, directory, requested_time, exaggeration):
+        self.dir = directory
+        self.figdir = directory / "figures"
+        try:
+            self.summary = json.loads((directory / "summary.json").read_text())
+        except FileNotFoundError:
+            raise BadInput(f"{directory / 'summary.json'} not found") from None
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise BadInput(f"{directory / 'summary.json'}: not valid JSON ({e})") from None
+        if not isinstance(self.summary, dict):
+            raise BadInput(f"{directory / 'summary.json'}: not a JSON object")
+        self.hist = read_history(directory / "history.csv")
+        self.t = self.hist["time"]
+        self.wheel = has_wheel(self.hist)
+        self.requested_time = requested_time
+        self.exaggeration = exaggeration
+        self._contacts = None
+        self._snapshot = None
+
+    # -- shared helpers ------------------------------------------------------------------------
+    def require_wheel(self):
+        if not self.wheel:
+            raise Skip("soil-only run: no wheel")
+
+    def contacts(self):
+        if self._contacts is None:
+            c = read_contacts(self.dir / "contacts.csv")
+            if c is None:
+                raise Skip("contacts.csv missing or without contact rows")
+            self._contacts = c
+        return self._contacts
+
+    def snapshot(self):
+        """(time, fields) of the field snapshot nearest to the requested time."""
+        if self._snapshot is None:
+            pvd = self.dir / "fields.pvd"
+            if not pvd.is_file():
+                raise Skip("fields.pvd missing (output.vtk = false?)")
+            entries = [(t, p) for t, p in read_pvd(pvd) if p.is_file()]
+            if not entries:
+                raise Skip("fields.pvd lists no existing .vtu file")
+            t, p = min(entries, key=lambda e: abs(e[0] - self.requested_time))
+            self._snapshot = (t, read_vtu(p), p)
+        return self._snapshot
+
+    def time_plot(self, name, caption, series, ylabel, title, legend=True):
+        fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
+        for column, label, style in series:
+            y = self.hist[column]
+            if not np.isfinite(y).any():
+                continue
+            ax.plot(self.t, y, style, lw=1.2, label=label)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.grid(alpha=0.3)
+        if legend:
+            ax.legend(fontsize=8)
+        self.save(fig, name)
+        return caption
+
+    def save(self, fig, name):
+        fig.tight_layout()
+        fig.savefig(self.figdir / name)
+        plt.close(fig)
+
+    # -- time histories ------------------------------------------------------------------------
+    def fig_drag_ratio(self):
+        self.require_wheel()
+        t, d = self.t, self.hist["drag_ratio"]
+        good = np.isfinite(d)
+        fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
+        ax.plot(t, d, color="tab:blue", lw=1.0, label="drag ratio D/W")
+        fit_text = ""
+        if good.sum() >= 4:
+            c3, c2, c1, c0 = np.polyfit(t[good], d[good], 3)
+            tt = np.linspace(t[good].min(), t[good].max(), 200)
+            label = (f"cubic fit: c0 + c1 t + c2 t² + c3 t³\n"
+                     f"c0 = {c0:.4g}, c1 = {c1:.4g} 1/s\nc2 = {c2:.4g} 1/s², c3 = {c3:.4g} 1/s³")
+            ax.plot(tt, np.polyval([c3, c2, c1, c0], tt), "k--", lw=1.5, label=label)
+            fit_text = (f" The dashed line is the least-squares cubic fit (6.11) "
+                        f"D/W = {c0:.4g} + {c1:.4g} t + {c2:.4g} t² + {c3:.4g} t³ (t in s).")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("drag ratio D/W (-)")
+        ax.set_title("Drag ratio (horizontal soil force / vertical load)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        self.save(fig, "drag_ratio.png")
+        peak = int(np.nanargmax(d))
+        return (f"Drag ratio versus time (SPEC 8, Figs 6.8-6.10), peak {d[peak]:.3g} at t = {t[peak]:.4g} s; "
+                f"the fluctuations come from stick-slip and from nodes entering and leaving contact.{fit_text}")
+
+    def fig_sinkage_ratio(self):
+        self.require_wheel()
+        s = self.hist["sinkage_ratio"]
+        peak = int(np.nanargmax(s))
+        return self.time_plot(
+            "sinkage_ratio.png",
+            f"Sinkage ratio (sinkage / wheel radius) versus time (Fig 6.12); maximum {s[peak]:.3g} at t = {self.t[peak]:.4g} s.",
+            [("sinkage_ratio", "sinkage / radius", "-")], "sinkage ratio (-)", "Sinkage ratio", legend=False)
+
+    def fig_velocity(self):
+        self.require_wheel()
+        return self.time_plot(
+            "velocity.png", "Translational velocity of the wheel centre versus time (Fig 6.13): "
+            "horizontal v_x and vertical v_y (positive downward).",
+            [("vx_w", "v_x (forward)", "-"), ("vy_w", "v_y (downward)", "-")], "velocity (m/s)",
+            "Wheel translational velocity")
+
+    def fig_distance(self):
+        self.require_wheel()
+        x = self.hist["x_w"]
+        x0 = finite(x)[0]
+        fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
+        ax.plot(self.t, x - x0, lw=1.2)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("distance travelled x_w - x_w(0) (m)")
+        ax.set_title("Distance travelled by the wheel centre")
+        ax.grid(alpha=0.3)
+        self.save(fig, "distance.png")
+        return (f"Horizontal distance travelled by the wheel centre since touch-down versus time (Fig 6.14); "
+                f"{finite(x)[-1] - x0:.3g} m at the end.")
+
+    def fig_angular_velocity(self):
+        self.require_wheel()
+        return self.time_plot(
+            "angular_velocity.png", "Angular velocity of the wheel versus time (Fig 6.15); positive is forward rolling.",
+            [("omega", "omega", "-")], "angular velocity (rad/s)", "Wheel angular velocity", legend=False)
+
+    def fig_contact_nodes(self):
+        self.require_wheel()
+        h = self.hist
+        first = np.where(h["contact_first"] >= 0, h["contact_first"], np.nan)
+        last = np.where(h["contact_last"] >= 0, h["contact_last"], np.nan)
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.0, 6.0), dpi=DPI, sharex=True)
+        a1.step(self.t, first, where="post", label="first (rear) contact node")
+        a1.step(self.t, last, where="post", label="last (front) contact node")
+        a1.set_ylabel("surface node index i")
+        a1.set_title("Contact nodes")
+        a1.legend(fontsize=8)
+        a1.grid(alpha=0.3)
+        a2.step(self.t, h["n_contact"], where="post", label="in contact", color="k")
+        a2.step(self.t, h["n_stick"], where="post", label="stick", color="tab:green")
+        a2.step(self.t, h["n_slip"], where="post", label="slip", color="tab:red")
+        a2.set_ylabel("number of nodes")
+        a2.set_xlabel("time (s)")
+        a2.legend(fontsize=8)
+        a2.grid(alpha=0.3)
+        self.save(fig, "contact_nodes.png")
+        return ("Contact nodes versus time (Figs 6.16-6.18): top, the index of the first and last surface node "
+                "in contact (the contact region moves along the surface as nodes attach and detach); bottom, "
+                f"the number of nodes in contact, sticking and slipping (at most {int(np.nanmax(h['n_contact']))}).")
+
+    def fig_contact_angles(self):
+        self.require_wheel()
+        return self.time_plot(
+            "contact_angles.png", "Angles of the first and last contact node versus time (Figs 6.19-6.21), "
+            "theta = atan2(n_y, n_x): 90 deg directly below the wheel centre, less than 90 deg ahead of it.",
+            [("angle_first", "first (rear) node", "-"), ("angle_last", "last (front) node", "-")],
+            "contact angle (deg)", "Contact angles")
+
+    def fig_contact_forces(self):
+        self.require_wheel()
+        c = self.contacts()
+        times = np.unique(c["time"])
+        t = float(times[np.argmin(np.abs(times - self.requested_time))])
+        sel = c["time"] == t
+        order = np.argsort(c["node"][sel])
+        pick = {k: v[sel][order] for k, v in c.items()}
+        stick = pick["state"] == "stick"
+        slip = ~stick
+        x_w = interp_history(self.hist, "x_w", t)
+        fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2), dpi=DPI)
+        for ax, xs, xlabel in ((axes[0], pick["angle"], "contact angle theta (deg)"),
+                               (axes[1], pick["x"] - x_w, "x - x_w: position relative to the wheel centre (m)")):
+            for key, color, name in (("normal_ratio", "tab:blue", "normal"),
+                                     ("tangential_ratio", "tab:red", "tangential")):
+                ax.plot(xs, pick[key], "-", color=color, lw=0.8, alpha=0.6)
+                ax.plot(xs[stick], pick[key][stick], "o", color=color, ms=6)
+                ax.plot(xs[slip], pick[key][slip], "^", mfc="white", color=color, ms=7)
+            ax.axhline(0.0, color="k", lw=0.5)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel("nodal force / vertical load (-)")
+            ax.grid(alpha=0.3)
+        axes[0].axvline(90.0, color="grey", ls=":", lw=1)
+        axes[0].invert_xaxis()  # front (small angles) to the right, as in x
+        axes[1].axvline(0.0, color="grey", ls=":", lw=1)
+        handles = [Line2D([], [], color="tab:blue", label="normal force ratio"),
+                   Line2D([], [], color="tab:red", label="tangential force ratio"),
+                   Line2D([], [], ls="", marker="o", color="k", label="stick"),
+                   Line2D([], [], ls="", marker="^", mfc="white", color="k", label="slip")]
+        axes[1].legend(handles=handles, fontsize=8)
+        fig.suptitle(f"Contact force distribution at t = {t:.4g} s")
+        self.save(fig, "contact_forces.png")
+        return (f"Contact force distribution at t = {t:.4g} s (the contacts.csv time nearest to the requested "
+                f"{self.requested_time:g} s; Figs 6.22-6.24): normal and tangential nodal force over the vertical "
+                "load, against the contact angle (left, drawn with the front to the right) and against the "
+                "position relative to the wheel's vertical centre line (right); filled circles stick, open "
+                f"triangles slip. {int(stick.sum())} stick and {int(slip.sum())} slip nodes.")
+
+    # -- fields --------------------------------------------------------------------------------
+    def field_geometry(self, fields, factor=1.0):
+        initial = fields["point"].get("initial_position")
+        disp = fields["point"].get("displacement")
+        if initial is not None and disp is not None:
+            return initial[:, :2], initial[:, :2] + factor * disp[:, :2]
+        pts = fields["points"][:, :2]
+        return pts, pts
+
+    def triangulation(self, xy, cells):
+        tris = []
+        for c in cells:
+            for k in range(1, len(c) - 1):
+                tris.append((c[0], c[k], c[k + 1]))
+        return mtri.Triangulation(xy[:, 0], xy[:, 1], np.array(tris))
+
+    def wheel_at(self, t):
+        if not self.wheel:
+            return None
+        r = wheel_radius(self.summary)
+        if r is None:
+            return None
+        return interp_history(self.hist, "x_w", t), interp_history(self.hist, "y_w", t), r
+
+    def draw_wheel(self, ax, t, **style):
+        w = self.wheel_at(t)
+        if w is None or not all(map(math.isfinite, w)):
+            return None
+        xw, yw, r = w
+        ax.add_patch(Circle((xw, yw), r, fill=False, color=style.pop("color", "tab:blue"), lw=style.pop("lw", 1.5), **style))
+        ax.plot([xw], [yw], "+", color="tab:blue")
+        return w
+
+    def draw_mesh(self, ax, xy, cells, color, lw):
+        # snap=False: Agg would snap the straight edges of undeformed cells to pixels, the
+        # slightly deformed ones not, and the grid would look broken where the two meet.
+        ax.add_collection(PolyCollection([xy[c] for c in cells], closed=True, facecolors="none",
+                                         edgecolors=color, linewidths=lw, snap=False))
+
+    def fig_deformed_grid(self):
+        t, fields, path = self.snapshot()
+        xy0, xy1 = self.field_geometry(fields, 1.0)
+        disp = xy1 - xy0
+        umax = float(np.max(np.hypot(disp[:, 0], disp[:, 1]))) if disp.size else 0.0
+        depth = float(np.ptp(xy0[:, 1])) or 1.0
+        factor = self.exaggeration
+        if factor is None:  # auto: the largest displacement drawn as about 4 % of the depth, at least 1
+            factor = 1.0
+            if umax > 0:
+                raw = 0.04 * depth / umax
+                if raw > 1:
+                    p = 10 ** math.floor(math.log10(raw))
+                    factor = max(1.0, max(m * p for m in (1, 2, 5) if m * p <= raw))
+        _, xyf = self.field_geometry(fields, factor)
+        cells = fields["cells"]
+        state = fields["point"].get("contact_state")
+        w = self.wheel_at(t)
+        zoom = w is not None and all(map(math.isfinite, w))
+        fig, axes = plt.subplots(2 if zoom else 1, 1, figsize=(11.0, 8.5 if zoom else 4.6), dpi=DPI, squeeze=False)
+        axes = axes[:, 0]
+        views = [(axes[0], xyf, factor)]
+        if zoom:
+            views.append((axes[1], xy1, 1.0))
+        for ax, xy, f in views:
+            self.draw_mesh(ax, xy0, cells, color="0.8", lw=0.5)
+            self.draw_mesh(ax, xy, cells, color="k", lw=0.6)
+            if state is not None:
+                for value, color, label in ((1.0, "tab:green", "stick"), (2.0, "tab:red", "slip")):
+                    on = state == value
+                    if on.any():
+                        ax.plot(xy[on, 0], xy[on, 1], "o", color=color, ms=4, label=f"contact node, {label}")
+            self.draw_wheel(ax, t, ls="-" if f == 1.0 else "--")
+            ax.set_aspect("equal")
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m), down")
+            ax.set_title(f"Deformed grid at t = {t:.4g} s, displacements x {f:g}"
+                         + (" (wheel at its true position, dashed)" if f != 1.0 and zoom else ""))
+        if zoom:
+            xw, yw, r = w
+            ax = axes[1]
+            ax.set_xlim(xw - 1.5 * r, xw + 1.5 * r)
+            ax.set_ylim(min(yw + 0.5 * r, -0.05 * depth), min(float(xy0[:, 1].max()), yw + r + 0.5 * depth))
+            ax.set_title(f"Near the wheel at t = {t:.4g} s, true scale")
+        ymin = min(float(xyf[:, 1].min()), w[1] - w[2]) if zoom else float(xyf[:, 1].min())
+        axes[0].set_xlim(float(xyf[:, 0].min()) - 0.02 * depth, float(xyf[:, 0].max()) + 0.02 * depth)
+        axes[0].set_ylim(ymin - 0.05 * depth, float(xyf[:, 1].max()) + 0.05 * depth)
+        for ax in axes:
+            ax.invert_yaxis()
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=8, loc="lower right")
+        self.save(fig, "deformed_grid.png")
+        return (f"Deformed grid at t = {t:.4g} s (snapshot {path.name}, nearest to the requested "
+                f"{self.requested_time:g} s; Figs 6.25-6.27). Top: the whole domain with the displacements "
+                f"multiplied by {factor:g} (grey: the initial grid); the largest displacement is {umax:.3g} m. "
+                + ("Bottom: the region under the wheel at true scale with the wheel at its position from "
+                   "history.csv; " if zoom else "")
+                + "contact nodes coloured by stick (green) and slip (red).")
+
+    def velocity_components(self, fields):
+        v = fields["point"].get("velocity")
+        if v is None:
+            raise Skip("the field snapshot has no velocity array")
+        vx, vy = v[:, 0], v[:, 1]
+        return [("v_x", vx), ("v_y", vy), ("|v|", np.hypot(vx, vy))]
+
+    def fig_velocity_contours(self):
+        t, fields, path = self.snapshot()
+        _, xy = self.field_geometry(fields, 1.0)
+        tri = self.triangulation(xy, fields["cells"])
+        comps = self.velocity_components(fields)
+        fig, axes = plt.subplots(3, 1, figsize=(10.0, 10.0), dpi=DPI)
+        for ax, (name, value) in zip(axes, comps):
+            if name == "|v|":
+                levels = np.linspace(0.0, max(float(value.max()), 1e-12), 21)
+                cmap = "viridis"
+            else:
+                m = max(float(np.abs(value).max()), 1e-12)
+                levels = np.linspace(-m, m, 21)
+                cmap = "RdBu_r"
+            cs = ax.tricontourf(tri, value, levels=levels, cmap=cmap)
+            ax.tricontour(tri, value, levels=levels[::2], colors="k", linewidths=0.3)
+            fig.colorbar(cs, ax=ax, label=f"{name} (m/s)", shrink=0.9)
+            self.draw_wheel(ax, t, color="0.3", lw=1.0)
+            ax.set_xlim(float(xy[:, 0].min()), float(xy[:, 0].max()))
+            ax.set_ylim(float(xy[:, 1].max()), float(xy[:, 1].min()) - 0.1 * float(np.ptp(xy[:, 1])))
+            ax.set_aspect("equal")
+            ax.set_ylabel("y (m), down")
+            ax.set_title(f"{name} at t = {t:.4g} s" + (" (positive downward)" if name == "v_y" else ""))
+        axes[-1].set_xlabel("x (m)")
+        self.save(fig, "velocity_contours.png")
+        return (f"Soil velocity at t = {t:.4g} s (snapshot {path.name}; Figs 6.28-6.36) as contour maps on the "
+                "deformed grid: horizontal v_x, vertical v_y (positive downward) and the speed |v|.")
+
+    def fig_velocity_surfaces(self):
+        t, fields, path = self.snapshot()
+        xy0, _ = self.field_geometry(fields, 1.0)
+        tri = self.triangulation(xy0, fields["cells"])
+        comps = self.velocity_components(fields)
+        fig = plt.figure(figsize=(16.5, 5.8), dpi=DPI)
+        for k, (name, value) in enumerate(comps):
+            ax = fig.add_subplot(1, 3, k + 1, projection="3d")
+            m = max(float(np.abs(value).max()), 1e-12)
+            norm = Normalize(0.0, m) if name == "|v|" else Normalize(-m, m)
+            ax.plot_trisurf(tri, value, cmap="viridis" if name == "|v|" else "RdBu_r", norm=norm, linewidth=0.1,
+                            edgecolor="0.3", antialiased=True)
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m), down")
+            ax.set_ylim(float(xy0[:, 1].max()), float(xy0[:, 1].min()))
+            ax.set_box_aspect((2.0, 1.0, 0.8))
+            ax.set_title(f"{name} (m/s) at t = {t:.4g} s", pad=0)
+            ax.view_init(elev=30, azim=-60)
+        fig.subplots_adjust(left=0.0, right=0.97, bottom=0.02, top=0.93, wspace=0.08)
+        fig.savefig(self.figdir / "velocity_surfaces.png")
+        plt.close(fig)
+        return (f"Soil velocity at t = {t:.4g} s (snapshot {path.name}) as 3-D surfaces over the initial grid "
+                "(Figs 6.28-6.36): v_x, v_y (positive downward) and |v|; the y axis runs from the surface (front) "
+                "down into the soil.")
+
+    # -- energies and probes -------------------------------------------------------------------
+    def fig_energy(self):
+        h = self.hist
+        names = ["ke_soil", "ke_wheel", "strain_energy", "work_external", "energy_boundary", "energy_damping",
+                 "energy_friction", "energy_impact", "energy_hourglass"]
+        present = [n for n in names if n in h and np.isfinite(h[n]).any()]
+        if not present:
+            raise Skip("history.csv has no energy columns")
+        fig, ax = plt.subplots(figsize=(8.0, 4.8), dpi=DPI)
+        for n in present:
+            if np.nanmax(np.abs(h[n])) == 0.0:
+                continue
+            ax.plot(self.t, h[n], lw=1.2, label=n)
+        extra = ""
+        if all(n in h for n in names):
+            ke0 = np.nan_to_num(h["ke_soil"][0]) + np.nan_to_num(h["ke_wheel"][0])
+            accounted = sum(np.nan_to_num(h[n]) for n in names if n != "work_external")
+            residual = ke0 + np.nan_to_num(h["work_external"]) - accounted
+            ax.plot(self.t, residual, "k--", lw=1.0, label="supplied - accounted")
+            extra = (" The dashed line is the balance residual, initial kinetic energy + work of external forces "
+                     f"- (kinetic + strain + dissipated), {residual[-1]:.3g} J/m at the end.")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("energy per unit width (J/m)")
+        ax.set_title("Energies (cumulative from t = 0)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+        self.save(fig, "energy.png")
+        err = self.summary.get("results", {}).get("energy_balance_error")
+        err_text = f" summary.json energy_balance_error = {err:.3g}." if isinstance(err, (int, float)) else ""
+        return ("Energies per unit width versus time (history.csv; terms that stay zero are left out): kinetic "
+                "energy of soil and wheel, strain energy (stored plus viscous), work of the external forces and "
+                "the energy absorbed by the transmitting boundaries, damping, friction, first-contact impacts "
+                "and hour-glass control." + extra + err_text)
+
+    def fig_probes(self):
+        path = self.dir / "probes.csv"
+        if not path.is_file():
+            raise Skip("no probes.csv (no output.probes given)")
+        data = np.genfromtxt(path, delimiter=",", names=True, ndmin=1)
+        if data.size == 0:
+            raise Skip("probes.csv has no rows")
+        ids = np.unique(data["probe"]).astype(int)
+        fig, axes = plt.subplots(3, 1, figsize=(8.0, 8.5), dpi=DPI, sharex=True)
+        colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for k, pid in enumerate(ids):
+            d = data[data["probe"] == pid]
+            col = colors[k % len(colors)]
+            tag = f"probe {pid} ({d['x'][0]:g}, {d['y'][0]:g})"
+            axes[0].plot(d["time"], d["uy"], "-", color=col, label=f"{tag} u_y")
+            axes[0].plot(d["time"], d["ux"], "--", color=col, label=f"{tag} u_x")
+            axes[1].plot(d["time"], d["vy"], "-", color=col, label=f"{tag} v_y")
+            axes[1].plot(d["time"], d["vx"], "--", color=col, label=f"{tag} v_x")
+            axes[2].plot(d["time"], d["syy"], "-", color=col, label=f"{tag} s_yy")
+            axes[2].plot(d["time"], d["sxx"], "--", color=col, label=f"{tag} s_xx")
+            axes[2].plot(d["time"], d["sxy"], ":", color=col, label=f"{tag} s_xy")
+        for ax, label in zip(axes, ("displacement (m)", "velocity (m/s)", "stress (Pa)")):
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=6, ncol=2)
+        axes[-1].set_xlabel("time (s)")
+        axes[0].set_title("Probes")
+        self.save(fig, "probes.png")
+        return (f"Probes (probes.csv) versus time, {len(ids)} gauge(s) at their initial positions: the nearest "
+                "node's displacement and velocity (solid y, dashed x; y positive downward) and the containing "
+                "element's stress (solid s_yy, dashed s_xx, dotted s_xy; tension positive).")
+
+
+FIGURES = [
+    ("drag_ratio.png", "Drag ratio", Run.fig_drag_ratio),
+    ("sinkage_ratio.png", "Sinkage ratio", Run.fig_sinkage_ratio),
+    ("velocity.png", "Wheel translational velocity", Run.fig_velocity),
+    ("distance.png", "Distance travelled", Run.fig_distance),
+    ("angular_velocity.png", "Angular velocity", Run.fig_angular_velocity),
+    ("contact_nodes.png", "Contact nodes", Run.fig_contact_nodes),
+    ("contact_angles.png", "Contact angles", Run.fig_contact_angles),
+    ("contact_forces.png", "Contact force distribution", Run.fig_contact_forces),
+    ("deformed_grid.png", "Deformed grid", Run.fig_deformed_grid),
+    ("velocity_contours.png", "Velocity contour maps", Run.fig_velocity_contours),
+    ("velocity_surfaces.png", "Velocity surfaces", Run.fig_velocity_surfaces),
+    ("energy.png", "Energies", Run.fig_energy),
+    ("probes.png", "Probes", Run.fig_probes),
+]
+
+
+# ---------------------------------------------------------------------------------------------
+# Report
+
+
+def fmt(value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(fmt(v) for v in value) + "]"
+    return str(value)
+
+
+def flatten(d, prefix=""):
+    out = []
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, dict):
+            out.extend(flatten(v, key + "."))
+        else:
+            out.append((key, v))
+    return out
+
+
+UNITS = {
+    "peak_drag_ratio": "-", "t_peak_drag": "s", "peak_sinkage_ratio": "-", "t_peak_sinkage": "s",
+    "end_time": "s", "final.time": "s", "final.x_w": "m", "final.y_w": "m", "final.vx_w": "m/s",
+    "final.vy_w": "m/s", "final.omega": "rad/s", "projection_work": "J/m", "c_d": "m/s", "c_s": "m/s",
+    "dt": "s", "stable_dt": "s", "relaxation_time": "s", "relaxed_modulus": "Pa", "soil_mass_per_width": "kg/m",
+    "soil.E2": "Pa", "soil.E": "Pa", "soil.density": "kg/m³", "soil.shear_modulus": "Pa",
+    "soil.E2_over_eta1": "1/s", "wheel.radius": "m", "wheel.width": "m", "wheel.mass": "kg",
+    "wheel.inertia": "kg m²", "wheel.speed": "m/s", "wheel.angle": "rad", "wheel.load": "N",
+    "wheel.omega": "rad/s", "wheel.torque": "N m", "contact.adhesion": "Pa", "domain.length": "m",
+    "domain.depth": "m", "solver.end_time": "s", "solver.dt": "s", "solver.gravity": "m/s²", "wall_seconds": "s",
+}
+
+KEY_INPUTS = [
+    "soil.model", "soil.E2", "soil.E", "soil.poisson", "soil.shear_modulus", "soil.E2_over_E1", "soil.E2_over_eta1",
+    "soil.density", "soil.damping", "soil.initial_stress", "wheel.enabled", "wheel.radius", "wheel.width",
+    "wheel.mass", "wheel.inertia", "wheel.load", "wheel.speed", "wheel.angle", "wheel.omega", "wheel.motion",
+    "contact.friction", "contact.adhesion", "contact.law", "contact.centripetal", "domain.length", "domain.depth",
+    "domain.nodes_x", "domain.nodes_y", "domain.packing_y", "boundaries.surface", "boundaries.bottom",
+    "boundaries.rear", "boundaries.front", "boundaries.transmitting", "solver.integrator", "solver.safety",
+    "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass",
+]
+
+
+def table(rows, caption):
+    body = "\n".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(fmt(v))}</td><td>{html.escape(u)}</td></tr>"
+                     for k, v, u in rows)
+    return (f"<table><caption>{html.escape(caption)}</caption>\n<tr><th>quantity</th><th>value</th><th>unit</th></tr>\n"
+            f"{body}\n</table>")
+
+
+def write_report(run, drawn, skipped, failed):
+    s = run.summary
+    title = s.get("title") or s.get("inputs", {}).get("meta", {}).get("title") or run.dir.name
+    results = flatten(s.get("results", {})) if isinstance(s.get("results"), dict) else []
+    derived = flatten(s.get("derived", {})) if isinstance(s.get("derived"), dict) else []
+    inputs = dict(flatten(s.get("inputs", {}))) if isinstance(s.get("inputs"), dict) else {}
+    runinfo = flatten(s.get("run", {})) if isinstance(s.get("run"), dict) else []
+    program = s.get("program", {})
+    parts = [
+        "<!DOCTYPE html>", "<html lang=\"en\"><head><meta charset=\"utf-8\">",
+        f"<title>{html.escape(str(title))}</title>",
+        "<style>body{font-family:sans-serif;max-width:70em;margin:1em auto;padding:0 1em;color:#222}"
+        "table{border-collapse:collapse;margin:0.5em 1em 1em 0;display:inline-table;vertical-align:top}"
+        "caption{font-weight:bold;text-align:left;padding:0.3em 0}"
+        "th,td{border:1px solid #ccc;padding:0.15em 0.5em;text-align:left;font-size:0.9em}"
+        "td{font-family:monospace}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #eee}"
+        "figcaption{font-size:0.9em;color:#444;max-width:60em}.skip{color:#a60}.fail{color:#b00}</style>",
+        "</head><body>",
+        f"<h1>{html.escape(str(title))}</h1>",
+        f"<p>Run directory <code>{html.escape(str(run.dir))}</code>; "
+        f"{html.escape(str(program.get('name', 'wheelsoil')))} {html.escape(str(program.get('version', '')))}; "
+        f"figures at t = {run.requested_time:g} s (nearest snapshot). "
+        "Outputs: <a href=\"history.csv\">history.csv</a>, <a href=\"summary.json\">summary.json</a>"
+        + (", <a href=\"contacts.csv\">contacts.csv</a>" if (run.dir / "contacts.csv").is_file() else "")
+        + (", <a href=\"fields.pvd\">fields.pvd</a> (ParaView)" if (run.dir / "fields.pvd").is_file() else "")
+        + (", <a href=\"probes.csv\">probes.csv</a>" if (run.dir / "probes.csv").is_file() else "") + ".</p>",
+        "<h2>Summary</h2>",
+        table([(k, v, UNITS.get(k, "")) for k, v in results], "Results"),
+        table([(k, v, UNITS.get(k, "")) for k, v in derived], "Derived quantities"),
+        table([(k, inputs[k], UNITS.get(k, "")) for k in KEY_INPUTS if k in inputs], "Key inputs (SI)"),
+        table([(k, v, UNITS.get(k, "")) for k, v in runinfo], "Run"),
+        "<h2>Figures</h2>",
+    ]
+    for number, (name, heading, caption) in enumerate(drawn, start=1):
+        parts.append(f"<figure id=\"{html.escape(name)}\"><h3>Figure {number}. {html.escape(heading)}</h3>"
+                     f"<a href=\"figures/{html.escape(name)}\"><img src=\"figures/{html.escape(name)}\" "
+                     f"alt=\"{html.escape(heading)}\"></a><figcaption>{html.escape(caption)}</figcaption></figure>")
+    if skipped or failed:
+        parts.append("<h2>Figures not drawn</h2><ul>")
+        for name, heading, why in skipped:
+            parts.append(f"<li class=\"skip\">{html.escape(heading)} ({html.escape(name)}): skipped, {html.escape(why)}</li>")
+        for name, heading, why in failed:
+            parts.append(f"<li class=\"fail\">{html.escape(heading)} ({html.escape(name)}): failed, {html.escape(why)}</li>")
+        parts.append("</ul>")
+    parts.append("</body></html>")
+    (run.dir / "report.html").write_text("\n".join(parts) + "\n", encoding="utf-8")
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("run_dir", type=pathlib.Path, help="run directory written by `wheelsoil run`")
+    parser.add_argument("--time", type=float, default=0.02,
+                        help="time of the contact-force and field figures, s (default 0.02; the nearest snapshot)")
+    parser.add_argument("--exaggeration", type=float, default=None,
+                        help="displacement factor of the whole-domain deformed grid (default: automatic)")
+    parser.add_argument("-q", "--quiet", action="store_true", help="print nothing but warnings and errors")
+    args = parser.parse_args(argv)
+    if args.exaggeration is not None and not args.exaggeration > 0:
+        print("plot_run.py: error: --exaggeration must be positive", file=sys.stderr)
+        return 2
+    if not math.isfinite(args.time):
+        print("plot_run.py: error: --time must be a number", file=sys.stderr)
+        return 2
+    try:
+        if not args.run_dir.is_dir():
+            raise BadInput(f"{args.run_dir} is not a directory")
+        run = Run(args.run_dir, args.time, args.exaggeration)
+    except BadInput as e:
+        print(f"plot_run.py: error: {e}: not a wheelsoil run directory (needs summary.json and history.csv)",
+              file=sys.stderr)
+        return 2
+    run.figdir.mkdir(exist_ok=True)
+    drawn, skipped, failed = [], [], []
+    for name, heading, method in FIGURES:
+        try:
+            caption = method(run)
+            drawn.append((name, heading, caption))
+        except Skip as e:
+            skipped.append((name, heading, str(e)))
+            (run.figdir / name).unlink(missing_ok=True)  # no stale figure of an earlier plot
+        except Exception as e:  # noqa: BLE001 -- one figure's failure must not lose the others
+            plt.close("all")
+            failed.append((name, heading, f"{type(e).__name__}: {e}"))
+            print(f"plot_run.py: warning: {name} failed:\n{traceback.format_exc()}", file=sys.stderr)
+    write_report(run, drawn, skipped, failed)
+    if not args.quiet:
+        print(f"plot_run.py: {len(drawn)} figures in {run.figdir}, report {run.dir / 'report.html'}"
+              + (f"; skipped: {', '.join(n for n, _, _ in skipped)}" if skipped else ""))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
