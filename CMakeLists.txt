@@ -41,6 +41,7 @@ target_link_libraries(wheelsoil_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann
 file(GLOB WHEELSOIL_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(wheelsoil ${WHEELSOIL_APP_SOURCES})
 target_link_libraries(wheelsoil PRIVATE wheelsoil_core CLI11::CLI11 wheelsoil_warnings)
+target_compile_definitions(wheelsoil PRIVATE WHEELSOIL_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 
 enable_testing()
 find_package(GTest REQUIRED)
