@@ -14,5 +14,6 @@ void add_run_command(CLI::App& app, int& exit_status);
 void add_info_command(CLI::App& app, int& exit_status);
 void add_grid_command(CLI::App& app, int& exit_status);
 void add_plot_command(CLI::App& app, int& exit_status);
+void add_sweep_command(CLI::App& app, int& exit_status);
 
 }  // namespace wheelsoil::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   wheelsoil::app::add_info_command(app, exit_status);
   wheelsoil::app::add_grid_command(app, exit_status);
   wheelsoil::app::add_plot_command(app, exit_status);
+  wheelsoil::app::add_sweep_command(app, exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,133 @@
+// End-to-end tests of `wheelsoil sweep` (SPEC 12): one row per variant, the Cartesian product of
+// several axes, plain overrides with commas inside brackets, validation before any run (bad input
+// exits 2 and writes nothing), refusal to overwrite a previous sweep.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_wheelsoil(const std::string& arguments) {
+  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml";
+// A short run (about 17 steps) without field files and figures.
+const std::string kShort = " --set solver.end_time=0.004 --set output.vtk=false --set output.figures=false";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(SweepCommand, TwoVariantsGiveOneRowEach) {
+  const fs::path dir = fresh_dir("wheelsoil_test_sweep_two");
+  ASSERT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " + dir.string() +
+                          " --jobs 2 --quiet"),
+            0);
+  const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
+  ASSERT_EQ(csv.size(), 3u);  // header + one row per variant
+  EXPECT_EQ(csv[0].rfind("variant,wheel.radius,wheel.radius_si,peak_drag_ratio,t_peak_drag,peak_sinkage_ratio,"
+                         "t_peak_sinkage,max_contact_nodes,energy_balance_error,steps,status",
+                         0),
+            0u)
+      << csv[0];
+  EXPECT_EQ(csv[1].rfind("wheel.radius=0.5,0.5,0.5,", 0), 0u) << csv[1];
+  EXPECT_EQ(csv[2].rfind("wheel.radius=0.6,0.6,0.6,", 0), 0u) << csv[2];
+  for (std::size_t k = 1; k < csv.size(); ++k) EXPECT_NE(csv[k].find(",completed"), std::string::npos) << csv[k];
+
+  std::ifstream json_file(dir / "sweep.json");
+  const nlohmann::json sweep = nlohmann::json::parse(json_file);
+  ASSERT_EQ(sweep["variants"].size(), 2u);
+  EXPECT_EQ(sweep["completed"].get<int>(), 2);
+  for (const auto& v : sweep["variants"]) {
+    EXPECT_EQ(v["status"], "completed");
+    EXPECT_TRUE(v["results"].contains("peak_drag_ratio"));
+    EXPECT_TRUE(fs::exists(dir / v["directory"].get<std::string>() / "summary.json"));
+    EXPECT_TRUE(fs::exists(dir / v["directory"].get<std::string>() / "history.csv"));
+    // Each variant ran its own radius: the run's inputs echo it.
+    std::ifstream summary_file(dir / v["directory"].get<std::string>() / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(summary_file);
+    EXPECT_DOUBLE_EQ(summary["inputs"]["wheel"]["radius"].get<double>(), v["values_si"]["wheel.radius"].get<double>());
+  }
+  // A second sweep into the same directory is refused without --overwrite.
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " + dir.string() + " --quiet"), 2);
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " + dir.string() +
+                          " --quiet --overwrite"),
+            0);
+  fs::remove_all(dir);
+}
+
+TEST(SweepCommand, TwoAxesGiveTheCartesianProductAndBracketsAreNotAxes) {
+  const fs::path dir = fresh_dir("wheelsoil_test_sweep_product");
+  // output.probes has commas only inside brackets: a plain override of every variant. The
+  // radius values carry units with a space; the quoted TOML string and the bare word both work.
+  ASSERT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set 'wheel.radius=\"20 in\",26 in'" +
+                          " --set contact.centripetal=true,false --set 'output.probes=[[1.0, 0.1], [2.0, 0.3]]' -o " +
+                          dir.string() + " --quiet"),
+            0);
+  const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
+  ASSERT_EQ(csv.size(), 5u);
+  std::ifstream json_file(dir / "sweep.json");
+  const nlohmann::json sweep = nlohmann::json::parse(json_file);
+  ASSERT_EQ(sweep["axes"].size(), 2u);
+  EXPECT_EQ(sweep["overrides"].size(), 4u);  // end_time, vtk, figures, probes
+  for (const auto& v : sweep["variants"]) {
+    const fs::path run = dir / v["directory"].get<std::string>();
+    EXPECT_TRUE(fs::exists(run / "probes.csv")) << run;
+    EXPECT_EQ(v["status"], "completed");
+  }
+  EXPECT_TRUE(fs::exists(dir / "wheel.radius=20_in,contact.centripetal=false" / "summary.json"));
+  EXPECT_NEAR(sweep["variants"][0]["values_si"]["wheel.radius"].get<double>(), 20 * 0.0254, 1e-12);
+  fs::remove_all(dir);
+}
+
+TEST(SweepCommand, BadValueInOneVariantExitsTwoAndWritesNothing) {
+  const fs::path dir = fresh_dir("wheelsoil_test_sweep_bad");
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set 'wheel.radius=0.5,23 kg' -o " + dir.string()), 2);
+  EXPECT_FALSE(fs::exists(dir));
+  // A value out of range (a touch-down node beyond the 45 surface nodes): also found before any run.
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.touchdown_node=11,99 -o " + dir.string()), 2);
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5 -o " + dir.string()), 2);  // no axis
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,,0.6 -o " + dir.string()), 2);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(SweepCommand, AFailedVariantExitsOneAndIsInTheTable) {
+  const fs::path dir = fresh_dir("wheelsoil_test_sweep_failed");
+  // A safety factor of 4 is accepted (with a warning) but exceeds the stability limit (SPEC 2.6):
+  // that variant stops within a few steps; the other completes.
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + " --set solver.end_time=0.03 --set output.vtk=false --set output.figures=false" +
+                          " --set solver.safety=0.5,4 -o " +
+                          dir.string() + " --quiet"),
+            1);
+  const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_NE(csv[1].find(",completed"), std::string::npos) << csv[1];
+  EXPECT_NE(csv[2].find(",\"stopped: "), std::string::npos) << csv[2];
+  fs::remove_all(dir);
+}
+
+}  // namespace
