@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/explicit_system.hpp"
+#include "solver/state_archive.hpp"
 
 namespace wheelsoil {
 
@@ -29,6 +30,9 @@ class Integrator {
   double last_dt() const { return last_dt_; }      // the step just taken, s
   double stable_dt() const { return stable_dt_; }  // limit of the current geometry (safety 1), s
   double next_dt() const { return next_dt_; }      // the step the next call will take, s
+  // Checkpoints (after initialize on the same system).
+  virtual void save(ArchiveWriter& a) const;
+  virtual void load(ArchiveReader& a);
 
  protected:
   double choose_dt(double stable) const;
@@ -46,6 +50,8 @@ class CentralDifference final : public Integrator {
   explicit CentralDifference(TimeStepControl control) : Integrator(control) {}
   void initialize(ExplicitSystem& system, double t0) override;
   void step(ExplicitSystem& system) override;
+  void save(ArchiveWriter& a) const override;
+  void load(ArchiveReader& a) override;
 
  private:
   std::vector<DofBlock> blocks_;
@@ -62,6 +68,8 @@ class PredictorCorrector final : public Integrator {
   PredictorCorrector(TimeStepControl control, double beta, double gamma);
   void initialize(ExplicitSystem& system, double t0) override;
   void step(ExplicitSystem& system) override;
+  void save(ArchiveWriter& a) const override;
+  void load(ArchiveReader& a) override;
 
  private:
   double beta_, gamma_;

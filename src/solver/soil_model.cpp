@@ -64,6 +64,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   block_min_dt2_.assign(blocks, 0.0);
   block_work_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
+  block_critical_.assign(blocks, 0);
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
   model_->allocate_history(ne);
   compute_initial_state();
@@ -192,7 +193,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last) {
   double min_dt2 = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < block_work_.size(); ++b) {
     energies_.internal_work += block_work_[b];
-    min_dt2 = std::min(min_dt2, block_min_dt2_[b]);
+    if (block_min_dt2_[b] < min_dt2) min_dt2 = block_min_dt2_[b], critical_element_ = block_critical_[b];
   }
   boundary_pass(t, dt_since_last);
   node_pass(dt_since_last);
@@ -222,6 +223,7 @@ void SoilModel::element_pass(double dt_since_last) {
     double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];
     double s_old[4][kBlock];
     double min_dt2 = std::numeric_limits<double>::infinity();
+    std::size_t critical = begin;
     std::int64_t inverted = -1;
     // Kinematics: geometry, density and strain increment of each element.
     for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
@@ -237,7 +239,8 @@ void SoilModel::element_pass(double dt_since_last) {
       if (!(a > 0.0) && inverted < 0) inverted = std::int64_t(e);
       const double rho = settings_.density * area0_[e] / a;  // mass conservation (2.24)
       density_[e] = rho;
-      min_dt2 = std::min(min_dt2, min_distance2(x, y) * rho / c11);
+      const double dt2 = min_distance2(x, y) * rho / c11;
+      if (dt2 < min_dt2) min_dt2 = dt2, critical = e;
       s_old[0][k] = f.sxx[e], s_old[1][k] = f.syy[e], s_old[2][k] = f.sxy[e], s_old[3][k] = f.szz[e];
       if (!updated_lagrangian) {
         // Small strain: gradient of the displacement w.r.t. the initial coordinates (2.64)-(2.66).
@@ -296,6 +299,7 @@ void SoilModel::element_pass(double dt_since_last) {
                2.0 * (s_old[2][k] + sxy) * dexy[k]);
     }
     block_min_dt2_[b] = min_dt2;
+    block_critical_[b] = critical;
     block_work_[b] = work;
     block_inverted_[b] = inverted;
   }
@@ -463,6 +467,33 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
     row_removed[j] = removed;
   }
   energies_.hourglass += sum_rows();
+}
+
+void SoilModel::save(ArchiveWriter& a) const {
+  for (const auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
+                        &nodes_.fy, &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_,
+                        &area_, &density_})
+    a.array("soil.array", *v);
+  a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
+  a.value("soil.energies", energies_);
+  a.value("soil.boundary_power", boundary_power_prev_);
+  a.value("soil.damping_power", damping_power_prev_);
+  a.value("soil.load_power", load_power_prev_);
+  a.value("soil.first_evaluation", first_evaluation_);
+  a.value("soil.element_updates", element_updates_);
+}
+
+void SoilModel::load(ArchiveReader& a) {
+  for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
+                  &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
+    a.array("soil.array", *v);
+  a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
+  a.value("soil.energies", energies_);
+  a.value("soil.boundary_power", boundary_power_prev_);
+  a.value("soil.damping_power", damping_power_prev_);
+  a.value("soil.load_power", load_power_prev_);
+  a.value("soil.first_evaluation", first_evaluation_);
+  a.value("soil.element_updates", element_updates_);
 }
 
 double SoilModel::sum_rows() const {

@@ -24,6 +24,7 @@
 #include "boundary/boundary_conditions.hpp"
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "solver/state_archive.hpp"
 
 namespace wheelsoil {
 
@@ -124,6 +125,12 @@ class SoilModel {
   double shear_wave_speed() const;
   // Number of element updates done so far (for the speed report).
   std::uint64_t element_updates() const { return element_updates_; }
+  // Element with the smallest stable time step at the last evaluation (the critical element).
+  std::size_t critical_element() const { return critical_element_; }
+
+  // Checkpoints: every state variable that influences later steps.
+  void save(ArchiveWriter& a) const;
+  void load(ArchiveReader& a);
 
  private:
   struct BoundaryEdge {
@@ -173,6 +180,8 @@ class SoilModel {
   double boundary_power_prev_ = 0.0, damping_power_prev_ = 0.0, load_power_prev_ = 0.0;
   bool first_evaluation_ = true;
   bool parallel_ = false;
+  std::size_t critical_element_ = 0;
+  std::vector<std::size_t> block_critical_;
   std::uint64_t element_updates_ = 0;
 };
 

@@ -307,8 +307,15 @@ void WheelSoilContact::after_velocity_update(SoilModel& soil, const std::vector<
     ke_before += 0.5 * s.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
   }
   ke_before += 0.5 * mass_ * (wv[0] * wv[0] + wv[1] * wv[1]);
+  // Towed and driven motion prescribe v_x: along x the wheel then behaves as infinitely heavy
+  // (the towing reaction takes the x-part of the impulses), so S^{-1} loses its x row and column
+  // and v_x is left alone. (Without this the impulses slowed a towed wheel down by 20 % over
+  // 0.06 s of the reference landing; test_wheel_friction.cpp.) The reaction's work J_x v_x is
+  // external work.
+  const bool x_prescribed = motion_ == WheelMotion::towed || motion_ == WheelMotion::driven;
   const double det = s11 * s22 - s12 * s12;
-  const double q1 = (s22 * b1 - s12 * b2) / det, q2 = (s11 * b2 - s12 * b1) / det;  // S^{-1} b
+  const double q1 = x_prescribed ? 0.0 : (s22 * b1 - s12 * b2) / det;  // S^{-1} b
+  const double q2 = x_prescribed ? b2 / s22 : (s11 * b2 - s12 * b1) / det;
   double jx = 0.0, jy = 0.0, ke_after = 0.0;
   for (std::size_t k = 0; k < contact_list_.size(); ++k) {
     const ContactNodeEquation& e = equations_[k];
@@ -320,10 +327,40 @@ void WheelSoilContact::after_velocity_update(SoilModel& soil, const std::vector<
     jx += impulse * e.nx, jy += impulse * e.ny;
     ke_after += 0.5 * s.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
   }
-  wv[0] -= jx / mass_;
+  const double reaction_work = x_prescribed ? jx * wv[0] : 0.0;
+  if (!x_prescribed) wv[0] -= jx / mass_;
   wv[1] -= jy / mass_;
   ke_after += 0.5 * mass_ * (wv[0] * wv[0] + wv[1] * wv[1]);
-  energies_.impact += ke_before - ke_after;
+  energies_.impact += ke_before - ke_after + reaction_work;
+  energies_.constraint_work += reaction_work;
+}
+
+void WheelSoilContact::save(ArchiveWriter& a) const {
+  a.value("wheel.d", d_);
+  a.value("wheel.v", v_);
+  a.value("wheel.a", a_);
+  a.array("wheel.in_contact", in_contact_);
+  a.array("wheel.contact_list", contact_list_);
+  a.array("wheel.equations", equations_);
+  a.array("wheel.normal_target", normal_target_);
+  a.array("wheel.report", report_);
+  a.value("wheel.observables", obs_);
+  a.value("wheel.energies", energies_);
+  a.value("wheel.unsettled", unsettled_steps_);
+}
+
+void WheelSoilContact::load(ArchiveReader& a) {
+  a.value("wheel.d", d_);
+  a.value("wheel.v", v_);
+  a.value("wheel.a", a_);
+  a.array("wheel.in_contact", in_contact_);
+  a.array("wheel.contact_list", contact_list_, true);
+  a.array("wheel.equations", equations_, true);
+  a.array("wheel.normal_target", normal_target_, true);
+  a.array("wheel.report", report_, true);
+  a.value("wheel.observables", obs_);
+  a.value("wheel.energies", energies_);
+  a.value("wheel.unsettled", unsettled_steps_);
 }
 
 double WheelSoilContact::kinetic_energy() const {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "solver/soil_system.hpp"
+#include "solver/state_archive.hpp"
 #include "wheel/contact_system.hpp"
 #include "wheel/wheel_parameters.hpp"
 
@@ -84,6 +85,9 @@ class WheelSoilContact final : public SoilCoupling {
   const WheelEnergies& energies() const { return energies_; }
   const std::vector<ContactNodeReport>& contact_nodes() const { return report_; }
   std::uint64_t unsettled_steps() const { return unsettled_steps_; }
+
+  void save(ArchiveWriter& a) const;
+  void load(ArchiveReader& a);
 
   // Test access: the contact flags of the surface nodes and the last system solved.
   bool in_contact(int i) const { return in_contact_[std::size_t(i)] != 0; }

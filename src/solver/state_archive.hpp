@@ -1,0 +1,96 @@
+#pragma once
+// Binary archive of the simulation state for checkpoints: tagged records of raw bytes, read back
+// in the same order with the tags checked, so that a restart reproduces the run bit for bit.
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace wheelsoil {
+
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class ArchiveWriter {
+ public:
+  template <class T>
+  void value(const char* tag, const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    record(tag, &v, sizeof(T));
+  }
+  template <class T>
+  void array(const char* tag, const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    record(tag, v.data(), v.size() * sizeof(T));
+  }
+  void raw(const char* tag, const void* data, std::size_t bytes) { record(tag, data, bytes); }
+  void text(const char* tag, const std::string& s) { record(tag, s.data(), s.size()); }
+  const std::string& bytes() const { return out_; }
+
+ private:
+  void record(const char* tag, const void* data, std::size_t bytes) {
+    const std::uint32_t tag_len = std::uint32_t(std::strlen(tag));
+    const std::uint64_t len = bytes;
+    out_.append(reinterpret_cast<const char*>(&tag_len), sizeof tag_len);
+    out_.append(tag, tag_len);
+    out_.append(reinterpret_cast<const char*>(&len), sizeof len);
+    out_.append(static_cast<const char*>(data), bytes);
+  }
+  std::string out_;
+};
+
+class ArchiveReader {
+ public:
+  explicit ArchiveReader(std::string bytes) : in_(std::move(bytes)) {}
+  template <class T>
+  void value(const char* tag, T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::string_view r = record(tag);
+    if (r.size() != sizeof(T)) throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
+    std::memcpy(&v, r.data(), sizeof(T));
+  }
+  // Reads into a vector whose size must already match (the state it restores is allocated).
+  template <class T>
+  void array(const char* tag, std::vector<T>& v, bool resize = false) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const std::string_view r = record(tag);
+    if (resize) v.resize(r.size() / sizeof(T));
+    if (r.size() != v.size() * sizeof(T))
+      throw CheckpointError(std::string("checkpoint record '") + tag + "' does not match the mesh of this scenario");
+    if (!v.empty()) std::memcpy(v.data(), r.data(), r.size());
+  }
+  void raw(const char* tag, void* data, std::size_t bytes) {
+    const std::string_view r = record(tag);
+    if (r.size() != bytes) throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
+    std::memcpy(data, r.data(), bytes);
+  }
+  std::string text(const char* tag) { return std::string(record(tag)); }
+
+ private:
+  std::string_view record(const char* tag) {
+    std::uint32_t tag_len = 0;
+    std::uint64_t len = 0;
+    if (pos_ + sizeof tag_len > in_.size()) throw CheckpointError("checkpoint is truncated");
+    std::memcpy(&tag_len, in_.data() + pos_, sizeof tag_len);
+    pos_ += sizeof tag_len;
+    if (pos_ + tag_len + sizeof len > in_.size()) throw CheckpointError("checkpoint is truncated");
+    const std::string found(in_.data() + pos_, tag_len);
+    pos_ += tag_len;
+    if (found != tag)
+      throw CheckpointError("checkpoint record '" + found + "' found where '" + tag + "' was expected");
+    std::memcpy(&len, in_.data() + pos_, sizeof len);
+    pos_ += sizeof len;
+    if (pos_ + len > in_.size()) throw CheckpointError("checkpoint is truncated");
+    const std::string_view r(in_.data() + pos_, std::size_t(len));
+    pos_ += std::size_t(len);
+    return r;
+  }
+  std::string in_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace wheelsoil
