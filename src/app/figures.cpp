@@ -42,11 +42,13 @@ int make_figures(const std::filesystem::path& run_dir, std::optional<double> tim
   const std::filesystem::path script = scripts_directory() / "plot_run.py";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
-    std::cerr << "wheelsoil: error: " << script.string() << " not found (set WHEELSOIL_SCRIPTS to the folder that holds plot_run.py)\n";
+    std::cerr << "wheelsoil: error: " << script.string()
+              << " not found (set WHEELSOIL_SCRIPTS to the folder that holds plot_run.py)\n";
     return kExitRunFailed;
   }
   if (!std::filesystem::is_regular_file(kPython, ec)) {
-    std::cerr << "wheelsoil: error: " << kPython << " not found; the figures need Python 3 with matplotlib and numpy\n";
+    std::cerr << "wheelsoil: error: " << kPython
+              << " not found; the figures need Python 3 with matplotlib and numpy\n";
     return kExitRunFailed;
   }
   std::vector<std::string> args{kPython, script.string(), run_dir.string()};
@@ -65,23 +67,27 @@ int make_figures(const std::filesystem::path& run_dir, std::optional<double> tim
   pid_t pid = 0;
   const int spawn_error = posix_spawn(&pid, kPython, nullptr, nullptr, argv.data(), environ);
   if (spawn_error != 0) {
-    std::cerr << "wheelsoil: error: cannot start " << kPython << ": " << std::strerror(spawn_error) << "\n";
+    std::cerr << "wheelsoil: error: cannot start " << kPython << ": " << std::strerror(spawn_error)
+              << "\n";
     return kExitRunFailed;
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
-      std::cerr << "wheelsoil: error: waiting for the plot script: " << std::strerror(errno) << "\n";
+      std::cerr << "wheelsoil: error: waiting for the plot script: " << std::strerror(errno)
+                << "\n";
       return kExitRunFailed;
     }
   }
   if (!WIFEXITED(status)) {
-    std::cerr << "wheelsoil: error: the plot script was stopped by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "\n";
+    std::cerr << "wheelsoil: error: the plot script was stopped by signal "
+              << (WIFSIGNALED(status) ? WTERMSIG(status) : 0) << "\n";
     return kExitRunFailed;
   }
   const int code = WEXITSTATUS(status);
   if (code == kExitSuccess || code == kExitBadInput) return code;
-  return kExitRunFailed;  // 1, or anything else the interpreter returns (a Python error, an import error)
+  return kExitRunFailed;  // 1, or anything else the interpreter returns (a Python error, an import
+                          // error)
 }
 
 }  // namespace wheelsoil::app

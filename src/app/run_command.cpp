@@ -62,9 +62,11 @@ void add_run_command(CLI::App& app, int& exit_status) {
         std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time << " s in "
                   << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
       if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
-      if (sim.scenario().output.figures && make_figures(r.directory, std::nullopt, *quiet) != kExitSuccess)
-        std::cerr << "wheelsoil: warning: the figures of " << r.directory.string() << " were not all made (see above); "
-                  << "the run's outputs are complete\n";
+      // Figures are drawn from the files just written; their failure does not fail the run.
+      if (sim.scenario().output.figures &&
+          make_figures(r.directory, std::nullopt, *quiet) != kExitSuccess)
+        std::cerr << "wheelsoil: warning: the figures of " << r.directory.string()
+                  << " were not all made (see above); the run's other outputs are complete\n";
       exit_status = r.ok() ? kExitSuccess : kExitRunFailed;
     } catch (const InputError& e) {
       std::cerr << "wheelsoil: error: " << e.what() << "\n";

@@ -1,0 +1,100 @@
+// End-to-end test of the figures (SPEC 8, 10, 12): a short reference landing makes
+// RUN_DIR/figures/*.png and RUN_DIR/report.html at the end of `wheelsoil run`; `wheelsoil plot`
+// redraws them, and refuses (exit status 2) a directory that holds no run.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_wheelsoil(const std::string& arguments) {
+  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool is_png(const fs::path& file) {
+  const std::string bytes = read_text(file);
+  return bytes.size() > 1000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+// The figures of a wheel run (SPEC 8) and the energies; probes.png only with output.probes.
+constexpr const char* kWheelFigures[] = {
+    "drag_ratio.png",       "sinkage_ratio.png",     "velocity.png",          "distance.png",
+    "angular_velocity.png", "contact_nodes.png",     "contact_angles.png",    "contact_forces.png",
+    "deformed_grid.png",    "velocity_contours.png", "velocity_surfaces.png", "energy.png"};
+
+fs::path fresh_directory(const std::string& name) {
+  // The process id keeps two builds' test runs (ctest -j) apart.
+  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(Figures, ShortLandingMakesEveryFigureAndTheReport) {
+  const fs::path dir = fresh_directory("wheelsoil_test_figures");
+  ASSERT_EQ(run_wheelsoil("run -q -o " + dir.string() +
+                          " --set solver.end_time=0.01 --set 'output.snapshot_times=[0.005]'"),
+            0);
+  const std::string report = read_text(dir / "report.html");
+  ASSERT_FALSE(report.empty());
+  EXPECT_NE(report.find("<table"), std::string::npos);
+  EXPECT_NE(report.find("peak_drag_ratio"), std::string::npos);
+  for (const char* name : kWheelFigures) {
+    EXPECT_TRUE(is_png(dir / "figures" / name)) << name;
+    EXPECT_NE(report.find(std::string("src=\"figures/") + name + "\""), std::string::npos) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "figures" / "probes.png"));  // no probes in this run
+
+  // `wheelsoil plot` redraws them at a chosen time (the 0.005 s snapshot).
+  fs::remove_all(dir / "figures");
+  fs::remove(dir / "report.html");
+  ASSERT_EQ(run_wheelsoil("plot " + dir.string() + " --time 0.005 -q"), 0);
+  for (const char* name : kWheelFigures) EXPECT_TRUE(is_png(dir / "figures" / name)) << name;
+  EXPECT_NE(read_text(dir / "report.html").find("0.005041"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Figures, SoilOnlyRunGetsTheFiguresThatMakeSense) {
+  const fs::path dir = fresh_directory("wheelsoil_test_figures_soil");
+  ASSERT_EQ(
+      run_wheelsoil("run -q -o " + dir.string() +
+                    " --set wheel.enabled=false --set boundaries.surface_load.pressure=1e5"
+                    " --set boundaries.surface_load.x_min=1.5 --set boundaries.surface_load.x_max=2"
+                    " --set 'output.probes=[[1.75, 0.3]]' --set solver.end_time=0.004"
+                    " --set 'output.snapshot_times=[0.002]'"),
+      0);
+  for (const char* name : {"energy.png", "deformed_grid.png", "velocity_contours.png",
+                           "velocity_surfaces.png", "probes.png"})
+    EXPECT_TRUE(is_png(dir / "figures" / name)) << name;
+  EXPECT_FALSE(fs::exists(dir / "figures" / "drag_ratio.png"));
+  EXPECT_FALSE(fs::exists(dir / "figures" / "contact_forces.png"));
+  EXPECT_NE(read_text(dir / "report.html").find("soil-only run"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(Figures, PlotRefusesADirectoryWithoutARun) {
+  const fs::path dir = fresh_directory("wheelsoil_test_figures_empty");
+  fs::create_directories(dir);
+  EXPECT_EQ(run_wheelsoil("plot " + dir.string()), 2);  // no summary.json, no history.csv
+  std::ofstream(dir / "summary.json") << "{}";
+  EXPECT_EQ(run_wheelsoil("plot " + dir.string()), 2);  // no history.csv
+  EXPECT_EQ(run_wheelsoil("plot " + (dir / "missing").string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
