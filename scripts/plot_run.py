@@ -26,6 +26,7 @@ import math
 import pathlib
 import sys
 import traceback
+import warnings
 import xml.etree.ElementTree as ET
 
 import matplotlib
@@ -59,11 +60,17 @@ def read_history(path):
         raise BadInput(f"{path} not found")
     with path.open() as f:
         header = f.readline().strip().split(",")
+        has_rows = any(line.strip() for line in f)
     if not header or header[0] != "time":
         raise BadInput(f"{path}: not a wheelsoil history (first column is not 'time')")
-    data = np.genfromtxt(path, delimiter=",", skip_header=1, dtype=float, ndmin=2)
-    if data.size == 0:
+    if not has_rows:
         raise BadInput(f"{path}: no rows")
+    with warnings.catch_warnings():  # a cut last row (a run killed while writing) is left out
+        warnings.simplefilter("ignore")
+        try:
+            data = np.genfromtxt(path, delimiter=",", skip_header=1, dtype=float, ndmin=2, invalid_raise=False)
+        except ValueError as e:
+            raise BadInput(f"{path}: {e}") from None
     if data.shape[1] != len(header):
         raise BadInput(f"{path}: {data.shape[1]} columns in the rows, {len(header)} in the header")
     return {name: data[:, k] for k, name in enumerate(header)}
@@ -76,7 +83,17 @@ def read_contacts(path):
     rows = [line.strip().split(",") for line in path.read_text().splitlines() if line.strip()]
     if len(rows) < 2:
         return None
-    header, body = rows[0], rows[1:]
+    header = rows[0]
+    body = []
+    for r in rows[1:]:  # rows cut short or unreadable (a run killed while writing) are left out
+        try:
+            if len(r) == len(header):
+                [float(v) for k, v in enumerate(r) if header[k] != "state"]
+                body.append(r)
+        except ValueError:
+            pass
+    if not body:
+        return None
     out = {}
     for k, name in enumerate(header):
         column = [r[k] for r in body]
@@ -220,8 +237,9 @@ class Run:
             label = (f"cubic fit: c0 + c1 t + c2 t² + c3 t³\n"
                      f"c0 = {c0:.4g}, c1 = {c1:.4g} 1/s\nc2 = {c2:.4g} 1/s², c3 = {c3:.4g} 1/s³")
             ax.plot(tt, np.polyval([c3, c2, c1, c0], tt), "k--", lw=1.5, label=label)
-            fit_text = (f" The dashed line is the least-squares cubic fit (6.11) "
-                        f"D/W = {c0:.4g} + {c1:.4g} t + {c2:.4g} t² + {c3:.4g} t³ (t in s).")
+            poly = f"{c0:.4g}" + "".join(f" {'-' if c < 0 else '+'} {abs(c):.4g} {p}"
+                                         for c, p in ((c1, "t"), (c2, "t²"), (c3, "t³")))
+            fit_text = f" The dashed line is the least-squares cubic fit (6.11) D/W = {poly} (t in s)."
         ax.set_xlabel("time (s)")
         ax.set_ylabel("drag ratio D/W (-)")
         ax.set_title("Drag ratio (horizontal soil force / vertical load)")
@@ -331,9 +349,11 @@ class Run:
                    Line2D([], [], color="tab:red", label="tangential force ratio"),
                    Line2D([], [], ls="", marker="o", color="k", label="stick"),
                    Line2D([], [], ls="", marker="^", mfc="white", color="k", label="slip")]
-        axes[1].legend(handles=handles, fontsize=8)
         fig.suptitle(f"Contact force distribution at t = {t:.4g} s")
-        self.save(fig, "contact_forces.png")
+        fig.tight_layout(rect=(0, 0.07, 1, 1))
+        fig.legend(handles=handles, fontsize=8, ncol=4, loc="lower center")
+        fig.savefig(self.figdir / "contact_forces.png")
+        plt.close(fig)
         return (f"Contact force distribution at t = {t:.4g} s (the contacts.csv time nearest to the requested "
                 f"{self.requested_time:g} s; Figs 6.22-6.24): normal and tangential nodal force over the vertical "
                 "load, against the contact angle (left, drawn with the front to the right) and against the "
@@ -495,8 +515,8 @@ class Run:
         fig.savefig(self.figdir / "velocity_surfaces.png")
         plt.close(fig)
         return (f"Soil velocity at t = {t:.4g} s (snapshot {path.name}) as 3-D surfaces over the initial grid "
-                "(Figs 6.28-6.36): v_x, v_y (positive downward) and |v|; the y axis runs from the surface (front) "
-                "down into the soil.")
+                "(Figs 6.28-6.36): v_x, v_y (positive downward) and |v|; the surface y = 0 is at the back, depth "
+                "increases toward the viewer.")
 
     # -- energies and probes -------------------------------------------------------------------
     def fig_energy(self):
@@ -708,8 +728,8 @@ def main(argv=None):
             raise BadInput(f"{args.run_dir} is not a directory")
         run = Run(args.run_dir, args.time, args.exaggeration)
     except BadInput as e:
-        print(f"plot_run.py: error: {e}: not a wheelsoil run directory (needs summary.json and history.csv)",
-              file=sys.stderr)
+        print(f"plot_run.py: error: {args.run_dir} is not a wheelsoil run directory "
+              f"(it needs summary.json and history.csv): {e}", file=sys.stderr)
         return 2
     run.figdir.mkdir(exist_ok=True)
     drawn, skipped, failed = [], [], []
