@@ -60,6 +60,7 @@ WheelSoilContact::WheelSoilContact(const WheelParameters& w, const ContactParame
   gap_.reserve(cap);
   normal_target_.reserve(cap);
   equations_.reserve(cap);
+  strength_.reserve(cap);
   previous_state_.reserve(cap);
   solution_.pn.reserve(cap);
   solution_.pt.reserve(cap);
@@ -133,8 +134,21 @@ void WheelSoilContact::couple(SoilModel& soil, double, double kick_dt, const std
     weq.prescribed_value[2] = (target_omega_ - wv[2]) / dt;
   }
 
+  // Contact length: half of each adjacent surface segment whose both ends are in contact.
+  auto contact_length = [&](int i) {
+    const std::size_t n = mesh.node(i, 0);
+    double length = 0.0;
+    for (int nb : {i - 1, i + 1}) {
+      if (nb < 0 || nb > imax_ || !in_contact_[std::size_t(nb)]) continue;
+      const std::size_t m2 = mesh.node(nb, 0);
+      length += 0.5 * std::hypot(soil.x(m2) - soil.x(n), soil.y(m2) - soil.y(n));
+    }
+    return length;
+  };
+
   // Interface equations of the contact nodes, all in stick to begin with (5.3).
   equations_.clear();
+  strength_.clear();
   for (std::size_t k = 0; k < contact_list_.size(); ++k) {
     const int i = contact_list_[k];
     const std::size_t n = mesh.node(i, 0);
@@ -160,17 +174,11 @@ void WheelSoilContact::couple(SoilModel& soil, double, double kick_dt, const std
     // kappa_i the node would end inside the wheel by u_t^2 dt^2 / (2 r) each step and the
     // projection would push it out, feeding spurious strain energy into the soil.
     e.kappa = contact_.centripetal ? 0.5 * vrel_t * vrel_t / r : 0.0;
-    // Contact length: half of each adjacent surface segment whose both ends are in contact.
-    double length = 0.0;
-    for (int nb : {i - 1, i + 1}) {
-      if (nb < 0 || nb > imax_ || !in_contact_[std::size_t(nb)]) continue;
-      const std::size_t m2 = mesh.node(nb, 0);
-      length += 0.5 * std::hypot(soil.x(m2) - soil.x(n), soil.y(m2) - soil.y(n));
-    }
     double strength = contact_.adhesion;
     if (contact_.law == FrictionLaw::rate_dependent)
       strength += contact_.rate_a * std::log(1.0 + std::abs(slip_velocity) / contact_.rate_v0);
-    e.cohesion = strength * length;
+    strength_.push_back(strength);
+    e.cohesion = strength * contact_length(i);
     e.state = ContactState::stick;
     e.zeta = slip_velocity >= 0.0 ? 1.0 : -1.0;
     equations_.push_back(e);
@@ -194,12 +202,21 @@ void WheelSoilContact::couple(SoilModel& soil, double, double kick_dt, const std
       equations_[keep] = equations_[k];
       contact_list_[keep] = contact_list_[k];
       gap_[keep] = gap_[k];
+      strength_[keep] = strength_[k];
       ++keep;
     }
     if (changed) {
       equations_.resize(keep);
       contact_list_.resize(keep);
       gap_.resize(keep);
+      strength_.resize(keep);
+      // A separated node takes its surface segments out of contact: the adhesion of its
+      // neighbours acts on the remaining length only (SPEC 5.3: l_i counts the segments that lie
+      // in contact). Before this, a node next to one that separated in this iteration kept the
+      // adhesion of the lost segment, and slipped above its Mohr-Coulomb strength
+      // (test_wheel_stick_slip.cpp).
+      for (std::size_t k = 0; k < equations_.size(); ++k)
+        equations_[k].cohesion = strength_[k] * contact_length(contact_list_[k]);
       continue;
     }
     for (std::size_t k = 0; k < equations_.size(); ++k) {

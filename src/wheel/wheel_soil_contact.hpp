@@ -109,6 +109,7 @@ class WheelSoilContact final : public SoilCoupling {
   std::vector<double> gap_;                       // distance outside the circle (speculative contact), m
   std::vector<double> normal_target_;             // normal relative velocity set by the contact forces, m/s
   std::vector<ContactNodeEquation> equations_;
+  std::vector<double> strength_;                  // slip strength per contact length (C_a, rate term), Pa
   std::vector<ContactState> previous_state_;
   ContactSolution solution_;
   std::vector<ContactNodeReport> report_;
