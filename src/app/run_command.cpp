@@ -9,6 +9,7 @@
 #include "output/output_files.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
+#include "scenario/units.hpp"
 
 namespace wheelsoil::app {
 
@@ -42,17 +43,47 @@ void add_run_command(CLI::App& app, int& exit_status) {
   auto overwrite = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
   auto threads = std::make_shared<int>(0);
+  auto checkpoint_every = std::make_shared<std::string>();
+  auto restart = std::make_shared<std::string>();
   add_scenario_options(*cmd, *scenario);
+  cmd->add_option("--checkpoint-every", *checkpoint_every,
+                  "Write DIR/checkpoint.bin every this much simulated time (seconds, or with a unit: \"5 ms\")")
+      ->type_name("TIME");
+  cmd->add_option("--restart", *restart,
+                  "Continue the run in DIR from its checkpoint (the scenario and --set options of the original "
+                  "run are used unless given again; they must match)")
+      ->type_name("DIR");
   cmd->add_option("-o,--output", *directory, "Run directory (default: output.directory, or out/<scenario name>)");
   cmd->add_flag("--overwrite", *overwrite, "Replace the outputs of a previous run in the run directory");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line and no summary on the terminal");
   cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->callback([=, &exit_status] {
     try {
-      Scenario s = load_scenario(scenario->path(), scenario->overrides);
+      RunOptions opt;
+      std::optional<std::filesystem::path> file = scenario->path();
+      std::vector<std::string> overrides = scenario->overrides;
+      if (!restart->empty()) {
+        if (!directory->empty() && *directory != *restart)
+          throw InputError("--restart " + *restart + " continues the run in its own directory; drop -o " + *directory);
+        const CheckpointInfo info = read_checkpoint_info(*restart);
+        if (!file && overrides.empty()) file = info.scenario_file, overrides = info.overrides;
+        opt.restart = true;
+        *directory = *restart;
+      }
+      if (!checkpoint_every->empty()) {
+        Quantity q{};
+        try {
+          q = parse_quantity(*checkpoint_every);
+        } catch (const std::invalid_argument& e) {
+          throw InputError("--checkpoint-every " + *checkpoint_every + ": expected a time; " + e.what());
+        }
+        if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) || !(q.si_value > 0.0))
+          throw InputError("--checkpoint-every " + *checkpoint_every + ": expected a positive time, e.g. 0.01 or \"10 ms\"");
+        opt.checkpoint_every = q.si_value;
+      }
+      Scenario s = load_scenario(file, overrides);
       if (!*quiet) print_warnings(s);
       Simulation sim(std::move(s));
-      RunOptions opt;
       opt.directory = *directory;
       opt.overwrite = *overwrite;
       opt.threads = *threads;
@@ -62,6 +93,8 @@ void add_run_command(CLI::App& app, int& exit_status) {
         std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time << " s in "
                   << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
       if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
+      if (r.status == "interrupted")
+        std::cerr << "wheelsoil: continue it with: wheelsoil run --restart " << r.directory.string() << "\n";
       // Figures are drawn from the files just written; their failure does not fail the run.
       if (sim.scenario().output.figures &&
           make_figures(r.directory, std::nullopt, *quiet) != kExitSuccess)
@@ -73,6 +106,9 @@ void add_run_command(CLI::App& app, int& exit_status) {
       exit_status = kExitBadInput;
     } catch (const OutputDirectoryInUse& e) {
       std::cerr << "wheelsoil: error: " << e.what() << "\n";
+      exit_status = kExitBadInput;
+    } catch (const CheckpointError& e) {
+      std::cerr << "wheelsoil: error: cannot restart: " << e.what() << "\n";
       exit_status = kExitBadInput;
     }
   });

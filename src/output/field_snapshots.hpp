@@ -19,6 +19,7 @@ class FieldSnapshotWriter {
   explicit FieldSnapshotWriter(std::filesystem::path run_directory);
   void write(double time, const SoilModel& soil, const WheelSoilContact* wheel);
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void restore(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
 
  private:
   std::filesystem::path directory_;

@@ -51,16 +51,35 @@ HistoryWriter::~HistoryWriter() {
   if (contacts_) std::fclose(contacts_);
 }
 
-void HistoryWriter::open(const std::filesystem::path& history_file, const std::filesystem::path& contacts_file) {
-  history_ = std::fopen(history_file.c_str(), "w");
-  if (!history_) throw std::runtime_error("cannot write " + history_file.string());
-  std::fprintf(history_, "%s\n", kHistoryHeader);
-  if (!contacts_file.empty()) {
-    contacts_ = std::fopen(contacts_file.c_str(), "w");
-    if (!contacts_) throw std::runtime_error("cannot write " + contacts_file.string());
-    std::fprintf(contacts_, "%s\n", kContactsHeader);
+std::FILE* open_csv(const std::filesystem::path& file, const char* header, long offset) {
+  if (offset >= 0) {
+    std::filesystem::resize_file(file, std::uintmax_t(offset));
+    std::FILE* f = std::fopen(file.c_str(), "a");
+    if (!f) throw std::runtime_error("cannot append to " + file.string());
+    return f;
   }
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + file.string());
+  std::fprintf(f, "%s\n", header);
+  return f;
 }
+
+namespace {
+long position_of(std::FILE* f) {
+  if (!f) return -1;
+  std::fflush(f);
+  return std::ftell(f);
+}
+}  // namespace
+
+void HistoryWriter::open(const std::filesystem::path& history_file, const std::filesystem::path& contacts_file,
+                         long history_offset, long contacts_offset) {
+  history_ = open_csv(history_file, kHistoryHeader, history_offset);
+  if (!contacts_file.empty()) contacts_ = open_csv(contacts_file, kContactsHeader, contacts_offset);
+}
+
+long HistoryWriter::history_position() { return position_of(history_); }
+long HistoryWriter::contacts_position() { return position_of(contacts_); }
 
 void HistoryWriter::write(const HistoryRow& h) {
   if (!history_) return;

@@ -38,7 +38,13 @@ class HistoryWriter {
   ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
-  void open(const std::filesystem::path& history_file, const std::filesystem::path& contacts_file);
+  // Creates the files with their headers; with offsets >= 0 (a restart) truncates existing files to
+  // those sizes and appends.
+  void open(const std::filesystem::path& history_file, const std::filesystem::path& contacts_file,
+            long history_offset = -1, long contacts_offset = -1);
+  // Sizes of the files after a flush (for checkpoints); -1 for a file not written.
+  long history_position();
+  long contacts_position();
   void write(const HistoryRow& row);
   void write_contacts(double time, const WheelSoilContact& wheel);
   void flush();
@@ -47,6 +53,9 @@ class HistoryWriter {
   std::FILE* history_ = nullptr;
   std::FILE* contacts_ = nullptr;
 };
+
+// Opens a CSV file: new with `header`, or (offset >= 0) truncated to `offset` bytes for appending.
+std::FILE* open_csv(const std::filesystem::path& file, const char* header, long offset);
 
 inline constexpr const char* kHistoryHeader =
     "time,x_w,y_w,vx_w,vy_w,omega,alpha,drag,drag_total,drag_ratio,sinkage,sinkage_ratio,thrust,"

@@ -1,5 +1,7 @@
 #include "output/probes.hpp"
 
+#include "output/history.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -54,11 +56,15 @@ ProbeWriter::~ProbeWriter() {
   if (file_) std::fclose(file_);
 }
 
-void ProbeWriter::open(const std::filesystem::path& file) {
+void ProbeWriter::open(const std::filesystem::path& file, long offset) {
   if (probes_.empty()) return;
-  file_ = std::fopen(file.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + file.string());
-  std::fputs("time,probe,x,y,ux,uy,vx,vy,sxx,syy,sxy\n", file_);
+  file_ = open_csv(file, "time,probe,x,y,ux,uy,vx,vy,sxx,syy,sxy", offset);
+}
+
+long ProbeWriter::position() {
+  if (!file_) return -1;
+  std::fflush(file_);
+  return std::ftell(file_);
 }
 
 void ProbeWriter::write(const SoilModel& soil, double time) {

@@ -18,7 +18,9 @@ class ProbeWriter {
   ~ProbeWriter();
   ProbeWriter(const ProbeWriter&) = delete;
   ProbeWriter& operator=(const ProbeWriter&) = delete;
-  void open(const std::filesystem::path& file);  // writes the header
+  // Writes the header; with offset >= 0 (a restart) truncates the file to it and appends.
+  void open(const std::filesystem::path& file, long offset = -1);
+  long position();  // file size after a flush, -1 when there are no probes
   void write(const SoilModel& soil, double time);
   void flush();
   bool empty() const { return probes_.empty(); }

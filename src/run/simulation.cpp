@@ -6,12 +6,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <csignal>
+#include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "output/field_snapshots.hpp"
 #include "output/history.hpp"
 #include "output/output_files.hpp"
 #include "output/probes.hpp"
+#include "run/interrupt.hpp"
+#include "run/run_guards.hpp"
 #include "scenario/input_error.hpp"
 #include "wheelsoil/version.hpp"
 
@@ -45,7 +50,9 @@ class ProgressLine {
   clock::time_point start_, last_;
 };
 
-// Peaks of the history (SPEC 12 `results`).
+}  // namespace
+
+// Peaks of the history (SPEC 12 `results`); trivially copyable (it goes into checkpoints).
 struct ResultsTracker {
   double peak_drag_ratio = -1e300, t_peak_drag = 0.0;
   double peak_sinkage_ratio = -1e300, t_peak_sinkage = 0.0;
@@ -70,12 +77,8 @@ struct ResultsTracker {
   }
 };
 
-bool state_is_finite(const SoilModel& soil) {
-  const NodalState& s = soil.nodes();
-  double sum = 0.0;
-  for (std::size_t n = 0; n < soil.node_count(); ++n) sum += s.ux[n] + s.uy[n] + s.vx[n] + s.vy[n];
-  return std::isfinite(sum);
-}
+namespace {
+
 
 }  // namespace
 
@@ -128,18 +131,118 @@ nlohmann::json Simulation::derived() const {
   return d;
 }
 
+struct Simulation::LoopState {
+  long long step = 0;
+  std::size_t next_snapshot = 0;
+  double initial_kinetic = 0.0;
+  long long checkpoints = 0;  // checkpoints written by the checkpoint_every schedule
+  ResultsTracker results;
+  std::vector<std::pair<double, std::string>> field_entries;
+  long history_offset = -1, contacts_offset = -1, probes_offset = -1;
+};
+
+std::uint64_t Simulation::scenario_hash() const {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : scenario_.inputs.dump()) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+namespace {
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-1";
+}
+
+void Simulation::save_checkpoint(const std::filesystem::path& dir, const LoopState& st) {
+  ArchiveWriter a;
+  a.text("magic", kCheckpointMagic);
+  nlohmann::json meta;
+  meta["version"] = kVersion;
+  meta["scenario_hash"] = scenario_hash();
+  meta["scenario_file"] = scenario_.file ? std::filesystem::absolute(*scenario_.file).string() : std::string();
+  meta["overrides"] = scenario_.overrides;
+  meta["step"] = st.step;
+  meta["time"] = integrator_->time();
+  a.text("meta", meta.dump());
+  a.value("loop.step", st.step);
+  a.value("loop.next_snapshot", st.next_snapshot);
+  a.value("loop.initial_kinetic", st.initial_kinetic);
+  a.value("loop.checkpoints", st.checkpoints);
+  a.value("loop.results", st.results);
+  nlohmann::json entries = st.field_entries;
+  a.text("loop.field_entries", entries.dump());
+  a.value("loop.history_offset", st.history_offset);
+  a.value("loop.contacts_offset", st.contacts_offset);
+  a.value("loop.probes_offset", st.probes_offset);
+  integrator_->save(a);
+  soil_->save(a);
+  if (wheel_) wheel_->save(a);
+  write_file_atomically(dir / "checkpoint.bin", a.bytes());
+}
+
+CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) {
+  const std::filesystem::path file = run_directory / "checkpoint.bin";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError(file.string() + ": no checkpoint to restart from (was the run started with --checkpoint-every, or interrupted?)");
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  ArchiveReader a(bytes.str());
+  if (a.text("magic") != kCheckpointMagic) throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
+  const nlohmann::json meta = nlohmann::json::parse(a.text("meta"));
+  CheckpointInfo info;
+  info.version = meta.at("version").get<std::string>();
+  info.scenario_hash = meta.at("scenario_hash").get<std::uint64_t>();
+  const std::string scenario_file = meta.at("scenario_file").get<std::string>();
+  if (!scenario_file.empty()) info.scenario_file = scenario_file;
+  info.overrides = meta.at("overrides").get<std::vector<std::string>>();
+  info.step = meta.at("step").get<long long>();
+  info.time = meta.at("time").get<double>();
+  return info;
+}
+
+void Simulation::load_checkpoint(const std::filesystem::path& dir, LoopState& st) {
+  const CheckpointInfo info = read_checkpoint_info(dir);
+  if (info.version != kVersion)
+    throw CheckpointError((dir / "checkpoint.bin").string() + " was written by wheelsoil " + info.version +
+                          "; this is wheelsoil " + kVersion + ", which cannot continue it");
+  if (info.scenario_hash != scenario_hash())
+    throw CheckpointError((dir / "checkpoint.bin").string() +
+                          " belongs to another scenario (its inputs differ from this one's); restart with "
+                          "the scenario file and --set options of the original run");
+  std::ifstream in(dir / "checkpoint.bin", std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  ArchiveReader a(bytes.str());
+  a.text("magic");
+  a.text("meta");
+  a.value("loop.step", st.step);
+  a.value("loop.next_snapshot", st.next_snapshot);
+  a.value("loop.initial_kinetic", st.initial_kinetic);
+  a.value("loop.checkpoints", st.checkpoints);
+  a.value("loop.results", st.results);
+  st.field_entries = nlohmann::json::parse(a.text("loop.field_entries")).get<std::vector<std::pair<double, std::string>>>();
+  a.value("loop.history_offset", st.history_offset);
+  a.value("loop.contacts_offset", st.contacts_offset);
+  a.value("loop.probes_offset", st.probes_offset);
+  integrator_->load(a);
+  soil_->load(a);
+  if (wheel_) wheel_->load(a);
+}
+
 RunOutcome Simulation::run(const RunOptions& options) {
   RunOutcome out;
   out.directory = options.directory.empty() ? scenario_.output.directory : options.directory;
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  prepare_run_directory(out.directory, options.overwrite);
+  LoopState st;
+  if (options.restart) load_checkpoint(out.directory, st);
+  else prepare_run_directory(out.directory, options.overwrite);
+  if (options.handle_signals) install_interrupt_handlers();
 
   const OutputParameters& o = scenario_.output;
   ProbeWriter probes(*soil_, o.probes);
-  probes.open(out.directory / "probes.csv");
+  probes.open(out.directory / "probes.csv", st.probes_offset);
   HistoryWriter history;
-  history.open(out.directory / "history.csv", wheel_ ? out.directory / "contacts.csv" : std::filesystem::path());
+  history.open(out.directory / "history.csv", wheel_ ? out.directory / "contacts.csv" : std::filesystem::path(),
+               st.history_offset, st.contacts_offset);
 
   // Snapshot times, ascending: the given list and every snapshot_every.
   std::vector<double> snapshots = o.snapshot_times;
@@ -147,9 +250,11 @@ RunOutcome Simulation::run(const RunOptions& options) {
     for (double ts = *o.snapshot_every; ts <= scenario_.solver.end_time * (1.0 + 1e-12); ts += *o.snapshot_every)
       snapshots.push_back(ts);
   std::sort(snapshots.begin(), snapshots.end());
-  std::size_t next_snapshot = 0;
   std::optional<FieldSnapshotWriter> fields;
-  if (o.vtk) fields.emplace(out.directory);
+  if (o.vtk) {
+    fields.emplace(out.directory);
+    fields->restore(st.field_entries);
+  }
 
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t updates_start = soil_->element_updates();
@@ -157,19 +262,27 @@ RunOutcome Simulation::run(const RunOptions& options) {
   const double end_time = scenario_.solver.end_time;
   out.status = "completed";
   out.end_reason = "end time reached";
-  long long step = 0;
   HistoryRow row = make_history_row(integrator_->time(), *soil_, wheel_.get());
-  const double initial_kinetic = row.ke_soil + row.ke_wheel;
-  ResultsTracker results;
-  results.add(row);
-  history.write(row);
-  probes.write(*soil_, integrator_->time());
-  if (fields) fields->write(integrator_->time(), *soil_, wheel_.get());
+  if (!options.restart) {
+    st.initial_kinetic = row.ke_soil + row.ke_wheel;
+    st.results.add(row);
+    history.write(row);
+    probes.write(*soil_, integrator_->time());
+    if (fields) fields->write(integrator_->time(), *soil_, wheel_.get());
+  }
+  RunGuards guards(GuardLimits{}, initial_stable_dt_, st.initial_kinetic);
+  auto checkpoint = [&] {
+    st.history_offset = history.history_position();
+    st.contacts_offset = history.contacts_position();
+    st.probes_offset = probes.position();
+    if (fields) st.field_entries = fields->entries();
+    save_checkpoint(out.directory, st);
+  };
   const double x_front = soil_->mesh().x[soil_->mesh().node(soil_->mesh().imax, 0)];
   try {
     while (true) {
       if (integrator_->time() >= end_time * (1.0 - 1e-12)) break;
-      if (step >= scenario_.solver.max_steps) {
+      if (st.step >= scenario_.solver.max_steps) {
         out.end_reason = "max_steps reached";
         break;
       }
@@ -178,36 +291,47 @@ RunOutcome Simulation::run(const RunOptions& options) {
         break;
       }
       integrator_->step(*system_);
-      ++step;
+      ++st.step;
       const double t = integrator_->time();
-      const bool snapshot = next_snapshot < snapshots.size() && t >= snapshots[next_snapshot] * (1.0 - 1e-12);
-      if (step % o.history_every == 0 || snapshot) {
+      const bool snapshot = st.next_snapshot < snapshots.size() && t >= snapshots[st.next_snapshot] * (1.0 - 1e-12);
+      if (st.step % o.history_every == 0 || snapshot) {
         row = make_history_row(t, *soil_, wheel_.get());
-        results.add(row);
+        st.results.add(row);
         history.write(row);
         probes.write(*soil_, t);
-        if (!state_is_finite(*soil_) || !std::isfinite(row.work_external + row.ke_wheel)) {
-          out.status = "stopped: non-finite displacement or velocity at step " + std::to_string(step) +
-                       ", t = " + std::to_string(t) + " s (time step too large? try a smaller solver.safety)";
+        if (const auto reason = guards.check(st.step, row, *soil_, *integrator_, wheel_.get())) {
+          out.status = "stopped: " + *reason;
           break;
         }
       }
       if (snapshot) {
         if (wheel_) history.write_contacts(t, *wheel_);
         if (fields) fields->write(t, *soil_, wheel_.get());
-        while (next_snapshot < snapshots.size() && t >= snapshots[next_snapshot] * (1.0 - 1e-12)) ++next_snapshot;
+        while (st.next_snapshot < snapshots.size() && t >= snapshots[st.next_snapshot] * (1.0 - 1e-12)) ++st.next_snapshot;
       }
-      progress.update(t, end_time, step);
+      if (interrupt_requested()) {
+        out.status = "interrupted";
+        out.end_reason = std::string("signal ") + (interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT") +
+                         " at step " + std::to_string(st.step) + ", t = " + std::to_string(t) + " s";
+        checkpoint();
+        break;
+      }
+      if (options.checkpoint_every && t >= double(st.checkpoints + 1) * *options.checkpoint_every) {
+        st.checkpoints = (long long)(t / *options.checkpoint_every);
+        checkpoint();
+      }
+      progress.update(t, end_time, st.step);
     }
   } catch (const InvertedElementError& e) {
-    out.status = "stopped: " + std::string(e.what()) + " at step " + std::to_string(step + 1) + ", t = " +
-                 std::to_string(integrator_->time()) + " s (mesh too coarse for the deformation, or time step too large)";
+    out.status = "stopped: " + std::string(e.what()) + " at step " + std::to_string(st.step + 1) + ", t = " +
+                 std::to_string(integrator_->time()) + " s; likely cause: a mesh too coarse for the deformation "
+                 "under the wheel, or a time step too large (reduce solver.safety)";
   }
   progress.finish();
   // The last state always closes the history and the contact snapshots.
   if (row.time != integrator_->time()) {
     row = make_history_row(integrator_->time(), *soil_, wheel_.get());
-    results.add(row);
+    st.results.add(row);
     history.write(row);
   }
   if (wheel_) history.write_contacts(integrator_->time(), *wheel_);
@@ -216,9 +340,11 @@ RunOutcome Simulation::run(const RunOptions& options) {
     fields->write(integrator_->time(), *soil_, wheel_.get());
   history.flush();
   probes.flush();
-  out.steps = step;
+  out.steps = st.step;
   out.end_time = integrator_->time();
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double initial_kinetic = st.initial_kinetic;
+  ResultsTracker& results = st.results;
 
   nlohmann::json summary;
   summary["program"] = {{"name", "wheelsoil"}, {"version", kVersion}};

@@ -5,8 +5,10 @@
 // Phases, in order: build (constructor) -> prepare the run directory -> time loop (history,
 // probes, snapshots at their times) -> summary.json. A failure inside the loop stops the run
 // with a status "stopped: <reason>" after the outputs written so far are flushed.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,16 +20,33 @@
 #include "wheel/wheel_soil_contact.hpp"
 
 namespace wheelsoil {
+// What a checkpoint says about itself (read before the scenario is loaded, for a restart).
+struct CheckpointInfo {
+  std::string version;
+  std::uint64_t scenario_hash = 0;
+  std::optional<std::filesystem::path> scenario_file;
+  std::vector<std::string> overrides;
+  long long step = 0;
+  double time = 0.0;
+};
+// Reads DIR/checkpoint.bin's header. Throws CheckpointError when there is none or it is damaged.
+CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory);
+}  // namespace wheelsoil
+
+namespace wheelsoil {
 
 struct RunOptions {
   std::filesystem::path directory;  // empty: the scenario's output.directory
   bool overwrite = false;
   bool progress = false;  // a progress line on stderr (a terminal)
   int threads = 0;        // 0: OpenMP default
+  std::optional<double> checkpoint_every;  // simulated seconds between checkpoints
+  bool restart = false;   // continue from directory/checkpoint.bin
+  bool handle_signals = true;  // stop cleanly on SIGINT and SIGTERM
 };
 
 struct RunOutcome {
-  std::string status;  // "completed" or "stopped: <reason>"
+  std::string status;  // "completed", "stopped: <reason>" or "interrupted"
   std::string end_reason;  // why a completed run ended (end time, max steps, domain end)
   long long steps = 0;
   double end_time = 0.0;
@@ -50,8 +69,14 @@ class Simulation {
   // Derived quantities of the summary (`derived`): time step, wave speeds, counts.
   nlohmann::json derived() const;
   RunOutcome run(const RunOptions& options);
+  // FNV-1a hash of the scenario's inputs in SI: a checkpoint restarts only the same scenario.
+  std::uint64_t scenario_hash() const;
 
  private:
+  struct LoopState;
+  void save_checkpoint(const std::filesystem::path& dir, const LoopState& st);
+  void load_checkpoint(const std::filesystem::path& dir, LoopState& st);
+
   Scenario scenario_;
   std::unique_ptr<SoilModel> soil_;
   std::unique_ptr<WheelSoilContact> wheel_;

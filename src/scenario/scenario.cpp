@@ -1,5 +1,6 @@
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -37,6 +38,10 @@ void read_domain(TableReader& r, Scenario& s) {
   if (const toml::table* surface = r.sub_table("surface")) {
     if (d.grid_file) r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
     d.surface_curve = *surface;
+    // Fix: the surface curve was not echoed into `inputs` (SPEC 10: every scenario value).
+    std::ostringstream json;
+    json << toml::json_formatter{*surface};
+    r.echo_value("surface", nlohmann::json::parse(json.str()));
   }
   r.finish();
 }
@@ -131,6 +136,8 @@ void read_wheel(TableReader& r, Scenario& s) {
       r.fail("touchdown_x", "a point of the surface, in [0, domain.length]", std::to_string(*w.touchdown_x) + " m");
   } else if (node) {
     w.touchdown_node = int(*node);
+  } else if (w.touchdown_node) {
+    r.echo_value("touchdown_node", *w.touchdown_node);  // Fix: the default node was not echoed.
   }
   w.motion = parse_wheel_motion(r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
   w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
@@ -182,6 +189,18 @@ void read_output(TableReader& r, Scenario& s) {
   else r.echo_value("snapshot_times", o.snapshot_times);
   o.snapshot_every = r.optional_quantity("snapshot_every", D::time, Range::positive());
   o.probes = r.points("probes");
+  // Fix: a probe outside the rectangle was found only when the run had made its directory (exit 1);
+  // refuse it here as bad input. (Grid files and surface curves: checked when the run starts.)
+  if (!s.domain.grid_file && !s.domain.surface_curve) {
+    const double tol = 1e-9 * std::max(s.domain.length, s.domain.depth);
+    for (std::size_t p = 0; p < o.probes.size(); ++p) {
+      const auto [x, y] = o.probes[p];
+      if (!(x >= -tol && x <= s.domain.length + tol && y >= -tol && y <= s.domain.depth + tol))
+        r.fail("probes", "points [x, y] in the domain, 0 <= x <= " + std::to_string(s.domain.length) +
+                             ", 0 <= y <= " + std::to_string(s.domain.depth) + " m (y down from the surface)",
+               "probe " + std::to_string(p) + " at [" + std::to_string(x) + ", " + std::to_string(y) + "]");
+    }
+  }
   o.vtk = r.boolean("vtk", o.vtk);
   o.figures = r.boolean("figures", o.figures);
   r.finish();
@@ -263,6 +282,7 @@ Scenario parse_scenario(const std::string& toml_text, const std::string& source_
   Scenario s;
   s.file = source_name;
   s.name = std::filesystem::path(source_name).stem().string();
+  s.overrides = overrides;
   return read_root(root, s);
 }
 
@@ -272,7 +292,8 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   Scenario s;
   if (file) {
     std::ifstream in(*file, std::ios::binary);
-    if (!in) throw InputError(file->string() + ": cannot read the scenario file (does it exist?)");
+    // Fix: a directory opens as an empty stream on Linux and was read as an empty scenario.
+    if (!in || std::filesystem::is_directory(*file)) throw InputError(file->string() + ": cannot read the scenario file (does it exist?)");
     std::stringstream text;
     text << in.rdbuf();
     root = parse_toml(text.str(), file->string());
@@ -280,6 +301,7 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
     s.name = file->stem().string();
   }
   for (const auto& o : overrides) apply_override(root, o);
+  s.overrides = overrides;
   return read_root(root, s);
 }
 

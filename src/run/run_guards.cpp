@@ -1,0 +1,73 @@
+#include "run/run_guards.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace wheelsoil {
+
+namespace {
+
+// First node with a non-finite displacement, velocity or acceleration, or -1.
+long long first_non_finite_node(const SoilModel& soil) {
+  const NodalState& s = soil.nodes();
+  for (std::size_t n = 0; n < soil.node_count(); ++n)
+    if (!std::isfinite(s.ux[n] + s.uy[n] + s.vx[n] + s.vy[n] + s.ax[n] + s.ay[n])) return (long long)n;
+  return -1;
+}
+
+std::string at(long long step, double t) {
+  std::ostringstream s;
+  s << "step " << step << ", t = " << t << " s";
+  return s.str();
+}
+
+}  // namespace
+
+std::optional<std::string> RunGuards::check(long long step, const HistoryRow& row, const SoilModel& soil,
+                                            const Integrator& integrator, const WheelSoilContact* wheel) {
+  const StructuredMesh& mesh = soil.mesh();
+  const double t = row.time;
+  if (const long long n = first_non_finite_node(soil); n >= 0 || !std::isfinite(row.ke_wheel + row.work_external)) {
+    std::ostringstream s;
+    s << "non-finite value at " << at(step, t);
+    if (n >= 0) s << ", node " << n << " (i=" << n % (mesh.imax + 1) << ", j=" << n / (mesh.imax + 1) << ")";
+    else s << " in the wheel state";
+    s << ": the solution diverged; likely cause: a time step above the stability limit "
+         "(reduce solver.safety, at most 1) or a mesh too coarse for the sinkage";
+    return s.str();
+  }
+  const double supplied = std::max(std::abs(row.work_external + initial_kinetic_), limits_.energy_floor);
+  const double energy = row.ke_soil + row.ke_wheel + row.strain_energy;
+  if (energy > limits_.energy_growth_factor * supplied) {
+    std::ostringstream s;
+    s << "energy growth at " << at(step, t) << ": kinetic + strain energy " << energy << " J/m is more than "
+      << limits_.energy_growth_factor << " times the energy supplied (" << supplied
+      << " J/m), near element " << soil.critical_element()
+      << "; likely cause: a time step above the stability limit (reduce solver.safety, at most 1)";
+    return s.str();
+  }
+  if (integrator.stable_dt() < limits_.time_step_collapse * initial_stable_dt_) {
+    const std::size_t e = soil.critical_element();
+    std::ostringstream s;
+    s << "time-step collapse at " << at(step, t) << ": the stable time step " << integrator.stable_dt()
+      << " s is below " << limits_.time_step_collapse << " of the initial " << initial_stable_dt_
+      << " s, set by element " << e << " (i=" << e % std::size_t(mesh.imax) << ", j=" << e / std::size_t(mesh.imax)
+      << "), which is collapsing; likely cause: a mesh too coarse for the deformation under the wheel";
+    return s.str();
+  }
+  if (wheel) {
+    unsettled_run_ = wheel->observables().stick_slip_settled ? 0 : unsettled_run_ + 1;
+    if (unsettled_run_ >= limits_.unsettled_contact_steps) {
+      const WheelObservables& o = wheel->observables();
+      std::ostringstream s;
+      s << "contact iterations did not settle at " << at(step, t) << " for " << unsettled_run_
+        << " consecutive steps (contact nodes " << o.first_node << ".." << o.last_node
+        << "): stick and slip states keep changing; likely cause: a time step too large for the "
+           "contact (reduce solver.safety) or too few contact.max_iterations";
+      return s.str();
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace wheelsoil
