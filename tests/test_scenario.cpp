@@ -3,7 +3,8 @@
 // exits 2 and writes nothing.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#undef si_value  // <signal.h> (via <sys/wait.h>) defines it as a macro; Quantity has a member of that name
+#undef si_value  // <signal.h> (via <sys/wait.h>) defines it as a macro; Quantity has a member of
+                 // that name
 
 #include <cmath>
 #include <cstdlib>
@@ -23,7 +24,7 @@ namespace D = dimensions;
 
 // Exact definitions: 1 in = 0.0254 m, 1 lb = 0.45359237 kg, g_n = 9.80665 m/s^2.
 constexpr double kInch = 0.0254, kFoot = 0.3048, kPound = 0.45359237, kGn = 9.80665;
-constexpr double kLbf = kPound * kGn;           // 4.4482216152605 N
+constexpr double kLbf = kPound * kGn;            // 4.4482216152605 N
 constexpr double kPsi = kLbf / (kInch * kInch);  // 6894.757 Pa
 
 double si(const std::string& text, Dimension expected) {
@@ -67,7 +68,8 @@ TEST(Units, MalformedExpressionsAreRefused) {
 
 TEST(Scenario, UnitsInTheFileAreConvertedAndEchoedInSI) {
   const Scenario s = parse_scenario(
-      "[wheel]\nradius = \"23 in\"\nload = [\"0 lbf\", \"9300 lbf\"]\nspeed = \"95 mph\"\nangle = \"13.9 deg\"\n"
+      "[wheel]\nradius = \"23 in\"\nload = [\"0 lbf\", \"9300 lbf\"]\nspeed = \"95 mph\"\nangle = "
+      "\"13.9 deg\"\n"
       "[soil]\nE2 = \"1600 psi\"\ndensity = \"0.000114 lbf*s^2/in^4\"\n",
       "units.toml");
   EXPECT_DOUBLE_EQ(s.wheel.radius, 23 * kInch);
@@ -108,7 +110,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 }
 
 void expect_contains(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << "message: \"" << message << "\" lacks \"" << part << "\"";
+  EXPECT_NE(message.find(part), std::string::npos)
+      << "message: \"" << message << "\" lacks \"" << part << "\"";
 }
 
 TEST(ScenarioErrors, MalformedToml) {
@@ -182,7 +185,8 @@ TEST(ScenarioErrors, MissingFile) {
     expect_contains(e.what(), missing.string());
     expect_contains(e.what(), "cannot read");
   }
-  EXPECT_THROW(load_scenario(fs::temp_directory_path()), InputError);  // a directory is not a scenario
+  EXPECT_THROW(load_scenario(fs::temp_directory_path()),
+               InputError);  // a directory is not a scenario
 }
 
 TEST(ScenarioErrors, FileErrorsNameTheFile) {
@@ -199,13 +203,16 @@ TEST(ScenarioErrors, FileErrorsNameTheFile) {
 }
 
 TEST(ScenarioOverrides, SetReplacesAndIsCheckedLikeTheFile) {
-  const Scenario s = parse_scenario("[wheel]\nradius = \"23 in\"\n", "o.toml", {"wheel.radius=0.8"});
+  const Scenario s =
+      parse_scenario("[wheel]\nradius = \"23 in\"\n", "o.toml", {"wheel.radius=0.8"});
   EXPECT_DOUBLE_EQ(s.wheel.radius, 0.8);
   EXPECT_DOUBLE_EQ(s.inputs["wheel"]["radius"].get<double>(), 0.8);
   // A value with a unit, quoted as TOML or as a bare word.
-  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=\"20 in\""}).wheel.radius, 20 * kInch);
+  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=\"20 in\""}).wheel.radius,
+                   20 * kInch);
   EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=20 in"}).wheel.radius, 20 * kInch);
-  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.load=[0, \"9300 lbf\"]"}).wheel.load[1], 9300 * kLbf);
+  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.load=[0, \"9300 lbf\"]"}).wheel.load[1],
+                   9300 * kLbf);
   EXPECT_FALSE(parse_scenario("", "o.toml", {"contact.centripetal=false"}).contact.centripetal);
   // Errors of a --set name it.
   const std::string m = error_of("", {"soil.poisson=0.5"});
@@ -216,17 +223,19 @@ TEST(ScenarioOverrides, SetReplacesAndIsCheckedLikeTheFile) {
 }
 
 TEST(ScenarioOverrides, BareWordIsAString) {
-  const Scenario s = parse_scenario("", "o.toml", {"boundaries.bottom=fixed", "meta.title=Soil bin test"});
+  const Scenario s =
+      parse_scenario("", "o.toml", {"boundaries.bottom=fixed", "meta.title=Soil bin test"});
   EXPECT_EQ(s.boundaries[BoundarySide::bottom], BoundaryType::fixed);
   EXPECT_EQ(s.title, "Soil bin test");
   EXPECT_EQ(s.inputs["boundaries"]["bottom"], "fixed");
-  EXPECT_FALSE(parse_scenario("", "o.toml", {"soil.shear_modulus=isotropic"}).soil_model.sls.shear_modulus.has_value());
+  EXPECT_FALSE(parse_scenario("", "o.toml", {"soil.shear_modulus=isotropic"})
+                   .soil_model.sls.shear_modulus.has_value());
 }
 
 TEST(ScenarioOverrides, DottedKeyIntoAMissingSection) {
   const Scenario s = parse_scenario("[wheel]\nradius = 0.6\n", "o.toml",
-                                    {"boundaries.surface_load.pressure=\"50 kPa\"", "boundaries.surface_load.x_max=2.0",
-                                     "wheel.enabled=false"});
+                                    {"boundaries.surface_load.pressure=\"50 kPa\"",
+                                     "boundaries.surface_load.x_max=2.0", "wheel.enabled=false"});
   EXPECT_TRUE(s.boundaries.surface_load.enabled);
   EXPECT_DOUBLE_EQ(s.boundaries.surface_load.pressure, 50e3);
   EXPECT_DOUBLE_EQ(s.inputs["boundaries"]["surface_load"]["x_max"].get<double>(), 2.0);
@@ -251,21 +260,23 @@ TEST(ScenarioEndToEnd, BadInputExitsTwoAndWritesNothing) {
   const fs::path file = fs::temp_directory_path() / "wheelsoil_test_scenario_e2e.toml";
   const std::string out = " -o " + dir.string() + " --quiet";
   const std::pair<const char*, const char*> bad[] = {
-      {"[wheel\n", ""},                                    // malformed TOML
-      {"[wheel]\nradius = true\n", ""},                    // wrong type
-      {"[wheel]\nradus = 0.5\n", ""},                      // unknown key
-      {"[soil]\npoisson = 0.5\n", ""},                     // out of range
-      {"[wheel]\nradius = \"23 kg\"\n", ""},               // wrong dimension
-      {"", " --set solver.dt=1.0"},                        // above the stability limit (found when built)
-      {"", " --set 'output.probes=[[10.0, 0.1]]'"},        // probe outside the domain
-      {"", " --set wheel.touchdown_x=99.0"},               // off the surface
+      {"[wheel\n", ""},                              // malformed TOML
+      {"[wheel]\nradius = true\n", ""},              // wrong type
+      {"[wheel]\nradus = 0.5\n", ""},                // unknown key
+      {"[soil]\npoisson = 0.5\n", ""},               // out of range
+      {"[wheel]\nradius = \"23 kg\"\n", ""},         // wrong dimension
+      {"", " --set solver.dt=1.0"},                  // above the stability limit (found when built)
+      {"", " --set 'output.probes=[[10.0, 0.1]]'"},  // probe outside the domain
+      {"", " --set wheel.touchdown_x=99.0"},         // off the surface
   };
   for (const auto& [text, extra] : bad) {
     std::ofstream(file) << text;
     EXPECT_EQ(run_wheelsoil("run " + file.string() + out + extra), 2) << text << extra;
     EXPECT_FALSE(fs::exists(dir)) << text << extra;
   }
-  EXPECT_EQ(run_wheelsoil("run " + (fs::temp_directory_path() / "wheelsoil_no_such.toml").string() + out), 2);
+  EXPECT_EQ(
+      run_wheelsoil("run " + (fs::temp_directory_path() / "wheelsoil_no_such.toml").string() + out),
+      2);
   EXPECT_FALSE(fs::exists(dir));
   fs::remove(file);
 }

@@ -20,9 +20,9 @@ namespace wheelsoil {
 namespace {
 
 struct DocumentedKey {
-  std::string key;      // dotted: section.key or section.sub.key
-  std::string value;    // TOML literal from the default column
-  bool is_default;      // the value is the documented default (else an example)
+  std::string key;    // dotted: section.key or section.sub.key
+  std::string value;  // TOML literal from the default column
+  bool is_default;    // the value is the documented default (else an example)
   int line;
 };
 
@@ -47,8 +47,10 @@ std::vector<DocumentedKey> documented_keys() {
     if (cells.size() != 4u) continue;
     std::string def = cells[2];
     def.erase(0, def.find_first_not_of(' '));
-    const std::size_t open = def.find('`'), close = open == std::string::npos ? open : def.find('`', open + 1);
-    EXPECT_NE(close, std::string::npos) << "docs/scenario.md:" << n << ": no `value` in the default column";
+    const std::size_t open = def.find('`'),
+                      close = open == std::string::npos ? open : def.find('`', open + 1);
+    EXPECT_NE(close, std::string::npos)
+        << "docs/scenario.md:" << n << ": no `value` in the default column";
     if (close == std::string::npos) continue;
     keys.push_back({m[1].str(), def.substr(open + 1, close - open - 1), open == 0, n});
   }
@@ -66,7 +68,8 @@ const nlohmann::json* find(const nlohmann::json& inputs, const std::string& dott
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = dotted.find('.', start);
-    const std::string part = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (!j->is_object() || !j->contains(part)) return nullptr;
     j = &(*j)[part];
     if (dot == std::string::npos) return j;
@@ -115,17 +118,20 @@ TEST(ScenarioDocs, EveryDocumentedKeyIsReadAndEchoed) {
     if (!k.is_default) continue;
     // The documented default is the reader's: the echo is the same with the key as without it.
     if (const nlohmann::json* fallback = find(without.inputs, k.key)) {
-      EXPECT_TRUE(same_value(*echoed, *fallback)) << "documented default " << echoed->dump() << ", reader's "
-                                                  << fallback->dump();
+      EXPECT_TRUE(same_value(*echoed, *fallback))
+          << "documented default " << echoed->dump() << ", reader's " << fallback->dump();
     }
   }
 }
 
-void collect_keys(const nlohmann::json& j, const std::string& prefix, std::vector<std::string>& out) {
+void collect_keys(const nlohmann::json& j, const std::string& prefix,
+                  std::vector<std::string>& out) {
   for (const auto& [key, value] : j.items()) {
     const std::string dotted = prefix.empty() ? key : prefix + "." + key;
-    if (value.is_object()) collect_keys(value, dotted, out);
-    else out.push_back(dotted);
+    if (value.is_object())
+      collect_keys(value, dotted, out);
+    else
+      out.push_back(dotted);
   }
 }
 
@@ -137,9 +143,11 @@ TEST(ScenarioDocs, EveryEchoedKeyIsDocumented) {
   // An empty scenario, and the optional sections and models that an empty one leaves out.
   collect_keys(parse_scenario("", "docs.toml").inputs, "", echoed);
   collect_keys(parse_scenario("", "docs.toml", {"soil.model=\"elastic\""}).inputs, "", echoed);
-  collect_keys(parse_scenario("[boundaries.surface_load]\npressure = 1e3\n", "docs.toml").inputs, "", echoed);
+  collect_keys(parse_scenario("[boundaries.surface_load]\npressure = 1e3\n", "docs.toml").inputs,
+               "", echoed);
   EXPECT_GE(echoed.size(), 60u);
-  for (const std::string& key : echoed) EXPECT_TRUE(documented.count(key)) << key << " is echoed but not documented";
+  for (const std::string& key : echoed)
+    EXPECT_TRUE(documented.count(key)) << key << " is echoed but not documented";
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ std::vector<std::string> lines_of(const fs::path& file) {
 
 const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml";
 // A short run (about 17 steps) without field files and figures.
-const std::string kShort = " --set solver.end_time=0.004 --set output.vtk=false --set output.figures=false";
+const std::string kShort =
+    " --set solver.end_time=0.004 --set output.vtk=false --set output.figures=false";
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / name;
@@ -42,19 +43,22 @@ fs::path fresh_dir(const std::string& name) {
 
 TEST(SweepCommand, TwoVariantsGiveOneRowEach) {
   const fs::path dir = fresh_dir("wheelsoil_test_sweep_two");
-  ASSERT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " + dir.string() +
-                          " --jobs 2 --quiet"),
+  ASSERT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " +
+                          dir.string() + " --jobs 2 --quiet"),
             0);
   const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
   ASSERT_EQ(csv.size(), 3u);  // header + one row per variant
-  EXPECT_EQ(csv[0].rfind("variant,wheel.radius,wheel.radius_si,peak_drag_ratio,t_peak_drag,peak_sinkage_ratio,"
-                         "t_peak_sinkage,max_contact_nodes,energy_balance_error,steps,status",
-                         0),
-            0u)
+  EXPECT_EQ(
+      csv[0].rfind(
+          "variant,wheel.radius,wheel.radius_si,peak_drag_ratio,t_peak_drag,peak_sinkage_ratio,"
+          "t_peak_sinkage,max_contact_nodes,energy_balance_error,steps,status",
+          0),
+      0u)
       << csv[0];
   EXPECT_EQ(csv[1].rfind("wheel.radius=0.5,0.5,0.5,", 0), 0u) << csv[1];
   EXPECT_EQ(csv[2].rfind("wheel.radius=0.6,0.6,0.6,", 0), 0u) << csv[2];
-  for (std::size_t k = 1; k < csv.size(); ++k) EXPECT_NE(csv[k].find(",completed"), std::string::npos) << csv[k];
+  for (std::size_t k = 1; k < csv.size(); ++k)
+    EXPECT_NE(csv[k].find(",completed"), std::string::npos) << csv[k];
 
   std::ifstream json_file(dir / "sweep.json");
   const nlohmann::json sweep = nlohmann::json::parse(json_file);
@@ -68,12 +72,15 @@ TEST(SweepCommand, TwoVariantsGiveOneRowEach) {
     // Each variant ran its own radius: the run's inputs echo it.
     std::ifstream summary_file(dir / v["directory"].get<std::string>() / "summary.json");
     const nlohmann::json summary = nlohmann::json::parse(summary_file);
-    EXPECT_DOUBLE_EQ(summary["inputs"]["wheel"]["radius"].get<double>(), v["values_si"]["wheel.radius"].get<double>());
+    EXPECT_DOUBLE_EQ(summary["inputs"]["wheel"]["radius"].get<double>(),
+                     v["values_si"]["wheel.radius"].get<double>());
   }
   // A second sweep into the same directory is refused without --overwrite.
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " + dir.string() + " --quiet"), 2);
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " + dir.string() +
-                          " --quiet --overwrite"),
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " +
+                          dir.string() + " --quiet"),
+            2);
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " +
+                          dir.string() + " --quiet --overwrite"),
             0);
   fs::remove_all(dir);
 }
@@ -83,7 +90,8 @@ TEST(SweepCommand, TwoAxesGiveTheCartesianProductAndBracketsAreNotAxes) {
   // output.probes has commas only inside brackets: a plain override of every variant. The
   // radius values carry units with a space; the quoted TOML string and the bare word both work.
   ASSERT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set 'wheel.radius=\"20 in\",26 in'" +
-                          " --set contact.centripetal=true,false --set 'output.probes=[[1.0, 0.1], [2.0, 0.3]]' -o " +
+                          " --set contact.centripetal=true,false --set 'output.probes=[[1.0, 0.1], "
+                          "[2.0, 0.3]]' -o " +
                           dir.string() + " --quiet"),
             0);
   const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
@@ -104,14 +112,23 @@ TEST(SweepCommand, TwoAxesGiveTheCartesianProductAndBracketsAreNotAxes) {
 
 TEST(SweepCommand, BadValueInOneVariantExitsTwoAndWritesNothing) {
   const fs::path dir = fresh_dir("wheelsoil_test_sweep_bad");
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set 'wheel.radius=0.5,23 kg' -o " + dir.string()), 2);
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set 'wheel.radius=0.5,23 kg' -o " +
+                          dir.string()),
+            2);
   EXPECT_FALSE(fs::exists(dir));
-  // A value out of range (a touch-down node beyond the 45 surface nodes): also found before any run.
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.touchdown_node=11,99 -o " + dir.string()), 2);
+  // A value out of range (a touch-down node beyond the 45 surface nodes): also found before any
+  // run.
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.touchdown_node=11,99 -o " +
+                          dir.string()),
+            2);
   EXPECT_FALSE(fs::exists(dir));
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5 -o " + dir.string()), 2);  // no axis
+  EXPECT_EQ(
+      run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5 -o " + dir.string()),
+      2);  // no axis
   EXPECT_FALSE(fs::exists(dir));
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,,0.6 -o " + dir.string()), 2);
+  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,,0.6 -o " +
+                          dir.string()),
+            2);
   EXPECT_FALSE(fs::exists(dir));
 }
 
@@ -119,9 +136,10 @@ TEST(SweepCommand, AFailedVariantExitsOneAndIsInTheTable) {
   const fs::path dir = fresh_dir("wheelsoil_test_sweep_failed");
   // A safety factor of 4 is accepted (with a warning) but exceeds the stability limit (SPEC 2.6):
   // that variant stops within a few steps; the other completes.
-  EXPECT_EQ(run_wheelsoil("sweep " + kScenario + " --set solver.end_time=0.03 --set output.vtk=false --set output.figures=false" +
-                          " --set solver.safety=0.5,4 -o " +
-                          dir.string() + " --quiet"),
+  EXPECT_EQ(run_wheelsoil(
+                "sweep " + kScenario +
+                " --set solver.end_time=0.03 --set output.vtk=false --set output.figures=false" +
+                " --set solver.safety=0.5,4 -o " + dir.string() + " --quiet"),
             1);
   const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
   ASSERT_EQ(csv.size(), 3u);

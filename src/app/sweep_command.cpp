@@ -1,7 +1,8 @@
 // `wheelsoil sweep SCENARIO.toml --set KEY=V1,V2,... [--set OTHER=X]... [-o DIR] [--jobs N]`
 // (SPEC 8, 12): a parameter study. Sample runs:
 //   wheelsoil sweep scenarios/radius-sweep.toml --set 'wheel.radius=20 in,23 in,26 in,30 in'
-//   wheelsoil sweep scenarios/landing-soil-a.toml --set wheel.inertia=0.774,1.548,20 --set contact.centripetal=true,false
+//   wheelsoil sweep scenarios/landing-soil-a.toml --set wheel.inertia=0.774,1.548,20 --set
+//   contact.centripetal=true,false
 //
 // A --set whose VALUE has commas at the top level (not inside [...], {...} or quotes) is a sweep
 // axis; several axes give the Cartesian product; the other --set are plain overrides of every
@@ -32,13 +33,12 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "output/output_files.hpp"
@@ -91,13 +91,18 @@ std::vector<std::string> split_top_level(const std::string& value) {
     const char c = value[k];
     if (quote) {
       current += c;
-      if (quote == '"' && c == '\\' && k + 1 < value.size()) current += value[++k];
-      else if (c == quote) quote = 0;
+      if (quote == '"' && c == '\\' && k + 1 < value.size())
+        current += value[++k];
+      else if (c == quote)
+        quote = 0;
       continue;
     }
-    if (c == '"' || c == '\'') quote = c;
-    else if (c == '[' || c == '{') ++depth;
-    else if (c == ']' || c == '}') --depth;
+    if (c == '"' || c == '\'')
+      quote = c;
+    else if (c == '[' || c == '{')
+      ++depth;
+    else if (c == ']' || c == '}')
+      --depth;
     if (c == ',' && depth == 0) {
       parts.push_back(current);
       current.clear();
@@ -115,11 +120,13 @@ std::vector<std::string> split_top_level(const std::string& value) {
 
 // A directory name from "key=value": quotes dropped, anything but [A-Za-z0-9.=+-] becomes '_'.
 std::string sanitise(const std::string& key, std::string value) {
-  if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
+  if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') &&
+      value.back() == value.front())
     value = value.substr(1, value.size() - 2);
   std::string out;
   for (char c : key + "=" + value) {
-    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '=' || c == '+' || c == '-';
+    const bool keep =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '=' || c == '+' || c == '-';
     const char d = keep ? c : '_';
     if (d == '_' && (out.empty() || out.back() == '_' || out.back() == '=')) continue;
     out += d;
@@ -134,7 +141,8 @@ nlohmann::json echoed(const nlohmann::json& inputs, const std::string& key) {
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (!j->is_object() || !j->contains(part)) return nullptr;
     j = &(*j)[part];
     if (dot == std::string::npos) return *j;
@@ -149,21 +157,26 @@ std::vector<Variant> make_variants(const std::vector<std::string>& sets, std::ve
   for (const std::string& s : sets) {
     const std::size_t eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError("--set " + s + ": expected KEY=VALUE or KEY=V1,V2,... with a dotted key such as wheel.radius");
+      throw InputError(
+          "--set " + s +
+          ": expected KEY=VALUE or KEY=V1,V2,... with a dotted key such as wheel.radius");
     const std::string key = s.substr(0, eq);
-    if (!keys.insert(key).second) throw InputError("--set " + s + ": the key '" + key + "' is set twice");
+    if (!keys.insert(key).second)
+      throw InputError("--set " + s + ": the key '" + key + "' is set twice");
     const std::vector<std::string> values = split_top_level(s.substr(eq + 1));
     if (values.size() == 1) {
       plain.push_back(s);
       continue;
     }
     for (const auto& v : values)
-      if (v.empty()) throw InputError("--set " + s + ": an empty value in the list of '" + key + "'");
+      if (v.empty())
+        throw InputError("--set " + s + ": an empty value in the list of '" + key + "'");
     axes.push_back({key, values});
   }
   if (axes.empty())
-    throw InputError("no sweep axis: give at least one --set KEY=V1,V2,... with two or more values "
-                     "(for a single run use `wheelsoil run`)");
+    throw InputError(
+        "no sweep axis: give at least one --set KEY=V1,V2,... with two or more values "
+        "(for a single run use `wheelsoil run`)");
   std::vector<Variant> variants(1);
   for (const Axis& axis : axes) {
     std::vector<Variant> next;
@@ -178,16 +191,19 @@ std::vector<Variant> make_variants(const std::vector<std::string>& sets, std::ve
   }
   std::map<std::string, int> seen;
   for (Variant& v : variants) {
-    if (const int n = ++seen[v.name]; n > 1) v.name += "-" + std::to_string(n);  // "20 in" and "20_in"
+    if (const int n = ++seen[v.name]; n > 1)
+      v.name += "-" + std::to_string(n);  // "20 in" and "20_in"
     v.overrides = plain;
-    for (std::size_t a = 0; a < axes.size(); ++a) v.overrides.push_back(axes[a].key + "=" + v.values[a]);
+    for (std::size_t a = 0; a < axes.size(); ++a)
+      v.overrides.push_back(axes[a].key + "=" + v.values[a]);
   }
   return variants;
 }
 
 // Step 2: every variant is read and built exactly as `wheelsoil run` would (throws InputError).
 // Returns whether any variant asks for figures (output.figures).
-bool validate(const SweepOptions& o, const std::vector<Axis>& axes, std::vector<Variant>& variants) {
+bool validate(const SweepOptions& o, const std::vector<Axis>& axes,
+              std::vector<Variant>& variants) {
   bool figures = false;
   for (Variant& v : variants) {
     try {
@@ -209,12 +225,15 @@ bool holds_run(const fs::path& dir) {
 }
 
 volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 
 // Starts `wheelsoil run` for one variant in its own process group (a Ctrl-C reaches the sweep,
 // which forwards it once), stdout and stderr into DIR/<name>/run.log.
 pid_t spawn_variant(const SweepOptions& o, const Variant& v, const fs::path& dir) {
-  std::vector<std::string> args{"wheelsoil", "run", o.file, "-o", dir.string(), "--threads", std::to_string(o.threads)};
+  std::vector<std::string> args{
+      "wheelsoil", "run", o.file, "-o", dir.string(), "--threads", std::to_string(o.threads)};
   if (o.overwrite) args.push_back("--overwrite");
   for (const auto& s : v.overrides) args.insert(args.end(), {"--set", s});
   std::vector<char*> argv;
@@ -232,7 +251,8 @@ pid_t spawn_variant(const SweepOptions& o, const Variant& v, const fs::path& dir
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -248,16 +268,20 @@ pid_t spawn_variant(const SweepOptions& o, const Variant& v, const fs::path& dir
   const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, &attr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start a run of variant " + v.name + ": " + std::strerror(rc));
+  if (rc != 0)
+    throw std::runtime_error("cannot start a run of variant " + v.name + ": " + std::strerror(rc));
   return pid;
 }
 
 // The outcome of a finished variant from its exit status and its summary.json.
 void collect(Variant& v, const fs::path& dir, int wait_status) {
-  if (WIFEXITED(wait_status)) v.exit_status = WEXITSTATUS(wait_status);
-  else v.exit_status = 128 + (WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0);
-  v.status = WIFSIGNALED(wait_status) ? "failed: killed by signal " + std::to_string(WTERMSIG(wait_status))
-                                      : "failed: exit status " + std::to_string(v.exit_status);
+  if (WIFEXITED(wait_status))
+    v.exit_status = WEXITSTATUS(wait_status);
+  else
+    v.exit_status = 128 + (WIFSIGNALED(wait_status) ? WTERMSIG(wait_status) : 0);
+  v.status = WIFSIGNALED(wait_status)
+                 ? "failed: killed by signal " + std::to_string(WTERMSIG(wait_status))
+                 : "failed: exit status " + std::to_string(v.exit_status);
   std::ifstream in(dir / "summary.json");
   if (!in) {
     v.status += " without summary.json (see " + (dir / "run.log").string() + ")";
@@ -276,15 +300,18 @@ void collect(Variant& v, const fs::path& dir, int wait_status) {
 }
 
 // Step 3: a pool of at most `jobs` child processes.
-void run_variants(const SweepOptions& o, std::vector<Variant>& variants, const fs::path& directory) {
-  struct sigaction action {}, old_int{}, old_term{};
+void run_variants(const SweepOptions& o, std::vector<Variant>& variants,
+                  const fs::path& directory) {
+  struct sigaction action {
+  }, old_int{}, old_term{};
   action.sa_handler = on_signal;  // no SA_RESTART: waitpid returns on a signal
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, &old_int);
   sigaction(SIGTERM, &action, &old_term);
   g_signal = 0;
 
-  const std::size_t jobs = std::size_t(o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency()));
+  const std::size_t jobs =
+      std::size_t(o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency()));
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0, done = 0;
   bool forwarded = false;
@@ -297,7 +324,8 @@ void run_variants(const SweepOptions& o, std::vector<Variant>& variants, const f
     }
     if (g_signal && !forwarded) {
       for (const auto& [pid, k] : running) kill(pid, int(g_signal));
-      for (std::size_t k = next; k < variants.size(); ++k) variants[k].status = "interrupted: not started";
+      for (std::size_t k = next; k < variants.size(); ++k)
+        variants[k].status = "interrupted: not started";
       next = variants.size();
       forwarded = true;
     }
@@ -315,7 +343,8 @@ void run_variants(const SweepOptions& o, std::vector<Variant>& variants, const f
     running.erase(it);
     ++done;
     if (!o.quiet) {
-      std::cerr << "wheelsoil sweep: [" << done << "/" << variants.size() << "] " << v.name << ": " << v.status;
+      std::cerr << "wheelsoil sweep: [" << done << "/" << variants.size() << "] " << v.name << ": "
+                << v.status;
       if (v.results.contains("steps")) std::cerr << ", " << v.results["steps"] << " steps";
       std::cerr << ", " << v.wall_seconds << " s\n";
     }
@@ -324,8 +353,12 @@ void run_variants(const SweepOptions& o, std::vector<Variant>& variants, const f
   sigaction(SIGTERM, &old_term, nullptr);
 }
 
-const char* const kResultColumns[] = {"peak_drag_ratio",  "t_peak_drag",          "peak_sinkage_ratio",
-                                      "t_peak_sinkage",   "max_contact_nodes",    "energy_balance_error",
+const char* const kResultColumns[] = {"peak_drag_ratio",
+                                      "t_peak_drag",
+                                      "peak_sinkage_ratio",
+                                      "t_peak_sinkage",
+                                      "max_contact_nodes",
+                                      "energy_balance_error",
                                       "steps"};
 
 std::string csv_field(const std::string& s) {
@@ -342,8 +375,9 @@ std::string csv_value(const nlohmann::json& j) {
 }
 
 // Step 4: sweep.csv and sweep.json.
-void write_tables(const SweepOptions& o, const std::vector<Axis>& axes, const std::vector<std::string>& plain,
-                  const std::vector<Variant>& variants, const fs::path& directory) {
+void write_tables(const SweepOptions& o, const std::vector<Axis>& axes,
+                  const std::vector<std::string>& plain, const std::vector<Variant>& variants,
+                  const fs::path& directory) {
   std::ostringstream csv;
   csv << "variant";
   for (const Axis& a : axes) csv << "," << csv_field(a.key) << "," << csv_field(a.key + "_si");
@@ -360,7 +394,8 @@ void write_tables(const SweepOptions& o, const std::vector<Axis>& axes, const st
       given[axes[a].key] = v.values[a];
       si[axes[a].key] = value_si;
     }
-    for (const char* c : kResultColumns) csv << "," << csv_value(v.results.value(c, nlohmann::json()));
+    for (const char* c : kResultColumns)
+      csv << "," << csv_value(v.results.value(c, nlohmann::json()));
     csv << "," << csv_field(v.status) << "\n";
     completed += v.ok() ? 1 : 0;
     rows.push_back({{"name", v.name},
@@ -375,9 +410,9 @@ void write_tables(const SweepOptions& o, const std::vector<Axis>& axes, const st
   }
   nlohmann::json axes_json = nlohmann::json::array();
   for (const Axis& a : axes) axes_json.push_back({{"key", a.key}, {"values", a.values}});
-  const nlohmann::json sweep = {{"scenario", o.file},   {"axes", axes_json},
-                                {"overrides", plain},   {"variants", rows},
-                                {"completed", completed}, {"failed", int(variants.size()) - completed}};
+  const nlohmann::json sweep = {
+      {"scenario", o.file}, {"axes", axes_json},      {"overrides", plain},
+      {"variants", rows},   {"completed", completed}, {"failed", int(variants.size()) - completed}};
   write_file_atomically(directory / "sweep.csv", csv.str());
   write_file_atomically(directory / "sweep.json", sweep.dump(2) + "\n");
 }
@@ -385,11 +420,13 @@ void write_tables(const SweepOptions& o, const std::vector<Axis>& axes, const st
 // scripts/plot_sweep.py: $WHEELSOIL_SCRIPTS, ./scripts, or scripts/ in a folder above the binary.
 fs::path find_plot_script() {
   std::error_code ec;
-  if (const char* env = std::getenv("WHEELSOIL_SCRIPTS"); env && fs::exists(fs::path(env) / "plot_sweep.py", ec))
+  if (const char* env = std::getenv("WHEELSOIL_SCRIPTS");
+      env && fs::exists(fs::path(env) / "plot_sweep.py", ec))
     return fs::path(env) / "plot_sweep.py";
   if (fs::exists("scripts/plot_sweep.py", ec)) return fs::absolute("scripts/plot_sweep.py", ec);
   fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  for (int up = 0; up < 6 && !ec && !dir.empty() && dir != dir.parent_path(); ++up, dir = dir.parent_path())
+  for (int up = 0; up < 6 && !ec && !dir.empty() && dir != dir.parent_path();
+       ++up, dir = dir.parent_path())
     if (fs::exists(dir / "scripts" / "plot_sweep.py", ec)) return dir / "scripts" / "plot_sweep.py";
   return {};
 }
@@ -404,13 +441,16 @@ std::string shell_quote(const std::string& s) {
 void plot_sweep(const fs::path& directory, bool quiet) {
   const fs::path script = find_plot_script();
   if (script.empty()) {
-    std::cerr << "wheelsoil sweep: warning: scripts/plot_sweep.py not found (set WHEELSOIL_SCRIPTS); no figures\n";
+    std::cerr << "wheelsoil sweep: warning: scripts/plot_sweep.py not found (set "
+                 "WHEELSOIL_SCRIPTS); no figures\n";
     return;
   }
   const std::string command = "/usr/bin/python3 " + shell_quote(script.string()) + " " +
-                              shell_quote(directory.string()) + (quiet ? " > /dev/null" : "") + " 2>&1";
+                              shell_quote(directory.string()) + (quiet ? " > /dev/null" : "") +
+                              " 2>&1";
   if (std::system(command.c_str()) != 0)
-    std::cerr << "wheelsoil sweep: warning: the plot script failed (" << command << "); no figures\n";
+    std::cerr << "wheelsoil sweep: warning: the plot script failed (" << command
+              << "); no figures\n";
 }
 
 int run_sweep(const SweepOptions& o) {
@@ -421,15 +461,19 @@ int run_sweep(const SweepOptions& o) {
   try {
     variants = make_variants(o.sets, axes);
     figures = validate(o, axes, variants);
-    directory = o.directory.empty() ? fs::path("out") / "sweep" / fs::path(o.file).stem() : fs::path(o.directory);
+    directory = o.directory.empty() ? fs::path("out") / "sweep" / fs::path(o.file).stem()
+                                    : fs::path(o.directory);
     if (fs::exists(directory) && !fs::is_directory(directory))
       throw InputError(directory.string() + " exists and is not a directory");
     if (!o.overwrite) {
       if (fs::exists(directory / "sweep.csv") || fs::exists(directory / "sweep.json"))
-        throw InputError(directory.string() + " holds a previous sweep (sweep.csv); choose another -o DIR or pass --overwrite");
+        throw InputError(
+            directory.string() +
+            " holds a previous sweep (sweep.csv); choose another -o DIR or pass --overwrite");
       for (const Variant& v : variants)
         if (holds_run(directory / v.name))
-          throw InputError((directory / v.name).string() + " holds a previous run; choose another -o DIR or pass --overwrite");
+          throw InputError((directory / v.name).string() +
+                           " holds a previous run; choose another -o DIR or pass --overwrite");
     }
   } catch (const InputError& e) {
     std::cerr << "wheelsoil sweep: error: " << e.what() << "\n";
@@ -441,19 +485,21 @@ int run_sweep(const SweepOptions& o) {
   std::error_code ec;
   for (const Variant& v : variants) fs::create_directories(directory / v.name, ec);
   if (ec) {
-    std::cerr << "wheelsoil sweep: error: cannot create " << directory.string() << ": " << ec.message() << "\n";
+    std::cerr << "wheelsoil sweep: error: cannot create " << directory.string() << ": "
+              << ec.message() << "\n";
     return kExitBadInput;
   }
   if (!o.quiet)
-    std::cerr << "wheelsoil sweep: " << variants.size() << " variants of " << o.file << " into " << directory.string() << "\n";
+    std::cerr << "wheelsoil sweep: " << variants.size() << " variants of " << o.file << " into "
+              << directory.string() << "\n";
   run_variants(o, variants, directory);
   write_tables(o, axes, plain, variants, directory);
   if (figures) plot_sweep(directory, o.quiet);
   int completed = 0;
   for (const Variant& v : variants) completed += v.ok() ? 1 : 0;
   if (!o.quiet)
-    std::cout << "wheelsoil sweep: " << completed << " of " << variants.size() << " variants completed; table "
-              << (directory / "sweep.csv").string() << "\n";
+    std::cout << "wheelsoil sweep: " << completed << " of " << variants.size()
+              << " variants completed; table " << (directory / "sweep.csv").string() << "\n";
   return completed == int(variants.size()) ? kExitSuccess : kExitRunFailed;
 }
 
@@ -461,20 +507,28 @@ int run_sweep(const SweepOptions& o) {
 
 void add_sweep_command(CLI::App& app, int& exit_status) {
   auto* cmd = app.add_subcommand(
-      "sweep", "Run variants of a scenario in parallel (--set KEY=V1,V2,...) and compare them: sweep.csv, "
-               "sweep.json, figures");
+      "sweep",
+      "Run variants of a scenario in parallel (--set KEY=V1,V2,...) and compare them: sweep.csv, "
+      "sweep.json, figures");
   auto o = std::make_shared<SweepOptions>();
-  cmd->add_option("scenario", o->file, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--set", o->sets,
-                  "KEY=V1,V2,... is a sweep axis (commas outside [] and quotes; several axes give the "
-                  "Cartesian product); KEY=VALUE overrides every variant (repeatable)")
+  cmd->add_option("scenario", o->file, "Scenario file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option(
+         "--set", o->sets,
+         "KEY=V1,V2,... is a sweep axis (commas outside [] and quotes; several axes give the "
+         "Cartesian product); KEY=VALUE overrides every variant (repeatable)")
       ->type_name("KEY=VALUES")
       ->allow_extra_args(false);
-  cmd->add_option("-o,--output", o->directory, "Sweep directory; variant runs in DIR/<key>=<value> (default out/sweep/<scenario name>)");
+  cmd->add_option(
+      "-o,--output", o->directory,
+      "Sweep directory; variant runs in DIR/<key>=<value> (default out/sweep/<scenario name>)");
   cmd->add_option("--jobs", o->jobs, "Variants run at the same time (default: the number of cores)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", o->threads, "OpenMP threads of each variant (default 1)")->check(CLI::PositiveNumber);
-  cmd->add_flag("--overwrite", o->overwrite, "Replace a previous sweep and the previous runs of its variants");
+  cmd->add_option("--threads", o->threads, "OpenMP threads of each variant (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Replace a previous sweep and the previous runs of its variants");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on the terminal");
   cmd->callback([o, &exit_status] { exit_status = run_sweep(*o); });
 }
