@@ -301,6 +301,8 @@ RunOutcome Simulation::run(const RunOptions& options) {
         probes.write(*soil_, t);
         if (const auto reason = guards.check(st.step, row, *soil_, *integrator_, wheel_.get())) {
           out.status = "stopped: " + *reason;
+          // Fix: a stopped run reported "end time reached" as its end reason (CLI line, summary).
+          out.end_reason = "stopped by a run guard";
           break;
         }
       }
@@ -325,7 +327,8 @@ RunOutcome Simulation::run(const RunOptions& options) {
   } catch (const InvertedElementError& e) {
     out.status = "stopped: " + std::string(e.what()) + " at step " + std::to_string(st.step + 1) + ", t = " +
                  std::to_string(integrator_->time()) + " s; likely cause: a mesh too coarse for the deformation "
-                 "under the wheel, or a time step too large (reduce solver.safety)";
+                 "under the wheel or a surface load, or a time step too large (reduce solver.safety)";
+    out.end_reason = "stopped by an inverted element";
   }
   progress.finish();
   // The last state always closes the history and the contact snapshots.
