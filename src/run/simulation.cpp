@@ -52,7 +52,7 @@ class ProgressLine {
 
 }  // namespace
 
-// Peaks of the history (SPEC 12 `results`); trivially copyable (it goes into checkpoints).
+// Peaks of the history (SPEC 12 `results`).
 struct ResultsTracker {
   double peak_drag_ratio = -1e300, t_peak_drag = 0.0;
   double peak_sinkage_ratio = -1e300, t_peak_sinkage = 0.0;
@@ -74,6 +74,17 @@ struct ResultsTracker {
     j["t_peak_sinkage"] = t_peak_sinkage;
     j["max_contact_nodes"] = max_contact_nodes;
     return j;
+  }
+  // Field by field: the struct has padding, whose bytes must not reach the checkpoint.
+  void save(ArchiveWriter& a) const {
+    for (double v : {peak_drag_ratio, t_peak_drag, peak_sinkage_ratio, t_peak_sinkage}) a.value("results.value", v);
+    a.value("results.max_contact_nodes", max_contact_nodes);
+    a.value("results.any_wheel", any_wheel);
+  }
+  void load(ArchiveReader& a) {
+    for (double* v : {&peak_drag_ratio, &t_peak_drag, &peak_sinkage_ratio, &t_peak_sinkage}) a.value("results.value", *v);
+    a.value("results.max_contact_nodes", max_contact_nodes);
+    a.value("results.any_wheel", any_wheel);
   }
 };
 
@@ -166,7 +177,7 @@ void Simulation::save_checkpoint(const std::filesystem::path& dir, const LoopSta
   a.value("loop.next_snapshot", st.next_snapshot);
   a.value("loop.initial_kinetic", st.initial_kinetic);
   a.value("loop.checkpoints", st.checkpoints);
-  a.value("loop.results", st.results);
+  st.results.save(a);
   nlohmann::json entries = st.field_entries;
   a.text("loop.field_entries", entries.dump());
   a.value("loop.history_offset", st.history_offset);
@@ -217,7 +228,7 @@ void Simulation::load_checkpoint(const std::filesystem::path& dir, LoopState& st
   a.value("loop.next_snapshot", st.next_snapshot);
   a.value("loop.initial_kinetic", st.initial_kinetic);
   a.value("loop.checkpoints", st.checkpoints);
-  a.value("loop.results", st.results);
+  st.results.load(a);
   st.field_entries = nlohmann::json::parse(a.text("loop.field_entries")).get<std::vector<std::pair<double, std::string>>>();
   a.value("loop.history_offset", st.history_offset);
   a.value("loop.contacts_offset", st.contacts_offset);

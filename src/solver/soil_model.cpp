@@ -51,7 +51,8 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   const std::size_t nn = mesh_.node_count(), ne = mesh_.element_count();
   for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay,
                   &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_, &fres_y_, &fbnd_x_, &fbnd_y_,
-                  &ux_prev_, &uy_prev_})
+                  &ux_prev_, &uy_prev_, &ux_last_, &uy_last_, &fint_last_x_, &fint_last_y_, &fload_x_,
+                  &fload_y_, &dash_x_, &dash_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
   nodes_.fixed_y.assign(nn, 0);
@@ -62,10 +63,12 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (auto& m : mk_) m.assign(ne, 0.0);
   const std::size_t blocks = (ne + kBlock - 1) / kBlock;
   block_min_dt2_.assign(blocks, 0.0);
-  block_work_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
   block_critical_.assign(blocks, 0);
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
+  row_work_.assign(std::size_t(mesh_.jmax + 1), 0.0);
+  row_load_.assign(std::size_t(mesh_.jmax + 1), 0.0);
+  coupled_.assign(nn, 0);
   model_->allocate_history(ne);
   compute_initial_state();
 }
@@ -166,13 +169,12 @@ void SoilModel::compute_initial_state() {
   // Residual force (3.18): the discrete right-hand side of the initial state at rest.
   if (settings_.residual_force) {
     element_pass(0.0);
-    std::fill(fbnd_x_.begin(), fbnd_x_.end(), 0.0);
-    std::fill(fbnd_y_.begin(), fbnd_y_.end(), 0.0);
+    for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
     std::fill(fres_x_.begin(), fres_x_.end(), 0.0);
     std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
     const double damping = settings_.damping;
     settings_.damping = 0.0;
-    node_pass(0.0);
+    node_pass();
     settings_.damping = damping;
     for (std::size_t n = 0; n < node_count(); ++n) {
       fres_x_[n] = -nodes_.fx[n];
@@ -191,12 +193,11 @@ double SoilModel::evaluate_forces(double t, double dt_since_last) {
     }
   }
   double min_dt2 = std::numeric_limits<double>::infinity();
-  for (std::size_t b = 0; b < block_work_.size(); ++b) {
-    energies_.internal_work += block_work_[b];
+  for (std::size_t b = 0; b < block_min_dt2_.size(); ++b) {
     if (block_min_dt2_[b] < min_dt2) min_dt2 = block_min_dt2_[b], critical_element_ = block_critical_[b];
   }
-  boundary_pass(t, dt_since_last);
-  node_pass(dt_since_last);
+  boundary_pass(t);
+  node_pass();
   first_evaluation_ = false;
   element_updates_ += element_count();
   return std::sqrt(min_dt2);
@@ -204,7 +205,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last) {
 
 void SoilModel::element_pass(double dt_since_last) {
   const std::size_t ne = element_count();
-  const std::size_t blocks = block_work_.size();
+  const std::size_t blocks = block_min_dt2_.size();
   const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
   const double c11 = model_->constrained_modulus();
   const double* X = mesh_.x.data();
@@ -221,7 +222,6 @@ void SoilModel::element_pass(double dt_since_last) {
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t begin = b * kBlock, end = std::min(ne, begin + kBlock);
     double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];
-    double s_old[4][kBlock];
     double min_dt2 = std::numeric_limits<double>::infinity();
     std::size_t critical = begin;
     std::int64_t inverted = -1;
@@ -241,7 +241,6 @@ void SoilModel::element_pass(double dt_since_last) {
       density_[e] = rho;
       const double dt2 = min_distance2(x, y) * rho / c11;
       if (dt2 < min_dt2) min_dt2 = dt2, critical = e;
-      s_old[0][k] = f.sxx[e], s_old[1][k] = f.syy[e], s_old[2][k] = f.sxy[e], s_old[3][k] = f.szz[e];
       if (!updated_lagrangian) {
         // Small strain: gradient of the displacement w.r.t. the initial coordinates (2.64)-(2.66).
         const double dux13 = ux[0] - ux[2], dux24 = ux[1] - ux[3];
@@ -274,14 +273,12 @@ void SoilModel::element_pass(double dt_since_last) {
         f.sxx[e] += rs, f.syy[e] -= rs, f.sxy[e] += rsxy;
         const double re = 2.0 * w * f.exy[e], rexy = w * (f.eyy[e] - f.exx[e]);
         f.exx[e] += re + dexx[k], f.eyy[e] += -re + deyy[k], f.exy[e] += rexy + dexy[k];
-        s_old[0][k] = f.sxx[e], s_old[1][k] = f.syy[e], s_old[2][k] = f.sxy[e];
       }
     }
     // Constitutive update of the block (SPEC 3).
     StrainIncrementBlock inc{begin, end, dexx, deyy, dexy, updated_lagrangian ? spin : nullptr, dt_since_last};
     model_->update_stress(inc, f);
-    // Element nodal forces (3.80)-(3.87) on the current geometry and internal work.
-    double work = 0.0;
+    // Element nodal forces (3.80)-(3.87) on the current geometry.
     for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
       const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
       const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
@@ -293,14 +290,9 @@ void SoilModel::element_pass(double dt_since_last) {
       f1y_[e] = 0.5 * (sxy * (y[3] - y[1]) - syy * (x[3] - x[1]));
       f2x_[e] = 0.5 * (sxx * (y[0] - y[2]) - sxy * (x[0] - x[2]));
       f2y_[e] = 0.5 * (sxy * (y[0] - y[2]) - syy * (x[0] - x[2]));
-      const double a_ref = updated_lagrangian ? area_[e] : area0_[e];
-      work += a_ref * 0.5 *
-              ((s_old[0][k] + sxx) * dexx[k] + (s_old[1][k] + syy) * deyy[k] +
-               2.0 * (s_old[2][k] + sxy) * dexy[k]);
     }
     block_min_dt2_[b] = min_dt2;
     block_critical_[b] = critical;
-    block_work_[b] = work;
     block_inverted_[b] = inverted;
   }
   if (updated_lagrangian) {
@@ -309,18 +301,18 @@ void SoilModel::element_pass(double dt_since_last) {
   }
 }
 
-void SoilModel::boundary_pass(double t, double dt_since_last) {
-  for (std::size_t n : boundary_nodes_) fbnd_x_[n] = 0.0, fbnd_y_[n] = 0.0;
+void SoilModel::boundary_pass(double t) {
+  for (std::size_t n : boundary_nodes_)
+    fbnd_x_[n] = fbnd_y_[n] = fload_x_[n] = fload_y_[n] = dash_x_[n] = dash_y_[n] = 0.0;
   const double c11 = model_->constrained_modulus(), g = model_->shear_modulus();
   const auto& vx = nodes_.vx;
   const auto& vy = nodes_.vy;
-  double boundary_power = 0.0;
   // Transmitting edges (4.4): outward normal from the edge direction, oriented away from the
   // adjacent element's centroid.
   for (const BoundaryEdge& edge : transmitting_edges_) {
     const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
-    const double length = std::hypot(x2 - x1, y2 - y1);
-    double nx = -(y2 - y1) / length, ny = (x2 - x1) / length;
+    const double edge_length = std::hypot(x2 - x1, y2 - y1);
+    double nx = -(y2 - y1) / edge_length, ny = (x2 - x1) / edge_length;
     const auto nd = mesh_.element_nodes(edge.element);
     double xc = 0.0, yc = 0.0;
     for (std::size_t n : nd) xc += 0.25 * x(n), yc += 0.25 * y(n);
@@ -332,12 +324,18 @@ void SoilModel::boundary_pass(double t, double dt_since_last) {
                                                    vx[edge.n2], vy[edge.n2]);
     fbnd_x_[edge.n1] += ef.f1x, fbnd_y_[edge.n1] += ef.f1y;
     fbnd_x_[edge.n2] += ef.f2x, fbnd_y_[edge.n2] += ef.f2y;
-    boundary_power -= ef.f1x * vx[edge.n1] + ef.f1y * vy[edge.n1] + ef.f2x * vx[edge.n2] + ef.f2y * vy[edge.n2];
+    // Diagonal of the derivative of the linear part with respect to the node's own velocity,
+    // rho l 3/8 (c_d n n^T + c_s t t^T) (from (3.108)); accelerations_from_forces treats it
+    // implicitly.
+    const double length = std::hypot(x2 - x1, y2 - y1);
+    const double kx = 0.375 * rho * length * (cd * nx * nx + cs * ny * ny);
+    const double ky = 0.375 * rho * length * (cd * ny * ny + cs * nx * nx);
+    dash_x_[edge.n1] += kx, dash_y_[edge.n1] += ky;
+    dash_x_[edge.n2] += kx, dash_y_[edge.n2] += ky;
   }
   // Surface load (4.2, SPEC 12): uniform pressure on the part of each half edge (the CV boundary
   // segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the inward
   // normal of the current surface.
-  double load_power = 0.0;
   const SurfaceLoad& load = boundaries_.surface_load;
   if (load.active(t)) {
     for (const BoundaryEdge& edge : surface_edges_) {
@@ -350,27 +348,20 @@ void SoilModel::boundary_pass(double t, double dt_since_last) {
         return hi > lo ? overlap / (xb - xa) : 0.0;  // fraction of the whole edge
       };
       const double w1 = covered(xa, xm), w2 = covered(xm, xb);
-      fbnd_x_[edge.n1] += load.pressure * w1 * inx, fbnd_y_[edge.n1] += load.pressure * w1 * iny;
-      fbnd_x_[edge.n2] += load.pressure * w2 * inx, fbnd_y_[edge.n2] += load.pressure * w2 * iny;
-      load_power += load.pressure * (w1 * (inx * vx[edge.n1] + iny * vy[edge.n1]) +
-                                     w2 * (inx * vx[edge.n2] + iny * vy[edge.n2]));
+      fload_x_[edge.n1] += load.pressure * w1 * inx, fload_y_[edge.n1] += load.pressure * w1 * iny;
+      fload_x_[edge.n2] += load.pressure * w2 * inx, fload_y_[edge.n2] += load.pressure * w2 * iny;
     }
   }
-  if (!first_evaluation_) {
-    energies_.boundary += 0.5 * (boundary_power_prev_ + boundary_power) * dt_since_last;
-    energies_.surface_load_work += 0.5 * (load_power_prev_ + load_power) * dt_since_last;
-  }
-  boundary_power_prev_ = boundary_power;
-  load_power_prev_ = load_power;
 }
 
-void SoilModel::node_pass(double dt_since_last) {
+void SoilModel::node_pass() {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping, g = settings_.gravity;
-  double* row_power = row_sums_.data();
+  double* row_work = row_work_.data();
+  const bool accumulate = !first_evaluation_;
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
-    double damping_power = 0.0;
+    double internal_work = 0.0;
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
@@ -380,29 +371,66 @@ void SoilModel::node_pass(double dt_since_last) {
       if (i > 0 && j < jmax) { const std::size_t e = mesh_.element(i - 1, j); fx += f2x_[e], fy += f2y_[e]; }
       if (i > 0 && j > 0) { const std::size_t e = mesh_.element(i - 1, j - 1); fx -= f1x_[e], fy -= f1y_[e]; }
       if (i < imax && j > 0) { const std::size_t e = mesh_.element(i, j - 1); fx -= f2x_[e], fy -= f2y_[e]; }
+      // Internal work: the work of the element forces on the nodes, trapezoidal in time,
+      // -(f^{n-1} + f^n)/2 . (d^n - d^{n-1}); the strain_energy column (stored plus viscous).
+      if (accumulate)
+        internal_work -= 0.5 * ((fint_last_x_[n] + fx) * (nodes_.ux[n] - ux_last_[n]) +
+                                (fint_last_y_[n] + fy) * (nodes_.uy[n] - uy_last_[n]));
+      fint_last_x_[n] = fx, fint_last_y_[n] = fy;
+      ux_last_[n] = nodes_.ux[n], uy_last_[n] = nodes_.uy[n];
       const double m = nodes_.mass[n];
       const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-      fx += fres_x_[n] + fbnd_x_[n] - c * m * vx;
-      fy += m * g + fres_y_[n] + fbnd_y_[n] - c * m * vy;
-      damping_power += c * m * (vx * vx + vy * vy);
+      fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
+      fy += m * g + fres_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
       nodes_.fx[n] = fx;
       nodes_.fy[n] = fy;
     }
-    row_power[j] = damping_power;
+    row_work[j] = internal_work;
   }
-  const double damping_power = sum_rows();
-  if (!first_evaluation_) energies_.damping += 0.5 * (damping_power_prev_ + damping_power) * dt_since_last;
-  damping_power_prev_ = damping_power;
+  energies_.internal_work += sum_rows(row_work_);
 }
 
-void SoilModel::accelerations_from_forces() {
-  const std::size_t nn = node_count();
+void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, const double* vby) {
+  // The velocity-proportional forces (transmitting-boundary dashpots, mass-proportional damping)
+  // were evaluated with the integer-step velocity v; their part proportional to the node's own
+  // velocity is re-evaluated at the centred velocity of the coming update,
+  // v_c = v_before + (kick/2) a, which makes the dashpots unconditionally stable (explicitly,
+  // a boundary corner node is unstable once D dt / m exceeds 1, which a safety factor of 0.5
+  // reaches on a square grid):
+  //   m a = F + D (v - v_c)  =>  a = (F + D (v - v_before)) / (m + D kick/2).
+  // The energies of these forces are booked with v_c over the kick, the discrete work that the
+  // update does. Nodes coupled to the wheel keep a = F/m (its equations used F).
+  const int imax = mesh_.imax, jmax = mesh_.jmax;
+  const double c = settings_.damping;
+  double* row_boundary = row_sums_.data();
+  double* row_damping = row_work_.data();
+  double* row_load = row_load_.data();
 #pragma omp parallel for schedule(static) if (parallel_)
-  for (std::size_t n = 0; n < nn; ++n) {
-    const double inv_m = 1.0 / nodes_.mass[n];
-    nodes_.ax[n] = nodes_.fixed_x[n] ? 0.0 : nodes_.fx[n] * inv_m;
-    nodes_.ay[n] = nodes_.fixed_y[n] ? 0.0 : nodes_.fy[n] * inv_m;
+  for (int j = 0; j <= jmax; ++j) {
+    double boundary = 0.0, damping = 0.0, load = 0.0;
+    for (int i = 0; i <= imax; ++i) {
+      const std::size_t n = mesh_.node(i, j);
+      const double m = nodes_.mass[n];
+      const bool implicit = !coupled_[n];
+      const double dx = dash_x_[n] + c * m, dy = dash_y_[n] + c * m;
+      const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+      double ax = 0.0, ay = 0.0;
+      if (!nodes_.fixed_x[n]) ax = implicit ? (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx) : nodes_.fx[n] / m;
+      if (!nodes_.fixed_y[n]) ay = implicit ? (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy) : nodes_.fy[n] / m;
+      nodes_.ax[n] = ax;
+      nodes_.ay[n] = ay;
+      const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
+      const double ex = implicit ? vcx : vx, ey = implicit ? vcy : vy;  // velocity the forces used
+      const double bx = fbnd_x_[n] + dash_x_[n] * (vx - ex), by = fbnd_y_[n] + dash_y_[n] * (vy - ey);
+      boundary -= (bx * vcx + by * vcy) * kick_dt;
+      damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
+      load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+    }
+    row_boundary[j] = boundary, row_damping[j] = damping, row_load[j] = load;
   }
+  energies_.boundary += sum_rows(row_sums_);
+  energies_.damping += sum_rows(row_work_);
+  energies_.surface_load_work += sum_rows(row_load_);
 }
 
 void SoilModel::enforce_prescribed(double* vx, double* vy) const {
@@ -466,39 +494,34 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
     }
     row_removed[j] = removed;
   }
-  energies_.hourglass += sum_rows();
+  energies_.hourglass += sum_rows(row_sums_);
 }
 
 void SoilModel::save(ArchiveWriter& a) const {
   for (const auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
-                        &nodes_.fy, &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_,
-                        &area_, &density_})
+                        &nodes_.fy, &ux_prev_, &uy_prev_, &ux_last_, &uy_last_, &fint_last_x_, &fint_last_y_,
+                        &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
     a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);
-  a.value("soil.boundary_power", boundary_power_prev_);
-  a.value("soil.damping_power", damping_power_prev_);
-  a.value("soil.load_power", load_power_prev_);
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
 }
 
 void SoilModel::load(ArchiveReader& a) {
   for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
-                  &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
+                  &ux_prev_, &uy_prev_, &ux_last_, &uy_last_, &fint_last_x_, &fint_last_y_, &exx_, &eyy_, &exy_,
+                  &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
     a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);
-  a.value("soil.boundary_power", boundary_power_prev_);
-  a.value("soil.damping_power", damping_power_prev_);
-  a.value("soil.load_power", load_power_prev_);
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
 }
 
-double SoilModel::sum_rows() const {
+double SoilModel::sum_rows(const std::vector<double>& rows) {
   double total = 0.0;  // in row order: the same result for any thread count
-  for (double r : row_sums_) total += r;
+  for (double r : rows) total += r;
   return total;
 }
 

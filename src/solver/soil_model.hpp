@@ -7,11 +7,11 @@
 // One evaluation (evaluate_forces, then accelerations_from_forces):
 //   1. element pass over blocks of elements (threads): current geometry, density (2.24), strain
 //      (small-strain or updated-Lagrangian), stress through the constitutive model, element
-//      nodal forces (3.80)-(3.87), stable time step (3.32)-(3.44), internal work;
+//      nodal forces (3.80)-(3.87), stable time step (3.32)-(3.44);
 //   2. boundary edges: transmitting tractions (4.4) and the surface load (4.2);
 //   3. node pass (threads): gather of element forces (race-free: every node reads its <= 4
 //      elements in a fixed order, the same result for any thread count), gravity,
-//      mass-proportional damping, residual force (3.18), boundary forces;
+//      mass-proportional damping, residual force (3.18), boundary forces, internal work;
 //   4. (a coupling such as the wheel may add forces to contact nodes here);
 //   5. accelerations a = F/m, zero for prescribed components.
 // No heap allocation happens after construction.
@@ -83,8 +83,11 @@ class SoilModel {
   // the energy accumulation. Returns the stable time step of the current geometry, without the
   // safety factor. Throws InvertedElementError when an element has A <= 0.
   double evaluate_forces(double t, double dt_since_last);
-  // Step 5: a = F/m, zero on prescribed components.
-  void accelerations_from_forces();
+  // Step 5: accelerations for the coming velocity update v_new = v_before + kick_dt a (velocity-
+  // proportional forces centred on it, see the .cpp), zero on prescribed components.
+  void accelerations_from_forces(double kick_dt, const double* v_before_x, const double* v_before_y);
+  // Nodes whose forces a coupling (the wheel) has used in its own equations: a = F/m there.
+  std::vector<std::uint8_t>& coupled_nodes() { return coupled_; }
   // Hour-glass correction of SPEC 2.7 applied to the velocities (vx, vy) in place, on the current
   // geometry. Accumulates the kinetic energy it removes.
   void apply_hourglass_correction(double* vx, double* vy);
@@ -145,8 +148,8 @@ class SoilModel {
   ElementFields fields_view();
   void compute_initial_state();
   void element_pass(double dt_since_last);
-  void boundary_pass(double t, double dt_since_last);
-  void node_pass(double dt_since_last);
+  void boundary_pass(double t);
+  void node_pass();
 
   StructuredMesh mesh_;
   std::unique_ptr<ConstitutiveModel> model_;
@@ -165,19 +168,22 @@ class SoilModel {
 
   // Nodal arrays beyond NodalState.
   std::vector<double> fres_x_, fres_y_;     // residual force -r (3.18)
-  std::vector<double> fbnd_x_, fbnd_y_;     // boundary and surface-load forces
+  std::vector<double> fbnd_x_, fbnd_y_;     // transmitting-boundary forces
+  std::vector<double> fload_x_, fload_y_;   // surface-load forces
+  std::vector<double> dash_x_, dash_y_;     // diagonal dashpot coefficients of boundary nodes
+  std::vector<std::uint8_t> coupled_;       // nodes in the equations of a coupling
   std::vector<double> ux_prev_, uy_prev_;   // displacement of the previous evaluation (UL)
   std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
   std::vector<std::size_t> boundary_nodes_;
 
   // Per-block results of the element pass (reduced in block order: deterministic).
-  std::vector<double> block_min_dt2_, block_work_;
+  std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
-  std::vector<double> row_sums_;  // per grid row j partial sums of the node passes
-  double sum_rows() const;
+  std::vector<double> row_sums_, row_work_, row_load_;  // per grid row j partial sums of the node passes
+  static double sum_rows(const std::vector<double>& rows);
+  std::vector<double> ux_last_, uy_last_, fint_last_x_, fint_last_y_;  // for the internal work
 
   SoilEnergies energies_;
-  double boundary_power_prev_ = 0.0, damping_power_prev_ = 0.0, load_power_prev_ = 0.0;
   bool first_evaluation_ = true;
   bool parallel_ = false;
   std::size_t critical_element_ = 0;

@@ -16,7 +16,7 @@ std::vector<DofBlock> SoilSystem::dof_blocks() {
 void SoilSystem::compute_accelerations(double t, double kick_dt,
                                        const std::vector<const double*>& v_before) {
   if (coupling_) coupling_->couple(soil_, t, kick_dt, v_before);
-  soil_.accelerations_from_forces();
+  soil_.accelerations_from_forces(kick_dt, v_before[0], v_before[1]);
 }
 
 void SoilSystem::correct_velocities(const std::vector<double*>& v) {

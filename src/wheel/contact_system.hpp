@@ -12,11 +12,14 @@
 // form; f_i all forces on the node except p_i). Wheel, per unit width:
 //   m_w a_w = P + W - sum p_i ,   I alpha_w = T - r sum p_i.t_i
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace wheelsoil {
 
-enum class ContactState { stick, slip };
+// 8 bytes wide so that ContactNodeEquation has no padding (it is written to checkpoints byte for
+// byte, and padding would make identical states give different files).
+enum class ContactState : std::int64_t { stick, slip };
 
 struct ContactNodeEquation {
   double mass;             // m_i, kg per unit width

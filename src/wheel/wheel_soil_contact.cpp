@@ -262,6 +262,9 @@ void WheelSoilContact::couple(SoilModel& soil, double, double kick_dt, const std
   obs_.n_stick = obs_.n_slip = 0;
   report_.clear();
   normal_target_.clear();
+  std::vector<std::uint8_t>& coupled = soil.coupled_nodes();
+  for (int i = 0; i <= imax_; ++i) coupled[mesh.node(i, 0)] = 0;
+  for (int i : contact_list_) coupled[mesh.node(i, 0)] = 1;
   for (std::size_t k = 0; k < equations_.size(); ++k) {
     const ContactNodeEquation& e = equations_[k];
     const int i = contact_list_[k];
@@ -352,7 +355,16 @@ void WheelSoilContact::after_velocity_update(SoilModel& soil, const std::vector<
   energies_.constraint_work += reaction_work;
 }
 
+// The observables are recomputed by the next couple(); the contact report is saved field by
+// field (its struct has padding, whose bytes must not reach the checkpoint): a restart that ends
+// at once still writes the end-of-run contacts.
 void WheelSoilContact::save(ArchiveWriter& a) const {
+  a.value("wheel.report_size", report_.size());
+  for (const ContactNodeReport& c : report_) {
+    a.value("wheel.report.i", c.i);
+    for (double v : {c.x, c.y, c.angle_deg, c.normal_force, c.tangential_force}) a.value("wheel.report.value", v);
+    a.value("wheel.report.state", c.state);
+  }
   a.value("wheel.d", d_);
   a.value("wheel.v", v_);
   a.value("wheel.a", a_);
@@ -360,13 +372,19 @@ void WheelSoilContact::save(ArchiveWriter& a) const {
   a.array("wheel.contact_list", contact_list_);
   a.array("wheel.equations", equations_);
   a.array("wheel.normal_target", normal_target_);
-  a.array("wheel.report", report_);
-  a.value("wheel.observables", obs_);
   a.value("wheel.energies", energies_);
   a.value("wheel.unsettled", unsettled_steps_);
 }
 
 void WheelSoilContact::load(ArchiveReader& a) {
+  std::size_t size = 0;
+  a.value("wheel.report_size", size);
+  report_.resize(size);
+  for (ContactNodeReport& c : report_) {
+    a.value("wheel.report.i", c.i);
+    for (double* v : {&c.x, &c.y, &c.angle_deg, &c.normal_force, &c.tangential_force}) a.value("wheel.report.value", *v);
+    a.value("wheel.report.state", c.state);
+  }
   a.value("wheel.d", d_);
   a.value("wheel.v", v_);
   a.value("wheel.a", a_);
@@ -374,8 +392,6 @@ void WheelSoilContact::load(ArchiveReader& a) {
   a.array("wheel.contact_list", contact_list_, true);
   a.array("wheel.equations", equations_, true);
   a.array("wheel.normal_target", normal_target_, true);
-  a.array("wheel.report", report_, true);
-  a.value("wheel.observables", obs_);
   a.value("wheel.energies", energies_);
   a.value("wheel.unsettled", unsettled_steps_);
 }
