@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WHEELSOIL_WERROR "Treat compiler warnings as errors" OFF)
 option(WHEELSOIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WHEELSOIL_BENCHMARKS "Build the Google Benchmark executable" ON)
+option(WHEELSOIL_FUZZ "Build only the core library and the libFuzzer targets (clang; fuzz/)" OFF)
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -18,8 +19,10 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 REQUIRED)
 
 add_library(wheelsoil_warnings INTERFACE)
-# -Wno-restrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329).
-target_compile_options(wheelsoil_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+# -Wno-restrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329);
+# GCC only (clang, for the fuzz build, does not know it).
+target_compile_options(wheelsoil_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(WHEELSOIL_WERROR)
   target_compile_options(wheelsoil_warnings INTERFACE -Werror)
 endif()
@@ -37,6 +40,12 @@ add_library(wheelsoil_core STATIC ${WHEELSOIL_LIB_SOURCES})
 target_include_directories(wheelsoil_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(wheelsoil_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP
   PRIVATE wheelsoil_warnings)
+
+# The fuzz build (issue 6): the core library and the fuzz targets only (fuzz/CMakeLists.txt).
+if(WHEELSOIL_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 file(GLOB WHEELSOIL_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(wheelsoil ${WHEELSOIL_APP_SOURCES})
