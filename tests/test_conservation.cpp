@@ -41,7 +41,7 @@ namespace {
 constexpr double kLength = 2.0, kDepth = 1.0;
 
 struct ConservationErrors {
-  double momentum, energy, hourglass_fraction;
+  double momentum, energy, hourglass_fraction, booked;
 };
 
 ConservationErrors run(int nx, int ny, int steps, HourglassControl control, bool coupled_field) {
@@ -82,25 +82,36 @@ ConservationErrors run(int nx, int ny, int steps, HourglassControl control, bool
 
   SoilSystem system(soil);
   auto integ = make_integrator(IntegratorKind::central_difference, TimeStepControl{});
+  const double e0 = soil.kinetic_energy();  // before the first update
   integ->initialize(system, 0.0);
-  const double e0 = soil.kinetic_energy();
-  ConservationErrors err{0.0, 0.0, 0.0};
+  ConservationErrors err{0.0, 0.0, 0.0, 0.0};
   for (int s = 0; s < steps; ++s) {
     integ->step(system);
     double px = 0.0, py = 0.0;
     for (std::size_t n = 0; n < soil.node_count(); ++n) px += nodes.mass[n] * nodes.vx[n], py += nodes.mass[n] * nodes.vy[n];
     err.momentum = std::max(err.momentum, std::hypot(px - px0, py - py0) / p0);
     const SoilEnergies& en = soil.energies();
-    err.energy = std::max(err.energy, std::abs(soil.kinetic_energy() + en.internal_work + en.hourglass - e0) / e0);
+    // Physical energy: the kinetic energy at the step (integer-step velocities) plus the elastic
+    // energy stored by the constitutive law, sum A0/2 (sxx exx + syy eyy + 2 sxy exy) (no
+    // initial stress, plane strain), plus what the hour-glass control removed. (The booked
+    // internal work closes the balance to round-off by construction; the stored energy checks
+    // that the work of the element forces on the current geometry is the energy of the
+    // small-strain law.)
+    double stored = 0.0;
+    for (std::size_t e = 0; e < soil.element_count(); ++e)
+      stored += 0.5 * soil.initial_area()[e] *
+                (soil.sxx()[e] * soil.exx()[e] + soil.syy()[e] * soil.eyy()[e] + 2.0 * soil.sxy()[e] * soil.exy()[e]);
+    err.energy = std::max(err.energy, std::abs(soil.kinetic_energy() + stored + en.hourglass - e0) / e0);
+    err.booked = std::max(err.booked, std::abs(soil.kinetic_energy_after_update() + en.internal_work + en.hourglass - e0) / e0);
   }
   err.hourglass_fraction = soil.energies().hourglass / e0;
   // The run covers more than one and a half periods of the lowest modes (2 L / c_d).
   EXPECT_GT(integ->time(), 1.5 * 2.0 * kLength / soil.dilatational_wave_speed());
   // A good part of the energy is elastic at the end (the body vibrates).
   EXPECT_GT(soil.energies().internal_work, 0.05 * e0);
-  std::printf("  %d x %d, hour-glass %s: momentum error %.3g, energy error %.3g, hour-glass loss %.3g, t = %.3f s\n",
+  std::printf("  %d x %d, hour-glass %s: momentum error %.3g, energy error %.3g (booked %.3g), hour-glass loss %.3g, t = %.3f s\n",
               nx, ny, control == HourglassControl::none ? "none" : "last-harkness", err.momentum, err.energy,
-              err.hourglass_fraction, integ->time());
+              err.booked, err.hourglass_fraction, integ->time());
   return err;
 }
 
@@ -108,6 +119,7 @@ TEST(Conservation, UndampedElasticBodyConservesMomentumAndEnergy) {
   const ConservationErrors e = run(40, 20, 2000, HourglassControl::none, true);
   EXPECT_LT(e.momentum, 1e-12);
   EXPECT_LT(e.energy, 5e-3);
+  EXPECT_LT(e.booked, 1e-10);  // the booked works: the scheme's energy statement, round-off
   EXPECT_EQ(e.hourglass_fraction, 0.0);
 }
 

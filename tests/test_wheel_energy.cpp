@@ -7,32 +7,15 @@
 // everything in it: transmitting boundaries, the viscoelastic soil, geostatic stress with the
 // residual force, slip during spin-up, nodes entering and leaving contact.
 //
-// Why it does not close exactly, and the bounds used (measured values in the assertions):
-//  - the history's kinetic energies use the integer-step velocities, which central difference
-//    extrapolates with the previous acceleration, v^{n+1} = v^{n+1/2} + (dt/2) a^n (3.25). In a
-//    step in which the velocity-level contact removes a relative velocity u in one step (touch-
-//    down, a node entering contact) the acceleration is O(u/dt), and the extrapolation is off by
-//    O(u/2) for one step, independently of dt: the light wheel (m_w = 11 kg/m, 10^4 J/m of
-//    kinetic energy) then shows a few per cent too much kinetic energy for a step. Observed:
-//    residual 4.2 % in the second step, 3.6 % and 3.3 % with safety 0.25 and 0.125 (not an error
-//    that converges away), back to 1-1.5 % a step later. So the closure at the end of the run
-//    (what summary.json reports) and its time average are held to the issue's 2 %, the
-//    single-step peak to 5 %.
-//  - outside those steps the energies are trapezoidal sums of O(dt) accuracy; the end residual
-//    falls with the step, 0.86 %, 0.40 %, 0.37 % at safety 0.5, 0.25, 0.125.
-//  - hour-glass control `none`: the balance at the end is tighter, 0.31 % (0.21 % at safety
-//    0.25), the mean 0.9 %; the peak is the same artefact, at the entry of
-//    the third contact node (5.9 %). With Last-Harkness
-//    the control removes 2300 J/m (17 % of the supplied energy) from this coarse mesh and books
-//    it as energy_hourglass; part of that is smooth motion, not hour-glass modes (see
-//    test_conservation.cpp), and it disturbs the contact nodes, whose normal velocity the
-//    after-velocity-update impulses restore (energy_impact): both terms are first order in dt,
-//    hence the larger residual.
-//  - not covered here: with integrator newmark-explicit the same landing leaves 4.6 % (6.3 %,
-//    5.8 % at safety 0.25, 0.125) unaccounted at the end: the wheel books the interface work
-//    (friction, impact, constraint) over kick_dt = gamma dt with the velocities of the corrector
-//    only, while with Newmark a contact force acts over a full step (its predictor half in the
-//    next step is not booked); energy_friction comes out at 60 % of the central-difference value.
+// Every energy term is booked as the discrete work of its force over the velocity update,
+// F . v_c kick with v_c the centred velocity of the update (SoilModel::accelerations_from_forces,
+// WheelSoilContact::couple), the hour-glass correction and the normal impulses after it as the
+// kinetic energy they remove, and the history's kinetic energies are those after the update. With
+// central difference this is the scheme's own energy statement, so the balance must close to
+// round-off: sums of ~10^3 steps of terms ~10^4 J/m in double precision, bounded by 1e-10
+// relative. A residual above that is a force that is not booked (the test would have caught the
+// adhesion and towing bugs of the contact). With predictor-corrector / newmark-explicit the
+// predictor part of each update is not booked, so the balance is only approximate (not tested).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,7 +40,8 @@ struct EnergyResult {
 EnergyResult run(const std::vector<std::string>& overrides) {
   testing::WheelRig rig(testing::wheel_scenario(overrides));
   HistoryRow row = make_history_row(rig.time(), *rig.soil, rig.wheel.get());
-  const double ke0 = row.ke_soil + row.ke_wheel;
+  // Kinetic energy before the first update (the row's is after it).
+  const double ke0 = rig.soil->kinetic_energy() + rig.wheel->kinetic_energy();
   EnergyResult r;
   while (!rig.done()) {
     rig.step();
@@ -85,9 +69,8 @@ EnergyResult run(const std::vector<std::string>& overrides) {
 
 TEST(WheelEnergy, ReferenceLandingBalanceClosesWithinTwoPercent) {
   const EnergyResult r = run({"solver.end_time=0.03"});
-  EXPECT_LT(r.end_error, 0.02);   // measured 0.86 %
-  EXPECT_LT(r.mean_error, 0.02);  // measured 1.3 %
-  EXPECT_LT(r.max_error, 0.05);   // measured 4.2 %, in the step after touch-down (see above)
+  EXPECT_LT(r.end_error, 1e-10);  // the issue asks for 2 %; the booked works close to round-off
+  EXPECT_LT(r.max_error, 1e-10);
   // The landing did happen: the wheel lost kinetic energy to the soil and to friction.
   EXPECT_GT(r.last.n_contact, 0);
   EXPECT_GT(r.last.energy_friction, 0.01 * r.supplied);
@@ -97,8 +80,7 @@ TEST(WheelEnergy, ReferenceLandingBalanceClosesWithinTwoPercent) {
 TEST(WheelEnergy, ReferenceLandingBalanceWithoutHourglassControl) {
   const EnergyResult r = run({"solver.end_time=0.03", "solver.hourglass=none"});
   EXPECT_EQ(r.last.energy_hourglass, 0.0);
-  EXPECT_LT(r.end_error, 0.01);   // measured 0.31 %
-  EXPECT_LT(r.max_error, 0.08);   // measured 5.9 %, at the entry of the third contact node
+  EXPECT_LT(r.max_error, 1e-10);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ HistoryRow make_history_row(double time, const SoilModel& soil, const WheelSoilC
   HistoryRow h;
   h.time = time;
   const SoilEnergies& e = soil.energies();
-  h.ke_soil = soil.kinetic_energy();
+  h.ke_soil = soil.kinetic_energy_after_update();
   h.strain_energy = e.internal_work;
   h.work_external = soil.constant_force_work() + e.surface_load_work;
   h.energy_boundary = e.boundary;
@@ -39,7 +39,7 @@ HistoryRow make_history_row(double time, const SoilModel& soil, const WheelSoilC
   h.contact_first = o.first_node, h.contact_last = o.last_node;
   h.angle_first = o.first_angle, h.angle_last = o.last_angle;
   h.n_contact = o.n_contact, h.n_stick = o.n_stick, h.n_slip = o.n_slip;
-  h.ke_wheel = wheel->kinetic_energy();
+  h.ke_wheel = wheel->kinetic_energy_after_update();
   h.work_external += wheel->external_work() + wheel->energies().constraint_work;
   h.energy_friction = wheel->energies().friction;
   h.energy_impact = wheel->energies().impact;

@@ -10,7 +10,10 @@
 
 namespace wheelsoil {
 
-// One row of history.csv. Wheel quantities are NaN in a soil-only run.
+// One row of history.csv. Wheel quantities are NaN in a soil-only run. The energy columns are the
+// discrete works of the forces through the velocity update that follows the row's evaluation, and
+// the kinetic energies are those after that update (half a step after `time` in central
+// difference), so that the balance is the scheme's own energy statement.
 struct HistoryRow {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double time = 0.0;

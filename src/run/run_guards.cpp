@@ -1,5 +1,6 @@
 #include "run/run_guards.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -37,7 +38,11 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRow& ro
     return s.str();
   }
   const double supplied = std::max(std::abs(row.work_external + initial_kinetic_), limits_.energy_floor);
-  const double energy = row.ke_soil + row.ke_wheel + row.strain_energy;
+  // Fix: with the energy-consistent internal work, a diverging solution keeps kinetic + internal
+  // work close to the energy supplied -- the internal work goes negative as fast as the kinetic
+  // energy grows -- so their sum never tripped the guard (safety 1.2 ran on to an inverted
+  // element). Stored plus dissipated strain energy cannot be negative: only its positive part counts.
+  const double energy = row.ke_soil + row.ke_wheel + std::max(row.strain_energy, 0.0);
   if (energy > limits_.energy_growth_factor * supplied) {
     std::ostringstream s;
     s << "energy growth at " << at(step, t) << ": kinetic + strain energy " << energy << " J/m is more than "

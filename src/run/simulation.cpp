@@ -197,15 +197,21 @@ CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) 
   bytes << in.rdbuf();
   ArchiveReader a(bytes.str());
   if (a.text("magic") != kCheckpointMagic) throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
-  const nlohmann::json meta = nlohmann::json::parse(a.text("meta"));
   CheckpointInfo info;
-  info.version = meta.at("version").get<std::string>();
-  info.scenario_hash = meta.at("scenario_hash").get<std::uint64_t>();
-  const std::string scenario_file = meta.at("scenario_file").get<std::string>();
-  if (!scenario_file.empty()) info.scenario_file = scenario_file;
-  info.overrides = meta.at("overrides").get<std::vector<std::string>>();
-  info.step = meta.at("step").get<long long>();
-  info.time = meta.at("time").get<double>();
+  // Fix: a damaged "meta" record escaped as a JSON exception (exit 1, "parse error at byte ...");
+  // it is a checkpoint that cannot be used (exit 2, "cannot restart").
+  try {
+    const nlohmann::json meta = nlohmann::json::parse(a.text("meta"));
+    info.version = meta.at("version").get<std::string>();
+    info.scenario_hash = meta.at("scenario_hash").get<std::uint64_t>();
+    const std::string scenario_file = meta.at("scenario_file").get<std::string>();
+    if (!scenario_file.empty()) info.scenario_file = scenario_file;
+    info.overrides = meta.at("overrides").get<std::vector<std::string>>();
+    info.step = meta.at("step").get<long long>();
+    info.time = meta.at("time").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw CheckpointError(file.string() + " is damaged (its meta record: " + e.what() + ")");
+  }
   return info;
 }
 
@@ -275,7 +281,8 @@ RunOutcome Simulation::run(const RunOptions& options) {
   out.end_reason = "end time reached";
   HistoryRow row = make_history_row(integrator_->time(), *soil_, wheel_.get());
   if (!options.restart) {
-    st.initial_kinetic = row.ke_soil + row.ke_wheel;
+    // The kinetic energy before the first update (the history's is after it, see history.hpp).
+    st.initial_kinetic = soil_->kinetic_energy() + (wheel_ ? wheel_->kinetic_energy() : 0.0);
     st.results.add(row);
     history.write(row);
     probes.write(*soil_, integrator_->time());

@@ -51,7 +51,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   const std::size_t nn = mesh_.node_count(), ne = mesh_.element_count();
   for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay,
                   &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_, &fres_y_, &fbnd_x_, &fbnd_y_,
-                  &ux_prev_, &uy_prev_, &ux_last_, &uy_last_, &fint_last_x_, &fint_last_y_, &fload_x_,
+                  &ux_prev_, &uy_prev_, &fint_x_, &fint_y_, &fload_x_,
                   &fload_y_, &dash_x_, &dash_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
@@ -66,8 +66,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   block_inverted_.assign(blocks, -1);
   block_critical_.assign(blocks, 0);
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
-  row_work_.assign(std::size_t(mesh_.jmax + 1), 0.0);
-  row_load_.assign(std::size_t(mesh_.jmax + 1), 0.0);
+  row_energy_.assign(6 * std::size_t(mesh_.jmax + 1), 0.0);
   coupled_.assign(nn, 0);
   model_->allocate_history(ne);
   compute_initial_state();
@@ -357,11 +356,8 @@ void SoilModel::boundary_pass(double t) {
 void SoilModel::node_pass() {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping, g = settings_.gravity;
-  double* row_work = row_work_.data();
-  const bool accumulate = !first_evaluation_;
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
-    double internal_work = 0.0;
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
@@ -371,13 +367,7 @@ void SoilModel::node_pass() {
       if (i > 0 && j < jmax) { const std::size_t e = mesh_.element(i - 1, j); fx += f2x_[e], fy += f2y_[e]; }
       if (i > 0 && j > 0) { const std::size_t e = mesh_.element(i - 1, j - 1); fx -= f1x_[e], fy -= f1y_[e]; }
       if (i < imax && j > 0) { const std::size_t e = mesh_.element(i, j - 1); fx -= f2x_[e], fy -= f2y_[e]; }
-      // Internal work: the work of the element forces on the nodes, trapezoidal in time,
-      // -(f^{n-1} + f^n)/2 . (d^n - d^{n-1}); the strain_energy column (stored plus viscous).
-      if (accumulate)
-        internal_work -= 0.5 * ((fint_last_x_[n] + fx) * (nodes_.ux[n] - ux_last_[n]) +
-                                (fint_last_y_[n] + fy) * (nodes_.uy[n] - uy_last_[n]));
-      fint_last_x_[n] = fx, fint_last_y_[n] = fy;
-      ux_last_[n] = nodes_.ux[n], uy_last_[n] = nodes_.uy[n];
+      fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
       const double m = nodes_.mass[n];
       const double vx = nodes_.vx[n], vy = nodes_.vy[n];
       fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
@@ -385,9 +375,7 @@ void SoilModel::node_pass() {
       nodes_.fx[n] = fx;
       nodes_.fy[n] = fy;
     }
-    row_work[j] = internal_work;
   }
-  energies_.internal_work += sum_rows(row_work_);
 }
 
 void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, const double* vby) {
@@ -398,16 +386,16 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   // a boundary corner node is unstable once D dt / m exceeds 1, which a safety factor of 0.5
   // reaches on a square grid):
   //   m a = F + D (v - v_c)  =>  a = (F + D (v - v_before)) / (m + D kick/2).
-  // The energies of these forces are booked with v_c over the kick, the discrete work that the
-  // update does. Nodes coupled to the wheel keep a = F/m (its equations used F).
+  // Energies: every force F is booked with its discrete work over the update, F . v_c kick, so
+  // that the kinetic energy after the update equals the kinetic energy before it plus the work
+  // of all forces, exactly (the energy statement of the scheme; SPEC 12 energy columns).
+  // Nodes coupled to the wheel keep a = F/m (its equations used F).
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping;
-  double* row_boundary = row_sums_.data();
-  double* row_damping = row_work_.data();
-  double* row_load = row_load_.data();
+  const double g = settings_.gravity;
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
-    double boundary = 0.0, damping = 0.0, load = 0.0;
+    double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       const double m = nodes_.mass[n];
@@ -425,12 +413,23 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
       boundary -= (bx * vcx + by * vcy) * kick_dt;
       damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
       load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+      internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
+      constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
+      const double v1x = vbx[n] + kick_dt * ax, v1y = vby[n] + kick_dt * ay;
+      kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
     }
-    row_boundary[j] = boundary, row_damping[j] = damping, row_load[j] = load;
+    double* row = &row_energy_[6 * std::size_t(j)];
+    row[0] = boundary, row[1] = damping, row[2] = load, row[3] = internal, row[4] = constant, row[5] = kinetic;
   }
-  energies_.boundary += sum_rows(row_sums_);
-  energies_.damping += sum_rows(row_work_);
-  energies_.surface_load_work += sum_rows(row_load_);
+  double total[6] = {0, 0, 0, 0, 0, 0};
+  for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
+    for (int k = 0; k < 6; ++k) total[k] += row_energy_[6 * std::size_t(j) + std::size_t(k)];
+  energies_.boundary += total[0];
+  energies_.damping += total[1];
+  energies_.surface_load_work += total[2];
+  energies_.internal_work += total[3];
+  energies_.constant_force_work += total[4];
+  kinetic_after_update_ = total[5];
 }
 
 void SoilModel::enforce_prescribed(double* vx, double* vy) const {
@@ -499,24 +498,25 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
 
 void SoilModel::save(ArchiveWriter& a) const {
   for (const auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
-                        &nodes_.fy, &ux_prev_, &uy_prev_, &ux_last_, &uy_last_, &fint_last_x_, &fint_last_y_,
-                        &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
+                        &nodes_.fy, &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
     a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
+  a.value("soil.kinetic_after_update", kinetic_after_update_);
 }
 
 void SoilModel::load(ArchiveReader& a) {
   for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
-                  &ux_prev_, &uy_prev_, &ux_last_, &uy_last_, &fint_last_x_, &fint_last_y_, &exx_, &eyy_, &exy_,
+                  &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_,
                   &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
     a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
+  a.value("soil.kinetic_after_update", kinetic_after_update_);
 }
 
 double SoilModel::sum_rows(const std::vector<double>& rows) {
@@ -533,10 +533,9 @@ double SoilModel::kinetic_energy() const {
 }
 
 double SoilModel::constant_force_work() const {
-  double w = 0.0;
-  for (std::size_t n = 0; n < node_count(); ++n)
-    w += fres_x_[n] * nodes_.ux[n] + (nodes_.mass[n] * settings_.gravity + fres_y_[n]) * nodes_.uy[n];
-  return w;
+  // The exact work of these constant forces, W = sum (m g + f_res) . u, equals the booked one
+  // up to the half update still to come; the booked one is used so that the balance is exact.
+  return energies_.constant_force_work;
 }
 
 double SoilModel::dilatational_wave_speed() const {

@@ -61,6 +61,7 @@ struct SoilEnergies {
   double damping = 0.0;            // mass-proportional damping
   double hourglass = 0.0;          // kinetic energy removed by hour-glass control
   double surface_load_work = 0.0;  // work of the surface load
+  double constant_force_work = 0.0;  // work of gravity and of the residual force
 };
 
 class SoilModel {
@@ -117,8 +118,11 @@ class SoilModel {
   const SoilEnergies& energies() const { return energies_; }
   SoilEnergies& energies() { return energies_; }
   double kinetic_energy() const;  // 1/2 sum m |v|^2 with the evaluation velocities
-  // Work of the constant forces (gravity and residual force) up to the current displacement:
-  // exact because the forces are constant, W = sum (m g + f_res) . u.
+  // Kinetic energy with the velocities of the update that follows the last evaluation
+  // (v_before + kick a; before the hour-glass correction): the one whose change the booked
+  // energies account for exactly.
+  double kinetic_energy_after_update() const { return kinetic_after_update_; }
+  // Work of the constant forces (gravity and residual force), booked with the velocity updates.
   double constant_force_work() const;
   // Current nodal position.
   double x(std::size_t n) const { return mesh_.x[n] + nodes_.ux[n]; }
@@ -179,9 +183,10 @@ class SoilModel {
   // Per-block results of the element pass (reduced in block order: deterministic).
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
-  std::vector<double> row_sums_, row_work_, row_load_;  // per grid row j partial sums of the node passes
+  std::vector<double> row_sums_, row_energy_;  // per grid row j partial sums of the node passes
   static double sum_rows(const std::vector<double>& rows);
-  std::vector<double> ux_last_, uy_last_, fint_last_x_, fint_last_y_;  // for the internal work
+  std::vector<double> fint_x_, fint_y_;  // element forces gathered at the nodes (internal work)
+  double kinetic_after_update_ = 0.0;
 
   SoilEnergies energies_;
   bool first_evaluation_ = true;

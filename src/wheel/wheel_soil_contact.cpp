@@ -38,7 +38,6 @@ WheelSoilContact::WheelSoilContact(const WheelParameters& w, const ContactParame
   }
   // Lowest point of the wheel on the surface at the touch-down point (y down: centre above it).
   d_ = {xt, surface_y0(xt) - radius_, 0.0};
-  d0_ = d_;
   for (int i = 0; i <= imax_; ++i) {
     const double dist = std::hypot(surface_x0_[std::size_t(i)] - d_[0], surface_y0_[std::size_t(i)] - d_[1]);
     if (dist < radius_ * (1.0 - 1e-9))
@@ -288,6 +287,11 @@ void WheelSoilContact::couple(SoilModel& soil, double, double kick_dt, const std
     const double angle = std::atan2(e.ny, e.nx) * 180.0 / M_PI;
     report_.push_back({i, soil.x(n), soil.y(n), angle, pn, pt, e.state});
   }
+  // Work of the axle load, weight and torque over the update (the same discrete form as the soil's
+  // forces, SoilModel::accelerations_from_forces), and the kinetic energy after it.
+  energies_.external_work += dt * (load_[0] * 0.5 * (wv[0] + wvx1) + (load_[1] + weight_) * 0.5 * (wv[1] + wvy1) +
+                                   torque_ * 0.5 * (wv[2] + om1));
+  kinetic_after_update_ = 0.5 * mass_ * (wvx1 * wvx1 + wvy1 * wvy1) + 0.5 * inertia_ * om1 * om1;
   energies_.constraint_work += dt * (obs_.constraint[0] * 0.5 * (wv[0] + wvx1) +
                                      obs_.constraint[1] * 0.5 * (wv[1] + wvy1) +
                                      obs_.constraint[2] * 0.5 * (wv[2] + om1));
@@ -374,6 +378,7 @@ void WheelSoilContact::save(ArchiveWriter& a) const {
   a.array("wheel.normal_target", normal_target_);
   a.value("wheel.energies", energies_);
   a.value("wheel.unsettled", unsettled_steps_);
+  a.value("wheel.kinetic_after_update", kinetic_after_update_);
 }
 
 void WheelSoilContact::load(ArchiveReader& a) {
@@ -394,15 +399,14 @@ void WheelSoilContact::load(ArchiveReader& a) {
   a.array("wheel.normal_target", normal_target_, true);
   a.value("wheel.energies", energies_);
   a.value("wheel.unsettled", unsettled_steps_);
+  a.value("wheel.kinetic_after_update", kinetic_after_update_);
 }
 
 double WheelSoilContact::kinetic_energy() const {
   return 0.5 * mass_ * (v_[0] * v_[0] + v_[1] * v_[1]) + 0.5 * inertia_ * v_[2] * v_[2];
 }
 
-double WheelSoilContact::external_work() const {
-  return load_[0] * (d_[0] - d0_[0]) + (load_[1] + weight_) * (d_[1] - d0_[1]) + torque_ * (d_[2] - d0_[2]);
-}
+double WheelSoilContact::external_work() const { return energies_.external_work; }
 
 double WheelSoilContact::slip() const {
   const double ro = radius_ * v_[2];

@@ -52,6 +52,7 @@ struct WheelEnergies {
   double impact = 0.0;            // dissipated along the normal (first-contact impulses), J/m
   double constraint_work = 0.0;   // work of the reactions of prescribed motion, J/m
   double projection = 0.0;        // work of placing contact nodes on the circle against the soil forces, J/m
+  double external_work = 0.0;     // work of the axle load, weight and torque, J/m
 };
 
 class WheelSoilContact final : public SoilCoupling {
@@ -78,8 +79,10 @@ class WheelSoilContact final : public SoilCoupling {
   double width() const { return width_; }
   double load_x_per_width() const { return load_[0]; }
   double load_y_per_width() const { return load_[1]; }
-  double kinetic_energy() const;       // J/m
-  double external_work() const;        // axle load, torque and weight, J/m (exact: constant forces)
+  double kinetic_energy() const;       // J/m, with the evaluation velocities
+  // J/m, with the velocities of the update that follows the last coupling (see SoilModel).
+  double kinetic_energy_after_update() const { return kinetic_after_update_; }
+  double external_work() const;        // axle load, torque and weight, J/m, booked per update
   double slip() const;                 // (r omega - v_x) / (r omega); NaN when omega = 0
   const WheelObservables& observables() const { return obs_; }
   const WheelEnergies& energies() const { return energies_; }
@@ -102,7 +105,7 @@ class WheelSoilContact final : public SoilCoupling {
   std::array<double, 2> load_;  // P per unit width
   double torque_, weight_;      // T and m_w g per unit width
   double target_omega_ = 0.0;   // driven mode
-  std::array<double, 3> d_{}, v_{}, a_{}, d0_{};
+  std::array<double, 3> d_{}, v_{}, a_{};
   std::vector<double> surface_x0_, surface_y0_;  // initial surface profile
   std::vector<std::uint8_t> in_contact_, newly_in_contact_;
   std::vector<int> contact_list_;                 // surface indices i in contact, ascending
@@ -116,6 +119,7 @@ class WheelSoilContact final : public SoilCoupling {
   WheelObservables obs_;
   WheelEnergies energies_;
   std::uint64_t unsettled_steps_ = 0;
+  double kinetic_after_update_ = 0.0;
   int imax_;
 };
 
