@@ -5,10 +5,14 @@
 //
 // Guards and how they are tripped:
 //   inverted element  soil alone under a 50 psi strip load on a soft soil (E2 = 100 psi): an
-//                     element under the load inverts at step 78 (binary); and solver.safety = 4
-//                     on the reference landing (accepted with a warning): inverted at step 2.
-//   energy growth     solver.safety = 1.2 on the reference landing: kinetic + strain energy above
-//                     10x the energy supplied at step 10, before any element inverts (binary).
+//                     element of the surface under the load inverts after some 80 steps (binary).
+//   safety 4          the reference landing with solver.safety = 4 (accepted with a warning)
+//                     stops within the first steps, on energy growth or an inverted element.
+//   energy growth     solver.safety = 1.4 on the reference landing: kinetic + strain energy above
+//                     10x the energy supplied at step 6, before any element inverts (binary).
+//                     The energy-consistent internal work goes negative as the kinetic energy of
+//                     a diverging solution grows (their sum stays near the energy supplied), so
+//                     the guard counts the positive part of the strain energy only.
 //   unsettled contact contact.max_iterations = 1 on the reference landing: the stick-slip
 //                     iteration does not settle for 5 consecutive steps (binary).
 //   time-step collapse not reachable through a scenario: an element shrinking to 1e-3 of its
@@ -184,8 +188,8 @@ TEST(RunGuards, StripLoadOnSoftSoilInvertsAnElement) {
   fs::remove_all(r.dir);
 }
 
-TEST(RunGuards, SafetySlightlyAboveOneStopsOnEnergyGrowth) {
-  const BinaryRun r = run_binary("energy", "--set solver.safety=1.2");
+TEST(RunGuards, SafetyAboveOneStopsOnEnergyGrowth) {
+  const BinaryRun r = run_binary("energy", "--set solver.safety=1.4");
   const long long step = expect_stopped(r, "energy growth");
   const nlohmann::json summary = nlohmann::json::parse(read_text(r.dir / "summary.json"));
   EXPECT_EQ(summary["results"]["steps"].get<long long>(), step);
@@ -199,7 +203,7 @@ TEST(RunGuards, SafetySlightlyAboveOneStopsOnEnergyGrowth) {
   };
   const auto& last = rows.back();
   const double energy = std::stod(last[column("ke_soil")]) + std::stod(last[column("ke_wheel")]) +
-                        std::stod(last[column("strain_energy")]);
+                        std::max(std::stod(last[column("strain_energy")]), 0.0);
   EXPECT_GT(energy, 10.0 * std::stod(last[column("work_external")]));
   fs::remove_all(r.dir);
 }
@@ -277,6 +281,11 @@ TEST(RunGuards, EnergyGrowthFromACraftedHistoryRow) {
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("energy growth at step 5", 0), 0u) << *reason;
   EXPECT_NE(reason->find("near element " + std::to_string(b.soil.critical_element())), std::string::npos) << *reason;
+  // A diverging solution: kinetic energy far above the supplied, internal work as far below it.
+  row.work_external = 100.0, row.ke_soil = 5000.0, row.strain_energy = -4900.0;
+  const auto diverging = guards.check(6, row, b.soil, *b.integrator, nullptr);
+  ASSERT_TRUE(diverging.has_value());
+  EXPECT_EQ(diverging->rfind("energy growth at step 6", 0), 0u) << *diverging;
   // Below the floor of 1 J/m supplied, the floor counts: 9 J/m of energy is no growth.
   row.work_external = 0.0, row.ke_soil = 9.0, row.strain_energy = 0.0;
   EXPECT_FALSE(guards.check(6, row, b.soil, *b.integrator, nullptr).has_value());
