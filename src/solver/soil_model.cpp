@@ -68,6 +68,8 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
   row_energy_.assign(6 * std::size_t(mesh_.jmax + 1), 0.0);
   coupled_.assign(nn, 0);
+  on_boundary_.assign(nn, 0);
+  inv_mass_.assign(nn, 0.0);
   model_->allocate_history(ne);
   compute_initial_state();
 }
@@ -164,6 +166,8 @@ void SoilModel::compute_initial_state() {
     for (const auto& edge : *edges) boundary_nodes_.push_back(edge.n1), boundary_nodes_.push_back(edge.n2);
   std::sort(boundary_nodes_.begin(), boundary_nodes_.end());
   boundary_nodes_.erase(std::unique(boundary_nodes_.begin(), boundary_nodes_.end()), boundary_nodes_.end());
+  for (std::size_t n : boundary_nodes_) on_boundary_[n] = 1;
+  for (std::size_t n = 0; n < node_count(); ++n) inv_mass_[n] = 1.0 / nodes_.mass[n];
 
   // Residual force (3.18): the discrete right-hand side of the initial state at rest.
   if (settings_.residual_force) {
@@ -399,23 +403,35 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       const double m = nodes_.mass[n];
-      const bool implicit = !coupled_[n];
-      const double dx = dash_x_[n] + c * m, dy = dash_y_[n] + c * m;
-      const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-      double ax = 0.0, ay = 0.0;
-      if (!nodes_.fixed_x[n]) ax = implicit ? (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx) : nodes_.fx[n] / m;
-      if (!nodes_.fixed_y[n]) ay = implicit ? (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy) : nodes_.fy[n] / m;
+      const bool on_boundary = on_boundary_[n] != 0;  // the boundary arrays are read only there
+      const double dash_x = on_boundary ? dash_x_[n] : 0.0, dash_y = on_boundary ? dash_y_[n] : 0.0;
+      const double dx = dash_x + c * m, dy = dash_y + c * m;
+      const bool implicit = !coupled_[n] && (dx > 0.0 || dy > 0.0);
+      double ax = 0.0, ay = 0.0, ex = 0.0, ey = 0.0;  // e: the velocity the forces used
+      if (implicit) {
+        const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+        if (!nodes_.fixed_x[n]) ax = (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx);
+        if (!nodes_.fixed_y[n]) ay = (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy);
+        ex = vbx[n] + 0.5 * kick_dt * ax, ey = vby[n] + 0.5 * kick_dt * ay;
+        if (on_boundary) {
+          const double bx = fbnd_x_[n] + dash_x * (vx - ex), by = fbnd_y_[n] + dash_y * (vy - ey);
+          boundary -= (bx * ex + by * ey) * kick_dt;
+        }
+      } else {
+        const double inv_m = inv_mass_[n];
+        if (!nodes_.fixed_x[n]) ax = nodes_.fx[n] * inv_m;
+        if (!nodes_.fixed_y[n]) ay = nodes_.fy[n] * inv_m;
+        if (c > 0.0 || on_boundary) ex = nodes_.vx[n], ey = nodes_.vy[n];
+        if (on_boundary) boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) + fbnd_y_[n] * (vby[n] + 0.5 * kick_dt * ay)) * kick_dt;
+      }
       nodes_.ax[n] = ax;
       nodes_.ay[n] = ay;
       const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
-      const double ex = implicit ? vcx : vx, ey = implicit ? vcy : vy;  // velocity the forces used
-      const double bx = fbnd_x_[n] + dash_x_[n] * (vx - ex), by = fbnd_y_[n] + dash_y_[n] * (vy - ey);
-      boundary -= (bx * vcx + by * vcy) * kick_dt;
-      damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
-      load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+      if (c > 0.0) damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
+      if (on_boundary) load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
       internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
       constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
-      const double v1x = vbx[n] + kick_dt * ax, v1y = vby[n] + kick_dt * ay;
+      const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
       kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
     }
     double* row = &row_energy_[6 * std::size_t(j)];
@@ -496,10 +512,13 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   energies_.hourglass += sum_rows(row_sums_);
 }
 
+std::vector<std::vector<double>*> SoilModel::state_arrays() {
+  return {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
+          &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_};
+}
+
 void SoilModel::save(ArchiveWriter& a) const {
-  for (const auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
-                        &nodes_.fy, &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
-    a.array("soil.array", *v);
+  for (const auto* v : const_cast<SoilModel*>(this)->state_arrays()) a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);
   a.value("soil.first_evaluation", first_evaluation_);
@@ -508,10 +527,7 @@ void SoilModel::save(ArchiveWriter& a) const {
 }
 
 void SoilModel::load(ArchiveReader& a) {
-  for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
-                  &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_,
-                  &sxx_, &syy_, &sxy_, &szz_, &area_, &density_})
-    a.array("soil.array", *v);
+  for (auto* v : state_arrays()) a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);
   a.value("soil.first_evaluation", first_evaluation_);

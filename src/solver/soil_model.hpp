@@ -150,6 +150,8 @@ class SoilModel {
   static constexpr std::size_t kParallelThreshold = 4096;
 
   ElementFields fields_view();
+  // The arrays a checkpoint holds (everything that influences later steps), in a fixed order.
+  std::vector<std::vector<double>*> state_arrays();
   void compute_initial_state();
   void element_pass(double dt_since_last);
   void boundary_pass(double t);
@@ -176,6 +178,8 @@ class SoilModel {
   std::vector<double> fload_x_, fload_y_;   // surface-load forces
   std::vector<double> dash_x_, dash_y_;     // diagonal dashpot coefficients of boundary nodes
   std::vector<std::uint8_t> coupled_;       // nodes in the equations of a coupling
+  std::vector<std::uint8_t> on_boundary_;   // nodes of transmitting or loaded edges
+  std::vector<double> inv_mass_;            // 1 / m
   std::vector<double> ux_prev_, uy_prev_;   // displacement of the previous evaluation (UL)
   std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
   std::vector<std::size_t> boundary_nodes_;
