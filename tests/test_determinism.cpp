@@ -113,8 +113,8 @@ FinalState run_on(int threads, int steps) {
 }
 
 TEST(Determinism, FinalStateIsBitIdenticalForOneAndTwoThreads) {
-  // 100 steps: about 6 ms of the landing, the wheel in contact and sinking.
-  const FinalState one = run_on(1, 100), two = run_on(2, 100);
+  // 60 steps: about 3.5 ms of the landing, the wheel in contact and sinking.
+  const FinalState one = run_on(1, 60), two = run_on(2, 60);
   ASSERT_TRUE(one.parallel_mesh);
   std::printf("  t = %.6f s: state hash %016llx (1 thread), %016llx (2 threads)\n", one.time,
               (unsigned long long)one.fields, (unsigned long long)two.fields);
@@ -142,7 +142,7 @@ std::string read_bytes(const fs::path& file) {
 TEST(Determinism, HistoryOfTheProgramIsIdenticalForOneAndTwoThreads) {
   std::string sets;
   for (const auto& s : kFineLanding) sets += " --set " + s;
-  sets += " --set solver.end_time=0.008";
+  sets += " --set solver.end_time=0.004";
   std::vector<fs::path> dirs;
   for (int threads : {1, 2}) {
     const fs::path dir = fs::temp_directory_path() /

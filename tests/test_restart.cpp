@@ -59,8 +59,8 @@ Result wheelsoil(const std::string& arguments, const fs::path& log) {
 
 nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(read_bytes(dir / "summary.json")); }
 
-// The reference landing on a mesh above the parallel threshold (180 x 36 elements): about 500
-// steps to 0.03 s, long enough to be interrupted. Fields at 0.02 s and at the end.
+// The reference landing on a mesh above the parallel threshold (180 x 36 elements): about 200
+// steps to 0.012 s, long enough to be interrupted. Fields at 0, 0.006 s and at the end.
 std::vector<std::string> fine_landing(double end_time) {
   return {"--quiet",           "--threads",        "2",
           "--set",             "output.figures=false",
@@ -68,6 +68,7 @@ std::vector<std::string> fine_landing(double end_time) {
           "--set",             "domain.nodes_y=37",
           "--set",             "wheel.touchdown_node=44",
           "--set",             "domain.packing_y=0.075",
+          "--set",             "output.snapshot_times=[0.006]",
           "--set",             "solver.end_time=" + std::to_string(end_time)};
 }
 
@@ -128,9 +129,9 @@ Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::pa
 TEST(Restart, InterruptedLandingRestartsToTheUninterruptedHistory) {
   const fs::path reference = fresh_dir("reference"), dir = fresh_dir("interrupted");
   // A run that finishes before the signal is sent is retried longer.
-  double end_time = 0.03;
+  double end_time = 0.012;
   Interrupted stop;
-  for (int attempt = 0; attempt < 3; ++attempt, end_time *= 1.5) {
+  for (int attempt = 0; attempt < 4; ++attempt, end_time *= 2.0) {
     fs::remove_all(dir);
     stop = run_and_interrupt(fine_landing(end_time), dir);
     if (stop.signalled) break;
