@@ -60,9 +60,11 @@ Result wheelsoil(const std::string& arguments, const fs::path& log) {
 nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(read_bytes(dir / "summary.json")); }
 
 // The reference landing on a mesh above the parallel threshold (180 x 36 elements): about 200
-// steps to 0.012 s, long enough to be interrupted. Fields at 0, 0.006 s and at the end.
+// steps to 0.012 s, long enough to be interrupted. Fields at 0, 0.006 s and at the end. One
+// thread: the state does not depend on the thread count (test_determinism.cpp), and two threads
+// on a loaded two-core machine spin in OpenMP barriers (seconds instead of a fraction of one).
 std::vector<std::string> fine_landing(double end_time) {
-  return {"--quiet",           "--threads",        "2",
+  return {"--quiet",           "--threads",        "1",
           "--set",             "output.figures=false",
           "--set",             "domain.nodes_x=181",
           "--set",             "domain.nodes_y=37",
@@ -148,7 +150,7 @@ TEST(Restart, InterruptedLandingRestartsToTheUninterruptedHistory) {
               stopped["results"]["end_time"].get<double>(), end_time, stopped["results"]["steps"].get<long long>(),
               stop.seconds_after_signal);
 
-  const Result restarted = wheelsoil("run --restart " + dir.string() + " --threads 2 --quiet", dir.string() + ".log");
+  const Result restarted = wheelsoil("run --restart " + dir.string() + " --threads 1 --quiet", dir.string() + ".log");
   ASSERT_EQ(restarted.status, 0) << restarted.output;
   EXPECT_EQ(summary_of(dir)["run"]["status"], "completed");
 
@@ -169,21 +171,23 @@ TEST(Restart, InterruptedLandingRestartsToTheUninterruptedHistory) {
 }
 
 // The reference landing on its own small mesh (about 4 steps per ms).
-const std::string kSmall = " --quiet --threads 2 --set output.figures=false --set output.snapshot_times=[0.01,0.02]";
+const std::string kSmall = " --quiet --threads 1 --set output.figures=false --set output.snapshot_times=[0.01,0.02]";
 
 TEST(Restart, RestartOfACompletedRunRedoesTheTailIdentically) {
   const fs::path dir = fresh_dir("completed");
-  const Result first = wheelsoil("run" + kSmall + " --set solver.end_time=0.03 --checkpoint-every 0.01 -o " + dir.string(), dir.string() + ".log");
+  const Result first = wheelsoil("run" + kSmall + " --set solver.end_time=0.025 --checkpoint-every 0.01 -o " + dir.string(), dir.string() + ".log");
   ASSERT_EQ(first.status, 0) << first.output;
   ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
   const std::string history = read_bytes(dir / "history.csv"), contacts = read_bytes(dir / "contacts.csv"),
                     pvd = read_bytes(dir / "fields.pvd");
+  const long long steps = summary_of(dir)["results"]["steps"].get<long long>();
   // Defined behaviour: --restart continues from the last checkpoint whatever happened after it;
-  // for a completed run it recomputes the steps after that checkpoint (none if it was written at
-  // the end) and rewrites the same outputs.
-  const Result again = wheelsoil("run --restart " + dir.string() + " --threads 2 --quiet", dir.string() + ".log");
+  // for a completed run it recomputes the steps after that checkpoint (here those after
+  // t = 0.02 s; none if it was written at the end) and rewrites the same outputs.
+  const Result again = wheelsoil("run --restart " + dir.string() + " --threads 1 --quiet", dir.string() + ".log");
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(summary_of(dir)["run"]["status"], "completed");
+  EXPECT_EQ(summary_of(dir)["results"]["steps"].get<long long>(), steps);
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "contacts.csv") == contacts);
   EXPECT_TRUE(read_bytes(dir / "fields.pvd") == pvd);
