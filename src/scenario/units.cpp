@@ -91,6 +91,11 @@ std::string_view trim(std::string_view s) {
 
 }  // namespace
 
+namespace {
+constexpr int kMaxPower = 12;      // of one unit symbol: m^12 at most
+constexpr int kMaxExponent = 100;  // of a base dimension in the whole expression
+}  // namespace
+
 Quantity parse_unit(std::string_view unit) {
   unit = trim(unit);
   if (unit.empty()) throw std::invalid_argument("missing unit");
@@ -108,6 +113,11 @@ Quantity parse_unit(std::string_view unit) {
       const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), power);
       if (ec != std::errc{} || ptr != p.data() + p.size())
         throw std::invalid_argument("malformed power in unit \"" + std::string(unit) + "\"");
+      // Fix (found by fuzzing, tests/test_fuzz_regressions.cpp): a power such as ^-2147483648
+      // overflowed int in sign * power (undefined behaviour); no unit needs more than a few.
+      if (power < -kMaxPower || power > kMaxPower)
+        throw std::invalid_argument("power out of range (at most " + std::to_string(kMaxPower) + ") in unit \"" +
+                                    std::string(unit) + "\"");
       factor = trim(factor.substr(0, caret));
     }
     if (factor == "1" && power == 1) {  // "1/s"
@@ -121,6 +131,11 @@ Quantity parse_unit(std::string_view unit) {
       throw std::invalid_argument("unknown unit \"" + std::string(factor) + "\" in \"" + std::string(unit) + "\"");
     q.si_value *= std::pow(it->second.si_value, sign * power);
     q.dimension = q.dimension * it->second.dimension.power(sign * power);
+    // Fix (fuzzing): the exponents of a long product ("m^12*m^12*...") overflowed int; each
+    // factor adds at most a few tens, so checking after each keeps them far from the limit.
+    for (int e : q.dimension.exponent)
+      if (e < -kMaxExponent || e > kMaxExponent)
+        throw std::invalid_argument("unit \"" + std::string(unit) + "\" has a dimension with too large a power");
     if (end == unit.size()) break;
     sign = unit[end] == '/' ? -1 : +1;
     pos = end + 1;
@@ -135,9 +150,14 @@ Quantity parse_quantity(std::string_view text) {
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc{} || ptr == s.data())
     throw std::invalid_argument("expected a number followed by a unit, such as \"23 in\"");
+  // Fix (fuzzing): from_chars reads "inf" and "nan", and a large value times a unit factor can
+  // overflow; a scenario value must be a finite number.
+  if (!std::isfinite(value)) throw std::invalid_argument("expected a finite number, found \"" + std::string(s) + "\"");
   const std::string_view rest = trim(std::string_view(ptr, std::size_t(s.data() + s.size() - ptr)));
   if (rest.empty()) return {value, dimensions::dimensionless};
   const Quantity unit = parse_unit(rest);
+  if (!std::isfinite(value * unit.si_value))
+    throw std::invalid_argument("\"" + std::string(s) + "\" is out of range in SI units");
   return {value * unit.si_value, unit.dimension};
 }
 
