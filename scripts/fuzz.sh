@@ -21,4 +21,4 @@ cp fuzz/corpus/scenario/* "$work"/
 
 echo "fuzz.sh: wheelsoil_fuzz_scenario for ${seconds} s on a copy of fuzz/corpus/scenario"
 "$build/fuzz/wheelsoil_fuzz_scenario" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -max_len=8192 -print_final_stats=1 -artifact_prefix="$build/artifacts/" "$work"
+  -max_len=8192 -dict=fuzz/scenario.dict -print_final_stats=1 -artifact_prefix="$build/artifacts/" "$work"
