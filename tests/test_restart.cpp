@@ -87,8 +87,8 @@ struct Interrupted {
 };
 
 // Starts `wheelsoil run ARGS -o DIR`, waits until the time loop runs (history.csv has a row after
-// its header and the t = 0 row), sends SIGINT and waits for the exit.
-Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::path& dir) {
+// its header and the t = 0 row), sends `signal_number` and waits for the exit.
+Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::path& dir, int signal_number = SIGINT) {
   std::vector<std::string> argv_strings{WHEELSOIL_BINARY, "run"};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   argv_strings.insert(argv_strings.end(), {"-o", dir.string()});
@@ -119,7 +119,7 @@ Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::pa
   }
   if (!exited) {
     r.signalled = true;
-    kill(pid, SIGINT);
+    kill(pid, signal_number);
     const auto sent = clock_type::now();
     waitpid(pid, &status, 0);
     r.seconds_after_signal = std::chrono::duration<double>(clock_type::now() - sent).count();
@@ -167,6 +167,26 @@ TEST(Restart, InterruptedLandingRestartsToTheUninterruptedHistory) {
   // The last field snapshot is the same state.
   EXPECT_TRUE(read_bytes(reference / "fields/field_0002.vtu") == read_bytes(dir / "fields/field_0002.vtu"));
   fs::remove_all(reference);
+  fs::remove_all(dir);
+}
+
+TEST(Restart, SigtermStopsTheRunLikeSigint) {
+  const fs::path dir = fresh_dir("sigterm");
+  double end_time = 0.012;
+  Interrupted stop;
+  for (int attempt = 0; attempt < 4; ++attempt, end_time *= 2.0) {
+    fs::remove_all(dir);
+    stop = run_and_interrupt(fine_landing(end_time), dir, SIGTERM);
+    if (stop.signalled) break;
+  }
+  ASSERT_TRUE(stop.signalled) << "the run ended before it could be interrupted";
+  EXPECT_EQ(stop.status, 1);
+  EXPECT_LT(stop.seconds_after_signal, 5.0);
+  const nlohmann::json stopped = summary_of(dir);
+  EXPECT_EQ(stopped["run"]["status"], "interrupted");
+  EXPECT_EQ(stopped["results"]["end_reason"].get<std::string>().rfind("signal SIGTERM at step ", 0), 0u)
+      << stopped["results"]["end_reason"];
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
   fs::remove_all(dir);
 }
 
