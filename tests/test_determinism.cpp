@@ -87,14 +87,13 @@ FinalState run_on(int threads, int steps) {
   sim.integrator().save(a);
   soil.save(a);
   if (sim.wheel()) sim.wheel()->save(a);
-  // wheel.equations and wheel.report are arrays of structs with padding (an int or enum next to
-  // doubles): their padding bytes are uninitialised, so the raw records differ from run to run
-  // even when every field is equal. They are left out of the archive hash; the reports are
-  // hashed field by field instead (the equations follow from the state and the reports' states).
+  // wheel.report is an array of ContactNodeReport, a struct with padding (an int next to
+  // doubles): its padding bytes are uninitialised, so the raw record differs from run to run even
+  // when every field is equal. It is left out of the archive hash and hashed field by field.
   f.records.clear();
   Fnv1a archive;
   for (const auto& [tag, hash] : records_of(a.bytes()))
-    if (tag.find("wheel.equations") == std::string::npos && tag.find("wheel.report") == std::string::npos) {
+    if (tag.find("wheel.report") == std::string::npos) {
       f.records.emplace_back(tag, hash);
       archive.add(&hash, sizeof hash);
     }
