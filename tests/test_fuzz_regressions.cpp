@@ -4,9 +4,6 @@
 // std::invalid_argument for a quantity). The seed corpus runs through the same checks, so the
 // corpus inputs stay accepted or cleanly rejected in the ordinary (GCC) test build too.
 #include <gtest/gtest.h>
-// <signal.h> (through gtest) defines si_value as a macro for siginfo_t; Quantity has a member of
-// that name.
-#undef si_value
 
 #include <cmath>
 #include <filesystem>
@@ -69,7 +66,7 @@ TEST(FuzzRegressions, HugeUnitPowersAreRejected) {
   }
   EXPECT_THROW(parse_scenario("[wheel]\nradius = \"1 m^2000000000*m^2000000000\"\n", "fuzz.toml"), InputError);
   // Ordinary powers still work.
-  EXPECT_DOUBLE_EQ(parse_quantity("2 m^3").si_value, 2.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("2 m^3").value_si, 2.0);
   EXPECT_EQ(parse_quantity("1 kg*m^2/s^2").dimension, dimensions::torque);
   EXPECT_EQ(parse_quantity("1 m^12/m^12").dimension, dimensions::dimensionless);
 }

@@ -3,8 +3,6 @@
 // exits 2 and writes nothing.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#undef si_value  // <signal.h> (via <sys/wait.h>) defines it as a macro; Quantity has a member of
-                 // that name
 
 #include <cmath>
 #include <cstdlib>
@@ -30,7 +28,7 @@ constexpr double kPsi = kLbf / (kInch * kInch);  // 6894.757 Pa
 double si(const std::string& text, Dimension expected) {
   const Quantity q = parse_quantity(text);
   EXPECT_EQ(q.dimension, expected) << text << " is " << q.dimension.describe();
-  return q.si_value;
+  return q.value_si;
 }
 
 TEST(Units, KnownFactors) {

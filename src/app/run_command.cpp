@@ -77,9 +77,9 @@ void add_run_command(CLI::App& app, int& exit_status) {
         } catch (const std::invalid_argument& e) {
           throw InputError("--checkpoint-every " + *checkpoint_every + ": expected a time; " + e.what());
         }
-        if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) || !(q.si_value > 0.0))
+        if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) || !(q.value_si > 0.0))
           throw InputError("--checkpoint-every " + *checkpoint_every + ": expected a positive time, e.g. 0.01 or \"10 ms\"");
-        opt.checkpoint_every = q.si_value;
+        opt.checkpoint_every = q.value_si;
       }
       Scenario s = load_scenario(file, overrides);
       if (!*quiet) print_warnings(s);

@@ -117,10 +117,10 @@ double TableReader::to_si(const std::string& key, const toml::node& n, Dimension
     fail(key, expected, describe_node(n) + " (" + e.what() + ")");
   }
   if (q.dimension == dimensions::dimensionless && dim != dimensions::dimensionless)
-    return q.si_value * plain_factor;  // "12.5" as a string: a plain number
+    return q.value_si * plain_factor;  // "12.5" as a string: a plain number
   if (!(q.dimension == dim))
     fail(key, expected, describe_node(n) + ", which is " + dimension_name(q.dimension));
-  return q.si_value;
+  return q.value_si;
 }
 
 void TableReader::check_range(const std::string& key, double v, Range range, const toml::node* n) const {

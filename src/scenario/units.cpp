@@ -129,7 +129,7 @@ Quantity parse_unit(std::string_view unit) {
     const auto it = unit_table().find(factor);
     if (it == unit_table().end())
       throw std::invalid_argument("unknown unit \"" + std::string(factor) + "\" in \"" + std::string(unit) + "\"");
-    q.si_value *= std::pow(it->second.si_value, sign * power);
+    q.value_si *= std::pow(it->second.value_si, sign * power);
     q.dimension = q.dimension * it->second.dimension.power(sign * power);
     // Fix (fuzzing): the exponents of a long product ("m^12*m^12*...") overflowed int; each
     // factor adds at most a few tens, so checking after each keeps them far from the limit.
@@ -156,9 +156,9 @@ Quantity parse_quantity(std::string_view text) {
   const std::string_view rest = trim(std::string_view(ptr, std::size_t(s.data() + s.size() - ptr)));
   if (rest.empty()) return {value, dimensions::dimensionless};
   const Quantity unit = parse_unit(rest);
-  if (!std::isfinite(value * unit.si_value))
+  if (!std::isfinite(value * unit.value_si))
     throw std::invalid_argument("\"" + std::string(s) + "\" is out of range in SI units");
-  return {value * unit.si_value, unit.dimension};
+  return {value * unit.value_si, unit.dimension};
 }
 
 }  // namespace wheelsoil

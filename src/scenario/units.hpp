@@ -40,7 +40,7 @@ inline constexpr Dimension angular_velocity = make(0, 0, -1, 1);
 std::string dimension_name(const Dimension& d);
 
 struct Quantity {
-  double si_value;  // value in SI units (radians for angles)
+  double value_si;  // value in SI units (radians for angles); not `si_value`, a macro of <signal.h>
   Dimension dimension;
 };
 
