@@ -84,16 +84,14 @@ void SoilModel::compute_initial_state() {
   const double nu = model_->poisson_ratio();
   const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
   // Initial surface profile (j = 0), ascending in x: the geostatic stress uses the depth below it.
+  std::vector<double> surface_x(std::size_t(mesh_.imax + 1)), surface_y0(std::size_t(mesh_.imax + 1));
+  for (int i = 0; i <= mesh_.imax; ++i)
+    surface_x[std::size_t(i)] = mesh_.x[mesh_.node(i, 0)], surface_y0[std::size_t(i)] = mesh_.y[mesh_.node(i, 0)];
   auto surface_y = [&](double xq) {
-    const int imax = mesh_.imax;
-    for (int i = 0; i < imax; ++i) {
-      const double xa = mesh_.x[mesh_.node(i, 0)], xb = mesh_.x[mesh_.node(i + 1, 0)];
-      if (xq <= xb || i == imax - 1) {
-        const double s = std::clamp((xq - xa) / (xb - xa), 0.0, 1.0);
-        return mesh_.y[mesh_.node(i, 0)] + s * (mesh_.y[mesh_.node(i + 1, 0)] - mesh_.y[mesh_.node(i, 0)]);
-      }
-    }
-    return mesh_.y[mesh_.node(0, 0)];
+    const std::size_t k = std::size_t(std::clamp<std::ptrdiff_t>(
+        std::upper_bound(surface_x.begin(), surface_x.end(), xq) - surface_x.begin(), 1, mesh_.imax));
+    const double s = std::clamp((xq - surface_x[k - 1]) / (surface_x[k] - surface_x[k - 1]), 0.0, 1.0);
+    return surface_y0[k - 1] + s * (surface_y0[k] - surface_y0[k - 1]);
   };
   // Element geometry, CV mass parts (3.10)-(3.13), mean-gradient coefficients (3.62)-(3.70).
   for (std::size_t e = 0; e < ne; ++e) {
@@ -225,6 +223,7 @@ void SoilModel::element_pass(double dt_since_last) {
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t begin = b * kBlock, end = std::min(ne, begin + kBlock);
     double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];
+    double bx[4][kBlock], by[4][kBlock];  // current node coordinates of the block's elements
     double min_dt2 = std::numeric_limits<double>::infinity();
     std::size_t critical = begin;
     std::int64_t inverted = -1;
@@ -236,6 +235,7 @@ void SoilModel::element_pass(double dt_since_last) {
       for (int q = 0; q < 4; ++q) {
         ux[q] = UX[nd[q]], uy[q] = UY[nd[q]];
         x[q] = X[nd[q]] + ux[q], y[q] = Y[nd[q]] + uy[q];
+        bx[q][k] = x[q], by[q][k] = y[q];
       }
       const double a = quad_area(x, y);
       area_[e] = a;
@@ -283,10 +283,8 @@ void SoilModel::element_pass(double dt_since_last) {
     model_->update_stress(inc, f);
     // Element nodal forces (3.80)-(3.87) on the current geometry.
     for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
-      const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
-      const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-      double x[4], y[4];
-      for (int q = 0; q < 4; ++q) x[q] = X[nd[q]] + UX[nd[q]], y[q] = Y[nd[q]] + UY[nd[q]];
+      const double x[4] = {bx[0][k], bx[1][k], bx[2][k], bx[3][k]};
+      const double y[4] = {by[0][k], by[1][k], by[2][k], by[3][k]};
       const double sxx = f.sxx[e], syy = f.syy[e], sxy = f.sxy[e];
       // Local node 1: k-1 = 4, k+1 = 2; local node 2: k-1 = 1, k+1 = 3; f3 = -f1, f4 = -f2.
       f1x_[e] = 0.5 * (sxx * (y[3] - y[1]) - sxy * (x[3] - x[1]));
