@@ -38,7 +38,8 @@ std::filesystem::path scripts_directory() {
   return std::filesystem::path(kScriptsDir);
 }
 
-int make_figures(const std::filesystem::path& run_dir, std::optional<double> time, bool quiet) {
+int make_figures(const std::filesystem::path& run_dir, std::optional<double> time, bool quiet,
+                 std::optional<double> exaggeration) {
   const std::filesystem::path script = scripts_directory() / "plot_run.py";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(script, ec)) {
@@ -56,6 +57,11 @@ int make_figures(const std::filesystem::path& run_dir, std::optional<double> tim
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.17g", *time);
     args.insert(args.end(), {"--time", buffer});
+  }
+  if (exaggeration) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.17g", *exaggeration);
+    args.insert(args.end(), {"--exaggeration", buffer});
   }
   if (quiet) args.emplace_back("--quiet");
   std::vector<char*> argv;

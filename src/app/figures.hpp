@@ -14,8 +14,10 @@ std::filesystem::path scripts_directory();
 
 // Draws the figures of the run in `run_dir`; `time` is the time of the contact-force and field
 // figures (the script's default, 0.02 s, when empty); `quiet` leaves only warnings and errors on
-// the terminal. Returns the script's exit status: 0 success, 2 `run_dir` is not a run directory
+// the terminal; `exaggeration` scales the displacements of the deformed-grid figure (automatic when
+// empty). Returns the script's exit status: 0 success, 2 `run_dir` is not a run directory
 // (no summary.json or history.csv), 1 any other failure (no python3, no script, a figure failed).
-int make_figures(const std::filesystem::path& run_dir, std::optional<double> time, bool quiet);
+int make_figures(const std::filesystem::path& run_dir, std::optional<double> time, bool quiet,
+                 std::optional<double> exaggeration = std::nullopt);
 
 }  // namespace wheelsoil::app
