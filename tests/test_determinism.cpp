@@ -27,6 +27,8 @@
 #include "scenario/scenario.hpp"
 #include "solver/state_archive.hpp"
 
+#include "test_program.hpp"
+
 namespace wheelsoil {
 namespace {
 
@@ -129,12 +131,7 @@ TEST(Determinism, FinalStateIsBitIdenticalForOneAndTwoThreads) {
   EXPECT_NE(one.fields, run_on(1, 0).fields);
 }
 
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_bytes(const fs::path& file) { return wheelsoil::testing::read_file(file); }
 
 // The outputs of the program, too: history.csv and contacts.csv of `wheelsoil run --threads 1`
 // and `--threads 2` are identical byte for byte.

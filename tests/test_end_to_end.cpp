@@ -18,20 +18,15 @@
 
 #include "output/history.hpp"
 
+#include "test_program.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-int run_wheelsoil(const std::string& arguments) {
-  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using wheelsoil::testing::run_wheelsoil;
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string read_text(const fs::path& file) { return wheelsoil::testing::read_file(file); }
 
 std::string first_line(const fs::path& file) {
   const std::string text = read_text(file);

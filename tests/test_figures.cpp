@@ -11,20 +11,15 @@
 #include <iterator>
 #include <string>
 
+#include "test_program.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-int run_wheelsoil(const std::string& arguments) {
-  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using wheelsoil::testing::run_wheelsoil;
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string read_text(const fs::path& file) { return wheelsoil::testing::read_file(file); }
 
 bool is_png(const fs::path& file) {
   const std::string bytes = read_text(file);

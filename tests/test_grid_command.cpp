@@ -8,13 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "test_program.hpp"
+
 namespace {
 
-int run_wheelsoil(const std::string& arguments) {
-  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using wheelsoil::testing::run_wheelsoil;
 
 TEST(GridCommand, WritesVtuAndJsonAndRefusesToOverwrite) {
   const std::filesystem::path dir =

@@ -23,17 +23,14 @@
 
 #include "wheelsoil/version.hpp"
 
+#include "test_program.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_bytes(const fs::path& file) { return wheelsoil::testing::read_file(file); }
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("wheelsoil_restart_" + name + "_" + std::to_string(getpid()));

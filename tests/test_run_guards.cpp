@@ -46,6 +46,8 @@
 #include "solver/soil_model.hpp"
 #include "solver/soil_system.hpp"
 
+#include "test_program.hpp"
+
 namespace wheelsoil {
 namespace {
 
@@ -57,12 +59,7 @@ struct BinaryRun {
   fs::path dir;
 };
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& file) { return wheelsoil::testing::read_file(file); }
 
 // A fresh run directory of this test process (tests may run in parallel processes).
 fs::path fresh_dir(const std::string& name) {

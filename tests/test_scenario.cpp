@@ -14,6 +14,8 @@
 #include "scenario/scenario.hpp"
 #include "scenario/units.hpp"
 
+#include "test_program.hpp"
+
 namespace wheelsoil {
 namespace {
 
@@ -246,11 +248,7 @@ TEST(ScenarioOverrides, DottedKeyIntoAMissingSection) {
 }
 
 // Via the binary: bad input exits 2 and writes nothing into the output directory.
-int run_wheelsoil(const std::string& arguments) {
-  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using wheelsoil::testing::run_wheelsoil;
 
 TEST(ScenarioEndToEnd, BadInputExitsTwoAndWritesNothing) {
   const fs::path dir = fs::temp_directory_path() / "wheelsoil_test_scenario_e2e";

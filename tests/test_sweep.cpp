@@ -12,15 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "test_program.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-int run_wheelsoil(const std::string& arguments) {
-  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using wheelsoil::testing::run_wheelsoil;
 
 std::vector<std::string> lines_of(const fs::path& file) {
   std::ifstream in(file);
