@@ -189,7 +189,9 @@ void Simulation::save_checkpoint(const std::filesystem::path& dir, const LoopSta
   write_file_atomically(dir / "checkpoint.bin", a.bytes());
 }
 
-CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) {
+namespace {
+// Reads DIR/checkpoint.bin once: its header into `info`; the reader is left at the state records.
+ArchiveReader open_checkpoint(const std::filesystem::path& run_directory, CheckpointInfo& info) {
   const std::filesystem::path file = run_directory / "checkpoint.bin";
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CheckpointError(file.string() + ": no checkpoint to restart from (was the run started with --checkpoint-every, or interrupted?)");
@@ -197,7 +199,6 @@ CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) 
   bytes << in.rdbuf();
   ArchiveReader a(bytes.str());
   if (a.text("magic") != kCheckpointMagic) throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
-  CheckpointInfo info;
   // Fix: a damaged "meta" record escaped as a JSON exception (exit 1, "parse error at byte ...");
   // it is a checkpoint that cannot be used (exit 2, "cannot restart").
   try {
@@ -212,11 +213,19 @@ CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) 
   } catch (const nlohmann::json::exception& e) {
     throw CheckpointError(file.string() + " is damaged (its meta record: " + e.what() + ")");
   }
+  return a;
+}
+}  // namespace
+
+CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) {
+  CheckpointInfo info;
+  open_checkpoint(run_directory, info);
   return info;
 }
 
 void Simulation::load_checkpoint(const std::filesystem::path& dir, LoopState& st) {
-  const CheckpointInfo info = read_checkpoint_info(dir);
+  CheckpointInfo info;
+  ArchiveReader a = open_checkpoint(dir, info);
   if (info.version != kVersion)
     throw CheckpointError((dir / "checkpoint.bin").string() + " was written by wheelsoil " + info.version +
                           "; this is wheelsoil " + kVersion + ", which cannot continue it");
@@ -224,12 +233,6 @@ void Simulation::load_checkpoint(const std::filesystem::path& dir, LoopState& st
     throw CheckpointError((dir / "checkpoint.bin").string() +
                           " belongs to another scenario (its inputs differ from this one's); restart with "
                           "the scenario file and --set options of the original run");
-  std::ifstream in(dir / "checkpoint.bin", std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  ArchiveReader a(bytes.str());
-  a.text("magic");
-  a.text("meta");
   a.value("loop.step", st.step);
   a.value("loop.next_snapshot", st.next_snapshot);
   a.value("loop.initial_kinetic", st.initial_kinetic);
