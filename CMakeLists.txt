@@ -54,9 +54,10 @@ target_compile_definitions(wheelsoil PRIVATE WHEELSOIL_SCRIPTS_DIR="${CMAKE_SOUR
 
 enable_testing()
 find_package(GTest REQUIRED)
-file(GLOB WHEELSOIL_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+file(GLOB_RECURSE WHEELSOIL_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(wheelsoil_tests ${WHEELSOIL_TEST_SOURCES})
 target_link_libraries(wheelsoil_tests PRIVATE wheelsoil_core GTest::gtest_main wheelsoil_warnings)
+target_include_directories(wheelsoil_tests PRIVATE tests/support)
 target_compile_definitions(wheelsoil_tests PRIVATE
   WHEELSOIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   WHEELSOIL_BINARY="$<TARGET_FILE:wheelsoil>")

@@ -2,7 +2,7 @@
 // read as TOML scenario text (parse_scenario) and as a quantity with a unit (parse_quantity).
 // The readers may only reject bad input with their documented errors -- InputError,
 // std::invalid_argument, CheckpointError; any other exception, a crash or a sanitizer report is a
-// bug. A crash found here becomes a regression test in tests/test_fuzz_regressions.cpp.
+// bug. A crash found here becomes a regression test in tests/scenario/test_fuzz_regressions.cpp.
 //
 //   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DWHEELSOIL_FUZZ=ON -DWHEELSOIL_BENCHMARKS=OFF
 //   cmake --build build/fuzz && bash scripts/fuzz.sh 60

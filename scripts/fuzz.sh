@@ -4,7 +4,7 @@
 # Builds build/fuzz with clang (libFuzzer, ASan, UBSan) and runs on a copy of the committed seed
 # corpus fuzz/corpus/scenario, so a run never grows the corpus in the repository. A crash leaves
 # its input in build/fuzz/artifacts/ and fails the script: turn it into a regression test in
-# tests/test_fuzz_regressions.cpp (and, once fixed, add the input to the corpus by hand).
+# tests/scenario/test_fuzz_regressions.cpp (and, once fixed, add the input to the corpus by hand).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"

@@ -149,7 +149,7 @@ void read_contact(TableReader& r, Scenario& s) {
   c.friction = r.quantity("friction", D::dimensionless, c.friction, Range::non_negative());
   c.adhesion = r.quantity("adhesion", D::pressure, c.adhesion, Range::non_negative());
   const std::string law = r.word("law", "mohr-coulomb", {"mohr-coulomb", "rate-dependent"});
-  c.law = law == "mohr-coulomb" ? FrictionLaw::mohr_coulomb : FrictionLaw::rate_dependent;
+  c.law = law == "mohr-coulomb" ? FrictionLawKind::mohr_coulomb : FrictionLawKind::rate_dependent;
   c.rate_a = r.quantity("rate_A", D::pressure, c.rate_a);
   c.rate_v0 = r.quantity("rate_v0", D::velocity, c.rate_v0, Range::positive());
   c.centripetal = r.boolean("centripetal", c.centripetal);

@@ -113,7 +113,7 @@ Quantity parse_unit(std::string_view unit) {
       const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), power);
       if (ec != std::errc{} || ptr != p.data() + p.size())
         throw std::invalid_argument("malformed power in unit \"" + std::string(unit) + "\"");
-      // Fix (found by fuzzing, tests/test_fuzz_regressions.cpp): a power such as ^-2147483648
+      // Fix (found by fuzzing, tests/scenario/test_fuzz_regressions.cpp): a power such as ^-2147483648
       // overflowed int in sign * power (undefined behaviour); no unit needs more than a few.
       if (power < -kMaxPower || power > kMaxPower)
         throw std::invalid_argument("power out of range (at most " + std::to_string(kMaxPower) + ") in unit \"" +

@@ -35,12 +35,12 @@ struct WheelParameters {
   double moment_of_inertia() const { return inertia ? *inertia : 0.5 * mass * radius * radius; }
 };
 
-enum class FrictionLaw { mohr_coulomb, rate_dependent };
+enum class FrictionLawKind { mohr_coulomb, rate_dependent };
 
 struct ContactParameters {
   double friction = 0.33;  // mu, -
   double adhesion = 0.0;   // C_a, Pa
-  FrictionLaw law = FrictionLaw::mohr_coulomb;
+  FrictionLawKind law = FrictionLawKind::mohr_coulomb;
   double rate_a = 0.0;     // A of sigma_t = C_a + mu sigma_n + A ln(1 + v_s/v0), Pa
   double rate_v0 = 1.0;    // v0, m/s
   bool centripetal = true; // include kappa_i = ((v_i - v_w).t_i)^2 / r (SPEC 5.3)

@@ -174,7 +174,7 @@ void WheelSoilContact::couple(SoilModel& soil, double, double kick_dt, const std
     // projection would push it out, feeding spurious strain energy into the soil.
     e.kappa = contact_.centripetal ? 0.5 * vrel_t * vrel_t / r : 0.0;
     double strength = contact_.adhesion;
-    if (contact_.law == FrictionLaw::rate_dependent)
+    if (contact_.law == FrictionLawKind::rate_dependent)
       strength += contact_.rate_a * std::log(1.0 + std::abs(slip_velocity) / contact_.rate_v0);
     strength_.push_back(strength);
     e.cohesion = strength * contact_length(i);
