@@ -4,6 +4,39 @@
 
 namespace wheelsoil {
 
+namespace {
+
+using BoundaryTypeRegistrar = Registrar<BoundaryTypeRegistration>;
+using TransmittingFormRegistrar = Registrar<TransmittingFormRegistration>;
+
+const BoundaryTypeRegistrar free_side{
+    {.info = {.name = "free", .doc = "zero traction; the surface may carry a surface load (SPEC 4.2)"},
+     .type = BoundaryType::free}};
+const BoundaryTypeRegistrar fixed_side{
+    {.info = {.name = "fixed", .doc = "both displacement components zero (SPEC 4.3)"},
+     .type = BoundaryType::fixed}};
+const BoundaryTypeRegistrar roller_side{
+    {.info = {.name = "roller", .doc = "normal velocity zero, tangential velocity free (SPEC 4.3)"},
+     .type = BoundaryType::roller}};
+const BoundaryTypeRegistrar transmitting_side{
+    {.info = {.name = "transmitting",
+              .doc = "non-reflecting viscous boundary, in the form `boundaries.transmitting` "
+                     "names (SPEC 4.4)"},
+     .type = BoundaryType::transmitting}};
+
+const TransmittingFormRegistrar second_order_form{
+    {.info = {.name = "second-order",
+              .doc = "sigma_n = -rho c_d v_n - rho v_n^2, the source's choice"},
+     .form = TransmittingForm::second_order}};
+const TransmittingFormRegistrar exact_form{
+    {.info = {.name = "exact", .doc = "sigma_n = -rho c_d v_n / (1 - v_n/c_d)"},
+     .form = TransmittingForm::exact}};
+const TransmittingFormRegistrar linear_form{
+    {.info = {.name = "linear", .doc = "sigma_n = -rho c_d v_n (Lysmer & Kuhlemeyer 1969)"},
+     .form = TransmittingForm::linear}};
+
+}  // namespace
+
 const char* boundary_side_name(BoundarySide side) {
   switch (side) {
     case BoundarySide::surface: return "surface";
@@ -15,36 +48,22 @@ const char* boundary_side_name(BoundarySide side) {
 }
 
 BoundaryType parse_boundary_type(const std::string& word) {
-  if (word == "free") return BoundaryType::free;
-  if (word == "fixed") return BoundaryType::fixed;
-  if (word == "roller") return BoundaryType::roller;
-  if (word == "transmitting") return BoundaryType::transmitting;
-  throw std::invalid_argument("expected one of free, fixed, roller, transmitting; found \"" + word + "\"");
+  return boundary_types().at(word, "boundary type").type;
 }
 
 TransmittingForm parse_transmitting_form(const std::string& word) {
-  if (word == "linear") return TransmittingForm::linear;
-  if (word == "second-order") return TransmittingForm::second_order;
-  if (word == "exact") return TransmittingForm::exact;
-  throw std::invalid_argument("expected one of second-order, exact, linear; found \"" + word + "\"");
+  return transmitting_forms().at(word, "transmitting boundary form").form;
 }
 
 const char* to_string(BoundaryType type) {
-  switch (type) {
-    case BoundaryType::free: return "free";
-    case BoundaryType::fixed: return "fixed";
-    case BoundaryType::roller: return "roller";
-    case BoundaryType::transmitting: return "transmitting";
-  }
+  for (const auto& [name, entry] : boundary_types().entries())
+    if (entry.type == type) return name.c_str();
   return "?";
 }
 
 const char* to_string(TransmittingForm form) {
-  switch (form) {
-    case TransmittingForm::linear: return "linear";
-    case TransmittingForm::second_order: return "second-order";
-    case TransmittingForm::exact: return "exact";
-  }
+  for (const auto& [name, entry] : transmitting_forms().entries())
+    if (entry.form == form) return name.c_str();
   return "?";
 }
 

@@ -2,6 +2,9 @@
 // Boundary conditions of the four sides of the soil domain (SPEC 4).
 #include <array>
 #include <string>
+#include <vector>
+
+#include "scenario/component_registry.hpp"
 
 namespace wheelsoil {
 
@@ -42,6 +45,23 @@ struct BoundaryConditions {
   BoundaryType& operator[](BoundarySide s) { return type[std::size_t(s)]; }
   BoundaryType operator[](BoundarySide s) const { return type[std::size_t(s)]; }
 };
+
+// The registries of the boundary types and of the forms of the transmitting boundary, by the
+// words of [boundaries]; boundary_conditions.cpp registers them with their descriptions.
+struct BoundaryTypeRegistration {
+  ComponentInfo info;  // no keys of its own
+  BoundaryType type;
+};
+struct TransmittingFormRegistration {
+  ComponentInfo info;  // no keys of its own
+  TransmittingForm form;
+};
+using BoundaryTypeRegistry = Registry<BoundaryTypeRegistration>;
+using TransmittingFormRegistry = Registry<TransmittingFormRegistration>;
+inline const BoundaryTypeRegistry& boundary_types() { return BoundaryTypeRegistry::instance(); }
+inline const TransmittingFormRegistry& transmitting_forms() {
+  return TransmittingFormRegistry::instance();
+}
 
 BoundaryType parse_boundary_type(const std::string& word);          // throws std::invalid_argument
 TransmittingForm parse_transmitting_form(const std::string& word);  // throws std::invalid_argument

@@ -3,11 +3,13 @@
 //
 // A model advances the stress of a contiguous block of elements from the strain increment of
 // the step. Models are called once per block (not once per element) so that the virtual call
-// costs nothing in the time loop. A new constitutive law is a new file implementing this
-// interface, plus one line in make_constitutive_model (material/model_factory.cpp).
+// costs nothing in the time loop. A new constitutive law is one new file implementing this
+// interface and registering itself with its scenario keys (material/model_registry.hpp).
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace wheelsoil {
 
@@ -56,6 +58,9 @@ class ConstitutiveModel {
   // History variables, for checkpoints: size and raw access.
   virtual std::size_t history_size() const = 0;
   virtual double* history_data() = 0;
+  // Quantities that follow from the model's parameters, by name, for summary.json `derived`
+  // (e.g. a relaxation time); none by default.
+  virtual std::vector<std::pair<std::string, double>> derived_quantities() const { return {}; }
 };
 
 }  // namespace wheelsoil

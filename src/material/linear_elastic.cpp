@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "material/model_registry.hpp"
+
 namespace wheelsoil {
 
 LinearElastic::LinearElastic(const LinearElasticParameters& p) : nu_(p.poisson_ratio) {
@@ -23,5 +25,28 @@ void LinearElastic::update_stress(const StrainIncrementBlock& b, ElementFields& 
     f.szz[e] += nu_ * (dsxx + dsyy);
   }
 }
+
+namespace {
+
+std::unique_ptr<ConstitutiveModel> make_linear_elastic(const ParameterValues& v) {
+  return std::make_unique<LinearElastic>(LinearElasticParameters{v.number("E"), v.number("poisson")});
+}
+
+// soil.model = "elastic" and its [soil] keys; the defaults are soil A's instantaneous moduli.
+const ConstitutiveModelRegistrar registrar{{
+    .info = {.name = "elastic",
+             .doc = "linear elastic plane strain (SPEC 3.1)",
+             .keys = {{.name = "E",
+                       .dimension = dimensions::pressure,
+                       .fallback = LinearElasticParameters{}.youngs_modulus,
+                       .range = Range::positive(),
+                       .doc = "Young's modulus E (soil A's E2, 1600 psi)"},
+                      {.name = "poisson",
+                       .fallback = LinearElasticParameters{}.poisson_ratio,
+                       .range = Range{-1.0, 0.5, false, false},
+                       .doc = "Poisson's ratio nu"}}},
+    .make = make_linear_elastic}};
+
+}  // namespace
 
 }  // namespace wheelsoil

@@ -1,21 +1,23 @@
 #pragma once
-// Construction of constitutive models by name (the one place that lists them).
+// Construction of the constitutive model a scenario names, through the model registry.
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "material/constitutive_model.hpp"
-#include "material/linear_elastic.hpp"
+#include "material/model_registry.hpp"
+#include "scenario/parameter_values.hpp"
+// Code that names the class of a model (Simulation::derived) finds it here.
 #include "material/standard_linear_solid.hpp"
 
 namespace wheelsoil {
 
 struct SoilModelParameters {
-  std::string model = "sls";  // "sls" or "elastic"
-  LinearElasticParameters elastic;
-  StandardLinearSolidParameters sls;
+  std::string model = "sls";  // a registered model (material/model_registry.hpp)
+  ParameterValues values;     // its [soil] keys, SI; absent keys take the model's defaults
 };
 
+// Throws std::invalid_argument for a model that is not registered (naming those that are) or
+// parameters the model refuses.
 std::unique_ptr<ConstitutiveModel> make_constitutive_model(const SoilModelParameters& p);
 
 }  // namespace wheelsoil

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "material/hereditary_integral.hpp"
+#include "material/model_registry.hpp"
 
 namespace wheelsoil {
 
@@ -73,5 +74,56 @@ void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFi
     f.szz[e] += dszz;
   }
 }
+
+std::vector<std::pair<std::string, double>> StandardLinearSolid::derived_quantities() const {
+  return {{"relaxation_time", relaxation_time()}, {"relaxed_modulus", relaxed_modulus()}};
+}
+
+namespace {
+
+constexpr double kPsi = 6894.757293168361;  // Pa
+
+// `shear_modulus` holds G in Pa, or the word "isotropic" for G = E2 / (2 (1 + nu)).
+std::unique_ptr<ConstitutiveModel> make_standard_linear_solid(const ParameterValues& v) {
+  const bool isotropic = v.is_word("shear_modulus", "isotropic");
+  return std::make_unique<StandardLinearSolid>(StandardLinearSolidParameters{
+      .e2 = v.number("E2"),
+      .poisson_ratio = v.number("poisson"),
+      .shear_modulus = isotropic ? std::nullopt : std::optional<double>(v.number("shear_modulus")),
+      .e2_over_e1 = v.number("E2_over_E1"),
+      .e2_over_eta1 = v.number("E2_over_eta1"),
+      .unloading_ratio = v.number("unloading_ratio")});
+}
+
+std::vector<ParameterKey> standard_linear_solid_keys() {
+  namespace D = dimensions;
+  const StandardLinearSolidParameters soil_a;
+  return {
+      {.name = "E2", .dimension = D::pressure, .fallback = soil_a.e2, .range = Range::positive(),
+       .doc = "instantaneous Young's modulus E2 (soil A: 1600 psi)"},
+      {.name = "poisson", .fallback = soil_a.poisson_ratio, .range = Range{-1.0, 0.5, false, false},
+       .doc = "Poisson's ratio nu"},
+      {.name = "shear_modulus", .dimension = D::pressure, .fallback = 300.0 * kPsi,
+       .range = Range::positive(),
+       .doc = "shear modulus G (soil A's measured 300 psi); \"isotropic\": G = E2 / (2 (1 + nu))",
+       .words = {"isotropic"}},
+      {.name = "E2_over_E1", .fallback = soil_a.e2_over_e1, .range = Range::positive(),
+       .doc = "ratio of the two spring moduli E2/E1"},
+      {.name = "E2_over_eta1", .dimension = D::rate, .fallback = soil_a.e2_over_eta1,
+       .range = Range::positive(), .doc = "E2/eta1, the inverse relaxation time scale"},
+      {.name = "unloading_ratio", .fallback = soil_a.unloading_ratio,
+       .range = Range{0.0, 1.0, false, true}, .doc = "unloading modulus / loading modulus"},
+  };
+}
+
+// soil.model = "sls" and its [soil] keys; the defaults are soil A of Table 6.2.
+const ConstitutiveModelRegistrar registrar{
+    {.info = {.name = "sls",
+              .doc = "the source's three-element viscoelastic soil: spring E2 in series with spring "
+                     "E1 parallel to dashpot eta1 (SPEC 3.2)",
+              .keys = standard_linear_solid_keys()},
+     .make = make_standard_linear_solid}};
+
+}  // namespace
 
 }  // namespace wheelsoil

@@ -6,16 +6,15 @@
 #include <sstream>
 
 #include "grid/grid_spec.hpp"
+#include "scenario/component_keys_reader.hpp"
 #include "scenario/table_reader.hpp"
+#include "wheel/friction_law.hpp"
 
 namespace wheelsoil {
 
 namespace D = dimensions;
 
 namespace {
-
-// SPEC 8, Table 6.2: soil A.
-constexpr double kPsi = 6894.757293168361;
 
 void read_meta(TableReader& r, Scenario& s) {
   if (auto t = r.optional_string("title")) s.title = *t;
@@ -49,33 +48,10 @@ void read_domain(TableReader& r, Scenario& s) {
 void read_soil(TableReader& r, Scenario& s) {
   SoilModelParameters& m = s.soil_model;
   SoilSettings& st = s.soil;
-  m.model = r.word("model", m.model, {"sls", "elastic"});
+  const ConstitutiveModelRegistry& models = constitutive_models();
+  m.model = r.word("model", m.model, models.names());
   st.density = r.quantity("density", D::density, st.density, Range::positive());
-  const Range nu_range{-1.0, 0.5, false, false};
-  const double nu = r.quantity("poisson", D::dimensionless, m.sls.poisson_ratio, nu_range);
-  if (m.model == "sls") {
-    m.sls.e2 = r.quantity("E2", D::pressure, m.sls.e2, Range::positive());
-    m.sls.poisson_ratio = nu;
-    // Default: soil A's measured G (the source's reproduction mode); "isotropic" gives
-    // G = E2 / (2 (1 + nu)) (SPEC 3.2).
-    if (r.has("shear_modulus") && r.optional_string_if("shear_modulus") == "isotropic") {
-      m.sls.shear_modulus.reset();
-      r.mark_known("shear_modulus");
-      r.echo_value("shear_modulus", "isotropic");
-    } else {
-      m.sls.shear_modulus = r.quantity("shear_modulus", D::pressure, 300.0 * kPsi, Range::positive());
-    }
-    m.sls.e2_over_e1 = r.quantity("E2_over_E1", D::dimensionless, m.sls.e2_over_e1, Range::positive());
-    m.sls.e2_over_eta1 = r.quantity("E2_over_eta1", D::rate, m.sls.e2_over_eta1, Range::positive());
-    m.sls.unloading_ratio = r.quantity("unloading_ratio", D::dimensionless, m.sls.unloading_ratio,
-                                       Range{0.0, 1.0, false, true});
-    if (r.has("E")) r.fail("E", "E only with model = \"elastic\" (the sls model uses E2)", "E");
-  } else {
-    m.elastic.youngs_modulus = r.quantity("E", D::pressure, m.sls.e2, Range::positive());
-    m.elastic.poisson_ratio = nu;
-    for (const char* k : {"E2", "shear_modulus", "E2_over_E1", "E2_over_eta1", "unloading_ratio"})
-      if (r.has(k)) r.fail(k, std::string(k) + " only with model = \"sls\"", "model = \"elastic\"");
-  }
+  m.values = read_component_keys(r, "model", models.at(m.model, "soil model").info, models.infos());
   st.damping = r.quantity("damping", D::rate, st.damping, Range::non_negative());
   const std::string init = r.word("initial_stress", "geostatic", {"geostatic", "none"});
   st.initial_stress = init == "geostatic" ? InitialStress::geostatic : InitialStress::none;
@@ -84,15 +60,14 @@ void read_soil(TableReader& r, Scenario& s) {
 }
 
 BoundaryType read_side(TableReader& r, const char* key, BoundaryType fallback) {
-  const std::string w = r.word(key, to_string(fallback), {"free", "fixed", "roller", "transmitting"});
-  return parse_boundary_type(w);
+  return parse_boundary_type(r.word(key, to_string(fallback), boundary_types().names()));
 }
 
 void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
   BoundaryConditions& b = s.boundaries;
   for (BoundarySide side : kAllSides) b[side] = read_side(r, boundary_side_name(side), b[side]);
   b.transmitting = parse_transmitting_form(
-      r.word("transmitting", to_string(b.transmitting), {"second-order", "exact", "linear"}));
+      r.word("transmitting", to_string(b.transmitting), transmitting_forms().names()));
   if (const toml::table* t = r.sub_table("surface_load")) {
     TableReader lr(t, "boundaries.surface_load", r.file(), echo["surface_load"]);
     SurfaceLoad& l = b.surface_load;
@@ -146,12 +121,11 @@ void read_wheel(TableReader& r, Scenario& s) {
 
 void read_contact(TableReader& r, Scenario& s) {
   ContactParameters& c = s.contact;
-  c.friction = r.quantity("friction", D::dimensionless, c.friction, Range::non_negative());
-  c.adhesion = r.quantity("adhesion", D::pressure, c.adhesion, Range::non_negative());
-  const std::string law = r.word("law", "mohr-coulomb", {"mohr-coulomb", "rate-dependent"});
-  c.law = law == "mohr-coulomb" ? FrictionLawKind::mohr_coulomb : FrictionLawKind::rate_dependent;
-  c.rate_a = r.quantity("rate_A", D::pressure, c.rate_a);
-  c.rate_v0 = r.quantity("rate_v0", D::velocity, c.rate_v0, Range::positive());
+  const FrictionLawRegistry& laws = friction_laws();
+  c.friction_law = r.word("law", c.friction_law, laws.names());
+  c.friction_parameters =
+      read_component_keys(r, "law", laws.at(c.friction_law, "friction law").info, laws.infos());
+  copy_friction_law_fields(c);
   c.centripetal = r.boolean("centripetal", c.centripetal);
   c.max_iterations = int(r.integer("max_iterations", c.max_iterations, 1, 10000));
   r.finish();

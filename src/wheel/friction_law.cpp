@@ -1,19 +1,28 @@
 #include "wheel/friction_law.hpp"
 
-#include <stdexcept>
-
-#include "wheel/mohr_coulomb_friction.hpp"
-#include "wheel/rate_dependent_friction.hpp"
-
 namespace wheelsoil {
 
+namespace {
+
+ParameterValues law_values(const ContactParameters& c) {
+  return with_defaults(friction_laws().at(c.friction_law, "friction law").info,
+                       c.friction_parameters);
+}
+
+}  // namespace
+
 std::unique_ptr<FrictionLaw> make_friction_law(const ContactParameters& c) {
-  switch (c.law) {
-    case FrictionLawKind::mohr_coulomb: return std::make_unique<MohrCoulombFriction>(c.friction, c.adhesion);
-    case FrictionLawKind::rate_dependent:
-      return std::make_unique<RateDependentFriction>(c.friction, c.adhesion, c.rate_a, c.rate_v0);
-  }
-  throw std::invalid_argument("unknown friction law");
+  return friction_laws().at(c.friction_law, "friction law").make(law_values(c));
+}
+
+void copy_friction_law_fields(ContactParameters& c) {
+  const ParameterValues v = law_values(c);
+  c.friction = v.number("friction");
+  c.adhesion = v.number("adhesion");
+  c.law = c.friction_law == "rate-dependent" ? FrictionLawKind::rate_dependent
+                                             : FrictionLawKind::mohr_coulomb;
+  c.rate_a = v.contains("rate_A") ? v.number("rate_A") : ContactParameters{}.rate_a;
+  c.rate_v0 = v.contains("rate_v0") ? v.number("rate_v0") : ContactParameters{}.rate_v0;
 }
 
 }  // namespace wheelsoil

@@ -3,11 +3,13 @@
 // tangential force p_t when it slips (docs/model.md 5.3):
 //   |p_t| <= strength(v_s) l_i + mu p_n ,
 // with l_i the contact length the node carries, p_n its normal force and v_s its slip velocity.
-// A new law is one new file implementing this interface and registering itself in
-// make_friction_law (friction_law.cpp).
+// A new law is one new file implementing this interface and registering itself, with its
+// [contact] keys and a factory, in the friction law registry:
+//   const FrictionLawRegistrar registrar{{.info = {...}, .make = ...}};
 #include <memory>
 #include <string>
 
+#include "scenario/component_registry.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {
@@ -22,7 +24,18 @@ class FrictionLaw {
   virtual double strength(double slip_velocity) const = 0;
 };
 
+// The registry of the friction laws, by the name `contact.law` gives.
+using FrictionLawRegistration = FactoryRegistration<FrictionLaw>;
+using FrictionLawRegistry = Registry<FrictionLawRegistration>;
+using FrictionLawRegistrar = Registrar<FrictionLawRegistration>;
+
+inline const FrictionLawRegistry& friction_laws() { return FrictionLawRegistry::instance(); }
+
 // The law the contact parameters name. Throws std::invalid_argument for an unknown law.
 std::unique_ptr<FrictionLaw> make_friction_law(const ContactParameters& contact);
+
+// Copies the law's values into the fields of ContactParameters that the contact code reads
+// (friction, adhesion, law, rate_a, rate_v0). Throws std::invalid_argument like make_friction_law.
+void copy_friction_law_fields(ContactParameters& contact);
 
 }  // namespace wheelsoil

@@ -1,5 +1,8 @@
 #pragma once
 // Mohr-Coulomb friction with adhesion: |p_t| <= C_a l_i + mu p_n (docs/model.md 5.3).
+#include <vector>
+
+#include "scenario/parameter_key.hpp"
 #include "wheel/friction_law.hpp"
 
 namespace wheelsoil {
@@ -15,5 +18,9 @@ class MohrCoulombFriction final : public FrictionLaw {
   double friction_;  // mu, -
   double adhesion_;  // C_a, Pa
 };
+
+// The [contact] keys of the Mohr-Coulomb limit, `friction` (mu) and `adhesion` (C_a), which the
+// laws that extend it read too.
+std::vector<ParameterKey> mohr_coulomb_keys();
 
 }  // namespace wheelsoil

@@ -90,7 +90,7 @@ TEST(Scenario, EmptyFileIsTheReferenceLandingOnSoilA) {
   const Scenario s = parse_scenario("", "empty.toml");
   EXPECT_DOUBLE_EQ(s.wheel.radius, 0.5842);
   EXPECT_DOUBLE_EQ(s.soil.density, 1218.0);
-  EXPECT_DOUBLE_EQ(s.soil_model.sls.poisson_ratio, 0.185);
+  EXPECT_DOUBLE_EQ(s.soil_model.values.number("poisson"), 0.185);
   EXPECT_EQ(s.domain.nodes_x, 45);
   EXPECT_EQ(s.domain.nodes_y, 10);
   EXPECT_EQ(s.wheel.touchdown_node.value_or(-1), 11);
@@ -132,7 +132,7 @@ TEST(ScenarioErrors, WrongType) {
   expect_contains(n, "an integer");
   const std::string w = error_of("[soil]\nmodel = 3\n");
   expect_contains(w, "'soil.model'");
-  expect_contains(w, "one of sls, elastic");
+  expect_contains(w, "one of elastic, sls");
 }
 
 TEST(ScenarioErrors, UnknownKeyWithDidYouMean) {
@@ -228,8 +228,12 @@ TEST(ScenarioOverrides, BareWordIsAString) {
   EXPECT_EQ(s.boundaries[BoundarySide::bottom], BoundaryType::fixed);
   EXPECT_EQ(s.title, "Soil bin test");
   EXPECT_EQ(s.inputs["boundaries"]["bottom"], "fixed");
-  EXPECT_FALSE(parse_scenario("", "o.toml", {"soil.shear_modulus=isotropic"})
-                   .soil_model.sls.shear_modulus.has_value());
+  // "isotropic": G = E2 / (2 (1 + nu)) instead of soil A's measured G.
+  const Scenario iso = parse_scenario("", "o.toml", {"soil.shear_modulus=isotropic"});
+  EXPECT_TRUE(iso.soil_model.values.is_word("shear_modulus", "isotropic"));
+  EXPECT_EQ(iso.inputs["soil"]["shear_modulus"], "isotropic");
+  const double e2 = iso.soil_model.values.number("E2"), nu = iso.soil_model.values.number("poisson");
+  EXPECT_DOUBLE_EQ(make_constitutive_model(iso.soil_model)->shear_modulus(), e2 / (2.0 * (1.0 + nu)));
 }
 
 TEST(ScenarioOverrides, DottedKeyIntoAMissingSection) {

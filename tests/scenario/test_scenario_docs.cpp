@@ -2,7 +2,9 @@
 // "| `section.key` | meaning | unit | default | allowed |" is accepted by parse_scenario with its
 // documented default (or example) and appears in the `inputs` echo, a documented default equals
 // the value the reader uses when the key is absent, and every key of the `inputs` echo of an
-// empty scenario is documented.
+// empty scenario, with each registered model and friction law, is documented. The key tables of
+// the registered models, laws and boundary types are the text the registries generate
+// (`wheelsoil info --keys-markdown`), so a new model without its documentation fails here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,11 +12,15 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "material/model_registry.hpp"
 #include "scenario/input_error.hpp"
+#include "scenario/registry_docs.hpp"
 #include "scenario/scenario.hpp"
+#include "wheel/friction_law.hpp"
 
 namespace wheelsoil {
 namespace {
@@ -24,25 +30,48 @@ struct DocumentedKey {
   std::string value;  // TOML literal from the default column
   bool is_default;    // the value is the documented default (else an example)
   int line;
+  // The --set that chooses the model or law whose table holds the key ("" for other keys):
+  // a generated table follows a line "`model = "sls"`: ...".
+  std::string prerequisite;
 };
 
-std::vector<DocumentedKey> documented_keys() {
+std::string docs_text() {
   std::ifstream in(std::string(WHEELSOIL_SOURCE_DIR) + "/docs/scenario.md");
   EXPECT_TRUE(in) << "docs/scenario.md not found";
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The cells after the key of a row "| `a.b` | ... |"; "\\|" is a '|' inside a cell.
+std::vector<std::string> cells_of(const std::string& rest) {
+  std::vector<std::string> cells(1);
+  for (std::size_t k = 0; k < rest.size(); ++k) {
+    if (rest[k] == '\\' && k + 1 < rest.size() && rest[k + 1] == '|')
+      cells.back() += rest[++k];
+    else if (rest[k] == '|')
+      cells.emplace_back();
+    else
+      cells.back() += rest[k];
+  }
+  return cells;
+}
+
+std::vector<DocumentedKey> documented_keys() {
+  std::istringstream in(docs_text());
   // A key row: "| `a.b` | ... |" with exactly five cells.
   const std::regex row(R"(^\|\s*`([A-Za-z0-9_]+(\.[A-Za-z0-9_]+)+)`\s*\|(.*)\|\s*$)");
+  const std::regex chooser(R"(^`([A-Za-z0-9_]+) = "([^"]+)"`:.*)");
   std::vector<DocumentedKey> keys;
+  std::string selector, chosen;
   int n = 0;
   for (std::string line; std::getline(in, line);) {
     ++n;
     std::smatch m;
+    if (line.rfind("#", 0) == 0 || line.rfind("<!-- end ", 0) == 0) selector.clear();
+    if (std::regex_match(line, m, chooser)) selector = m[1].str(), chosen = m[2].str();
     if (!std::regex_match(line, m, row)) continue;
-    std::vector<std::string> cells;
-    const std::string rest = m[3].str();
-    std::size_t start = 0;
-    for (std::size_t bar; (bar = rest.find('|', start)) != std::string::npos; start = bar + 1)
-      cells.push_back(rest.substr(start, bar - start));
-    cells.push_back(rest.substr(start));
+    const std::vector<std::string> cells = cells_of(m[3].str());
     EXPECT_EQ(cells.size(), 4u) << "docs/scenario.md:" << n << ": expected 5 cells: " << line;
     if (cells.size() != 4u) continue;
     std::string def = cells[2];
@@ -52,15 +81,12 @@ std::vector<DocumentedKey> documented_keys() {
     EXPECT_NE(close, std::string::npos)
         << "docs/scenario.md:" << n << ": no `value` in the default column";
     if (close == std::string::npos) continue;
-    keys.push_back({m[1].str(), def.substr(open + 1, close - open - 1), open == 0, n});
+    const std::string key = m[1].str();
+    const std::string prerequisite =
+        selector.empty() ? "" : key.substr(0, key.find('.')) + "." + selector + "=\"" + chosen + "\"";
+    keys.push_back({key, def.substr(open + 1, close - open - 1), open == 0, n, prerequisite});
   }
   return keys;
-}
-
-// Other keys a documented key needs (the model's own keys).
-std::vector<std::string> prerequisites(const std::string& key) {
-  if (key == "soil.E") return {"soil.model=\"elastic\""};
-  return {};
 }
 
 const nlohmann::json* find(const nlohmann::json& inputs, const std::string& dotted) {
@@ -103,8 +129,9 @@ TEST(ScenarioDocs, EveryDocumentedKeyIsReadAndEchoed) {
   std::set<std::string> seen;
   for (const DocumentedKey& k : keys) {
     SCOPED_TRACE("docs/scenario.md:" + std::to_string(k.line) + ": " + k.key + " = " + k.value);
-    EXPECT_TRUE(seen.insert(k.key).second) << "documented twice";
-    const std::vector<std::string> pre = prerequisites(k.key);
+    EXPECT_TRUE(seen.insert(k.key + " " + k.prerequisite).second) << "documented twice";
+    std::vector<std::string> pre;
+    if (!k.prerequisite.empty()) pre.push_back(k.prerequisite);
     Scenario with, without;
     try {
       with = parse_scenario(toml_for(k.key, k.value), "docs.toml", pre);
@@ -140,14 +167,33 @@ TEST(ScenarioDocs, EveryEchoedKeyIsDocumented) {
   for (const DocumentedKey& k : documented_keys()) documented.insert(k.key);
   ASSERT_FALSE(documented.empty());
   std::vector<std::string> echoed;
-  // An empty scenario, and the optional sections and models that an empty one leaves out.
+  // An empty scenario, and the optional sections, models and laws that an empty one leaves out.
   collect_keys(parse_scenario("", "docs.toml").inputs, "", echoed);
-  collect_keys(parse_scenario("", "docs.toml", {"soil.model=\"elastic\""}).inputs, "", echoed);
+  for (const std::string& model : constitutive_models().names())
+    collect_keys(parse_scenario("", "docs.toml", {"soil.model=\"" + model + "\""}).inputs, "", echoed);
+  for (const std::string& law : friction_laws().names())
+    collect_keys(parse_scenario("", "docs.toml", {"contact.law=\"" + law + "\""}).inputs, "", echoed);
   collect_keys(parse_scenario("[boundaries.surface_load]\npressure = 1e3\n", "docs.toml").inputs,
                "", echoed);
   EXPECT_GE(echoed.size(), 60u);
   for (const std::string& key : echoed)
     EXPECT_TRUE(documented.count(key)) << key << " is echoed but not documented";
+}
+
+TEST(ScenarioDocs, TheKeyTablesOfTheRegistriesAreTheGeneratedText) {
+  const std::string docs = docs_text();
+  const std::vector<GeneratedDocBlock> blocks = registry_markdown_blocks();
+  ASSERT_EQ(blocks.size(), 3u);
+  for (const GeneratedDocBlock& b : blocks)
+    EXPECT_NE(docs.find(b.text), std::string::npos)
+        << "docs/scenario.md lacks the generated block '" << b.name << "' or holds an old one: "
+        << "replace it by its part of `wheelsoil info --keys-markdown`:\n"
+        << b.text;
+  // No generated block that the registries no longer make.
+  std::size_t begins = 0;
+  for (std::size_t at = 0; (at = docs.find("<!-- generated by", at)) != std::string::npos; ++at)
+    ++begins;
+  EXPECT_EQ(begins, blocks.size());
 }
 
 }  // namespace

@@ -1,0 +1,47 @@
+#include "scenario/component_keys_reader.hpp"
+
+#include <algorithm>
+
+namespace wheelsoil {
+
+namespace {
+
+// One key: a word of the key's list (taken as written), or a quantity.
+void read_key(TableReader& reader, const ParameterKey& key, ParameterValues& out) {
+  if (!key.words.empty() && reader.has(key.name)) {
+    const std::string word = reader.optional_string_if(key.name);
+    if (std::find(key.words.begin(), key.words.end(), word) != key.words.end()) {
+      reader.mark_known(key.name);
+      reader.echo_value(key.name, word);
+      out.set_word(key.name, word);
+      return;
+    }
+  }
+  out.set_number(key.name, reader.quantity(key.name, key.dimension, key.fallback, key.range));
+}
+
+// `key = "x" or "y"` for the components of `all` that read `key`.
+std::string components_reading(const std::string& selector, const std::string& key,
+                               const std::vector<const ComponentInfo*>& all) {
+  std::string list;
+  for (const ComponentInfo* c : all)
+    if (c->find_key(key)) list += (list.empty() ? "" : " or ") + ("\"" + c->name + "\"");
+  return selector + " = " + list;
+}
+
+}  // namespace
+
+ParameterValues read_component_keys(TableReader& reader, const std::string& selector,
+                                    const ComponentInfo& chosen,
+                                    const std::vector<const ComponentInfo*>& all) {
+  ParameterValues values;
+  for (const ParameterKey& key : chosen.keys) read_key(reader, key, values);
+  for (const ComponentInfo* other : all)
+    for (const ParameterKey& key : other->keys)
+      if (!chosen.find_key(key.name) && reader.has(key.name))
+        reader.fail(key.name, key.name + " only with " + components_reading(selector, key.name, all),
+                    selector + " = \"" + chosen.name + "\"");
+  return values;
+}
+
+}  // namespace wheelsoil
