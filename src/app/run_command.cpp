@@ -117,20 +117,24 @@ void add_run_command(CLI::App& app, int& exit_status) {
 
 void add_info_command(CLI::App& app, int& exit_status) {
   auto* cmd = app.add_subcommand(
-      "info", "Echo the scenario's inputs in SI and its derived quantities; no run. With --models or "
-              "--keys-markdown: the registered models, friction laws and boundary types");
+      "info",
+      "Echo the scenario's inputs in SI and its derived quantities; no run. With --models or "
+      "--keys-markdown: the registered models, friction laws and boundary types");
   auto scenario = std::make_shared<ScenarioOptions>();
   auto models = std::make_shared<bool>(false);
   auto keys_markdown = std::make_shared<bool>(false);
   add_scenario_options(*cmd, *scenario);
-  cmd->add_flag("--models", *models,
-                "List the registered constitutive models, friction laws and boundary types with their keys");
-  cmd->add_flag("--keys-markdown", *keys_markdown,
-                "Print the key tables of the registered models, laws and boundary types as Markdown "
-                "(the generated blocks of docs/scenario.md)");
+  cmd->add_flag(
+      "--models", *models,
+      "List the registered constitutive models, friction laws and boundary types with their keys");
+  cmd->add_flag(
+      "--keys-markdown", *keys_markdown,
+      "Print the key tables of the registered models, laws and boundary types as Markdown "
+      "(the generated blocks of docs/scenario.md)");
   cmd->callback([=, &exit_status] {
     if (*models || *keys_markdown) {
-      std::cout << (*models ? registry_listing() : "") << (*keys_markdown ? registry_markdown() : "");
+      std::cout << (*models ? registry_listing() : "")
+                << (*keys_markdown ? registry_markdown() : "");
       exit_status = kExitSuccess;
       return;
     }

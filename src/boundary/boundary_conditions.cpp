@@ -10,7 +10,8 @@ using BoundaryTypeRegistrar = Registrar<BoundaryTypeRegistration>;
 using TransmittingFormRegistrar = Registrar<TransmittingFormRegistration>;
 
 const BoundaryTypeRegistrar free_side{
-    {.info = {.name = "free", .doc = "zero traction; the surface may carry a surface load (SPEC 4.2)"},
+    {.info = {.name = "free",
+              .doc = "zero traction; the surface may carry a surface load (SPEC 4.2)"},
      .type = BoundaryType::free}};
 const BoundaryTypeRegistrar fixed_side{
     {.info = {.name = "fixed", .doc = "both displacement components zero (SPEC 4.3)"},
@@ -39,10 +40,14 @@ const TransmittingFormRegistrar linear_form{
 
 const char* boundary_side_name(BoundarySide side) {
   switch (side) {
-    case BoundarySide::surface: return "surface";
-    case BoundarySide::bottom: return "bottom";
-    case BoundarySide::rear: return "rear";
-    case BoundarySide::front: return "front";
+    case BoundarySide::surface:
+      return "surface";
+    case BoundarySide::bottom:
+      return "bottom";
+    case BoundarySide::rear:
+      return "rear";
+    case BoundarySide::front:
+      return "front";
   }
   return "?";
 }

@@ -8,8 +8,14 @@
 
 namespace wheelsoil {
 
-enum class BoundarySide { surface = 0, bottom = 1, rear = 2, front = 3 };  // j = 0, j = jmax, i = 0, i = imax
-inline constexpr std::array<BoundarySide, 4> kAllSides{BoundarySide::surface, BoundarySide::bottom, BoundarySide::rear, BoundarySide::front};
+enum class BoundarySide {
+  surface = 0,
+  bottom = 1,
+  rear = 2,
+  front = 3
+};  // j = 0, j = jmax, i = 0, i = imax
+inline constexpr std::array<BoundarySide, 4> kAllSides{BoundarySide::surface, BoundarySide::bottom,
+                                                       BoundarySide::rear, BoundarySide::front};
 const char* boundary_side_name(BoundarySide side);
 
 enum class BoundaryType {
@@ -31,8 +37,8 @@ struct SurfaceLoad {
   double pressure = 0.0;  // Pa, positive pushes into the soil
   double x_min = -1e300;  // m, loaded strip (initial x of the surface)
   double x_max = 1e300;
-  double t_start = 0.0;   // s, step on
-  double t_end = 1e300;   // s, step off
+  double t_start = 0.0;  // s, step on
+  double t_end = 1e300;  // s, step off
   bool active(double t) const { return enabled && t >= t_start && t < t_end; }
 };
 
@@ -58,7 +64,9 @@ struct TransmittingFormRegistration {
 };
 using BoundaryTypeRegistry = Registry<BoundaryTypeRegistration>;
 using TransmittingFormRegistry = Registry<TransmittingFormRegistration>;
-inline const BoundaryTypeRegistry& boundary_types() { return BoundaryTypeRegistry::instance(); }
+inline const BoundaryTypeRegistry& boundary_types() {
+  return BoundaryTypeRegistry::instance();
+}
 inline const TransmittingFormRegistry& transmitting_forms() {
   return TransmittingFormRegistry::instance();
 }

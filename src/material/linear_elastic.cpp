@@ -8,7 +8,8 @@ namespace wheelsoil {
 
 LinearElastic::LinearElastic(const LinearElasticParameters& p) : nu_(p.poisson_ratio) {
   if (!(p.youngs_modulus > 0.0)) throw std::invalid_argument("Young's modulus must be positive");
-  if (!(nu_ > -1.0 && nu_ < 0.5)) throw std::invalid_argument("Poisson's ratio must lie in (-1, 0.5)");
+  if (!(nu_ > -1.0 && nu_ < 0.5))
+    throw std::invalid_argument("Poisson's ratio must lie in (-1, 0.5)");
   const double e = p.youngs_modulus;
   c11_ = e * (1.0 - nu_) / ((1.0 + nu_) * (1.0 - 2.0 * nu_));
   c12_ = e * nu_ / ((1.0 + nu_) * (1.0 - 2.0 * nu_));
@@ -29,23 +30,24 @@ void LinearElastic::update_stress(const StrainIncrementBlock& b, ElementFields& 
 namespace {
 
 std::unique_ptr<ConstitutiveModel> make_linear_elastic(const ParameterValues& v) {
-  return std::make_unique<LinearElastic>(LinearElasticParameters{v.number("E"), v.number("poisson")});
+  return std::make_unique<LinearElastic>(
+      LinearElasticParameters{v.number("E"), v.number("poisson")});
 }
 
 // soil.model = "elastic" and its [soil] keys; the defaults are soil A's instantaneous moduli.
-const ConstitutiveModelRegistrar registrar{{
-    .info = {.name = "elastic",
-             .doc = "linear elastic plane strain (SPEC 3.1)",
-             .keys = {{.name = "E",
-                       .dimension = dimensions::pressure,
-                       .fallback = LinearElasticParameters{}.youngs_modulus,
-                       .range = Range::positive(),
-                       .doc = "Young's modulus E (soil A's E2, 1600 psi)"},
-                      {.name = "poisson",
-                       .fallback = LinearElasticParameters{}.poisson_ratio,
-                       .range = Range{-1.0, 0.5, false, false},
-                       .doc = "Poisson's ratio nu"}}},
-    .make = make_linear_elastic}};
+const ConstitutiveModelRegistrar registrar{
+    {.info = {.name = "elastic",
+              .doc = "linear elastic plane strain (SPEC 3.1)",
+              .keys = {{.name = "E",
+                        .dimension = dimensions::pressure,
+                        .fallback = LinearElasticParameters{}.youngs_modulus,
+                        .range = Range::positive(),
+                        .doc = "Young's modulus E (soil A's E2, 1600 psi)"},
+                       {.name = "poisson",
+                        .fallback = LinearElasticParameters{}.poisson_ratio,
+                        .range = Range{-1.0, 0.5, false, false},
+                        .doc = "Poisson's ratio nu"}}},
+     .make = make_linear_elastic}};
 
 }  // namespace
 

@@ -14,7 +14,8 @@ StandardLinearSolid::StandardLinearSolid(const StandardLinearSolidParameters& p)
       e2_over_eta1_(p.e2_over_eta1),
       unloading_ratio_(p.unloading_ratio) {
   if (!(e2_ > 0.0)) throw std::invalid_argument("E2 must be positive");
-  if (!(nu_ > -1.0 && nu_ < 0.5)) throw std::invalid_argument("Poisson's ratio must lie in (-1, 0.5)");
+  if (!(nu_ > -1.0 && nu_ < 0.5))
+    throw std::invalid_argument("Poisson's ratio must lie in (-1, 0.5)");
   if (!(p.e2_over_e1 > 0.0)) throw std::invalid_argument("E2/E1 must be positive");
   if (!(e2_over_eta1_ > 0.0)) throw std::invalid_argument("E2/eta1 must be positive");
   if (!(unloading_ratio_ > 0.0 && unloading_ratio_ <= 1.0))
@@ -35,7 +36,8 @@ void StandardLinearSolid::allocate_history(std::size_t element_count) {
 void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFields& f) {
   const HereditaryStep step(b.dt, relaxation_time_, e2_over_eta1_);
   const double a = nu_ / (1.0 - nu_);
-  const double deviatoric = c11_ * (1.0 - 2.0 * nu_) / (1.0 - nu_);  // = E2/(1+nu), "2 G" of normals
+  const double deviatoric =
+      c11_ * (1.0 - 2.0 * nu_) / (1.0 - nu_);  // = E2/(1+nu), "2 G" of normals
   double* ixx = history_.data();
   double* iyy = ixx + n_;
   double* ixy = iyy + n_;
@@ -56,8 +58,10 @@ void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFi
     iyy[e] = nyy;
     ixy[e] = nxy;
 
-    double dsxx = c11_ * (b.dexx[k] + a * b.deyy[k] - (1.0 - 2.0 * nu_) / (1.0 - nu_) * (2.0 * dixx - diyy) / 3.0);
-    double dsyy = c11_ * (b.deyy[k] + a * b.dexx[k] - (1.0 - 2.0 * nu_) / (1.0 - nu_) * (2.0 * diyy - dixx) / 3.0);
+    double dsxx = c11_ * (b.dexx[k] + a * b.deyy[k] -
+                          (1.0 - 2.0 * nu_) / (1.0 - nu_) * (2.0 * dixx - diyy) / 3.0);
+    double dsyy = c11_ * (b.deyy[k] + a * b.dexx[k] -
+                          (1.0 - 2.0 * nu_) / (1.0 - nu_) * (2.0 * diyy - dixx) / 3.0);
     double dsxy = 2.0 * g_ * (b.dexy[k] - dixy);
     double dszz = c12_ * (b.dexx[k] + b.deyy[k]) + deviatoric * (dixx + diyy) / 3.0;
     const double ev_new = f.exx[e] + f.eyy[e];
@@ -99,28 +103,43 @@ std::vector<ParameterKey> standard_linear_solid_keys() {
   namespace D = dimensions;
   const StandardLinearSolidParameters soil_a;
   return {
-      {.name = "E2", .dimension = D::pressure, .fallback = soil_a.e2, .range = Range::positive(),
+      {.name = "E2",
+       .dimension = D::pressure,
+       .fallback = soil_a.e2,
+       .range = Range::positive(),
        .doc = "instantaneous Young's modulus E2 (soil A: 1600 psi)"},
-      {.name = "poisson", .fallback = soil_a.poisson_ratio, .range = Range{-1.0, 0.5, false, false},
+      {.name = "poisson",
+       .fallback = soil_a.poisson_ratio,
+       .range = Range{-1.0, 0.5, false, false},
        .doc = "Poisson's ratio nu"},
-      {.name = "shear_modulus", .dimension = D::pressure, .fallback = 300.0 * kPsi,
+      {.name = "shear_modulus",
+       .dimension = D::pressure,
+       .fallback = 300.0 * kPsi,
        .range = Range::positive(),
        .doc = "shear modulus G (soil A's measured 300 psi); \"isotropic\": G = E2 / (2 (1 + nu))",
        .words = {"isotropic"}},
-      {.name = "E2_over_E1", .fallback = soil_a.e2_over_e1, .range = Range::positive(),
+      {.name = "E2_over_E1",
+       .fallback = soil_a.e2_over_e1,
+       .range = Range::positive(),
        .doc = "ratio of the two spring moduli E2/E1"},
-      {.name = "E2_over_eta1", .dimension = D::rate, .fallback = soil_a.e2_over_eta1,
-       .range = Range::positive(), .doc = "E2/eta1, the inverse relaxation time scale"},
-      {.name = "unloading_ratio", .fallback = soil_a.unloading_ratio,
-       .range = Range{0.0, 1.0, false, true}, .doc = "unloading modulus / loading modulus"},
+      {.name = "E2_over_eta1",
+       .dimension = D::rate,
+       .fallback = soil_a.e2_over_eta1,
+       .range = Range::positive(),
+       .doc = "E2/eta1, the inverse relaxation time scale"},
+      {.name = "unloading_ratio",
+       .fallback = soil_a.unloading_ratio,
+       .range = Range{0.0, 1.0, false, true},
+       .doc = "unloading modulus / loading modulus"},
   };
 }
 
 // soil.model = "sls" and its [soil] keys; the defaults are soil A of Table 6.2.
 const ConstitutiveModelRegistrar registrar{
     {.info = {.name = "sls",
-              .doc = "the source's three-element viscoelastic soil: spring E2 in series with spring "
-                     "E1 parallel to dashpot eta1 (SPEC 3.2)",
+              .doc =
+                  "the source's three-element viscoelastic soil: spring E2 in series with spring "
+                  "E1 parallel to dashpot eta1 (SPEC 3.2)",
               .keys = standard_linear_solid_keys()},
      .make = make_standard_linear_solid}};
 

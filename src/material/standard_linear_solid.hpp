@@ -25,12 +25,12 @@
 namespace wheelsoil {
 
 struct StandardLinearSolidParameters {
-  double e2 = 11.03e6;                 // instantaneous Young's modulus E2, Pa (soil A: 1600 psi)
-  double poisson_ratio = 0.185;        // nu, -
+  double e2 = 11.03e6;           // instantaneous Young's modulus E2, Pa (soil A: 1600 psi)
+  double poisson_ratio = 0.185;  // nu, -
   std::optional<double> shear_modulus = 2.069e6;  // G, Pa (soil A: 300 psi); nullopt: isotropic
-  double e2_over_e1 = 1.0;             // E2/E1, -
-  double e2_over_eta1 = 0.7;           // E2/eta1, 1/s
-  double unloading_ratio = 1.0;        // E2_unload/E2, in (0, 1]
+  double e2_over_e1 = 1.0;                        // E2/E1, -
+  double e2_over_eta1 = 0.7;                      // E2/eta1, 1/s
+  double unloading_ratio = 1.0;                   // E2_unload/E2, in (0, 1]
 };
 
 class StandardLinearSolid final : public ConstitutiveModel {

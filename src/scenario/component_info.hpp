@@ -11,9 +11,9 @@
 namespace wheelsoil {
 
 struct ComponentInfo {
-  std::string name;                   // e.g. "sls" (soil.model = "sls")
-  std::string doc;                    // one line, for `wheelsoil info` and docs/scenario.md
-  std::vector<ParameterKey> keys{};   // in the order the documentation lists them
+  std::string name;                  // e.g. "sls" (soil.model = "sls")
+  std::string doc;                   // one line, for `wheelsoil info` and docs/scenario.md
+  std::vector<ParameterKey> keys{};  // in the order the documentation lists them
   const ParameterKey* find_key(const std::string& key) const;
 };
 

@@ -39,7 +39,8 @@ ParameterValues read_component_keys(TableReader& reader, const std::string& sele
   for (const ComponentInfo* other : all)
     for (const ParameterKey& key : other->keys)
       if (!chosen.find_key(key.name) && reader.has(key.name))
-        reader.fail(key.name, key.name + " only with " + components_reading(selector, key.name, all),
+        reader.fail(key.name,
+                    key.name + " only with " + components_reading(selector, key.name, all),
                     selector + " = \"" + chosen.name + "\"");
   return values;
 }

@@ -35,7 +35,8 @@ void read_domain(TableReader& r, Scenario& s) {
     d.grid_file = p;
   }
   if (const toml::table* surface = r.sub_table("surface")) {
-    if (d.grid_file) r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
+    if (d.grid_file)
+      r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
     d.surface_curve = *surface;
     // Fix: the surface curve was not echoed into `inputs` (SPEC 10: every scenario value).
     std::ostringstream json;
@@ -99,7 +100,9 @@ void read_wheel(TableReader& r, Scenario& s) {
   w.torque = r.quantity("torque", D::torque, w.torque);
   w.speed = r.quantity("speed", D::velocity, w.speed, Range::non_negative());
   constexpr double kDeg = M_PI / 180.0;
-  w.angle_deg = r.quantity("angle", D::angle, w.angle_deg * kDeg, Range::closed(-M_PI / 2, M_PI / 2), "deg", kDeg) / kDeg;
+  w.angle_deg = r.quantity("angle", D::angle, w.angle_deg * kDeg,
+                           Range::closed(-M_PI / 2, M_PI / 2), "deg", kDeg) /
+                kDeg;
   w.omega = r.quantity("omega", D::angular_velocity, w.omega, {}, "rad/s");
   const auto node = r.optional_integer("touchdown_node", 0, s.domain.nodes_x - 1);
   w.touchdown_x = r.optional_quantity("touchdown_x", D::length);
@@ -108,13 +111,15 @@ void read_wheel(TableReader& r, Scenario& s) {
   if (w.touchdown_x) {
     w.touchdown_node.reset();
     if (*w.touchdown_x < 0.0 || *w.touchdown_x > s.domain.length)
-      r.fail("touchdown_x", "a point of the surface, in [0, domain.length]", std::to_string(*w.touchdown_x) + " m");
+      r.fail("touchdown_x", "a point of the surface, in [0, domain.length]",
+             std::to_string(*w.touchdown_x) + " m");
   } else if (node) {
     w.touchdown_node = int(*node);
   } else if (w.touchdown_node) {
     r.echo_value("touchdown_node", *w.touchdown_node);  // Fix: the default node was not echoed.
   }
-  w.motion = parse_wheel_motion(r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
+  w.motion = parse_wheel_motion(
+      r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
   w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
   r.finish();
 }
@@ -134,23 +139,28 @@ void read_contact(TableReader& r, Scenario& s) {
 void read_solver(TableReader& r, Scenario& s) {
   SolverParameters& p = s.solver;
   SoilSettings& st = s.soil;
-  p.integrator = parse_integrator_kind(r.word(
-      "integrator", to_string(p.integrator), {"central-difference", "newmark-explicit", "predictor-corrector"}));
+  p.integrator = parse_integrator_kind(
+      r.word("integrator", to_string(p.integrator),
+             {"central-difference", "newmark-explicit", "predictor-corrector"}));
   p.beta = r.quantity("beta", D::dimensionless, p.beta, Range::closed(0.0, 0.5));
   p.gamma = r.quantity("gamma", D::dimensionless, p.gamma, Range::closed(0.5, 1.0));
-  p.time_step.safety = r.quantity("safety", D::dimensionless, p.time_step.safety, Range{0.0, 10.0, false, true});
+  p.time_step.safety =
+      r.quantity("safety", D::dimensionless, p.time_step.safety, Range{0.0, 10.0, false, true});
   if (p.time_step.safety > 1.0)
-    s.warnings.push_back(r.where("safety") + ": a safety factor above 1 exceeds the stability limit of "
+    s.warnings.push_back(r.where("safety") +
+                         ": a safety factor above 1 exceeds the stability limit of "
                          "SPEC 2.6; the run will probably become unstable");
   p.time_step.fixed_dt = r.optional_quantity("dt", D::time, Range::positive());
   p.end_time = r.quantity("end_time", D::time, p.end_time, Range::positive());
   p.max_steps = r.integer("max_steps", p.max_steps, 1, 1'000'000'000'000LL);
   st.gravity = r.quantity("gravity", D::acceleration, st.gravity, Range::non_negative());
-  const std::string kin = r.word("kinematics", "small-strain", {"small-strain", "updated-lagrangian"});
+  const std::string kin =
+      r.word("kinematics", "small-strain", {"small-strain", "updated-lagrangian"});
   st.kinematics = kin == "small-strain" ? Kinematics::small_strain : Kinematics::updated_lagrangian;
   const std::string hg = r.word("hourglass", "last-harkness", {"last-harkness", "none"});
   st.hourglass = hg == "none" ? HourglassControl::none : HourglassControl::last_harkness;
-  st.hourglass_strength = r.quantity("hourglass_strength", D::dimensionless, st.hourglass_strength, Range::closed(0.0, 1.0));
+  st.hourglass_strength = r.quantity("hourglass_strength", D::dimensionless, st.hourglass_strength,
+                                     Range::closed(0.0, 1.0));
   st.residual_force = r.boolean("residual_force", st.residual_force);
   r.finish();
 }
@@ -159,8 +169,10 @@ void read_output(TableReader& r, Scenario& s) {
   OutputParameters& o = s.output;
   if (auto d = r.optional_string("directory")) o.directory = *d;
   o.history_every = int(r.integer("history_every", o.history_every, 1, 1'000'000'000));
-  if (r.has("snapshot_times")) o.snapshot_times = r.quantities("snapshot_times", D::time, Range::non_negative());
-  else r.echo_value("snapshot_times", o.snapshot_times);
+  if (r.has("snapshot_times"))
+    o.snapshot_times = r.quantities("snapshot_times", D::time, Range::non_negative());
+  else
+    r.echo_value("snapshot_times", o.snapshot_times);
   o.snapshot_every = r.optional_quantity("snapshot_every", D::time, Range::positive());
   o.probes = r.points("probes");
   // Fix: a probe outside the rectangle was found only when the run had made its directory (exit 1);
@@ -170,9 +182,11 @@ void read_output(TableReader& r, Scenario& s) {
     for (std::size_t p = 0; p < o.probes.size(); ++p) {
       const auto [x, y] = o.probes[p];
       if (!(x >= -tol && x <= s.domain.length + tol && y >= -tol && y <= s.domain.depth + tol))
-        r.fail("probes", "points [x, y] in the domain, 0 <= x <= " + std::to_string(s.domain.length) +
-                             ", 0 <= y <= " + std::to_string(s.domain.depth) + " m (y down from the surface)",
-               "probe " + std::to_string(p) + " at [" + std::to_string(x) + ", " + std::to_string(y) + "]");
+        r.fail("probes",
+               "points [x, y] in the domain, 0 <= x <= " + std::to_string(s.domain.length) +
+                   ", 0 <= y <= " + std::to_string(s.domain.depth) + " m (y down from the surface)",
+               "probe " + std::to_string(p) + " at [" + std::to_string(x) + ", " +
+                   std::to_string(y) + "]");
     }
   }
   o.vtk = r.boolean("vtk", o.vtk);
@@ -184,15 +198,41 @@ Scenario read_root(const toml::table& root, Scenario s) {
   nlohmann::json& in = s.inputs;
   const std::filesystem::path file = s.file ? *s.file : std::filesystem::path();
   TableReader top(&root, "", file, in);
-  auto section = [&](const char* name) { return TableReader(top.sub_table(name), name, file, in[name]); };
-  { TableReader r = section("meta"); read_meta(r, s); }
-  { TableReader r = section("domain"); read_domain(r, s); }
-  { TableReader r = section("soil"); read_soil(r, s); }
-  { TableReader r = section("boundaries"); read_boundaries(r, s, in["boundaries"]); }
-  { TableReader r = section("wheel"); read_wheel(r, s); }
-  { TableReader r = section("contact"); read_contact(r, s); }
-  { TableReader r = section("solver"); read_solver(r, s); }
-  { TableReader r = section("output"); read_output(r, s); }
+  auto section = [&](const char* name) {
+    return TableReader(top.sub_table(name), name, file, in[name]);
+  };
+  {
+    TableReader r = section("meta");
+    read_meta(r, s);
+  }
+  {
+    TableReader r = section("domain");
+    read_domain(r, s);
+  }
+  {
+    TableReader r = section("soil");
+    read_soil(r, s);
+  }
+  {
+    TableReader r = section("boundaries");
+    read_boundaries(r, s, in["boundaries"]);
+  }
+  {
+    TableReader r = section("wheel");
+    read_wheel(r, s);
+  }
+  {
+    TableReader r = section("contact");
+    read_contact(r, s);
+  }
+  {
+    TableReader r = section("solver");
+    read_solver(r, s);
+  }
+  {
+    TableReader r = section("output");
+    read_output(r, s);
+  }
   top.finish();
   if (s.output.directory.empty()) s.output.directory = std::filesystem::path("out") / s.name;
   in["meta"]["title"] = s.title;
@@ -206,7 +246,8 @@ toml::table parse_toml(const std::string& text, const std::string& source_name) 
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
     throw InputError(source_name + ":" + std::to_string(src.begin.line) + ":" +
-                     std::to_string(src.begin.column) + ": malformed TOML: " + std::string(e.description()));
+                     std::to_string(src.begin.column) +
+                     ": malformed TOML: " + std::string(e.description()));
   }
 }
 
@@ -215,13 +256,15 @@ toml::table parse_toml(const std::string& text, const std::string& source_name) 
 void apply_override(toml::table& root, const std::string& assignment) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set " + assignment + ": expected KEY=VALUE with a dotted key such as wheel.radius=0.8");
+    throw InputError("--set " + assignment +
+                     ": expected KEY=VALUE with a dotted key such as wheel.radius=0.8");
   const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
   std::vector<std::string> path;
   for (std::size_t start = 0;;) {
     const std::size_t dot = key.find('.', start);
     path.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (path.back().empty()) throw InputError("--set " + assignment + ": empty part in the key \"" + key + "\"");
+    if (path.back().empty())
+      throw InputError("--set " + assignment + ": empty part in the key \"" + key + "\"");
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
@@ -243,7 +286,8 @@ void apply_override(toml::table& root, const std::string& assignment) {
       n = t->get(path[k]);
     }
     if (!n->is_table())
-      throw InputError(source + ": '" + path[k] + "' is a value, not a section, so it cannot hold '" + path[k + 1] + "'");
+      throw InputError(source + ": '" + path[k] +
+                       "' is a value, not a section, so it cannot hold '" + path[k + 1] + "'");
     t = n->as_table();
   }
   t->insert_or_assign(path.back(), *parsed.get("v"));
@@ -267,7 +311,8 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   if (file) {
     std::ifstream in(*file, std::ios::binary);
     // Fix: a directory opens as an empty stream on Linux and was read as an empty scenario.
-    if (!in || std::filesystem::is_directory(*file)) throw InputError(file->string() + ": cannot read the scenario file (does it exist?)");
+    if (!in || std::filesystem::is_directory(*file))
+      throw InputError(file->string() + ": cannot read the scenario file (does it exist?)");
     std::stringstream text;
     text << in.rdbuf();
     root = parse_toml(text.str(), file->string());
@@ -285,8 +330,9 @@ StructuredMesh build_mesh(const Scenario& s) {
     if (d.grid_file) return generate_grid(load_grid_file(*d.grid_file)).mesh;
     if (d.surface_curve) {
       const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");
-      return generate_grid(grid_spec_for_surface(d.length, d.depth, d.nodes_x, d.nodes_y, d.packing_x,
-                                                 d.packing_y, *d.surface_curve, source))
+      return generate_grid(grid_spec_for_surface(d.length, d.depth, d.nodes_x, d.nodes_y,
+                                                 d.packing_x, d.packing_y, *d.surface_curve,
+                                                 source))
           .mesh;
     }
   } catch (const GridInputError& e) {

@@ -29,7 +29,9 @@ using FrictionLawRegistration = FactoryRegistration<FrictionLaw>;
 using FrictionLawRegistry = Registry<FrictionLawRegistration>;
 using FrictionLawRegistrar = Registrar<FrictionLawRegistration>;
 
-inline const FrictionLawRegistry& friction_laws() { return FrictionLawRegistry::instance(); }
+inline const FrictionLawRegistry& friction_laws() {
+  return FrictionLawRegistry::instance();
+}
 
 // The law the contact parameters name. Throws std::invalid_argument for an unknown law.
 std::unique_ptr<FrictionLaw> make_friction_law(const ContactParameters& contact);

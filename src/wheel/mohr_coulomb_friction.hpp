@@ -9,7 +9,8 @@ namespace wheelsoil {
 
 class MohrCoulombFriction final : public FrictionLaw {
  public:
-  MohrCoulombFriction(double friction, double adhesion) : friction_(friction), adhesion_(adhesion) {}
+  MohrCoulombFriction(double friction, double adhesion)
+      : friction_(friction), adhesion_(adhesion) {}
   std::string name() const override { return "mohr-coulomb"; }
   double friction_coefficient() const override { return friction_; }
   double strength(double) const override { return adhesion_; }

@@ -16,7 +16,7 @@ std::vector<ParameterKey> rate_dependent_keys() {
   keys.push_back({.name = "rate_A",
                   .dimension = dimensions::pressure,
                   .fallback = 0.0,
-                  .doc = "A, the growth of the adhesion with ln(1 + |v_s|/v0)"});
+                  .doc = "A of the rate term A ln(1 + v_s/v0), v_s the slip speed"});
   keys.push_back({.name = "rate_v0",
                   .dimension = dimensions::velocity,
                   .fallback = 1.0,

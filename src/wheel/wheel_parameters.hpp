@@ -20,19 +20,19 @@ const char* to_string(WheelMotion motion);
 
 struct WheelParameters {
   bool enabled = true;
-  double radius = 0.5842;  // r, m (23 in)
-  double width = 0.4064;   // b, m (16 in)
-  double mass = 4.5359;    // m_w, kg (10 lb), whole tire
+  double radius = 0.5842;         // r, m (23 in)
+  double width = 0.4064;          // b, m (16 in)
+  double mass = 4.5359;           // m_w, kg (10 lb), whole tire
   std::optional<double> inertia;  // I, kg m^2, whole tire; solid disc m r^2 / 2 when absent
   std::array<double, 2> load{0.0, 41366.0};  // axle load (P_x, P_y), N, whole tire (9300 lbf)
-  double torque = 0.0;     // T, N m, whole tire (positive driving)
-  double speed = 42.4;     // touch-down speed, m/s (95 mph)
-  double angle_deg = 13.9; // touch-down path angle below the horizontal, deg
-  double omega = 0.0;      // initial angular velocity, rad/s (positive clockwise = rolling in +x)
+  double torque = 0.0;                       // T, N m, whole tire (positive driving)
+  double speed = 42.4;                       // touch-down speed, m/s (95 mph)
+  double angle_deg = 13.9;                   // touch-down path angle below the horizontal, deg
+  double omega = 0.0;  // initial angular velocity, rad/s (positive clockwise = rolling in +x)
   std::optional<int> touchdown_node = 11;  // surface node i of first contact
   std::optional<double> touchdown_x;       // or x of first contact, m
   WheelMotion motion = WheelMotion::free;
-  double slip = 0.0;       // imposed slip ratio for `driven`
+  double slip = 0.0;  // imposed slip ratio for `driven`
 
   double moment_of_inertia() const { return inertia ? *inertia : 0.5 * mass * radius * radius; }
 };
@@ -42,16 +42,16 @@ enum class FrictionLawKind { mohr_coulomb, rate_dependent };
 struct ContactParameters {
   std::string friction_law = "mohr-coulomb";  // a registered law (wheel/friction_law.hpp)
   ParameterValues friction_parameters;        // its [contact] keys, SI; absent: the law's defaults
-  bool centripetal = true; // include kappa_i = ((v_i - v_w).t_i)^2 / r (SPEC 5.3)
-  int max_iterations = 50; // stick-slip iterations per step
+  bool centripetal = true;  // include kappa_i = ((v_i - v_w).t_i)^2 / r (SPEC 5.3)
+  int max_iterations = 50;  // stick-slip iterations per step
 
   // Copies of the law's values for the contact code that reads them as fields rather than
   // through make_friction_law; copy_friction_law_fields (friction_law.hpp) fills them.
   double friction = 0.33;  // mu, -
   double adhesion = 0.0;   // C_a, Pa
   FrictionLawKind law = FrictionLawKind::mohr_coulomb;
-  double rate_a = 0.0;     // A of sigma_t = C_a + mu sigma_n + A ln(1 + v_s/v0), Pa
-  double rate_v0 = 1.0;    // v0, m/s
+  double rate_a = 0.0;   // A of sigma_t = C_a + mu sigma_n + A ln(1 + v_s/v0), Pa
+  double rate_v0 = 1.0;  // v0, m/s
 };
 
 }  // namespace wheelsoil

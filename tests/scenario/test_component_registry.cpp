@@ -30,9 +30,10 @@ namespace fs = std::filesystem;
 // namespace-scope object "<Type>Registrar <name>{{.info = {.name = "<name>", ...".
 std::map<std::string, std::set<std::string>> registrars_in_sources() {
   const std::regex registrar(
-      R"((ConstitutiveModel|FrictionLaw|BoundaryType|TransmittingForm)Registrar\s+\w+\s*\{\s*\{\s*\.info\s*=\s*\{\s*\.name\s*=\s*"([^"]+)")");
+      R"re((ConstitutiveModel|FrictionLaw|BoundaryType|TransmittingForm)Registrar\s+\w+\s*\{\s*\{\s*\.info\s*=\s*\{\s*\.name\s*=\s*"([^"]+))re");
   std::map<std::string, std::set<std::string>> found;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(WHEELSOIL_SOURCE_DIR) / "src")) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(WHEELSOIL_SOURCE_DIR) / "src")) {
     if (entry.path().extension() != ".cpp") continue;
     std::ifstream in(entry.path());
     std::stringstream text;
@@ -59,8 +60,10 @@ TEST(ComponentRegistry, EveryRegistrarOfTheSourcesIsRegistered) {
   // The parts of today, so that a registrar written in another form is not silently missed.
   EXPECT_GE(sources["ConstitutiveModel"].size(), 2u);
   EXPECT_GE(sources["FrictionLaw"].size(), 2u);
-  EXPECT_EQ(sources["BoundaryType"], (std::set<std::string>{"fixed", "free", "roller", "transmitting"}));
-  EXPECT_EQ(sources["TransmittingForm"], (std::set<std::string>{"exact", "linear", "second-order"}));
+  EXPECT_EQ(sources["BoundaryType"],
+            (std::set<std::string>{"fixed", "free", "roller", "transmitting"}));
+  EXPECT_EQ(sources["TransmittingForm"],
+            (std::set<std::string>{"exact", "linear", "second-order"}));
 }
 
 TEST(ComponentRegistry, TheProgramHasEveryRegistration) {
@@ -166,7 +169,8 @@ TEST(ComponentRegistry, GeneratedMarkdownHasARowPerKey) {
       EXPECT_NE(markdown.find("| `soil." + k.name + "` | " + k.doc), std::string::npos) << k.name;
   for (const auto& [name, law] : friction_laws().entries())
     for (const ParameterKey& k : law.info.keys)
-      EXPECT_NE(markdown.find("| `contact." + k.name + "` | " + k.doc), std::string::npos) << k.name;
+      EXPECT_NE(markdown.find("| `contact." + k.name + "` | " + k.doc), std::string::npos)
+          << k.name;
   for (const std::string& type : boundary_types().names())
     EXPECT_NE(markdown.find("- `" + type + "`: "), std::string::npos) << type;
 }

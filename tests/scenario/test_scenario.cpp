@@ -13,7 +13,6 @@
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/units.hpp"
-
 #include "test_program.hpp"
 
 namespace wheelsoil {
@@ -232,8 +231,10 @@ TEST(ScenarioOverrides, BareWordIsAString) {
   const Scenario iso = parse_scenario("", "o.toml", {"soil.shear_modulus=isotropic"});
   EXPECT_TRUE(iso.soil_model.values.is_word("shear_modulus", "isotropic"));
   EXPECT_EQ(iso.inputs["soil"]["shear_modulus"], "isotropic");
-  const double e2 = iso.soil_model.values.number("E2"), nu = iso.soil_model.values.number("poisson");
-  EXPECT_DOUBLE_EQ(make_constitutive_model(iso.soil_model)->shear_modulus(), e2 / (2.0 * (1.0 + nu)));
+  const double e2 = iso.soil_model.values.number("E2"),
+               nu = iso.soil_model.values.number("poisson");
+  EXPECT_DOUBLE_EQ(make_constitutive_model(iso.soil_model)->shear_modulus(),
+                   e2 / (2.0 * (1.0 + nu)));
 }
 
 TEST(ScenarioOverrides, DottedKeyIntoAMissingSection) {

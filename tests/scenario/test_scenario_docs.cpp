@@ -61,7 +61,7 @@ std::vector<DocumentedKey> documented_keys() {
   std::istringstream in(docs_text());
   // A key row: "| `a.b` | ... |" with exactly five cells.
   const std::regex row(R"(^\|\s*`([A-Za-z0-9_]+(\.[A-Za-z0-9_]+)+)`\s*\|(.*)\|\s*$)");
-  const std::regex chooser(R"(^`([A-Za-z0-9_]+) = "([^"]+)"`:.*)");
+  const std::regex chooser(R"re(^`([A-Za-z0-9_]+) = "([^"]+)"`:.*)re");
   std::vector<DocumentedKey> keys;
   std::string selector, chosen;
   int n = 0;
@@ -83,7 +83,8 @@ std::vector<DocumentedKey> documented_keys() {
     if (close == std::string::npos) continue;
     const std::string key = m[1].str();
     const std::string prerequisite =
-        selector.empty() ? "" : key.substr(0, key.find('.')) + "." + selector + "=\"" + chosen + "\"";
+        selector.empty() ? ""
+                         : key.substr(0, key.find('.')) + "." + selector + "=\"" + chosen + "\"";
     keys.push_back({key, def.substr(open + 1, close - open - 1), open == 0, n, prerequisite});
   }
   return keys;
@@ -170,9 +171,11 @@ TEST(ScenarioDocs, EveryEchoedKeyIsDocumented) {
   // An empty scenario, and the optional sections, models and laws that an empty one leaves out.
   collect_keys(parse_scenario("", "docs.toml").inputs, "", echoed);
   for (const std::string& model : constitutive_models().names())
-    collect_keys(parse_scenario("", "docs.toml", {"soil.model=\"" + model + "\""}).inputs, "", echoed);
+    collect_keys(parse_scenario("", "docs.toml", {"soil.model=\"" + model + "\""}).inputs, "",
+                 echoed);
   for (const std::string& law : friction_laws().names())
-    collect_keys(parse_scenario("", "docs.toml", {"contact.law=\"" + law + "\""}).inputs, "", echoed);
+    collect_keys(parse_scenario("", "docs.toml", {"contact.law=\"" + law + "\""}).inputs, "",
+                 echoed);
   collect_keys(parse_scenario("[boundaries.surface_load]\npressure = 1e3\n", "docs.toml").inputs,
                "", echoed);
   EXPECT_GE(echoed.size(), 60u);
