@@ -1,10 +1,33 @@
 #include "scenario/component_keys_reader.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace wheelsoil {
 
 namespace {
+
+bool is_quantity(const std::string& text) {
+  try {
+    parse_quantity(text);
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
+// A string that is neither a quantity nor a word of the key: name the words, with a hint.
+[[noreturn]] void fail_word(const TableReader& reader, const ParameterKey& key,
+                            const std::string& found) {
+  std::string words, hint;
+  for (const std::string& w : key.words) {
+    words += (words.empty() ? "\"" : ", \"") + w + "\"";
+    if (edit_distance(w, found) <= 2) hint = " (did you mean \"" + w + "\"?)";
+  }
+  reader.fail(key.name,
+              dimension_name(key.dimension) + " (a number, or a string with a unit) or " + words,
+              "\"" + found + "\"" + hint);
+}
 
 // One key: a word of the key's list (taken as written), or a quantity.
 void read_key(TableReader& reader, const ParameterKey& key, ParameterValues& out) {
@@ -16,6 +39,7 @@ void read_key(TableReader& reader, const ParameterKey& key, ParameterValues& out
       out.set_word(key.name, word);
       return;
     }
+    if (!word.empty() && !is_quantity(word)) fail_word(reader, key, word);
   }
   out.set_number(key.name, reader.quantity(key.name, key.dimension, key.fallback, key.range));
 }

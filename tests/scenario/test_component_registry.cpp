@@ -162,6 +162,21 @@ TEST(ComponentRegistry, TheReaderTakesTheKeysOfTheChosenPart) {
   EXPECT_EQ(make_friction_law(s.contact)->name(), "rate-dependent");
 }
 
+TEST(ComponentRegistry, AKeyTakesItsWordsOrAQuantity) {
+  const Scenario iso = parse_scenario("[soil]\nshear_modulus = \"isotropic\"\n", "w.toml");
+  EXPECT_TRUE(iso.soil_model.values.is_word("shear_modulus", "isotropic"));
+  EXPECT_DOUBLE_EQ(parse_scenario("[soil]\nshear_modulus = \"300 psi\"\n", "w.toml")
+                       .soil_model.values.number("shear_modulus"),
+                   300 * 6894.757293168361);
+  const std::string m = error_of("[soil]\nshear_modulus = \"isotropc\"\n");
+  EXPECT_NE(m.find("bad.toml:2"), std::string::npos) << m;
+  EXPECT_NE(m.find("'soil.shear_modulus'"), std::string::npos) << m;
+  EXPECT_NE(m.find("expected a pressure or modulus"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean \"isotropic\""), std::string::npos) << m;
+  EXPECT_NE(error_of("[soil]\nshear_modulus = \"300 kg\"\n").find("which is a mass"),
+            std::string::npos);
+}
+
 TEST(ComponentRegistry, GeneratedMarkdownHasARowPerKey) {
   const std::string markdown = registry_markdown();
   for (const auto& [name, model] : constitutive_models().entries())
