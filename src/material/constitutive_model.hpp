@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace wheelsoil {
 
@@ -53,6 +55,8 @@ class ConstitutiveModel {
   // Shear modulus G, Pa: gives c_s for the transmitting boundaries.
   virtual double shear_modulus() const = 0;
   virtual double poisson_ratio() const = 0;
+  // Quantities of the model worth reporting in the summary's `derived` (name, SI value).
+  virtual std::vector<std::pair<std::string, double>> derived_quantities() const { return {}; }
   // History variables, for checkpoints: size and raw access.
   virtual std::size_t history_size() const = 0;
   virtual double* history_data() = 0;

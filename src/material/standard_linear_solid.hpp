@@ -48,6 +48,9 @@ class StandardLinearSolid final : public ConstitutiveModel {
   double relaxation_time() const { return relaxation_time_; }  // T, s
   // Long-term Young's modulus E1 E2/(E1+E2), Pa.
   double relaxed_modulus() const { return e2_ * e1_ / (e1_ + e2_); }
+  std::vector<std::pair<std::string, double>> derived_quantities() const override {
+    return {{"relaxation_time", relaxation_time()}, {"relaxed_modulus", relaxed_modulus()}};
+  }
 
  private:
   double e2_, e1_, nu_, g_, e2_over_eta1_, unloading_ratio_;

@@ -12,7 +12,7 @@ FieldSnapshotWriter::FieldSnapshotWriter(std::filesystem::path run_directory)
   std::filesystem::create_directories(directory_ / "fields");
 }
 
-void FieldSnapshotWriter::write(double time, const SoilModel& soil, const WheelSoilContact* wheel) {
+void FieldSnapshotWriter::write(double time, const SoilModel& soil, const SoilContactInterface* contact) {
   const StructuredMesh& mesh = soil.mesh();
   const NodalState& s = soil.nodes();
   const std::size_t nn = soil.node_count(), ne = soil.element_count();
@@ -26,8 +26,8 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil, const WheelS
     acc.values.insert(acc.values.end(), {s.ax[n], s.ay[n], 0.0});
     initial.values.insert(initial.values.end(), {mesh.x[n], mesh.y[n], 0.0});
   }
-  if (wheel)
-    for (const ContactNodeReport& c : wheel->contact_nodes())
+  if (contact)
+    for (const ContactNodeReport& c : contact->contact_nodes())
       state.values[mesh.node(c.i, 0)] = c.state == ContactState::stick ? 1.0 : 2.0;
   VtuArray stress{"stress", 6, {}}, strain{"strain", 6, {}}, density{"density", 1, soil.density()};
   VtuArray pressure{"pressure", 1, {}};

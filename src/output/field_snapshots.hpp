@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "solver/soil_model.hpp"
-#include "wheel/wheel_soil_contact.hpp"
+#include "wheel/soil_contact_interface.hpp"
 
 namespace wheelsoil {
 
 class FieldSnapshotWriter {
  public:
   explicit FieldSnapshotWriter(std::filesystem::path run_directory);
-  void write(double time, const SoilModel& soil, const WheelSoilContact* wheel);
+  void write(double time, const SoilModel& soil, const SoilContactInterface* contact);
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
   void restore(std::vector<std::pair<double, std::string>> entries) { entries_ = std::move(entries); }
 

@@ -24,11 +24,12 @@ std::string at(long long step, double t) {
 
 }  // namespace
 
-std::optional<std::string> RunGuards::check(long long step, const HistoryRow& row, const SoilModel& soil,
-                                            const Integrator& integrator, const WheelSoilContact* wheel) {
+std::optional<std::string> RunGuards::check(long long step, const HistoryRecord& row, const SoilModel& soil,
+                                            const Integrator& integrator, const SoilContactInterface* contact) {
   const StructuredMesh& mesh = soil.mesh();
-  const double t = row.time;
-  if (const long long n = first_non_finite_node(soil); n >= 0 || !std::isfinite(row.ke_wheel + row.work_external)) {
+  const double t = row.time();
+  const double kinetic = row.total(ColumnRole::kinetic), work = row.total(ColumnRole::external_work);
+  if (const long long n = first_non_finite_node(soil); n >= 0 || !std::isfinite(kinetic + work)) {
     std::ostringstream s;
     s << "non-finite value at " << at(step, t);
     if (n >= 0) s << ", node " << n << " (i=" << n % (mesh.imax + 1) << ", j=" << n / (mesh.imax + 1) << ")";
@@ -37,12 +38,12 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRow& ro
          "(reduce solver.safety, at most 1) or a mesh too coarse for the sinkage";
     return s.str();
   }
-  const double supplied = std::max(std::abs(row.work_external + initial_kinetic_), limits_.energy_floor);
-  // Fix: with the energy-consistent internal work, a diverging solution keeps kinetic + internal
-  // work close to the energy supplied -- the internal work goes negative as fast as the kinetic
-  // energy grows -- so their sum never tripped the guard (safety 1.2 ran on to an inverted
-  // element). Stored plus dissipated strain energy cannot be negative: only its positive part counts.
-  const double energy = row.ke_soil + row.ke_wheel + std::max(row.strain_energy, 0.0);
+  const double supplied = std::max(std::abs(work + initial_kinetic_), limits_.energy_floor);
+  // With the energy-consistent internal work, a diverging solution keeps kinetic + internal work
+  // close to the energy supplied (the internal work goes negative as fast as the kinetic energy
+  // grows), so their sum would not trip the guard. Stored plus dissipated strain energy cannot be
+  // negative: only its positive part counts.
+  const double energy = kinetic + std::max(row.total(ColumnRole::internal), 0.0);
   if (energy > limits_.energy_growth_factor * supplied) {
     std::ostringstream s;
     s << "energy growth at " << at(step, t) << ": kinetic + strain energy " << energy << " J/m is more than "
@@ -60,10 +61,10 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRow& ro
       << "), which is collapsing; likely cause: a mesh too coarse for the deformation under the wheel";
     return s.str();
   }
-  if (wheel) {
-    unsettled_run_ = wheel->observables().stick_slip_settled ? 0 : unsettled_run_ + 1;
+  if (contact) {
+    unsettled_run_ = contact->observables().stick_slip_settled ? 0 : unsettled_run_ + 1;
     if (unsettled_run_ >= limits_.unsettled_contact_steps) {
-      const WheelObservables& o = wheel->observables();
+      const ContactObservables& o = contact->observables();
       std::ostringstream s;
       s << "contact iterations did not settle at " << at(step, t) << " for " << unsettled_run_
         << " consecutive steps (contact nodes " << o.first_node << ".." << o.last_node

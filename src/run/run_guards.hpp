@@ -5,10 +5,10 @@
 #include <optional>
 #include <string>
 
-#include "output/history.hpp"
+#include "solver/history_record.hpp"
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
-#include "wheel/wheel_soil_contact.hpp"
+#include "wheel/soil_contact_interface.hpp"
 
 namespace wheelsoil {
 
@@ -29,8 +29,8 @@ class RunGuards {
   RunGuards(GuardLimits limits, double initial_stable_dt, double initial_kinetic)
       : limits_(limits), initial_stable_dt_(initial_stable_dt), initial_kinetic_(initial_kinetic) {}
   // The reason to stop, or nothing.
-  std::optional<std::string> check(long long step, const HistoryRow& row, const SoilModel& soil,
-                                   const Integrator& integrator, const WheelSoilContact* wheel);
+  std::optional<std::string> check(long long step, const HistoryRecord& row, const SoilModel& soil,
+                                   const Integrator& integrator, const SoilContactInterface* contact);
 
  private:
   GuardLimits limits_;

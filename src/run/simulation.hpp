@@ -1,10 +1,12 @@
 #pragma once
-// One run of a scenario: builds the mesh, the soil, the integrator (and, when enabled, the
-// wheel), advances in time and writes the outputs (SPEC 10, 12).
+// One run of a scenario: builds the mesh, the soil, the integrator and, when enabled, the rigid
+// wheel with its contact interface; advances in time (step, run_until) and, in run(), writes the
+// outputs (docs/model.md 10, 12).
 //
-// Phases, in order: build (constructor) -> prepare the run directory -> time loop (history,
-// probes, snapshots at their times) -> summary.json. A failure inside the loop stops the run
-// with a status "stopped: <reason>" after the outputs written so far are flushed.
+// run() goes through short phases: open the outputs (a new run directory, or the one a
+// checkpoint continues), advance with the step outputs, run guards, signals and checkpoints, and
+// finish (the last state, summary.json). A failure inside the loop stops the run with a status
+// "stopped: <reason>" after the outputs written so far are flushed.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -13,25 +15,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/checkpoint.hpp"
 #include "scenario/scenario.hpp"
+#include "solver/history_record.hpp"
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
 #include "solver/soil_system.hpp"
-#include "wheel/wheel_soil_contact.hpp"
-
-namespace wheelsoil {
-// What a checkpoint says about itself (read before the scenario is loaded, for a restart).
-struct CheckpointInfo {
-  std::string version;
-  std::uint64_t scenario_hash = 0;
-  std::optional<std::filesystem::path> scenario_file;
-  std::vector<std::string> overrides;
-  long long step = 0;
-  double time = 0.0;
-};
-// Reads DIR/checkpoint.bin's header. Throws CheckpointError when there is none or it is damaged.
-CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory);
-}  // namespace wheelsoil
+#include "wheel/rigid_wheel.hpp"
+#include "wheel/soil_contact_interface.hpp"
 
 namespace wheelsoil {
 
@@ -61,28 +52,50 @@ class Simulation {
   explicit Simulation(Scenario scenario);
   ~Simulation();
 
+  // Advances one time step. Throws InvertedElementError when an element inverts.
+  void step();
+  // Steps until the time reaches `t` or the run cannot go on (stop_reason()); the steps taken.
+  long long run_until(double t);
+  // Why the run cannot take another step: the end time, max_steps, or the wheel at the front end
+  // of the domain; nothing while it can.
+  std::optional<std::string> stop_reason() const;
+  double time() const { return integrator_->time(); }
+  long long steps() const { return steps_; }
+  // The history row of the current state.
+  HistoryRecord history_record() const;
+  // Kinetic energy of the soil and the bodies with the evaluation velocities, J/m.
+  double kinetic_energy() const;
+
   const Scenario& scenario() const { return scenario_; }
   SoilModel& soil() { return *soil_; }
-  const WheelSoilContact* wheel() const { return wheel_.get(); }
+  const SoilModel& soil() const { return *soil_; }
+  const RigidWheel* wheel() const { return wheel_.get(); }
+  const SoilContactInterface* contact() const { return contact_.get(); }
   Integrator& integrator() { return *integrator_; }
+  const Integrator& integrator() const { return *integrator_; }
   SoilSystem& system() { return *system_; }
-  // Derived quantities of the summary (`derived`): time step, wave speeds, counts.
+  // Derived quantities of the summary (`derived`): time step, wave speeds, counts, and what the
+  // constitutive model reports.
   nlohmann::json derived() const;
+  // The whole run with its outputs.
   RunOutcome run(const RunOptions& options);
   // FNV-1a hash of the scenario's inputs in SI: a checkpoint restarts only the same scenario.
   std::uint64_t scenario_hash() const;
+  // The state that influences later steps (checkpoints): integrator, soil, bodies, couplings.
+  void visit(Archive& archive);
 
  private:
-  struct LoopState;
-  void save_checkpoint(const std::filesystem::path& dir, const LoopState& st);
-  void load_checkpoint(const std::filesystem::path& dir, LoopState& st);
+  struct Run;
 
   Scenario scenario_;
   std::unique_ptr<SoilModel> soil_;
-  std::unique_ptr<WheelSoilContact> wheel_;
+  std::unique_ptr<RigidWheel> wheel_;
+  std::unique_ptr<SoilContactInterface> contact_;
   std::unique_ptr<SoilSystem> system_;
   std::unique_ptr<Integrator> integrator_;
   double initial_stable_dt_ = 0.0;
+  double front_x_ = 0.0;  // x of the front end of the soil surface
+  long long steps_ = 0;
 };
 
 }  // namespace wheelsoil

@@ -1,18 +1,47 @@
 #pragma once
-// What an explicit time integrator needs from a mechanical system (MFEM-style split: the physics
+// What an explicit time integrator needs from a mechanical system (the split of MFEM: the physics
 // gives forces, accelerations and a stable time step; the integrator advances the state).
 #include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace wheelsoil {
 
-// A contiguous run of degrees of freedom: displacement d, velocity v (the velocity at which the
-// velocity-dependent forces are evaluated) and acceleration a.
+// A named, contiguous run of degrees of freedom: displacement d, velocity v (the velocity at
+// which the velocity-dependent forces are evaluated) and acceleration a.
 struct DofBlock {
+  std::string name;  // unique in a system: "soil.x", "soil.y", "wheel", ...
   double* d = nullptr;
   double* v = nullptr;
   double* a = nullptr;
   std::size_t size = 0;
+};
+
+// The positions of the named DofBlocks of a system in the arrays that the integrator passes to
+// it. Bodies and couplings look their blocks up by name once, when they are bound to a system.
+class DofLayout {
+ public:
+  DofLayout() = default;
+  explicit DofLayout(const std::vector<DofBlock>& blocks) {
+    for (const DofBlock& b : blocks) names_.push_back(b.name);
+  }
+  // Position of the block `name`; throws std::logic_error when the system has none.
+  std::size_t index(std::string_view name) const {
+    for (std::size_t k = 0; k < names_.size(); ++k)
+      if (names_[k] == name) return k;
+    throw std::logic_error("the system has no degree-of-freedom block named '" + std::string(name) + "'");
+  }
+  bool has(std::string_view name) const {
+    for (const std::string& n : names_)
+      if (n == name) return true;
+    return false;
+  }
+  std::size_t size() const { return names_.size(); }
+
+ private:
+  std::vector<std::string> names_;
 };
 
 class ExplicitSystem {
@@ -25,10 +54,11 @@ class ExplicitSystem {
   virtual double compute_forces(double t, double dt_since_last) = 0;
   // Accelerations from the forces of the last compute_forces. The next velocity update will be
   // v_new = v_before[b][i] + kick_dt * a, with v_before the integrator's velocities before that
-  // update; constraints imposed at velocity level (contact) use them.
-  virtual void compute_accelerations(double t, double kick_dt,
-                                     const std::vector<const double*>& v_before) = 0;
-  // Correction of freshly updated velocities (hour-glass control), one array per DofBlock.
+  // update, one array per DofBlock in the order of dof_blocks(); constraints imposed at velocity
+  // level (contact) use them.
+  virtual void compute_accelerations(double t, double kick_dt, const std::vector<const double*>& v_before) = 0;
+  // Correction of freshly updated velocities (hour-glass control, contact impulses), one array per
+  // DofBlock.
   virtual void correct_velocities(const std::vector<double*>& v) = 0;
 };
 

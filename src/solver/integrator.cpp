@@ -25,39 +25,21 @@ double Integrator::choose_dt(double stable) const {
   return control_.fixed_dt ? *control_.fixed_dt : control_.safety * stable;
 }
 
-void Integrator::save(ArchiveWriter& a) const {
+void Integrator::visit(Archive& a) {
   a.value("integrator.time", time_);
   a.value("integrator.last_dt", last_dt_);
   a.value("integrator.stable_dt", stable_dt_);
   a.value("integrator.next_dt", next_dt_);
 }
 
-void Integrator::load(ArchiveReader& a) {
-  a.value("integrator.time", time_);
-  a.value("integrator.last_dt", last_dt_);
-  a.value("integrator.stable_dt", stable_dt_);
-  a.value("integrator.next_dt", next_dt_);
-}
-
-void CentralDifference::save(ArchiveWriter& a) const {
-  Integrator::save(a);
-  a.value("integrator.kick_dt", kick_dt_);
-  for (const auto& v : v_half_) a.array("integrator.v_half", v);
-}
-
-void CentralDifference::load(ArchiveReader& a) {
-  Integrator::load(a);
+void CentralDifference::visit(Archive& a) {
+  Integrator::visit(a);
   a.value("integrator.kick_dt", kick_dt_);
   for (auto& v : v_half_) a.array("integrator.v_half", v);
 }
 
-void PredictorCorrector::save(ArchiveWriter& a) const {
-  Integrator::save(a);
-  for (const auto& v : v_pred_) a.array("integrator.v_pred", v);
-}
-
-void PredictorCorrector::load(ArchiveReader& a) {
-  Integrator::load(a);
+void PredictorCorrector::visit(Archive& a) {
+  Integrator::visit(a);
   for (auto& v : v_pred_) a.array("integrator.v_pred", v);
 }
 

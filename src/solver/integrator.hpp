@@ -30,9 +30,8 @@ class Integrator {
   double last_dt() const { return last_dt_; }      // the step just taken, s
   double stable_dt() const { return stable_dt_; }  // limit of the current geometry (safety 1), s
   double next_dt() const { return next_dt_; }      // the step the next call will take, s
-  // Checkpoints (after initialize on the same system).
-  virtual void save(ArchiveWriter& a) const;
-  virtual void load(ArchiveReader& a);
+  // The state of the integrator (checkpoints; after initialize on the same system).
+  virtual void visit(Archive& a);
 
  protected:
   double choose_dt(double stable) const;
@@ -50,8 +49,7 @@ class CentralDifference final : public Integrator {
   explicit CentralDifference(TimeStepControl control) : Integrator(control) {}
   void initialize(ExplicitSystem& system, double t0) override;
   void step(ExplicitSystem& system) override;
-  void save(ArchiveWriter& a) const override;
-  void load(ArchiveReader& a) override;
+  void visit(Archive& a) override;
 
  private:
   std::vector<DofBlock> blocks_;
@@ -68,8 +66,7 @@ class PredictorCorrector final : public Integrator {
   PredictorCorrector(TimeStepControl control, double beta, double gamma);
   void initialize(ExplicitSystem& system, double t0) override;
   void step(ExplicitSystem& system) override;
-  void save(ArchiveWriter& a) const override;
-  void load(ArchiveReader& a) override;
+  void visit(Archive& a) override;
 
  private:
   double beta_, gamma_;

@@ -515,16 +515,7 @@ std::vector<std::vector<double>*> SoilModel::state_arrays() {
           &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_};
 }
 
-void SoilModel::save(ArchiveWriter& a) const {
-  for (const auto* v : const_cast<SoilModel*>(this)->state_arrays()) a.array("soil.array", *v);
-  a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
-  a.value("soil.energies", energies_);
-  a.value("soil.first_evaluation", first_evaluation_);
-  a.value("soil.element_updates", element_updates_);
-  a.value("soil.kinetic_after_update", kinetic_after_update_);
-}
-
-void SoilModel::load(ArchiveReader& a) {
+void SoilModel::visit(Archive& a) {
   for (auto* v : state_arrays()) a.array("soil.array", *v);
   a.raw("soil.model_history", model_->history_data(), model_->history_size() * sizeof(double));
   a.value("soil.energies", energies_);

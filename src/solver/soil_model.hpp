@@ -136,8 +136,7 @@ class SoilModel {
   std::size_t critical_element() const { return critical_element_; }
 
   // Checkpoints: every state variable that influences later steps.
-  void save(ArchiveWriter& a) const;
-  void load(ArchiveReader& a);
+  void visit(Archive& a);
 
  private:
   struct BoundaryEdge {

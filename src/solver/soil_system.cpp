@@ -1,27 +1,39 @@
 #include "solver/soil_system.hpp"
 
+#include <algorithm>
+
 namespace wheelsoil {
 
 std::vector<DofBlock> SoilSystem::dof_blocks() {
   NodalState& s = soil_.nodes();
   const std::size_t n = soil_.node_count();
   soil_.enforce_prescribed(s.vx.data(), s.vy.data());
-  std::vector<DofBlock> blocks{{s.ux.data(), s.vx.data(), s.ax.data(), n},
-                               {s.uy.data(), s.vy.data(), s.ay.data(), n}};
-  if (coupling_)
-    for (const DofBlock& b : coupling_->dof_blocks()) blocks.push_back(b);
+  std::vector<DofBlock> blocks{{"soil.x", s.ux.data(), s.vx.data(), s.ax.data(), n},
+                               {"soil.y", s.uy.data(), s.vy.data(), s.ay.data(), n}};
+  for (Body* body : bodies_)
+    for (DofBlock& b : body->dof_blocks()) blocks.push_back(std::move(b));
+  layout_ = DofLayout(blocks);
+  soil_x_ = layout_.index("soil.x");
+  soil_y_ = layout_.index("soil.y");
+  for (Coupling* c : couplings_) c->bind(layout_);
   return blocks;
 }
 
-void SoilSystem::compute_accelerations(double t, double kick_dt,
-                                       const std::vector<const double*>& v_before) {
-  if (coupling_) coupling_->couple(soil_, t, kick_dt, v_before);
-  soil_.accelerations_from_forces(kick_dt, v_before[0], v_before[1]);
+double SoilSystem::compute_forces(double t, double dt_since_last) {
+  double stable = soil_.evaluate_forces(t, dt_since_last);
+  for (const Body* b : bodies_) stable = std::min(stable, b->stable_time_step());
+  for (const Coupling* c : couplings_) stable = std::min(stable, c->stable_time_step());
+  return stable;
+}
+
+void SoilSystem::compute_accelerations(double t, double kick_dt, const std::vector<const double*>& v_before) {
+  for (Coupling* c : couplings_) c->couple(soil_, t, kick_dt, v_before);
+  soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_]);
 }
 
 void SoilSystem::correct_velocities(const std::vector<double*>& v) {
-  soil_.apply_hourglass_correction(v[0], v[1]);
-  if (coupling_) coupling_->after_velocity_update(soil_, v);
+  soil_.apply_hourglass_correction(v[soil_x_], v[soil_y_]);
+  for (Coupling* c : couplings_) c->after_velocity_update(soil_, v);
 }
 
 }  // namespace wheelsoil

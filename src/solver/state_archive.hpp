@@ -93,4 +93,38 @@ class ArchiveReader {
   std::size_t pos_ = 0;
 };
 
+// One serializer per checkpointed class: a class lists its state once, in `visit(Archive&)`, and
+// the same list writes a checkpoint or reads it back (in the same order, tags checked).
+class Archive {
+ public:
+  explicit Archive(ArchiveWriter& writer) : writer_(&writer) {}
+  explicit Archive(ArchiveReader& reader) : reader_(&reader) {}
+  bool loading() const { return reader_ != nullptr; }
+
+  template <class T>
+  void value(const char* tag, T& v) {
+    if (reader_) reader_->value(tag, v);
+    else writer_->value(tag, v);
+  }
+  // A vector of the state. `resizable`: its length is part of the state (a contact list); else it
+  // must match the allocated state (an array of the mesh).
+  template <class T>
+  void array(const char* tag, std::vector<T>& v, bool resizable = false) {
+    if (reader_) reader_->array(tag, v, resizable);
+    else writer_->array(tag, v);
+  }
+  void raw(const char* tag, void* data, std::size_t bytes) {
+    if (reader_) reader_->raw(tag, data, bytes);
+    else writer_->raw(tag, data, bytes);
+  }
+  void text(const char* tag, std::string& s) {
+    if (reader_) s = reader_->text(tag);
+    else writer_->text(tag, s);
+  }
+
+ private:
+  ArchiveWriter* writer_ = nullptr;
+  ArchiveReader* reader_ = nullptr;
+};
+
 }  // namespace wheelsoil

@@ -49,7 +49,6 @@ TEST(EndToEnd, ShortReferenceRunWritesEveryOutput) {
   ASSERT_EQ(run_wheelsoil("run" + args), 0);
 
   // CSV headers: the names of SPEC 12.
-  EXPECT_EQ(first_line(dir / "history.csv"), wheelsoil::kHistoryHeader);
   EXPECT_EQ(first_line(dir / "history.csv"),
             "time,x_w,y_w,vx_w,vy_w,omega,alpha,drag,drag_total,drag_ratio,sinkage,sinkage_ratio,thrust,"
             "rolling_resistance,drawbar_pull,slip,contact_first,contact_last,angle_first,angle_last,n_contact,"

@@ -78,7 +78,7 @@ FinalState run_on(int threads, int steps) {
   const int previous = omp_get_max_threads();
   omp_set_num_threads(threads);
   Simulation sim(load_scenario(std::nullopt, kFineLanding));
-  for (int s = 0; s < steps; ++s) sim.integrator().step(sim.system());
+  for (int s = 0; s < steps; ++s) sim.step();
   FinalState f;
   const SoilModel& soil = sim.soil();
   const NodalState& n = soil.nodes();
@@ -86,21 +86,20 @@ FinalState run_on(int threads, int steps) {
   for (const auto* v : {&n.ux, &n.uy, &n.vx, &n.vy, &soil.sxx(), &soil.syy(), &soil.szz(), &soil.sxy()}) fields.add(*v);
   f.fields = fields.h;
   ArchiveWriter a;
-  sim.integrator().save(a);
-  soil.save(a);
-  if (sim.wheel()) sim.wheel()->save(a);
-  // wheel.report is an array of ContactNodeReport, a struct with padding (an int next to
+  Archive archive_state(a);
+  sim.visit(archive_state);
+  // contact.report is an array of ContactNodeReport, a struct with padding (an int next to
   // doubles): its padding bytes are uninitialised, so the raw record differs from run to run even
   // when every field is equal. It is left out of the archive hash and hashed field by field.
   f.records.clear();
   Fnv1a archive;
   for (const auto& [tag, hash] : records_of(a.bytes()))
-    if (tag.find("wheel.report") == std::string::npos) {
+    if (tag.find("contact.report") == std::string::npos) {
       f.records.emplace_back(tag, hash);
       archive.add(&hash, sizeof hash);
     }
-  if (sim.wheel())
-    for (const ContactNodeReport& c : sim.wheel()->contact_nodes()) {
+  if (sim.contact())
+    for (const ContactNodeReport& c : sim.contact()->contact_nodes()) {
       const int state = int(c.state);
       archive.add(&c.i, sizeof c.i);
       for (double v : {c.x, c.y, c.angle_deg, c.normal_force, c.tangential_force}) archive.add(&v, sizeof v);

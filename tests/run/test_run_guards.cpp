@@ -41,6 +41,7 @@
 
 #include "material/linear_elastic.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "output/history.hpp"
 #include "run/run_guards.hpp"
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
@@ -231,7 +232,7 @@ struct Block {
     integrator->initialize(system, 0.0);
     for (int s = 0; s < 3; ++s) integrator->step(system);
   }
-  HistoryRow row() const { return make_history_row(integrator->time(), soil, nullptr); }
+  HistoryRecord row() const { return make_history_record(integrator->time(), system); }
 };
 
 TEST(RunGuards, QuietRunPassesEveryGuard) {
@@ -269,22 +270,22 @@ TEST(RunGuards, NonFiniteVelocityNamesTheNode) {
 TEST(RunGuards, EnergyGrowthFromACraftedHistoryRow) {
   Block b;
   RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
-  HistoryRow row = b.row();
-  row.work_external = 100.0;  // J/m supplied
-  row.ke_soil = 600.0, row.strain_energy = 399.0;  // 999 J/m: below 10x
+  HistoryRecord row = b.row();
+  row.set("work_external", 100.0);  // J/m supplied
+  row.set("ke_soil", 600.0), row.set("strain_energy", 399.0);  // 999 J/m: below 10x
   EXPECT_FALSE(guards.check(4, row, b.soil, *b.integrator, nullptr).has_value());
-  row.strain_energy = 401.0;  // 1001 J/m: above 10x
+  row.set("strain_energy", 401.0);  // 1001 J/m: above 10x
   const auto reason = guards.check(5, row, b.soil, *b.integrator, nullptr);
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("energy growth at step 5", 0), 0u) << *reason;
   EXPECT_NE(reason->find("near element " + std::to_string(b.soil.critical_element())), std::string::npos) << *reason;
   // A diverging solution: kinetic energy far above the supplied, internal work as far below it.
-  row.work_external = 100.0, row.ke_soil = 5000.0, row.strain_energy = -4900.0;
+  row.set("work_external", 100.0), row.set("ke_soil", 5000.0), row.set("strain_energy", -4900.0);
   const auto diverging = guards.check(6, row, b.soil, *b.integrator, nullptr);
   ASSERT_TRUE(diverging.has_value());
   EXPECT_EQ(diverging->rfind("energy growth at step 6", 0), 0u) << *diverging;
   // Below the floor of 1 J/m supplied, the floor counts: 9 J/m of energy is no growth.
-  row.work_external = 0.0, row.ke_soil = 9.0, row.strain_energy = 0.0;
+  row.set("work_external", 0.0), row.set("ke_soil", 9.0), row.set("strain_energy", 0.0);
   EXPECT_FALSE(guards.check(6, row, b.soil, *b.integrator, nullptr).has_value());
 }
 

@@ -31,7 +31,7 @@ namespace {
 void expect_no_allocation_while_stepping(const std::vector<std::string>& overrides) {
   Simulation sim(load_scenario(std::nullopt, overrides));
   for (int s = 0; s < 20; ++s) sim.integrator().step(sim.system());  // touch-down
-  ASSERT_GT(sim.wheel()->observables().n_contact, 0);
+  ASSERT_GT(sim.contact()->observables().n_contact, 0);
   const long long before = g_allocations.load();
   ASSERT_GT(before, 0);  // the counter sees the allocations of the set-up
   for (int s = 0; s < 100; ++s) sim.integrator().step(sim.system());

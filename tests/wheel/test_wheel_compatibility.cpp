@@ -43,9 +43,10 @@ struct Drift {
 };
 
 Drift run(const std::vector<std::string>& overrides) {
-  testing::WheelRig rig(testing::wheel_scenario(overrides));
-  const SoilModel& soil = *rig.soil;
-  const WheelSoilContact& w = *rig.wheel;
+  Simulation sim(testing::wheel_scenario(overrides));
+  const SoilModel& soil = sim.soil();
+  const RigidWheel& w = *sim.wheel();
+  const SoilContactInterface& contact = *sim.contact();
   const NodalState& s = soil.nodes();
   const double r = w.radius();
   const int imax = soil.mesh().imax;
@@ -53,13 +54,13 @@ Drift run(const std::vector<std::string>& overrides) {
   double u_prev = 0.0, dt_prev = 0.0;  // of the step before: the drift of this step comes from it
   Drift d;
   std::vector<double> ratios;
-  while (!rig.done()) {
-    rig.step();
-    const double dt = rig.integrator->last_dt();
+  while (!sim.stop_reason()) {
+    sim.step();
+    const double dt = sim.integrator().last_dt();
     // The positions of the report are those after detection and projection, with the wheel
     // where it is now.
     double u = 0.0;
-    for (const ContactNodeReport& c : w.contact_nodes()) {
+    for (const ContactNodeReport& c : contact.contact_nodes()) {
       const std::size_t n = soil.mesh().node(c.i, 0);
       u = std::max(u, std::hypot(s.vx[n] - w.vx(), s.vy[n] - w.vy()));
       const double dist = std::hypot(c.x - w.x(), c.y - w.y());
@@ -72,7 +73,7 @@ Drift run(const std::vector<std::string>& overrides) {
         d.max_gap = std::max(d.max_gap, (dist - r) / (std::max(u, 1e-9) * dt));
       }
     }
-    const double proj = w.observables().max_projection;
+    const double proj = contact.observables().max_projection;
     d.drift = std::max(d.drift, proj / r);
     if (u_prev > 0.0) {
       const double ratio = proj / ((u_prev * dt_prev) * (u_prev * dt_prev) / r);
@@ -80,7 +81,7 @@ Drift run(const std::vector<std::string>& overrides) {
       ratios.push_back(ratio);
     }
     u_prev = u, dt_prev = dt;
-    for (int i = 0; i <= imax; ++i) was[std::size_t(i)] = w.in_contact(i);
+    for (int i = 0; i <= imax; ++i) was[std::size_t(i)] = contact.in_contact(i);
   }
   std::sort(ratios.begin(), ratios.end());
   d.median_ratio = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];

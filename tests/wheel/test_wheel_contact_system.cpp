@@ -79,28 +79,28 @@ TEST(WheelContactSystem, NoContactGivesFreeFlightAccelerations) {
   // The coupled wheel in flight: an axle pull upward larger than the weight, a forward push and a
   // torque; the wheel leaves the surface moving up and never touches the soil. Every step its
   // accelerations are those of (3.174)-(3.176), per unit width (SPEC 1).
-  testing::WheelRig rig(testing::wheel_scenario({"wheel.load=[500.0, -2000.0]", "wheel.torque=35.0",
+  Simulation sim(testing::wheel_scenario({"wheel.load=[500.0, -2000.0]", "wheel.torque=35.0",
                                                  "wheel.angle=-20.0", "wheel.inertia=1.3",
                                                  "solver.end_time=0.005"}));
-  const WheelParameters& p = rig.scenario.wheel;
-  const double b = p.width, m = p.mass / b, inertia = 1.3 / b, g = rig.scenario.soil.gravity;
+  const WheelParameters& p = sim.scenario().wheel;
+  const double b = p.width, m = p.mass / b, inertia = 1.3 / b, g = sim.scenario().soil.gravity;
   const double ax = (p.load[0] / b) / m, ay = (p.load[1] / b + m * g) / m, alpha = (p.torque / b) / inertia;
   int steps = 0;
   do {
     // Equal to within the rounding of the per-width divisions (a few ulps).
-    EXPECT_DOUBLE_EQ(rig.wheel->ax(), ax);
-    EXPECT_DOUBLE_EQ(rig.wheel->ay(), ay);
-    EXPECT_DOUBLE_EQ(rig.wheel->alpha(), alpha);
-    EXPECT_EQ(rig.wheel->observables().n_contact, 0);
-    rig.step();
+    EXPECT_DOUBLE_EQ(sim.wheel()->ax(), ax);
+    EXPECT_DOUBLE_EQ(sim.wheel()->ay(), ay);
+    EXPECT_DOUBLE_EQ(sim.wheel()->alpha(), alpha);
+    EXPECT_EQ(sim.contact()->observables().n_contact, 0);
+    sim.step();
     ++steps;
-  } while (!rig.done());
+  } while (!sim.stop_reason());
   EXPECT_GT(steps, 10);
-  EXPECT_LT(rig.wheel->vy(), 0.0);  // still flying upward
+  EXPECT_LT(sim.wheel()->vy(), 0.0);  // still flying upward
   // The soil never felt the wheel: it stays at rest (geostatic state with the residual force).
   double vmax = 0.0;
-  for (std::size_t n = 0; n < rig.soil->node_count(); ++n)
-    vmax = std::max({vmax, std::abs(rig.soil->nodes().vx[n]), std::abs(rig.soil->nodes().vy[n])});
+  for (std::size_t n = 0; n < sim.soil().node_count(); ++n)
+    vmax = std::max({vmax, std::abs(sim.soil().nodes().vx[n]), std::abs(sim.soil().nodes().vy[n])});
   EXPECT_LT(vmax, 1e-9);
 }
 

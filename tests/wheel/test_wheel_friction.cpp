@@ -36,39 +36,41 @@ namespace wheelsoil {
 namespace {
 
 TEST(WheelFriction, FrictionlessInterfaceHasNoTangentialForceAndNoSpin) {
-  testing::WheelRig rig(testing::wheel_scenario({"contact.friction=0", "contact.adhesion=0", "solver.end_time=0.03"}));
-  const WheelSoilContact& w = *rig.wheel;
+  Simulation sim(testing::wheel_scenario({"contact.friction=0", "contact.adhesion=0", "solver.end_time=0.03"}));
+  const RigidWheel& w = *sim.wheel();
+  const SoilContactInterface& contact = *sim.contact();
   int contact_steps = 0;
   double max_pt = 0.0, max_pn = 0.0, max_omega = 0.0;
-  while (!rig.done()) {
-    rig.step();
-    for (const ContactNodeReport& c : w.contact_nodes()) {
+  while (!sim.stop_reason()) {
+    sim.step();
+    for (const ContactNodeReport& c : contact.contact_nodes()) {
       max_pt = std::max(max_pt, std::abs(c.tangential_force));
       max_pn = std::max(max_pn, c.normal_force);
     }
-    contact_steps += w.observables().n_contact > 0;
-    max_omega = std::max({max_omega, std::abs(w.omega()), std::abs(w.alpha()) * rig.integrator->last_dt()});
+    contact_steps += contact.observables().n_contact > 0;
+    max_omega = std::max({max_omega, std::abs(w.omega()), std::abs(w.alpha()) * sim.integrator().last_dt()});
   }
   std::printf("  mu = 0: %d steps in contact, max |p_t| = %.3g N/m (max p_n %.3g N/m), max |omega| = %.3g rad/s, "
               "friction energy %.3g J/m\n",
-              contact_steps, max_pt, max_pn, max_omega, w.energies().friction);
+              contact_steps, max_pt, max_pn, max_omega, contact.energies().friction);
   EXPECT_GT(contact_steps, 100);
   EXPECT_GT(max_pn, 1e4);  // the wheel does press on the soil
   EXPECT_LE(max_pt, 1e-12 * max_pn);
   EXPECT_LE(max_omega, 1e-12);
-  EXPECT_LE(std::abs(w.energies().friction), 1e-12 * max_pn);
+  EXPECT_LE(std::abs(contact.energies().friction), 1e-12 * max_pn);
 }
 
 TEST(WheelFriction, VeryLargeFrictionNoNodeSlips) {
-  testing::WheelRig rig(testing::wheel_scenario({"contact.friction=1000", "solver.end_time=0.03"}));
-  const WheelSoilContact& w = *rig.wheel;
+  Simulation sim(testing::wheel_scenario({"contact.friction=1000", "solver.end_time=0.03"}));
+  const RigidWheel& w = *sim.wheel();
+  const SoilContactInterface& contact = *sim.contact();
   int slip_steps = 0, contact_steps = 0;
   double max_ratio = 0.0;  // |p_t| / p_n: how far from the limit the stick nodes are
-  while (!rig.done()) {
-    rig.step();
-    slip_steps += w.observables().n_slip > 0;
-    contact_steps += w.observables().n_contact > 0;
-    for (const ContactNodeReport& c : w.contact_nodes())
+  while (!sim.stop_reason()) {
+    sim.step();
+    slip_steps += contact.observables().n_slip > 0;
+    contact_steps += contact.observables().n_contact > 0;
+    for (const ContactNodeReport& c : contact.contact_nodes())
       if (c.normal_force > 0.0) max_ratio = std::max(max_ratio, std::abs(c.tangential_force) / c.normal_force);
   }
   std::printf("  mu = 1000: %d steps in contact, %d with slip nodes, max |p_t|/p_n = %.3g, omega %.2f rad/s\n",
@@ -80,26 +82,27 @@ TEST(WheelFriction, VeryLargeFrictionNoNodeSlips) {
 }
 
 TEST(WheelFriction, TowedWheelReachesRollingWithoutSlip) {
-  testing::WheelRig rig(testing::wheel_scenario({"contact.friction=1000", "wheel.motion=towed", "soil.model=elastic",
+  Simulation sim(testing::wheel_scenario({"contact.friction=1000", "wheel.motion=towed", "soil.model=elastic",
                                                  "soil.E=1e9", "solver.end_time=0.04"}));
-  const WheelSoilContact& w = *rig.wheel;
+  const RigidWheel& w = *sim.wheel();
+  const SoilContactInterface& contact = *sim.contact();
   const double vx0 = w.vx();
   double max_slip = 0.0, mean_slip = 0.0, max_dvx = 0.0, max_estimate = 0.0;
   int rows = 0, slip_steps = 0;
-  while (!rig.done()) {
-    rig.step();
-    slip_steps += w.observables().n_slip > 0;
+  while (!sim.stop_reason()) {
+    sim.step();
+    slip_steps += contact.observables().n_slip > 0;
     max_dvx = std::max(max_dvx, std::abs(w.vx() - vx0) / vx0);
-    if (rig.time() < 0.005) continue;  // the spin-up at touch-down
+    if (sim.time() < 0.005) continue;  // the spin-up at touch-down
     const double s = w.slip();
     ASSERT_TRUE(std::isfinite(s));
     max_slip = std::max(max_slip, std::abs(s));
     // The kinematic estimate of the comment, from the contact nodes' velocities.
     double estimate = 0.0;
-    for (const ContactNodeReport& c : w.contact_nodes()) {
-      const std::size_t n = rig.soil->mesh().node(c.i, 0);
+    for (const ContactNodeReport& c : contact.contact_nodes()) {
+      const std::size_t n = sim.soil().mesh().node(c.i, 0);
       const double th = c.angle_deg * M_PI / 180.0;
-      const double vt = -rig.soil->nodes().vx[n] * std::sin(th) + rig.soil->nodes().vy[n] * std::cos(th);
+      const double vt = -sim.soil().nodes().vx[n] * std::sin(th) + sim.soil().nodes().vy[n] * std::cos(th);
       estimate = std::max(estimate, std::abs(vt) + w.vx() * (1.0 - std::sin(th)) + std::abs(w.vy() * std::cos(th)));
     }
     max_estimate = std::max(max_estimate, estimate / (w.radius() * w.omega()));
@@ -120,15 +123,15 @@ TEST(WheelFriction, TowedWheelReachesRollingWithoutSlip) {
 TEST(WheelFriction, TowedWheelKeepsItsPrescribedSpeedOnSoftSoil) {
   // Regression for the after-velocity-update impulses, which used to change v_x of a towed wheel
   // (20 % lost over 0.06 s of the reference landing).
-  testing::WheelRig rig(testing::wheel_scenario({"wheel.motion=towed", "solver.end_time=0.03"}));
-  const double vx0 = rig.wheel->vx();
+  Simulation sim(testing::wheel_scenario({"wheel.motion=towed", "solver.end_time=0.03"}));
+  const double vx0 = sim.wheel()->vx();
   double max_dvx = 0.0;
-  while (!rig.done()) {
-    rig.step();
-    max_dvx = std::max(max_dvx, std::abs(rig.wheel->vx() - vx0) / vx0);
+  while (!sim.stop_reason()) {
+    sim.step();
+    max_dvx = std::max(max_dvx, std::abs(sim.wheel()->vx() - vx0) / vx0);
   }
   EXPECT_LT(max_dvx, 1e-12);
-  EXPECT_GT(rig.wheel->observables().sinkage, 0.01);  // it did plough into the soil
+  EXPECT_GT(sim.contact()->observables().sinkage, 0.01);  // it did plough into the soil
 }
 
 }  // namespace

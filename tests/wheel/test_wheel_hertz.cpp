@@ -46,7 +46,7 @@ struct Indentation {
 Indentation indent(int elements_x) {
   const int elements_y = elements_x / 2;
   const double length = 20.0 * kA, depth = 10.0 * kA;
-  testing::WheelRig rig(testing::wheel_scenario(
+  Simulation sim(testing::wheel_scenario(
       {"domain.length=" + std::to_string(length), "domain.depth=" + std::to_string(depth),
        "domain.nodes_x=" + std::to_string(elements_x + 1), "domain.nodes_y=" + std::to_string(elements_y + 1),
        "domain.packing_y=0", "soil.model=elastic", "soil.E=1e7", "soil.poisson=0.3", "soil.density=2000",
@@ -55,20 +55,24 @@ Indentation indent(int elements_x) {
        "wheel.width=1", "wheel.mass=20", "wheel.load=[0, " + std::to_string(kP) + "]", "wheel.speed=0",
        "wheel.angle=0", "wheel.touchdown_x=" + std::to_string(0.5 * length), "contact.friction=0",
        "solver.end_time=0.08"}));
-  while (!rig.done()) rig.step();
-  const WheelSoilContact& w = *rig.wheel;
+  // The wheel (0.5 m) is larger than the block: the run's end-of-domain rule, which looks at the
+  // wheel's bounding box, would stop the run at once, so the test steps to the end time itself.
+  const double end_time = sim.scenario().solver.end_time;
+  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step();
+  const RigidWheel& w = *sim.wheel();
+  const SoilContactInterface& contact = *sim.contact();
   double sum_f = 0.0, sum_fx2 = 0.0, x_first = 1e300, x_last = -1e300;
-  for (const ContactNodeReport& c : w.contact_nodes()) {
+  for (const ContactNodeReport& c : contact.contact_nodes()) {
     const double x = c.x - w.x();
     sum_f += c.normal_force * std::sin(c.angle_deg * M_PI / 180.0);  // vertical part
     sum_fx2 += c.normal_force * x * x;
     x_first = std::min(x_first, x), x_last = std::max(x_last, x);
   }
   double sum_fn = 0.0;
-  for (const ContactNodeReport& c : w.contact_nodes()) sum_fn += c.normal_force;
+  for (const ContactNodeReport& c : contact.contact_nodes()) sum_fn += c.normal_force;
   const double h = length / elements_x;
   Indentation r{2.0 * std::sqrt(sum_fx2 / sum_fn), 0.5 * (x_last - x_first) + 0.5 * h, h, w.vy(), sum_f,
-                int(w.contact_nodes().size())};
+                int(contact.contact_nodes().size())};
   std::printf("  h = a/%.0f: %d contact nodes, a_moment = %.5f m (%+.2f %%), a_nodes = %.5f m (%+.2f %%), "
               "vertical contact force %.5f P, wheel v_y %.2e m/s\n",
               kA / h, r.contact_nodes, r.a_moment, 100.0 * (r.a_moment / kA - 1.0), r.a_nodes,

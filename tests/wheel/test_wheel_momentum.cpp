@@ -42,16 +42,17 @@ struct MomentumResult {
 };
 
 MomentumResult run(const std::string& integrator) {
-  testing::WheelRig rig(testing::wheel_scenario(
+  Simulation sim(testing::wheel_scenario(
       {"boundaries.bottom=free", "boundaries.rear=free", "boundaries.front=free", "solver.end_time=0.02",
        "solver.integrator=" + integrator}));
   const bool central = integrator == "central-difference";
-  SoilModel& soil = *rig.soil;
-  const WheelSoilContact& wheel = *rig.wheel;
+  SoilModel& soil = sim.soil();
+  const RigidWheel& wheel = *sim.wheel();
+  const SoilContactInterface& contact = *sim.contact();
   const NodalState& s = soil.nodes();
   const std::size_t nn = soil.node_count();
   const int imax = soil.mesh().imax;
-  const double m_w = rig.scenario.wheel.mass / rig.scenario.wheel.width;
+  const double m_w = sim.scenario().wheel.mass / sim.scenario().wheel.width;
   const double g = soil.settings().gravity;
   // Constant external force, per unit width.
   double fx_ext = wheel.load_x_per_width(), fy_ext = wheel.load_y_per_width() + m_w * g;
@@ -77,29 +78,29 @@ MomentumResult run(const std::string& integrator) {
   std::vector<std::uint8_t> was(std::size_t(imax + 1), 0);
   MomentumResult res;
   int steps = 0;
-  while (!rig.done()) {
+  while (!sim.stop_reason()) {
     // Length of the coming kick (central difference: dt^0/2, then (dt^{n-1/2} + dt^{n+1/2})/2).
-    const double next = rig.integrator->next_dt();
-    kicked += central ? (steps == 0 ? 0.5 * next : 0.5 * (rig.integrator->last_dt() + next)) : next;
+    const double next = sim.integrator().next_dt();
+    kicked += central ? (steps == 0 ? 0.5 * next : 0.5 * (sim.integrator().last_dt() + next)) : next;
     for (std::size_t n = 0; n < nn; ++n) ax_old[n] = s.ax[n], ay_old[n] = s.ay[n];
     awx_old = wheel.ax(), awy_old = wheel.ay();
-    rig.step();
+    sim.step();
     ++steps;
     double px, py, psx, psy;
     // Central difference: half-step velocities; Newmark: v itself. The Newmark velocity at the
     // end of a step has received dt (a^n + a^{n+1})/2: with constant external forces that is
     // the full step, which `kicked` already counts.
-    momentum(central ? rig.integrator->last_dt() : 0.0, px, py, psx, psy);
+    momentum(central ? sim.integrator().last_dt() : 0.0, px, py, psx, psy);
     const double ix = fx_ext * kicked, iy = fy_ext * kicked;
     res.error = std::max(res.error, std::hypot(px - px0 - ix, py - py0 - iy) / std::hypot(ix, iy));
     res.soil_gain = std::hypot(psx - psx0, psy - psy0) / std::hypot(ix, iy);
     for (int i = 0; i <= imax; ++i) {
-      const bool now = wheel.in_contact(i);
+      const bool now = contact.in_contact(i);
       if (now && !was[std::size_t(i)]) ++res.entered;
       if (!now && was[std::size_t(i)]) ++res.left;
       was[std::size_t(i)] = now;
     }
-    res.max_contact = std::max(res.max_contact, wheel.observables().n_contact);
+    res.max_contact = std::max(res.max_contact, contact.observables().n_contact);
   }
   std::printf("  %s: %d steps, momentum error %.3g of the external impulse, soil gained %.3f of it, "
               "%d contact entries, %d separations, up to %d contact nodes\n",

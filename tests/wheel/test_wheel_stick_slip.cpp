@@ -32,16 +32,16 @@ namespace {
 
 TEST(WheelStickSlip, StickAndSlipZonesCoexistWithinTheCoulombLimit) {
   const double adhesion = 5000.0;  // Pa
-  testing::WheelRig rig(testing::wheel_scenario({"domain.nodes_x=121", "wheel.motion=towed", "contact.friction=0.33",
+  Simulation sim(testing::wheel_scenario({"domain.nodes_x=121", "wheel.motion=towed", "contact.friction=0.33",
                                                  "contact.adhesion=" + std::to_string(adhesion), "solver.end_time=0.02"}));
-  const WheelSoilContact& w = *rig.wheel;
-  const double mu = rig.scenario.contact.friction;
+  const SoilContactInterface& contact = *sim.contact();
+  const double mu = sim.scenario().contact.friction;
   int mixed_steps = 0, interleaved_steps = 0, max_contact = 0;
   long stick_checked = 0, slip_checked = 0;
   double worst_slip = 0.0, worst_stick = 0.0, min_pn = 1e300, friction_prev = 0.0, friction_drop = 0.0;
-  while (!rig.done()) {
-    rig.step();
-    const std::vector<ContactNodeReport>& c = w.contact_nodes();
+  while (!sim.stop_reason()) {
+    sim.step();
+    const std::vector<ContactNodeReport>& c = contact.contact_nodes();
     max_contact = std::max(max_contact, int(c.size()));
     int stick = 0, slip = 0, changes = 0;
     for (std::size_t k = 0; k < c.size(); ++k) {
@@ -65,22 +65,22 @@ TEST(WheelStickSlip, StickAndSlipZonesCoexistWithinTheCoulombLimit) {
     }
     mixed_steps += stick > 0 && slip > 0;
     interleaved_steps += changes >= 2;  // e.g. slip-stick-slip: zones need not be contiguous
-    EXPECT_TRUE(w.observables().stick_slip_settled);
-    friction_drop = std::max(friction_drop, friction_prev - w.energies().friction);
-    friction_prev = w.energies().friction;
+    EXPECT_TRUE(contact.observables().stick_slip_settled);
+    friction_drop = std::max(friction_drop, friction_prev - contact.energies().friction);
+    friction_prev = contact.energies().friction;
   }
   std::printf("  %d steps with stick and slip nodes together (%d with more than two zones), up to %d contact "
               "nodes; %ld slip nodes at the limit to %.2e, %ld stick nodes, max |p_t|/S = %.6f; min p_n %.3g N/m; "
               "friction energy %.1f J/m\n",
               mixed_steps, interleaved_steps, max_contact, slip_checked, worst_slip, stick_checked, worst_stick,
-              min_pn, w.energies().friction);
+              min_pn, contact.energies().friction);
   EXPECT_GT(mixed_steps, 20);
   EXPECT_GT(max_contact, 6);
   EXPECT_LT(worst_slip, 1e-9);
   EXPECT_LE(worst_stick, 1.0 + 1e-9);
   EXPECT_GE(min_pn, 0.0);
-  EXPECT_LE(friction_drop, 1e-9 * std::max(1.0, w.energies().friction));
-  EXPECT_EQ(w.unsettled_steps(), 0u);
+  EXPECT_LE(friction_drop, 1e-9 * std::max(1.0, contact.energies().friction));
+  EXPECT_EQ(contact.unsettled_steps(), 0u);
 }
 
 }  // namespace

@@ -1,0 +1,43 @@
+#include "output/summary.hpp"
+
+#include <cmath>
+
+#include "output/output_files.hpp"
+#include "wheelsoil/version.hpp"
+
+namespace wheelsoil {
+
+nlohmann::json make_summary(const SummaryParts& p) {
+  nlohmann::json summary;
+  summary["program"] = {{"name", "wheelsoil"}, {"version", kVersion}};
+  summary["title"] = p.title;
+  summary["inputs"] = p.inputs;
+  summary["derived"] = p.derived;
+  nlohmann::json res = p.peaks;
+  res["steps"] = p.run.steps;
+  res["end_time"] = p.run.end_time;
+  res["end_reason"] = p.run.end_reason;
+  const HistoryRecord& row = *p.last;
+  const double supplied = row.total(ColumnRole::external_work) + p.initial_kinetic;
+  res["energy_balance_error"] =
+      supplied != 0.0 ? std::abs(row.energy_residual(p.initial_kinetic)) / std::abs(supplied) : 0.0;
+  nlohmann::json final_state = {{"time", row.time()}};
+  for (const char* name : {"x_w", "y_w", "vx_w", "vy_w", "omega", "sinkage_ratio", "drag_ratio"})
+    final_state[name] = row.value(name);
+  res["final"] = final_state;
+  if (p.contact.is_object())
+    for (const auto& [key, value] : p.contact.items()) res[key] = value;
+  summary["results"] = res;
+  summary["run"] = {{"wall_seconds", p.run.wall_seconds},
+                    {"threads", p.run.threads},
+                    {"element_updates_per_second", p.run.element_updates_per_second},
+                    {"status", p.run.status},
+                    {"warnings", p.run.warnings}};
+  return summary;
+}
+
+void write_summary(const std::filesystem::path& run_directory, const nlohmann::json& summary) {
+  write_file_atomically(run_directory / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace wheelsoil

@@ -1,0 +1,68 @@
+#include "run/checkpoint.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "output/output_files.hpp"
+
+namespace wheelsoil {
+
+namespace {
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-1";
+}
+
+ArchiveWriter begin_checkpoint(const CheckpointInfo& info) {
+  ArchiveWriter a;
+  a.text("magic", kCheckpointMagic);
+  nlohmann::json meta;
+  meta["version"] = info.version;
+  meta["scenario_hash"] = info.scenario_hash;
+  meta["scenario_file"] = info.scenario_file ? info.scenario_file->string() : std::string();
+  meta["overrides"] = info.overrides;
+  meta["step"] = info.step;
+  meta["time"] = info.time;
+  a.text("meta", meta.dump());
+  return a;
+}
+
+void write_checkpoint(const std::filesystem::path& run_directory, const ArchiveWriter& archive) {
+  write_file_atomically(run_directory / "checkpoint.bin", archive.bytes());
+}
+
+ArchiveReader open_checkpoint(const std::filesystem::path& run_directory, CheckpointInfo& info) {
+  const std::filesystem::path file = run_directory / "checkpoint.bin";
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw CheckpointError(file.string() +
+                          ": no checkpoint to restart from (was the run started with --checkpoint-every, or "
+                          "interrupted?)");
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  ArchiveReader a(bytes.str());
+  if (a.text("magic") != kCheckpointMagic) throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
+  // A damaged header is a checkpoint that cannot be used (exit 2, "cannot restart"), not an
+  // internal error.
+  try {
+    const nlohmann::json meta = nlohmann::json::parse(a.text("meta"));
+    info.version = meta.at("version").get<std::string>();
+    info.scenario_hash = meta.at("scenario_hash").get<std::uint64_t>();
+    const std::string scenario_file = meta.at("scenario_file").get<std::string>();
+    if (!scenario_file.empty()) info.scenario_file = scenario_file;
+    info.overrides = meta.at("overrides").get<std::vector<std::string>>();
+    info.step = meta.at("step").get<long long>();
+    info.time = meta.at("time").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw CheckpointError(file.string() + " is damaged (its meta record: " + e.what() + ")");
+  }
+  return a;
+}
+
+CheckpointInfo read_checkpoint_info(const std::filesystem::path& run_directory) {
+  CheckpointInfo info;
+  open_checkpoint(run_directory, info);
+  return info;
+}
+
+}  // namespace wheelsoil

@@ -1,0 +1,47 @@
+#pragma once
+// Peaks of the history (summary `results`: peak drag ratio and sinkage ratio with their times,
+// the largest number of contact nodes), from the history records of the run.
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "solver/history_record.hpp"
+#include "solver/state_archive.hpp"
+
+namespace wheelsoil {
+
+struct ResultsTracker {
+  double peak_drag_ratio = -1e300, t_peak_drag = 0.0;
+  double peak_sinkage_ratio = -1e300, t_peak_sinkage = 0.0;
+  int max_contact_nodes = 0;
+  bool any_wheel = false;
+
+  void add(const HistoryRecord& h) {
+    const double drag_ratio = h.value("drag_ratio");
+    if (!std::isfinite(drag_ratio)) return;
+    any_wheel = true;
+    const double sinkage_ratio = h.value("sinkage_ratio");
+    if (drag_ratio > peak_drag_ratio) peak_drag_ratio = drag_ratio, t_peak_drag = h.time();
+    if (sinkage_ratio > peak_sinkage_ratio) peak_sinkage_ratio = sinkage_ratio, t_peak_sinkage = h.time();
+    max_contact_nodes = std::max(max_contact_nodes, int(h.value("n_contact")));
+  }
+  nlohmann::json to_json() const {
+    nlohmann::json j = nlohmann::json::object();
+    if (!any_wheel) return j;
+    j["peak_drag_ratio"] = peak_drag_ratio;
+    j["t_peak_drag"] = t_peak_drag;
+    j["peak_sinkage_ratio"] = peak_sinkage_ratio;
+    j["t_peak_sinkage"] = t_peak_sinkage;
+    j["max_contact_nodes"] = max_contact_nodes;
+    return j;
+  }
+  // Field by field: the struct has padding, whose bytes must not reach the checkpoint.
+  void visit(Archive& a) {
+    for (double* v : {&peak_drag_ratio, &t_peak_drag, &peak_sinkage_ratio, &t_peak_sinkage}) a.value("results.value", *v);
+    a.value("results.max_contact_nodes", max_contact_nodes);
+    a.value("results.any_wheel", any_wheel);
+  }
+};
+
+}  // namespace wheelsoil

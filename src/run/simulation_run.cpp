@@ -1,0 +1,195 @@
+// Simulation::run: the whole run with its outputs, in phases (open, advance, finish).
+#include <omp.h>
+
+#include <chrono>
+#include <csignal>
+
+#include "output/output_files.hpp"
+#include "output/run_outputs.hpp"
+#include "output/summary.hpp"
+#include "run/interrupt.hpp"
+#include "run/progress_line.hpp"
+#include "run/results_tracker.hpp"
+#include "run/run_guards.hpp"
+#include "run/simulation.hpp"
+#include "wheelsoil/version.hpp"
+
+namespace wheelsoil {
+
+// The state of one run() beside the simulation's: outputs, guards, peaks, checkpoint schedule.
+struct Simulation::Run {
+  Simulation& sim;
+  const RunOptions& options;
+  RunOutcome out;
+  int threads = 1;
+  double initial_kinetic = 0.0;  // before the first update (the history's is after it)
+  long long checkpoints = 0;     // checkpoints written by the checkpoint_every schedule
+  ResultsTracker results;
+  OutputPositions restart_positions;
+  std::optional<RunOutputs> outputs;
+  std::optional<RunGuards> guards;
+  std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
+  std::uint64_t updates_start = 0;
+
+  Run(Simulation& s, const RunOptions& o) : sim(s), options(o) {}
+
+  // Loop state beside the simulation's own, in checkpoint order.
+  void visit_progress(Archive& a) {
+    a.value("run.initial_kinetic", initial_kinetic);
+    a.value("run.checkpoints", checkpoints);
+    results.visit(a);
+    a.value("run.history_offset", restart_positions.history);
+    a.value("run.contacts_offset", restart_positions.contacts);
+    a.value("run.probes_offset", restart_positions.probes);
+    a.value("run.next_snapshot", restart_positions.next_snapshot);
+    nlohmann::json entries = restart_positions.field_entries;
+    std::string text = entries.dump();
+    a.text("run.field_entries", text);
+    if (a.loading())
+      restart_positions.field_entries =
+          nlohmann::json::parse(text).get<std::vector<std::pair<double, std::string>>>();
+  }
+
+  void save_checkpoint() {
+    restart_positions = outputs->positions();
+    CheckpointInfo info;
+    info.version = kVersion;
+    info.scenario_hash = sim.scenario_hash();
+    if (sim.scenario_.file) info.scenario_file = std::filesystem::absolute(*sim.scenario_.file);
+    info.overrides = sim.scenario_.overrides;
+    info.step = sim.steps_;
+    info.time = sim.time();
+    ArchiveWriter writer = begin_checkpoint(info);
+    Archive a(writer);
+    visit_progress(a);
+    sim.visit(a);
+    write_checkpoint(out.directory, writer);
+  }
+
+  void load_checkpoint() {
+    CheckpointInfo info;
+    ArchiveReader reader = open_checkpoint(out.directory, info);
+    const std::string file = (out.directory / "checkpoint.bin").string();
+    if (info.version != kVersion)
+      throw CheckpointError(file + " was written by wheelsoil " + info.version + "; this is wheelsoil " + kVersion +
+                            ", which cannot continue it");
+    if (info.scenario_hash != sim.scenario_hash())
+      throw CheckpointError(file +
+                            " belongs to another scenario (its inputs differ from this one's); restart with "
+                            "the scenario file and --set options of the original run");
+    Archive a(reader);
+    visit_progress(a);
+    sim.visit(a);
+  }
+
+  void open() {
+    out.directory = options.directory.empty() ? sim.scenario_.output.directory : options.directory;
+    if (options.threads > 0) omp_set_num_threads(options.threads);
+    threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    if (options.restart) load_checkpoint();
+    else prepare_run_directory(out.directory, options.overwrite);
+    if (options.handle_signals) install_interrupt_handlers();
+    outputs.emplace(out.directory, sim.scenario_.output, sim.scenario_.solver.end_time, sim.time(), *sim.system_,
+                    sim.contact_.get(), options.restart ? &restart_positions : nullptr);
+    wall_start = std::chrono::steady_clock::now();
+    updates_start = sim.soil_->element_updates();
+    out.status = "completed";
+    if (!options.restart) {
+      initial_kinetic = sim.kinetic_energy();
+      results.add(outputs->write_initial(sim.time()));
+    }
+    guards.emplace(GuardLimits{}, sim.initial_stable_dt_, initial_kinetic);
+  }
+
+  // The outputs of the step just taken; false when a run guard stops the run.
+  bool write_step_outputs() {
+    const double t = sim.time();
+    if (const HistoryRecord* row = outputs->write_history(sim.steps_, t)) {
+      results.add(*row);
+      if (const auto reason = guards->check(sim.steps_, *row, *sim.soil_, *sim.integrator_, sim.contact_.get())) {
+        out.status = "stopped: " + *reason;
+        out.end_reason = "stopped by a run guard";
+        return false;
+      }
+    }
+    outputs->write_snapshots(t);
+    return true;
+  }
+
+  // False when a signal stops the run (after a checkpoint).
+  bool handle_interrupt_and_checkpoints() {
+    const double t = sim.time();
+    if (interrupt_requested()) {
+      out.status = "interrupted";
+      out.end_reason = std::string("signal ") + (interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT") + " at step " +
+                       std::to_string(sim.steps_) + ", t = " + std::to_string(t) + " s";
+      save_checkpoint();
+      return false;
+    }
+    if (options.checkpoint_every && t >= double(checkpoints + 1) * *options.checkpoint_every) {
+      checkpoints = (long long)(t / *options.checkpoint_every);
+      save_checkpoint();
+    }
+    return true;
+  }
+
+  void advance() {
+    ProgressLine progress(options.progress);
+    try {
+      while (true) {
+        if (const auto reason = sim.stop_reason()) {
+          out.end_reason = *reason;
+          break;
+        }
+        sim.step();
+        if (!write_step_outputs() || !handle_interrupt_and_checkpoints()) break;
+        progress.update(sim.time(), sim.scenario_.solver.end_time, sim.steps_);
+      }
+    } catch (const InvertedElementError& e) {
+      out.status = "stopped: " + std::string(e.what()) + " at step " + std::to_string(sim.steps_ + 1) + ", t = " +
+                   std::to_string(sim.time()) +
+                   " s; likely cause: a mesh too coarse for the deformation under the wheel or a surface load, "
+                   "or a time step too large (reduce solver.safety)";
+      out.end_reason = "stopped by an inverted element";
+    }
+    progress.finish();
+  }
+
+  void finish() {
+    if (const HistoryRecord* row = outputs->finish(sim.time())) results.add(*row);
+    out.steps = sim.steps_;
+    out.end_time = sim.time();
+    out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    SummaryParts parts;
+    parts.title = sim.scenario_.title;
+    parts.inputs = sim.scenario_.inputs;
+    parts.derived = sim.derived();
+    parts.peaks = results.to_json();
+    if (const SoilContactInterface* c = sim.contact_.get())
+      // projection_work: work of keeping contact nodes on the rim against the soil forces
+      // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.
+      parts.contact = {{"unsettled_stick_slip_steps", c->unsettled_steps()},
+                       {"projection_work", c->energies().projection}};
+    parts.last = &outputs->last_record();
+    parts.initial_kinetic = initial_kinetic;
+    parts.run = {out.status,
+                 out.end_reason,
+                 out.steps,
+                 out.end_time,
+                 out.wall_seconds,
+                 threads,
+                 double(sim.soil_->element_updates() - updates_start) / std::max(out.wall_seconds, 1e-9),
+                 sim.scenario_.warnings};
+    write_summary(out.directory, make_summary(parts));
+  }
+};
+
+RunOutcome Simulation::run(const RunOptions& options) {
+  Run r(*this, options);
+  r.open();
+  r.advance();
+  r.finish();
+  return r.out;
+}
+
+}  // namespace wheelsoil

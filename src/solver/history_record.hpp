@@ -1,0 +1,98 @@
+#pragma once
+// One row of the time history as named columns, filled by every part of the system that exists
+// (the soil, each body, each coupling). Columns carry a role so that the energy balance is summed
+// from whatever parts a run has:
+//   supplied = sum(external work) + kinetic energy at t = 0,
+//   accounted = sum(kinetic) + sum(internal) + sum(dissipated),
+// each sum in column order (deterministic).
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wheelsoil {
+
+enum class ColumnRole { state, kinetic, internal, external_work, dissipated };
+
+struct HistoryColumn {
+  const char* name;  // a static string (no allocation in the time loop)
+  double value;
+  bool integer = false;  // written as an integer
+  ColumnRole role = ColumnRole::state;
+};
+
+// The sections of a row, in the order of history.csv: the state of bodies and couplings first,
+// then the energies grouped as the model's balance reads them.
+enum class HistorySection { state, kinetic, internal, losses, late_losses };
+
+class HistoryRecord {
+ public:
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  void clear(double time) {
+    time_ = time;
+    columns_.clear();
+  }
+  double time() const { return time_; }
+  void add(const char* name, double value, ColumnRole role = ColumnRole::state) {
+    columns_.push_back({name, value, false, role});
+  }
+  void add_integer(const char* name, int value) { columns_.push_back({name, double(value), true}); }
+  const std::vector<HistoryColumn>& columns() const { return columns_; }
+  // The value of the column `name`, NaN when the run has none.
+  double value(std::string_view name) const {
+    for (const HistoryColumn& c : columns_)
+      if (name == c.name) return c.value;
+    return nan;
+  }
+  // Sets the value of an existing column (a crafted row, in the tests of the run guards); throws
+  // std::out_of_range when the record has no such column.
+  void set(std::string_view name, double value) {
+    for (HistoryColumn& c : columns_)
+      if (name == c.name) {
+        c.value = value;
+        return;
+      }
+    throw std::out_of_range("the history record has no column " + std::string(name));
+  }
+  bool has(std::string_view name) const {
+    for (const HistoryColumn& c : columns_)
+      if (name == c.name) return true;
+    return false;
+  }
+  double total(ColumnRole role) const {
+    double sum = 0.0;
+    for (const HistoryColumn& c : columns_)
+      if (c.role == role) sum += c.value;
+    return sum;
+  }
+  // Energy supplied minus energy accounted for, J per unit width.
+  double energy_residual(double initial_kinetic) const {
+    double accounted = 0.0;
+    bool first = true;
+    for (const HistoryColumn& c : columns_) {
+      if (c.role == ColumnRole::state || c.role == ColumnRole::external_work) continue;
+      accounted = first ? c.value : accounted + c.value;
+      first = false;
+    }
+    return total(ColumnRole::external_work) + initial_kinetic - accounted;
+  }
+
+ private:
+  double time_ = 0.0;
+  std::vector<HistoryColumn> columns_;
+};
+
+// A part of the system that reports history columns: it adds its columns of `section` (none
+// when it has none there). The work of its external forces is not a column of its own: the
+// history has one `work_external`, the sum over the parts.
+class HistorySource {
+ public:
+  virtual ~HistorySource() = default;
+  virtual void add_history(HistorySection section, HistoryRecord& record) const = 0;
+  // Work of the external forces on this part since t = 0, J per unit width.
+  virtual double external_work() const { return 0.0; }
+};
+
+}  // namespace wheelsoil

@@ -1,0 +1,28 @@
+#pragma once
+// The surface of a body that meets the soil, as the contact interface sees it: where a point lies
+// relative to it, and how curved it is there. The rigid wheel's circle implements it
+// (wheel/circle_surface.hpp); a deformable tire's surface can implement it later.
+namespace wheelsoil {
+
+// Where a point lies relative to a body surface.
+struct SurfaceProximity {
+  double distance;  // signed distance from the surface, positive outside the body, m
+  double nx, ny;    // outward unit normal of the surface at the closest point
+  double to_surface_x, to_surface_y;  // displacement that moves the point onto the surface, m
+};
+
+struct SurfacePoint {
+  double x, y;
+};
+
+class BodySurface {
+ public:
+  virtual ~BodySurface() = default;
+  virtual SurfaceProximity proximity(double x, double y) const = 0;
+  // Radius of curvature of the surface at the point closest to (x, y), m.
+  virtual double radius_of_curvature(double x, double y) const = 0;
+  // The point of the surface deepest in the soil (largest y: y points down).
+  virtual SurfacePoint lowest_point() const = 0;
+};
+
+}  // namespace wheelsoil

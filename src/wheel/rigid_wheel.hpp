@@ -1,0 +1,83 @@
+#pragma once
+// The rigid wheel as a body (docs/model.md 5.1): centre (x_w, y_w) and rotation theta, their
+// velocities and accelerations (one DofBlock "wheel" of three), mass and moment of inertia, the
+// motion mode, and the external loads: axle load P, weight W, torque T. Quantities per unit width
+// (the tire's divided by its width b). Its accelerations are set by the wheel-soil contact, which
+// solves the wheel's equations of motion with the contact forces.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "solver/body.hpp"
+#include "wheel/circle_surface.hpp"
+#include "wheel/contact_system.hpp"
+#include "wheel/surface_profile.hpp"
+#include "wheel/wheel_parameters.hpp"
+
+namespace wheelsoil {
+
+class RigidWheel final : public Body {
+ public:
+  // Places the wheel with its lowest point on the surface at the touch-down point, with the
+  // touch-down velocity (docs/model.md 8). Throws std::invalid_argument when it would start
+  // inside the soil or the touch-down point is not on the surface.
+  RigidWheel(const WheelParameters& wheel, double gravity, const SurfaceProfile& surface);
+  RigidWheel(const RigidWheel&) = delete;  // its surface refers to its own state
+  RigidWheel& operator=(const RigidWheel&) = delete;
+
+  std::string name() const override { return "wheel"; }
+  std::vector<DofBlock> dof_blocks() override;
+  double kinetic_energy() const override;
+  double external_work() const override { return external_work_ + constraint_work_; }
+  void add_history(HistorySection section, HistoryRecord& record) const override;
+  void visit(Archive& archive) override;
+
+  const BodySurface& surface() const { return surface_; }
+  // Centre position, rotation, velocities, accelerations (evaluation values).
+  double x() const { return d_[0]; }
+  double y() const { return d_[1]; }
+  double theta() const { return d_[2]; }
+  double vx() const { return v_[0]; }
+  double vy() const { return v_[1]; }
+  double omega() const { return v_[2]; }
+  double ax() const { return a_[0]; }
+  double ay() const { return a_[1]; }
+  double alpha() const { return a_[2]; }
+  double radius() const { return surface_.radius(); }
+  double width() const { return width_; }
+  double mass() const { return mass_; }  // per unit width, kg/m
+  WheelMotion motion() const { return motion_; }
+  // v_x is prescribed (towed, driven): along x the wheel behaves as infinitely heavy.
+  bool x_prescribed() const { return motion_ == WheelMotion::towed || motion_ == WheelMotion::driven; }
+  double load_x_per_width() const { return load_[0]; }
+  double load_y_per_width() const { return load_[1]; }
+  double slip() const;  // (r omega - v_x) / (r omega); NaN when omega = 0
+
+  // The equations of motion for the coming velocity update v' = v_before + kick_dt a, with the
+  // prescribed accelerations of the motion mode (docs/model.md 5.3).
+  WheelEquation equation(const double* v_before, double kick_dt, double friction) const;
+  // Sets the accelerations, and books the work of the external loads and of the constraint
+  // reactions over the update that follows, and the kinetic energy after it.
+  void accept_accelerations(const std::array<double, 3>& a, const std::array<double, 3>& constraint,
+                            const double* v_before, double kick_dt);
+  // Work of a reaction of prescribed motion outside the update (a normal impulse's x part).
+  void book_constraint_work(double work) { constraint_work_ += work; }
+  double constraint_work() const { return constraint_work_; }
+  // J/m, with the velocities of the update that follows the last accepted accelerations.
+  double kinetic_energy_after_update() const { return kinetic_after_update_; }
+
+ private:
+  WheelMotion motion_;
+  double width_, mass_, inertia_;
+  std::array<double, 2> load_;  // P per unit width
+  double torque_, weight_;      // T and m_w g per unit width
+  double target_omega_ = 0.0;   // driven mode
+  std::array<double, 3> d_{}, v_{}, a_{};
+  CircleSurface surface_;
+  double external_work_ = 0.0;    // axle load, weight and torque, J/m
+  double constraint_work_ = 0.0;  // reactions of prescribed motion, J/m
+  double kinetic_after_update_ = 0.0;
+};
+
+}  // namespace wheelsoil

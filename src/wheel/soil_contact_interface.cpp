@@ -1,0 +1,378 @@
+#include "wheel/soil_contact_interface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wheelsoil {
+
+SoilContactInterface::SoilContactInterface(RigidWheel& wheel, const ContactParameters& c, const SoilModel& soil)
+    : wheel_(wheel),
+      law_(make_friction_law(c)),
+      centripetal_(c.centripetal),
+      max_iterations_(c.max_iterations),
+      surface_(soil.mesh()),
+      imax_(soil.mesh().imax) {
+  const std::size_t cap = std::size_t(imax_ + 1);
+  in_contact_.assign(cap, 0);
+  contact_list_.reserve(cap);
+  gap_.reserve(cap);
+  normal_target_.reserve(cap);
+  equations_.reserve(cap);
+  strength_.reserve(cap);
+  solution_.pn.reserve(cap);
+  solution_.pt.reserve(cap);
+  report_.reserve(cap);
+}
+
+void SoilContactInterface::bind(const DofLayout& layout) {
+  soil_x_ = layout.index("soil.x");
+  soil_y_ = layout.index("soil.y");
+  wheel_block_ = layout.index(wheel_.name());
+}
+
+SoilContactInterface::Velocities SoilContactInterface::velocities(const std::vector<const double*>& v) const {
+  return {v[soil_x_], v[soil_y_], v[wheel_block_]};
+}
+
+void SoilContactInterface::detect_and_project(SoilModel& soil, const Velocities& v, double dt) {
+  NodalState& s = soil.nodes();
+  const StructuredMesh& mesh = soil.mesh();
+  const BodySurface& body = wheel_.surface();
+  const double* wv = v.wheel;
+  obs_.max_projection = 0.0;
+  contact_list_.clear();
+  gap_.clear();
+  for (int i = 0; i <= imax_; ++i) {
+    const std::size_t n = mesh.node(i, 0);
+    const SurfaceProximity p = body.proximity(soil.x(n), soil.y(n));
+    double gap = 0.0;
+    if (!in_contact_[std::size_t(i)]) {
+      // Enters contact when it lies inside the body (5.2), or would at the end of the coming
+      // step: then it takes part with its gap and the body meets it at its surface (no
+      // penetration, so no energy is injected by the projection below).
+      const double approach = (wv[0] - v.soil_x[n]) * p.nx + (wv[1] - v.soil_y[n]) * p.ny;
+      if (p.distance >= 0.0 && p.distance - dt * approach >= 0.0) continue;
+      in_contact_[std::size_t(i)] = 1;
+      if (p.distance > 0.0) gap = p.distance;
+    } else {
+      obs_.max_projection = std::max(obs_.max_projection, std::abs(p.distance));
+    }
+    if (gap == 0.0) {
+      // Onto the surface along the normal: kinematic compatibility does not drift.
+      s.ux[n] += p.to_surface_x;
+      s.uy[n] += p.to_surface_y;
+      energies_.projection -= s.fx[n] * p.to_surface_x + s.fy[n] * p.to_surface_y;
+    }
+    contact_list_.push_back(i);
+    gap_.push_back(gap);
+  }
+}
+
+// Contact length l_i: half of each adjacent surface segment whose both ends are in contact.
+double SoilContactInterface::contact_length(const SoilModel& soil, int i) const {
+  const StructuredMesh& mesh = soil.mesh();
+  const std::size_t n = mesh.node(i, 0);
+  double length = 0.0;
+  for (int nb : {i - 1, i + 1}) {
+    if (nb < 0 || nb > imax_ || !in_contact_[std::size_t(nb)]) continue;
+    const std::size_t m2 = mesh.node(nb, 0);
+    length += 0.5 * std::hypot(soil.x(m2) - soil.x(n), soil.y(m2) - soil.y(n));
+  }
+  return length;
+}
+
+// Interface equations of the contact nodes, all in stick to begin with (5.3).
+void SoilContactInterface::build_equations(const SoilModel& soil, const Velocities& v, double dt) {
+  const NodalState& s = soil.nodes();
+  const StructuredMesh& mesh = soil.mesh();
+  const BodySurface& body = wheel_.surface();
+  const double* wv = v.wheel;
+  const double r = wheel_.radius();
+  equations_.clear();
+  strength_.clear();
+  for (std::size_t k = 0; k < contact_list_.size(); ++k) {
+    const int i = contact_list_[k];
+    const std::size_t n = mesh.node(i, 0);
+    const SurfaceProximity p = body.proximity(soil.x(n), soil.y(n));
+    const double nx = p.nx, ny = p.ny;
+    const double tx = -ny, ty = nx;
+    const double m = s.mass[n];
+    const double vix = v.soil_x[n], viy = v.soil_y[n];
+    // Normal approach rate, less the gap the coming step may close (speculative contact).
+    const double gap_rate = (wv[0] - vix) * nx + (wv[1] - viy) * ny - gap_[k] / dt;
+    const double slip_velocity = wv[0] * tx + wv[1] * ty + r * wv[2] - (vix * tx + viy * ty);
+    const double vrel_t = (vix - wv[0]) * tx + (viy - wv[1]) * ty;
+    ContactNodeEquation e;
+    e.mass = m;
+    e.nx = nx, e.ny = ny;
+    e.fn = s.fx[n] * nx + s.fy[n] * ny - m * gap_rate / dt;
+    e.ft = s.fx[n] * tx + s.fy[n] * ty - m * slip_velocity / dt;
+    // Centripetal term kappa_i = ((v_i - v_w).t_i)^2 / r of docs/model.md 5.3 in the velocity-level
+    // form: the update v' = v + dt a and the drift x' = x + dt v' keep the node on the circle (a
+    // chord of it) when the relative normal velocity after the update is -dt u_t^2 / (2 r), i.e.
+    // when the acceleration carries kappa_i / 2: the other half of the curvature is already in
+    // the velocity-level term, which resets the normal relative velocity every step. With the full
+    // kappa_i the node would end inside the wheel by u_t^2 dt^2 / (2 r) each step and the
+    // projection would push it out, feeding spurious strain energy into the soil.
+    e.kappa = centripetal_ ? 0.5 * vrel_t * vrel_t / body.radius_of_curvature(soil.x(n), soil.y(n)) : 0.0;
+    const double strength = law_->strength(slip_velocity);
+    strength_.push_back(strength);
+    e.cohesion = strength * contact_length(soil, i);
+    e.state = ContactState::stick;
+    e.zeta = slip_velocity >= 0.0 ? 1.0 : -1.0;
+    equations_.push_back(e);
+  }
+}
+
+// Separation: the interface has no tensile strength. Returns whether a node separated.
+bool SoilContactInterface::separate_tensile_nodes(const SoilModel& soil) {
+  std::size_t keep = 0;
+  for (std::size_t k = 0; k < equations_.size(); ++k) {
+    if (solution_.pn[k] < 0.0) {
+      in_contact_[std::size_t(contact_list_[k])] = 0;
+      continue;
+    }
+    equations_[keep] = equations_[k];
+    contact_list_[keep] = contact_list_[k];
+    gap_[keep] = gap_[k];
+    strength_[keep] = strength_[k];
+    ++keep;
+  }
+  if (keep == equations_.size()) return false;
+  equations_.resize(keep);
+  contact_list_.resize(keep);
+  gap_.resize(keep);
+  strength_.resize(keep);
+  // A separated node takes its surface segments out of contact: the adhesion of its neighbours
+  // acts on the remaining length only (l_i counts the segments that lie in contact, 5.3), or a
+  // neighbour would slip above its strength.
+  for (std::size_t k = 0; k < equations_.size(); ++k)
+    equations_[k].cohesion = strength_[k] * contact_length(soil, contact_list_[k]);
+  return true;
+}
+
+// Stick nodes above the slip limit slip; slip nodes whose slip the friction force would reverse
+// stick. Returns whether a state changed.
+bool SoilContactInterface::update_stick_slip_states(const SoilModel& soil, const Velocities& v, double dt) {
+  const NodalState& s = soil.nodes();
+  const StructuredMesh& mesh = soil.mesh();
+  const double* wv = v.wheel;
+  const double r = wheel_.radius(), mu = law_->friction_coefficient();
+  bool changed = false;
+  for (std::size_t k = 0; k < equations_.size(); ++k) {
+    ContactNodeEquation& e = equations_[k];
+    const double limit = e.cohesion + mu * solution_.pn[k];
+    const double pt = solution_.pt[k];
+    if (e.state == ContactState::stick) {
+      if (std::abs(pt) > limit * (1.0 + 1e-12)) {
+        e.state = ContactState::slip;
+        e.zeta = pt >= 0.0 ? 1.0 : -1.0;
+        changed = true;
+      }
+      continue;
+    }
+    // Slip velocity after the update: does the friction force reverse the slip? Then stick.
+    const std::size_t n = mesh.node(contact_list_[k], 0);
+    const double tx = e.tx(), ty = e.ty();
+    const double a_node_t = (s.fx[n] * tx + s.fy[n] * ty + pt) / e.mass;
+    const double a_wheel_t = solution_.ax * tx + solution_.ay * ty + r * solution_.alpha;
+    const double vs0 = wv[0] * tx + wv[1] * ty + r * wv[2] - (v.soil_x[n] * tx + v.soil_y[n] * ty);
+    const double vs1 = vs0 + dt * (a_wheel_t - a_node_t);
+    if (e.zeta * vs1 < 0.0) {
+      e.state = ContactState::stick;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+void SoilContactInterface::settle_stick_slip(const SoilModel& soil, const WheelEquation& weq, const Velocities& v,
+                                             double dt) {
+  obs_.stick_slip_settled = false;
+  int iteration = 0;
+  while (iteration < max_iterations_) {
+    ++iteration;
+    solve_contact_system(weq, equations_, solution_);
+    if (separate_tensile_nodes(soil)) continue;
+    if (!update_stick_slip_states(soil, v, dt)) {
+      obs_.stick_slip_settled = true;
+      break;
+    }
+  }
+  if (equations_.empty()) solve_contact_system(weq, equations_, solution_);
+  if (!obs_.stick_slip_settled && !equations_.empty()) ++unsettled_steps_;
+  obs_.stick_slip_settled = obs_.stick_slip_settled || equations_.empty();
+  obs_.stick_slip_iterations = iteration;
+}
+
+void SoilContactInterface::couple(SoilModel& soil, double, double kick_dt, const std::vector<const double*>& v_before) {
+  const Velocities v = velocities(v_before);
+  detect_and_project(soil, v, kick_dt);
+  const WheelEquation weq = wheel_.equation(v.wheel, kick_dt, law_->friction_coefficient());
+  build_equations(soil, v, kick_dt);
+  settle_stick_slip(soil, weq, v, kick_dt);
+  obs_.constraint = solution_.constraint;
+  wheel_.accept_accelerations({solution_.ax, solution_.ay, solution_.alpha}, obs_.constraint, v.wheel, kick_dt);
+  apply_contact_forces(soil, v, kick_dt);
+  update_contact_range();
+  const SurfacePoint lowest = wheel_.surface().lowest_point();
+  obs_.sinkage = lowest.y - surface_.y_at(lowest.x);
+}
+
+// Forces on the soil nodes, interface dissipation, drag and the contact report.
+void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocities& v, double dt) {
+  NodalState& s = soil.nodes();
+  const StructuredMesh& mesh = soil.mesh();
+  const double* wv = v.wheel;
+  const double r = wheel_.radius();
+  const double wvx1 = wv[0] + dt * wheel_.ax(), wvy1 = wv[1] + dt * wheel_.ay(), om1 = wv[2] + dt * wheel_.alpha();
+  obs_.drag = obs_.thrust = obs_.rolling_resistance = 0.0;
+  obs_.n_contact = int(equations_.size());
+  obs_.n_stick = obs_.n_slip = 0;
+  report_.clear();
+  normal_target_.clear();
+  std::vector<std::uint8_t>& coupled = soil.coupled_nodes();
+  for (int i = 0; i <= imax_; ++i) coupled[mesh.node(i, 0)] = 0;
+  for (int i : contact_list_) coupled[mesh.node(i, 0)] = 1;
+  for (std::size_t k = 0; k < equations_.size(); ++k) {
+    const ContactNodeEquation& e = equations_[k];
+    const int i = contact_list_[k];
+    const std::size_t n = mesh.node(i, 0);
+    const double tx = e.tx(), ty = e.ty();
+    const double pn = solution_.pn[k], pt = solution_.pt[k];
+    const double px = pn * e.nx + pt * tx, py = pn * e.ny + pt * ty;
+    // Relative velocity of the node w.r.t. the wheel surface point, before and after the update.
+    const double vix1 = v.soil_x[n] + dt * (s.fx[n] + px) / e.mass;
+    const double viy1 = v.soil_y[n] + dt * (s.fy[n] + py) / e.mass;
+    const double rel0x = v.soil_x[n] - (wv[0] + r * wv[2] * tx), rel0y = v.soil_y[n] - (wv[1] + r * wv[2] * ty);
+    const double rel1x = vix1 - (wvx1 + r * om1 * tx), rel1y = viy1 - (wvy1 + r * om1 * ty);
+    const double midx = 0.5 * (rel0x + rel1x), midy = 0.5 * (rel0y + rel1y);
+    normal_target_.push_back(rel1x * e.nx + rel1y * e.ny);
+    energies_.friction -= pt * (midx * tx + midy * ty) * dt;
+    energies_.impact -= pn * (midx * e.nx + midy * e.ny) * dt;
+    s.fx[n] += px;
+    s.fy[n] += py;
+    obs_.drag += px;
+    if (px > 0.0) obs_.rolling_resistance += px;
+    else obs_.thrust -= px;
+    if (e.state == ContactState::stick) ++obs_.n_stick;
+    else ++obs_.n_slip;
+    const double angle = std::atan2(e.ny, e.nx) * 180.0 / M_PI;
+    report_.push_back({i, soil.x(n), soil.y(n), angle, pn, pt, e.state});
+  }
+}
+
+void SoilContactInterface::update_contact_range() {
+  if (report_.empty()) {
+    obs_.first_node = obs_.last_node = -1;
+    obs_.first_angle = obs_.last_angle = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    obs_.first_node = report_.front().i, obs_.first_angle = report_.front().angle_deg;
+    obs_.last_node = report_.back().i, obs_.last_angle = report_.back().angle_deg;
+  }
+}
+
+void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vector<double*>& v) {
+  // The hour-glass correction has just changed the velocities of the contact nodes, so their
+  // normal velocity no longer matches the wheel's and the drift would carry them off the circle
+  // (the projection would then feed spurious strain energy into the soil). Normal impulses J_i
+  // between each contact node and the wheel restore the normal relative velocity u_i =
+  // (v_i - v_w).n_i that the contact forces had set, u*_i (the chord of the circle, the gap of a
+  // speculative contact); they pass through the wheel centre (no torque) and conserve momentum:
+  //   u_i + J_i / m_i + sum_j J_j (n_j . n_i) / m_w = u*_i,
+  // solved with the Woodbury identity: J_i = -m_i w_i + m_i n_i . S^{-1} b, w_i = u_i - u*_i,
+  //   S = m_w I + sum m_i n_i n_i^T,  b = sum m_i w_i n_i.
+  if (contact_list_.empty()) return;
+  const StructuredMesh& mesh = soil.mesh();
+  const NodalState& s = soil.nodes();
+  double* vx = v[soil_x_];
+  double* vy = v[soil_y_];
+  double* wv = v[wheel_block_];
+  const double mass = wheel_.mass();
+  double s11 = mass, s12 = 0.0, s22 = mass, b1 = 0.0, b2 = 0.0, ke_before = 0.0;
+  for (std::size_t k = 0; k < contact_list_.size(); ++k) {
+    const ContactNodeEquation& e = equations_[k];
+    const std::size_t n = mesh.node(contact_list_[k], 0);
+    const double u = (vx[n] - wv[0]) * e.nx + (vy[n] - wv[1]) * e.ny - normal_target_[k];
+    s11 += e.mass * e.nx * e.nx, s12 += e.mass * e.nx * e.ny, s22 += e.mass * e.ny * e.ny;
+    b1 += e.mass * u * e.nx, b2 += e.mass * u * e.ny;
+    ke_before += 0.5 * s.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
+  }
+  ke_before += 0.5 * mass * (wv[0] * wv[0] + wv[1] * wv[1]);
+  // Towed and driven motion prescribe v_x: along x the wheel then behaves as infinitely heavy
+  // (the towing reaction takes the x-part of the impulses), so S^{-1} loses its x row and column
+  // and v_x is left alone; otherwise the impulses would slow a towed wheel down. The reaction's
+  // work J_x v_x is external work.
+  const bool x_prescribed = wheel_.x_prescribed();
+  const double det = s11 * s22 - s12 * s12;
+  const double q1 = x_prescribed ? 0.0 : (s22 * b1 - s12 * b2) / det;  // S^{-1} b
+  const double q2 = x_prescribed ? b2 / s22 : (s11 * b2 - s12 * b1) / det;
+  double jx = 0.0, jy = 0.0, ke_after = 0.0;
+  for (std::size_t k = 0; k < contact_list_.size(); ++k) {
+    const ContactNodeEquation& e = equations_[k];
+    const std::size_t n = mesh.node(contact_list_[k], 0);
+    const double u = (vx[n] - wv[0]) * e.nx + (vy[n] - wv[1]) * e.ny - normal_target_[k];
+    const double impulse = -e.mass * u + e.mass * (e.nx * q1 + e.ny * q2);
+    vx[n] += impulse * e.nx / s.mass[n];
+    vy[n] += impulse * e.ny / s.mass[n];
+    jx += impulse * e.nx, jy += impulse * e.ny;
+    ke_after += 0.5 * s.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
+  }
+  const double reaction_work = x_prescribed ? jx * wv[0] : 0.0;
+  if (!x_prescribed) wv[0] -= jx / mass;
+  wv[1] -= jy / mass;
+  ke_after += 0.5 * mass * (wv[0] * wv[0] + wv[1] * wv[1]);
+  energies_.impact += ke_before - ke_after + reaction_work;
+  wheel_.book_constraint_work(reaction_work);
+}
+
+void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r) const {
+  if (section == HistorySection::losses) {
+    r.add("energy_friction", energies_.friction, ColumnRole::dissipated);
+    r.add("energy_impact", energies_.impact, ColumnRole::dissipated);
+    return;
+  }
+  if (section != HistorySection::state) return;
+  const double load = wheel_.load_y_per_width();
+  r.add("drag", obs_.drag);
+  r.add("drag_total", obs_.drag * wheel_.width());
+  r.add("drag_ratio", load != 0.0 ? obs_.drag / load : HistoryRecord::nan);
+  r.add("sinkage", obs_.sinkage);
+  r.add("sinkage_ratio", obs_.sinkage / wheel_.radius());
+  r.add("thrust", obs_.thrust);
+  r.add("rolling_resistance", obs_.rolling_resistance);
+  // DBP = -P_x (docs/model.md 5.1): the applied axle force plus, in towed or driven motion, the
+  // reaction that keeps v_x prescribed.
+  r.add("drawbar_pull", -(wheel_.load_x_per_width() + obs_.constraint[0]));
+  r.add("slip", wheel_.slip());
+  r.add_integer("contact_first", obs_.first_node);
+  r.add_integer("contact_last", obs_.last_node);
+  r.add("angle_first", obs_.first_angle);
+  r.add("angle_last", obs_.last_angle);
+  r.add_integer("n_contact", obs_.n_contact);
+  r.add_integer("n_stick", obs_.n_stick);
+  r.add_integer("n_slip", obs_.n_slip);
+}
+
+// The observables are recomputed by the next couple(); the contact report is kept field by field
+// (its struct has padding, whose bytes must not reach the checkpoint): a restart that ends at
+// once still writes the end-of-run contacts.
+void SoilContactInterface::visit(Archive& a) {
+  std::size_t size = report_.size();
+  a.value("contact.report_size", size);
+  if (a.loading()) report_.resize(size);
+  for (ContactNodeReport& c : report_) {
+    a.value("contact.report.i", c.i);
+    for (double* x : {&c.x, &c.y, &c.angle_deg, &c.normal_force, &c.tangential_force}) a.value("contact.report.value", *x);
+    a.value("contact.report.state", c.state);
+  }
+  a.array("contact.in_contact", in_contact_);
+  a.array("contact.contact_list", contact_list_, true);
+  a.array("contact.equations", equations_, true);
+  a.array("contact.normal_target", normal_target_, true);
+  a.value("contact.energies", energies_);
+  a.value("contact.unsettled", unsettled_steps_);
+}
+
+}  // namespace wheelsoil

@@ -1,0 +1,117 @@
+#pragma once
+// The contact interface between a body surface (the rigid wheel's rim) and the soil surface, with
+// the stick-slip interface of docs/model.md 5.2-5.3. A Coupling of the soil system.
+//
+// Each evaluation (couple()):
+//   1. contact detection: a surface node inside the body enters contact and is placed on its
+//      surface along the normal; nodes already in contact are projected back onto it (5.2);
+//   2. the interface equations of every contact node with the velocity-level terms, the
+//      centripetal term (switch), the 3 x 3 wheel system (wheel/contact_system.hpp);
+//   3. stick-slip iteration from "all stick": stick nodes above the slip limit of the friction law
+//      slip, slip nodes whose slip would reverse stick, nodes that would need a tensile force
+//      separate; re-solved until the sets stop changing (bounded, counted when exceeded) (5.3);
+//   4. the forces p_i are added to the soil nodes, the wheel's accelerations are set, and the
+//      derived quantities of docs/model.md 5.1 and 12 are evaluated.
+// After the velocity update (after_velocity_update), normal impulses restore the contact
+// constraint that the hour-glass correction disturbed.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "solver/coupling.hpp"
+#include "wheel/contact_system.hpp"
+#include "wheel/friction_law.hpp"
+#include "wheel/rigid_wheel.hpp"
+#include "wheel/surface_profile.hpp"
+#include "wheel/wheel_parameters.hpp"
+
+namespace wheelsoil {
+
+struct ContactNodeReport {
+  int i;                 // surface node index (j = 0)
+  double x, y;           // position, m
+  double angle_deg;      // theta = atan2(n_y, n_x) (90 deg below the centre, < 90 ahead)
+  double normal_force;   // p_i.n_i on the soil node, N per unit width (positive pushes into soil)
+  double tangential_force;  // p_i.t_i, N per unit width
+  ContactState state;
+};
+
+// What the history and the summary report about the contact at the evaluation time.
+struct ContactObservables {
+  double drag = 0.0;                // D = x-resultant of the soil on the wheel, + opposite to travel, N/m
+  double thrust = 0.0;              // H, N/m
+  double rolling_resistance = 0.0;  // R, N/m
+  double sinkage = 0.0;             // depth of the lowest point below the undisturbed surface, m
+  int n_contact = 0, n_stick = 0, n_slip = 0;
+  int first_node = -1, last_node = -1;       // surface node indices (rear-most and front-most)
+  double first_angle = 0.0, last_angle = 0.0;  // deg
+  std::array<double, 3> constraint{0.0, 0.0, 0.0};  // reaction of prescribed motion: F_x, F_y (N/m), T (N)
+  int stick_slip_iterations = 0;
+  bool stick_slip_settled = true;
+  double max_projection = 0.0;      // largest correction of a contact node onto the surface this step, m
+};
+
+struct ContactEnergies {
+  double friction = 0.0;    // dissipated by slip along the interface, J/m
+  double impact = 0.0;      // dissipated along the normal (first-contact impulses), J/m
+  double projection = 0.0;  // work of placing contact nodes on the surface against the soil forces, J/m
+};
+
+class SoilContactInterface final : public Coupling {
+ public:
+  SoilContactInterface(RigidWheel& wheel, const ContactParameters& contact, const SoilModel& soil);
+
+  std::string name() const override { return "wheel-soil contact"; }
+  void bind(const DofLayout& layout) override;
+  void couple(SoilModel& soil, double t, double kick_dt, const std::vector<const double*>& v_before) override;
+  void after_velocity_update(SoilModel& soil, const std::vector<double*>& v) override;
+  void add_history(HistorySection section, HistoryRecord& record) const override;
+  void visit(Archive& archive) override;
+
+  const RigidWheel& wheel() const { return wheel_; }
+  const FrictionLaw& friction_law() const { return *law_; }
+  const ContactObservables& observables() const { return obs_; }
+  const ContactEnergies& energies() const { return energies_; }
+  const std::vector<ContactNodeReport>& contact_nodes() const { return report_; }
+  std::uint64_t unsettled_steps() const { return unsettled_steps_; }
+  bool in_contact(int i) const { return in_contact_[std::size_t(i)] != 0; }
+
+ private:
+  // Velocities before the coming update, by block.
+  struct Velocities {
+    const double* soil_x;
+    const double* soil_y;
+    const double* wheel;
+  };
+  Velocities velocities(const std::vector<const double*>& v_before) const;
+  void detect_and_project(SoilModel& soil, const Velocities& v, double dt);
+  double contact_length(const SoilModel& soil, int i) const;
+  void build_equations(const SoilModel& soil, const Velocities& v, double dt);
+  void settle_stick_slip(const SoilModel& soil, const WheelEquation& weq, const Velocities& v, double dt);
+  bool separate_tensile_nodes(const SoilModel& soil);
+  bool update_stick_slip_states(const SoilModel& soil, const Velocities& v, double dt);
+  void apply_contact_forces(SoilModel& soil, const Velocities& v, double dt);
+  void update_contact_range();
+
+  RigidWheel& wheel_;
+  std::unique_ptr<FrictionLaw> law_;
+  bool centripetal_;
+  int max_iterations_;
+  SurfaceProfile surface_;  // the undisturbed soil surface
+  int imax_;
+  std::size_t soil_x_ = 0, soil_y_ = 1, wheel_block_ = 2;  // DofBlock positions (bind)
+  std::vector<std::uint8_t> in_contact_;
+  std::vector<int> contact_list_;                 // surface indices i in contact, ascending
+  std::vector<double> gap_;                       // distance outside the body (speculative contact), m
+  std::vector<double> normal_target_;             // normal relative velocity set by the contact forces, m/s
+  std::vector<ContactNodeEquation> equations_;
+  std::vector<double> strength_;                  // slip strength per contact length of the law, Pa
+  ContactSolution solution_;
+  std::vector<ContactNodeReport> report_;
+  ContactObservables obs_;
+  ContactEnergies energies_;
+  std::uint64_t unsettled_steps_ = 0;
+};
+
+}  // namespace wheelsoil
