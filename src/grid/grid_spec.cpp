@@ -1,311 +1,274 @@
 #include "grid/grid_spec.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
-#include <initializer_list>
-#include <optional>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
-#include <string_view>
 #include <vector>
+
+#include "scenario/table_reader.hpp"
+#include "scenario/units.hpp"
 
 namespace wheelsoil {
 
 namespace {
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
+// Grid files are read with the scenario's TableReader (file:line: key messages, units, unknown
+// keys with a hint); it echoes what it reads into JSON, which a grid file does not keep.
+struct Echo {
+  nlohmann::json json = nlohmann::json::object();
+};
 
-// " (did you mean 'x'?)" for the closest candidate within a few edits, else "".
-std::string did_you_mean(std::string_view word,
-                         std::initializer_list<std::string_view> candidates) {
-  std::string_view best;
-  std::size_t best_distance = 1000;
-  for (std::string_view c : candidates)
-    if (const std::size_t d = edit_distance(word, c); d < best_distance)
-      best = c, best_distance = d;
-  if (best.empty() || best_distance > std::max<std::size_t>(2, word.size() / 3)) return "";
-  return " (did you mean '" + std::string(best) + "'?)";
-}
-
-std::string describe_value(const toml::node& node) {
+std::string number_text(double v) {
   std::ostringstream s;
-  if (auto v = node.as_string())
-    s << "string \"" << v->get() << "\"";
-  else if (auto i = node.as_integer())
-    s << "integer " << i->get();
-  else if (auto f = node.as_floating_point())
-    s << "float " << f->get();
-  else if (auto b = node.as_boolean())
-    s << "boolean " << (b->get() ? "true" : "false");
-  else if (auto a = node.as_array())
-    s << "an array of " << a->size() << " element" << (a->size() == 1 ? "" : "s");
-  else if (node.is_table())
-    s << "a table";
-  else
-    s << node.type();
+  s.precision(8);
+  s << v;
   return s.str();
 }
 
-// Reads one table of a TOML document with messages "file:line: key: expected ..., found ...".
-class TableReader {
- public:
-  TableReader(const toml::table& table, std::string prefix, const std::filesystem::path& file)
-      : table_(table), prefix_(std::move(prefix)), file_(file) {}
-
-  [[noreturn]] void fail(const toml::node* node, std::string_view key,
-                         const std::string& what) const {
-    std::string where = file_.string();
-    const auto line = node ? node->source().begin.line : table_.source().begin.line;
-    if (line > 0) where += ":" + std::to_string(line);
-    throw GridInputError(where + ": " + full_key(key) + ": " + what);
-  }
-  [[noreturn]] void fail_expected(const toml::node& node, std::string_view key,
-                                  const std::string& expected) const {
-    fail(&node, key, "expected " + expected + ", found " + describe_value(node));
-  }
-
-  std::string full_key(std::string_view key) const {
-    if (key.empty()) return "[" + prefix_ + "]";
-    return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
-  }
-
-  void refuse_unknown_keys(std::initializer_list<std::string_view> allowed) const {
-    for (auto&& [key, node] : table_) {
-      const std::string_view name = key.str();
-      if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
-      std::string list;
-      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail(&node, name,
-           "unknown key" + did_you_mean(name, allowed) + "; the keys here are " + list);
-    }
-  }
-
-  const toml::node* find(std::string_view key) const { return table_.get(key); }
-  bool has(std::string_view key) const { return find(key) != nullptr; }
-
-  const toml::node& require(std::string_view key, const std::string& expected) const {
-    if (const toml::node* n = find(key)) return *n;
-    fail(nullptr, key, "missing; expected " + expected);
-  }
-
-  double number(std::string_view key, std::optional<double> fallback = std::nullopt) const {
-    const toml::node* n = fallback ? find(key) : &require(key, "a number");
-    if (!n) return *fallback;
-    if (!n->is_number()) fail_expected(*n, key, "a number");
-    const double v = n->value<double>().value_or(0.0);
-    if (!std::isfinite(v)) fail_expected(*n, key, "a finite number");
-    return v;
-  }
-
-  int integer(std::string_view key, int fallback) const {
-    const toml::node* n = find(key);
-    if (!n) return fallback;
-    if (!n->is_integer()) fail_expected(*n, key, "an integer");
-    const std::int64_t v = n->as_integer()->get();
-    if (v < -2147483647 || v > 2147483647) fail_expected(*n, key, "an integer of moderate size");
-    return int(v);
-  }
-
-  std::string string(std::string_view key,
-                     std::optional<std::string> fallback = std::nullopt) const {
-    const toml::node* n = fallback ? find(key) : &require(key, "a string");
-    if (!n) return *fallback;
-    if (!n->is_string()) fail_expected(*n, key, "a string");
-    return n->as_string()->get();
-  }
-
-  static std::optional<Point2> as_point(const toml::node& node) {
-    const toml::array* a = node.as_array();
-    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number()) return std::nullopt;
-    Point2 p{(*a)[0].value<double>().value_or(0.0), (*a)[1].value<double>().value_or(0.0)};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return std::nullopt;
-    return p;
-  }
-
-  Point2 point(std::string_view key) const {
-    const toml::node& n = require(key, "a point [x, y]");
-    if (auto p = as_point(n)) return *p;
-    fail_expected(n, key, "a point [x, y] of two numbers");
-  }
-
-  std::vector<Point2> points(std::string_view key) const {
-    const toml::node& n = require(key, "a list of points [[x, y], ...]");
-    const toml::array* a = n.as_array();
-    if (!a) fail_expected(n, key, "a list of points [[x, y], ...]");
-    std::vector<Point2> out;
-    for (const toml::node& item : *a) {
-      const auto p = as_point(item);
-      if (!p)
-        fail(&item, key,
-             "expected point " + std::to_string(out.size()) + " as [x, y] of two numbers, found " +
-                 describe_value(item));
-      out.push_back(*p);
-    }
-    return out;
-  }
-
-  const toml::table* subtable(std::string_view key) const {
-    const toml::node* n = find(key);
-    if (!n) return nullptr;
-    if (!n->is_table()) fail_expected(*n, key, "a table [" + full_key(key) + "]");
-    return n->as_table();
-  }
-
-  const toml::table& table() const { return table_; }
-  const std::filesystem::path& file() const { return file_; }
-
- private:
-  const toml::table& table_;
-  std::string prefix_;
-  const std::filesystem::path& file_;
-};
-
-BoundaryCurve read_curve(const TableReader& r) {
-  const std::string type = r.string("type");
-  try {
-    if (type == "line") {
-      r.refuse_unknown_keys({"type", "from", "to"});
-      return BoundaryCurve::line(r.point("from"), r.point("to"));
-    }
-    if (type == "sinusoid") {
-      r.refuse_unknown_keys({"type", "from", "to", "amplitude", "waves"});
-      return BoundaryCurve::sinusoid(r.point("from"), r.point("to"), r.number("amplitude"),
-                                     r.number("waves"));
-    }
-    if (type == "arc") {
-      r.refuse_unknown_keys({"type", "center", "radius", "from_deg", "to_deg"});
-      const double radius = r.number("radius");
-      if (!(radius > 0.0))
-        r.fail_expected(r.require("radius", ""), "radius", "a positive radius (m)");
-      return BoundaryCurve::arc(r.point("center"), radius, r.number("from_deg"),
-                                r.number("to_deg"));
-    }
-    if (type == "polyline") {
-      r.refuse_unknown_keys({"type", "points"});
-      const std::vector<Point2> pts = r.points("points");
-      if (pts.size() < 2) r.fail_expected(r.require("points", ""), "points", "at least 2 points");
-      return BoundaryCurve::polyline(pts);
-    }
-    if (type == "profile") {
-      r.refuse_unknown_keys({"type", "file"});
-      std::filesystem::path file = r.string("file");
-      if (file.is_relative()) file = r.file().parent_path() / file;
-      try {
-        return BoundaryCurve::profile(file);
-      } catch (const std::runtime_error& e) {
-        r.fail(r.find("file"), "file", e.what());
-      }
-    }
-  } catch (const std::invalid_argument& e) {
-    r.fail(nullptr, "type", std::string(e.what()));
-  }
-  const toml::node& n = r.require("type", "");
-  r.fail(&n, "type",
-         "expected one of \"line\", \"sinusoid\", \"arc\", \"polyline\", \"profile\", found " +
-             describe_value(n) +
-             did_you_mean(type, {"line", "sinusoid", "arc", "polyline", "profile"}));
+std::string point_text(Point2 p) {
+  return "(" + number_text(p.x) + ", " + number_text(p.y) + ")";
 }
 
-RelaxationSettings read_relaxation(const TableReader& r) {
-  r.refuse_unknown_keys({"method", "tolerance", "alpha", "dt", "max_iterations", "damping"});
-  RelaxationSettings s;
-  const std::string method = r.string("method", std::string("kinetic"));
-  if (method == "kinetic")
-    s.method = RelaxationMethod::kinetic;
-  else if (method == "critical-cycle")
-    s.method = RelaxationMethod::critical_cycle;
-  else if (method == "critical-energy")
-    s.method = RelaxationMethod::critical_energy;
-  else if (method == "damped")
-    s.method = RelaxationMethod::damped;
-  else
-    r.fail_expected(
-        *r.find("method"), "method",
-        "one of \"kinetic\", \"critical-cycle\", \"critical-energy\", \"damped\"" +
-            did_you_mean(method, {"kinetic", "critical-cycle", "critical-energy", "damped"}));
-  s.tolerance = r.number("tolerance", s.tolerance);
-  if (!(s.tolerance > 0.0))
-    r.fail_expected(*r.find("tolerance"), "tolerance", "a positive tolerance");
-  s.alpha = r.number("alpha", s.alpha);
-  if (!(s.alpha >= 1.0))
-    r.fail_expected(*r.find("alpha"), "alpha", "alpha >= 1 (stability, (4.85))");
-  s.dt = r.number("dt", s.dt);
-  if (!(s.dt > 0.0)) r.fail_expected(*r.find("dt"), "dt", "a positive time step");
-  s.max_iterations = r.integer("max_iterations", s.max_iterations);
-  if (s.max_iterations < 0)
-    r.fail_expected(*r.find("max_iterations"), "max_iterations", "an integer >= 0");
-  if (s.method == RelaxationMethod::damped) {
-    s.damping = r.number("damping");
-    if (!(s.damping >= 0.0)) r.fail_expected(*r.find("damping"), "damping", "a damping c/m >= 0");
-  } else if (r.has("damping")) {
-    r.fail(r.find("damping"), "damping",
-           "is only used with method = \"damped\", found method = \"" + method + "\"");
+// A key that has no default: its absence is reported as what was expected, found nothing.
+void require(const TableReader& r, const std::string& key, const std::string& expected) {
+  if (!r.has(key)) r.fail(key, expected, "nothing (the key is missing)");
+}
+
+// A message about a key that is not of the form "expected ...; found ...".
+[[noreturn]] void fail_at(const TableReader& r, const std::string& key, const std::string& what) {
+  throw GridInputError(r.where(key) + ": " + what);
+}
+
+Point2 read_point(TableReader& r, const std::string& key) {
+  const std::string expected = "a point [x, y] of two lengths";
+  require(r, key, expected);
+  const auto [x, y] = r.pair(key, dimensions::length, {0.0, 0.0});
+  if (!std::isfinite(x) || !std::isfinite(y))
+    r.fail(key, "a point [x, y] of two finite lengths", point_text({x, y}));
+  return {x, y};
+}
+
+std::vector<Point2> read_points(TableReader& r, const std::string& key) {
+  require(r, key, "a list of points [[x, y], ...] of lengths");
+  std::vector<Point2> points;
+  for (const auto& [x, y] : r.points(key)) {
+    if (!std::isfinite(x) || !std::isfinite(y))
+      r.fail(key, "points of finite lengths",
+             "point " + std::to_string(points.size()) + " " + point_text({x, y}));
+    points.push_back({x, y});
   }
+  if (points.size() < 2)
+    r.fail(key, "at least 2 points", std::to_string(points.size()) + " point(s)");
+  return points;
+}
+
+double read_number(TableReader& r, const std::string& key, double fallback) {
+  return r.quantity(key, dimensions::dimensionless, fallback, Range{});
+}
+
+double read_length(TableReader& r, const std::string& key) {
+  require(r, key, dimension_name(dimensions::length));
+  return r.quantity(key, dimensions::length, 0.0, Range{});
+}
+
+// from_deg, to_deg: a plain number is in degrees and is used as written (bit for bit); a string
+// with an angle unit ("1.5 rad") is converted, since TableReader gives it in radians.
+double read_degrees(TableReader& r, const std::string& key) {
+  require(r, key, "an angle (a number in deg, or a string with a unit such as \"1.5 rad\")");
+  const std::string text = r.optional_string_if(key);
+  const double value = r.quantity(key, dimensions::angle, 0.0, Range{}, "deg");
+  bool has_angle_unit = false;
+  try {
+    has_angle_unit = !text.empty() && parse_quantity(text).dimension == dimensions::angle;
+  } catch (const std::invalid_argument&) {
+    // quantity() has accepted the text, so it parses; nothing to convert otherwise.
+  }
+  return has_angle_unit ? value * 180.0 / std::numbers::pi : value;
+}
+
+BoundaryCurve make_curve(TableReader& r, const std::string& type) {
+  if (type == "line") return BoundaryCurve::line(read_point(r, "from"), read_point(r, "to"));
+  if (type == "sinusoid") {
+    const Point2 from = read_point(r, "from"), to = read_point(r, "to");
+    const double amplitude = read_length(r, "amplitude");
+    require(r, "waves", "a number of waves");
+    return BoundaryCurve::sinusoid(from, to, amplitude, read_number(r, "waves", 0.0));
+  }
+  if (type == "arc") {
+    const Point2 center = read_point(r, "center");
+    const double radius = read_length(r, "radius");
+    if (!(radius > 0.0)) r.fail("radius", "a positive radius (m)", number_text(radius) + " m");
+    return BoundaryCurve::arc(center, radius, read_degrees(r, "from_deg"),
+                              read_degrees(r, "to_deg"));
+  }
+  if (type == "polyline") return BoundaryCurve::polyline(read_points(r, "points"));
+  // "profile": a CSV file, relative to the file that names it.
+  require(r, "file", "a string (the name of a CSV file with columns x, y)");
+  std::filesystem::path file = *r.optional_string("file");
+  if (file.is_relative()) file = r.file().parent_path() / file;
+  try {
+    return BoundaryCurve::profile(file);
+  } catch (const std::runtime_error& e) {
+    fail_at(r, "file", e.what());
+  }
+}
+
+// One curve table (SPEC 6.4): type and the keys of that type; other keys are refused.
+BoundaryCurve read_curve(TableReader& r) {
+  require(r, "type", "one of line, sinusoid, arc, polyline, profile");
+  const std::string type = r.word("type", "", {"line", "sinusoid", "arc", "polyline", "profile"});
+  BoundaryCurve curve;
+  try {
+    curve = make_curve(r, type);
+  } catch (const std::invalid_argument& e) {
+    fail_at(r, "type", e.what());
+  }
+  r.finish();
+  return curve;
+}
+
+RelaxationMethod read_method(TableReader& r) {
+  const std::string method =
+      r.word("method", "kinetic", {"kinetic", "critical-cycle", "critical-energy", "damped"});
+  if (method == "critical-cycle") return RelaxationMethod::critical_cycle;
+  if (method == "critical-energy") return RelaxationMethod::critical_energy;
+  if (method == "damped") return RelaxationMethod::damped;
+  return RelaxationMethod::kinetic;
+}
+
+RelaxationSettings read_relaxation(TableReader& r) {
+  RelaxationSettings s;
+  s.method = read_method(r);
+  s.tolerance = read_number(r, "tolerance", s.tolerance);
+  if (!(s.tolerance > 0.0)) r.fail("tolerance", "a positive tolerance", number_text(s.tolerance));
+  s.alpha = read_number(r, "alpha", s.alpha);
+  if (!(s.alpha >= 1.0)) r.fail("alpha", "alpha >= 1 (stability, (4.85))", number_text(s.alpha));
+  s.dt = read_number(r, "dt", s.dt);
+  if (!(s.dt > 0.0)) r.fail("dt", "a positive time step", number_text(s.dt));
+  s.max_iterations = int(r.integer("max_iterations", s.max_iterations, 0, INT_MAX));
+  if (s.method == RelaxationMethod::damped) {
+    require(r, "damping", "a damping c/m >= 0 (method = \"damped\" needs one)");
+    s.damping = read_number(r, "damping", 0.0);
+    if (!(s.damping >= 0.0)) r.fail("damping", "a damping c/m >= 0", number_text(s.damping));
+  } else if (r.has("damping")) {
+    r.fail("damping", "no damping: it is only used with method = \"damped\"",
+           "method = \"" + std::string(relaxation_method_name(s.method)) + "\"");
+  }
+  r.mark_known("damping");
+  r.finish();
   return s;
 }
 
-void read_grid_lines(const TableReader& r, GridSpec& spec) {
-  r.refuse_unknown_keys({"nodes_x", "nodes_y", "packing_x", "packing_y"});
-  spec.nodes_x = r.integer("nodes_x", spec.nodes_x);
-  spec.nodes_y = r.integer("nodes_y", spec.nodes_y);
-  if (spec.nodes_x < 3) r.fail_expected(*r.find("nodes_x"), "nodes_x", "at least 3 grid lines");
-  if (spec.nodes_y < 3) r.fail_expected(*r.find("nodes_y"), "nodes_y", "at least 3 grid lines");
-  spec.packing_x = r.number("packing_x", spec.packing_x);
-  spec.packing_y = r.number("packing_y", spec.packing_y);
+int read_grid_line_count(TableReader& r, const std::string& key, int fallback) {
+  const long long n = r.integer(key, fallback, INT_MIN, INT_MAX);
+  if (n < 3) r.fail(key, "at least 3 grid lines", std::to_string(n));
+  return int(n);
+}
+
+void read_grid_lines(TableReader& r, GridSpec& spec) {
+  spec.nodes_x = read_grid_line_count(r, "nodes_x", spec.nodes_x);
+  spec.nodes_y = read_grid_line_count(r, "nodes_y", spec.nodes_y);
+  spec.packing_x = read_number(r, "packing_x", spec.packing_x);
+  spec.packing_y = read_number(r, "packing_y", spec.packing_y);
+  r.finish();
 }
 
 GridDomain assemble(const BoundaryCurve& surface, const BoundaryCurve& front,
-                    const BoundaryCurve& bottom, const BoundaryCurve& rear, const TableReader& r,
-                    std::string_view where) {
+                    const BoundaryCurve& bottom, const BoundaryCurve& rear, const TableReader& r) {
   try {
     return assemble_domain(surface, front, bottom, rear);
   } catch (const std::invalid_argument& e) {
-    r.fail(nullptr, where, e.what());
+    throw GridInputError(r.where_table() + ": " + e.what());
   }
+}
+
+GridDomain read_boundary(TableReader& root, Echo& echo) {
+  const toml::table* boundary = root.sub_table("boundary");
+  if (!boundary)
+    root.fail("boundary",
+              "the tables [boundary.surface], [boundary.front], [boundary.bottom] and "
+              "[boundary.rear]",
+              "nothing (the table is missing)");
+  TableReader sides(boundary, "boundary", root.file(), echo.json["boundary"]);
+  std::array<BoundaryCurve, 4> curves;
+  for (Side s : {Side::surface, Side::front, Side::bottom, Side::rear}) {
+    const std::string name = side_name(s);
+    const toml::table* t = sides.sub_table(name);
+    if (!t)
+      sides.fail(name, "a curve table [boundary." + name + "]", "nothing (the table is missing)");
+    TableReader curve(t, "boundary." + name, root.file(), echo.json["boundary"][name]);
+    curves[std::size_t(s)] = read_curve(curve);
+  }
+  sides.finish();
+  return assemble(curves[0], curves[1], curves[2], curves[3], sides);
+}
+
+GridSpec read_grid_tables(const toml::table& table, const std::filesystem::path& source_file) {
+  Echo echo;
+  TableReader root(&table, "", source_file, echo.json);
+  GridSpec spec;
+  spec.source_file = source_file;
+  const toml::table* grid = root.sub_table("grid");
+  const toml::table* relaxation = root.sub_table("relaxation");
+  root.mark_known("boundary");
+  root.finish();  // a misspelt table name first: its keys would be taken for defaults
+  TableReader grid_reader(grid, "grid", source_file, echo.json["grid"]);
+  read_grid_lines(grid_reader, spec);
+  TableReader relaxation_reader(relaxation, "relaxation", source_file, echo.json["relaxation"]);
+  spec.relaxation = read_relaxation(relaxation_reader);
+  spec.domain = read_boundary(root, echo);
+  return spec;
+}
+
+// TableReader reports an InputError; the grid's own entry points report GridInputError.
+template <class Read>
+auto as_grid_input_error(Read read) {
+  try {
+    return read();
+  } catch (const GridInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw GridInputError(e.what());
+  }
+}
+
+// The scenario keeps a copy of [domain.surface], and toml++ drops source positions when it
+// copies a table, so TableReader takes its values for `--set` overrides ("--set domain.surface.
+// key: ..."); such a message names the scenario file instead, as values in a file are named.
+std::string name_the_scenario_file(const std::string& message,
+                                   const std::filesystem::path& source_file) {
+  const std::string set_prefix = "--set domain.surface.";
+  if (message.rfind(set_prefix, 0) != 0) return message;
+  const std::size_t key_end = message.find(": ");
+  if (key_end == std::string::npos) return message;
+  const std::string rest = message.substr(key_end);
+  if (rest.rfind(": unknown key", 0) == 0) return source_file.string() + rest;  // names the key
+  const std::string key = message.substr(6, key_end - 6);
+  return source_file.string() + ": key '" + key + "'" + rest;
+}
+
+void check_surface_spans_domain(const TableReader& r, const BoundaryCurve& surface, double length,
+                                double depth) {
+  const double tol = 1e-9 * std::max(length, depth);
+  const Point2 a = surface.start(), b = surface.end();
+  std::ostringstream found;
+  found << "(" << a.x << ", " << a.y << ") to (" << b.x << ", " << b.y << ")";
+  if (std::abs(a.x) > tol || std::abs(b.x - length) > tol)
+    throw GridInputError(r.where_table() + ": expected a surface from x = 0 to x = length = " +
+                         std::to_string(length) + ", found one from " + found.str());
+  if (!(a.y < depth) || !(b.y < depth))
+    throw GridInputError(r.where_table() +
+                         ": expected the surface ends above the bottom y = depth = " +
+                         std::to_string(depth) + ", found " + found.str());
 }
 
 }  // namespace
 
 GridSpec read_grid_spec(const toml::table& table, const std::filesystem::path& source_file) {
-  const TableReader root(table, "", source_file);
-  root.refuse_unknown_keys({"grid", "boundary", "relaxation"});
-  GridSpec spec;
-  spec.source_file = source_file;
-  if (const toml::table* t = root.subtable("grid"))
-    read_grid_lines(TableReader(*t, "grid", source_file), spec);
-  if (const toml::table* t = root.subtable("relaxation"))
-    spec.relaxation = read_relaxation(TableReader(*t, "relaxation", source_file));
-
-  const toml::table* boundary = root.subtable("boundary");
-  if (!boundary)
-    root.fail(nullptr, "boundary",
-              "missing; expected the tables [boundary.surface], [boundary.front], "
-              "[boundary.bottom] and [boundary.rear]");
-  const TableReader sides(*boundary, "boundary", source_file);
-  sides.refuse_unknown_keys({"surface", "front", "bottom", "rear"});
-  std::array<BoundaryCurve, 4> curves;
-  for (Side s : {Side::surface, Side::front, Side::bottom, Side::rear}) {
-    const toml::table* t = sides.subtable(side_name(s));
-    if (!t)
-      sides.fail(nullptr, side_name(s),
-                 "missing; expected a curve table [boundary." + std::string(side_name(s)) + "]");
-    curves[std::size_t(s)] =
-        read_curve(TableReader(*t, std::string("boundary.") + side_name(s), source_file));
-  }
-  spec.domain = assemble(curves[0], curves[1], curves[2], curves[3], sides, "");
-  return spec;
+  return as_grid_input_error([&] { return read_grid_tables(table, source_file); });
 }
 
 GridSpec load_grid_file(const std::filesystem::path& path) {
@@ -325,37 +288,35 @@ GridSpec load_grid_file(const std::filesystem::path& path) {
 GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y,
                                double packing_x, double packing_y, const toml::table& surface_curve,
                                const std::filesystem::path& source_file) {
-  const TableReader r(surface_curve, "domain.surface", source_file);
+  Echo echo;
+  TableReader r(&surface_curve, "domain.surface", source_file, echo.json);
   if (!(length > 0.0) || !(depth > 0.0))
-    r.fail(nullptr, "", "the domain length and depth must be positive for a surface curve");
+    throw GridInputError(r.where_table() +
+                         ": the domain length and depth must be positive for a surface curve");
   if (nodes_x < 3 || nodes_y < 3)
-    r.fail(nullptr, "",
-           "a surface curve needs at least 3 grid lines in each direction, got nodes_x = " +
-               std::to_string(nodes_x) + ", nodes_y = " + std::to_string(nodes_y));
-  BoundaryCurve surface = read_curve(r);
-  const double tol = 1e-9 * std::max(length, depth);
+    throw GridInputError(
+        r.where_table() +
+        ": a surface curve needs at least 3 grid lines in each direction, got nodes_x = " +
+        std::to_string(nodes_x) + ", nodes_y = " + std::to_string(nodes_y));
+  BoundaryCurve surface;
+  try {
+    surface = as_grid_input_error([&] { return read_curve(r); });
+  } catch (const GridInputError& e) {
+    throw GridInputError(name_the_scenario_file(e.what(), source_file));
+  }
   if (surface.start().x > surface.end().x) surface = surface.reversed();
-  const Point2 a = surface.start(), b = surface.end();
-  std::ostringstream found;
-  found << "(" << a.x << ", " << a.y << ") to (" << b.x << ", " << b.y << ")";
-  if (std::abs(a.x) > tol || std::abs(b.x - length) > tol)
-    r.fail(nullptr, "",
-           "expected a surface from x = 0 to x = length = " + std::to_string(length) +
-               ", found one from " + found.str());
-  if (!(a.y < depth) || !(b.y < depth))
-    r.fail(nullptr, "",
-           "expected the surface ends above the bottom y = depth = " + std::to_string(depth) +
-               ", found " + found.str());
+  check_surface_spans_domain(r, surface, length, depth);
   GridSpec spec;
   spec.nodes_x = nodes_x;
   spec.nodes_y = nodes_y;
   spec.packing_x = packing_x;
   spec.packing_y = packing_y;
   spec.source_file = source_file;
+  const Point2 a = surface.start(), b = surface.end();
   const Point2 bottom_rear{0.0, depth}, bottom_front{length, depth};
   spec.domain = assemble(surface, BoundaryCurve::line(b, bottom_front),
                          BoundaryCurve::line(bottom_rear, bottom_front),
-                         BoundaryCurve::line(a, bottom_rear), r, "");
+                         BoundaryCurve::line(a, bottom_rear), r);
   return spec;
 }
 

@@ -15,8 +15,10 @@
 //                          tolerance (1e-4, relative to the domain size), alpha (1), dt (1),
 //                          max_iterations (100000), damping (c/m, only and required for "damped")
 //
-// Every error is a GridInputError whose message names the file, the line, the key, what was
-// expected and what was found; unknown keys are errors with a "did you mean" hint.
+// The tables are read with the scenario's TableReader, so lengths may carry units ("30 cm") and
+// every error is a GridInputError whose message names the file, the line, the key, what was
+// expected and what was found ("grid.toml:3: key 'grid.nodes_x': expected ...; found ...");
+// unknown keys are errors with a "did you mean" hint.
 #include <toml++/toml.h>
 
 #include <filesystem>
@@ -27,13 +29,15 @@
 #include "grid/grid_domain.hpp"
 #include "grid/grid_quality.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "scenario/input_error.hpp"
 
 namespace wheelsoil {
 
-// Bad grid input (exit status 2 of `wheelsoil grid`).
-class GridInputError : public std::runtime_error {
+// Bad grid input (exit status 2 of `wheelsoil grid`): an InputError of a grid file or of a
+// scenario's surface curve.
+class GridInputError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct GridSpec {

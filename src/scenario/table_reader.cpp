@@ -280,4 +280,12 @@ void TableReader::finish() const {
   }
 }
 
+std::string TableReader::where_table() const {
+  const toml::source_region src = table_ ? table_->source() : toml::source_region{};
+  std::string out = src.path ? *src.path : file_.string();
+  if (out.empty()) out = "<defaults>";
+  if (src.begin.line > 0) out += ":" + std::to_string(src.begin.line);
+  return out + ": " + (name_.empty() ? std::string("the top level") : "[" + name_ + "]");
+}
+
 }  // namespace wheelsoil

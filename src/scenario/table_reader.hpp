@@ -77,6 +77,11 @@ class TableReader {
   std::filesystem::path file_;
   nlohmann::json& echo_;
   std::set<std::string> known_;
+
+ public:
+  // "file:line: [section]" ("the top level" for the root), for messages about a whole table
+  // rather than one of its keys.
+  std::string where_table() const;
 };
 
 // Levenshtein distance, for "did you mean" hints.

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "grid/grid_spec.hpp"
@@ -100,7 +101,7 @@ TEST(GridInput, UnreadableProfileFileIsRefused) {
                "[boundary.surface]\ntype = \"profile\"\nfile = \"no-such-file.csv\"");
   const std::string e = error_of(text, "/tmp/grid.toml");
   EXPECT_TRUE(contains(e, "/tmp/grid.toml:")) << e;
-  EXPECT_TRUE(contains(e, "boundary.surface.file")) << e;
+  EXPECT_TRUE(contains(e, "key 'boundary.surface.file'")) << e;
   EXPECT_TRUE(contains(e, "cannot read profile file")) << e;
   EXPECT_TRUE(contains(e, "no-such-file.csv")) << e;
 }
@@ -138,24 +139,73 @@ TEST(GridInput, UnknownKeysAreRefusedWithAHint) {
   text.insert(0, "[grid]\nnodes_x = 9\nnode_y = 5\n");
   const std::string e = error_of(text);
   EXPECT_TRUE(contains(e, "test.toml:3")) << e;
-  EXPECT_TRUE(contains(e, "grid.node_y")) << e;
+  EXPECT_TRUE(contains(e, "unknown key 'grid.node_y'")) << e;
   EXPECT_TRUE(contains(e, "did you mean 'nodes_y'")) << e;
+  EXPECT_TRUE(contains(e, "the keys of [grid] are: nodes_x, nodes_y, packing_x, packing_y")) << e;
 }
 
 TEST(GridInput, WrongTypesNameFileLineKeyExpectedAndFound) {
   const std::string e = error_of(std::string("[grid]\nnodes_x = \"many\"\n") + kSquareSides);
-  EXPECT_TRUE(contains(e, "test.toml:2: grid.nodes_x: expected an integer, found string \"many\""))
+  EXPECT_TRUE(contains(e, "test.toml:2: key 'grid.nodes_x': expected an integer; found \"many\""))
       << e;
   const std::string t = error_of(
       std::string(kSquareSides).replace(std::string(kSquareSides).find("\"line\""), 6, "\"lien\""));
-  EXPECT_TRUE(contains(t, "boundary.surface.type")) << t;
-  EXPECT_TRUE(contains(t, "did you mean 'line'")) << t;
+  EXPECT_TRUE(contains(t, "test.toml:3: key 'boundary.surface.type': expected one of line,")) << t;
+  EXPECT_TRUE(contains(t, "found \"lien\" (did you mean \"line\"?)")) << t;
   const std::string m = error_of(std::string(kSquareSides) + "[relaxation]\nmethod = \"fast\"\n");
-  EXPECT_TRUE(contains(m, "relaxation.method: expected one of")) << m;
+  EXPECT_TRUE(contains(m, "key 'relaxation.method': expected one of kinetic,")) << m;
+  EXPECT_TRUE(contains(m, "found \"fast\"")) << m;
   const std::string a = error_of(std::string(kSquareSides) + "[relaxation]\nalpha = 0.5\n");
-  EXPECT_TRUE(contains(a, "relaxation.alpha: expected alpha >= 1")) << a;
+  EXPECT_TRUE(contains(a, "key 'relaxation.alpha': expected alpha >= 1")) << a;
+  EXPECT_TRUE(contains(a, "found 0.5")) << a;
   const std::string missing = error_of("[boundary.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\n");
-  EXPECT_TRUE(contains(missing, "boundary.surface.to: missing")) << missing;
+  EXPECT_TRUE(contains(missing, "test.toml:1: key 'boundary.surface.to': expected a point"))
+      << missing;
+  EXPECT_TRUE(contains(missing, "found nothing (the key is missing)")) << missing;
+}
+
+// Grid files share the scenario's reader, so lengths and angles may carry units (SPEC 9).
+TEST(GridInput, LengthsAndAnglesMayCarryUnits) {
+  std::string text = kSquareSides;
+  const std::string to = "to = [4.0, 0.0]";
+  text.replace(text.find(to), to.size(), "to = [\"400 cm\", \"0 m\"]");
+  EXPECT_DOUBLE_EQ(read(text).domain.size, 4.0);
+
+  // The circle example with one angle in radians (315 deg = 7 pi / 4) is the same domain.
+  const std::filesystem::path circle =
+      std::filesystem::path(WHEELSOIL_SOURCE_DIR) / "examples/grids/circle.toml";
+  std::ifstream in(circle);
+  const std::string circle_text((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  auto with_angle = [&](const std::string& angle) {
+    std::string t = circle_text;
+    const std::string to_deg = "to_deg = 315.0";
+    t.replace(t.find(to_deg), to_deg.size(), "to_deg = " + angle);
+    return t;
+  };
+  const Point2 in_degrees = read(with_angle("315.0")).domain.side(Side::surface).end();
+  const Point2 in_radians =
+      read(with_angle("\"5.497787143782138 rad\"")).domain.side(Side::surface).end();
+  EXPECT_NEAR(in_radians.x, in_degrees.x, 1e-12);
+  EXPECT_NEAR(in_radians.y, in_degrees.y, 1e-12);
+  const std::string wrong_unit = error_of(with_angle("\"315 m\""));
+  EXPECT_TRUE(contains(wrong_unit, "key 'boundary.surface.to_deg': expected an angle"))
+      << wrong_unit;
+  EXPECT_TRUE(contains(wrong_unit, "which is a length")) << wrong_unit;
+}
+
+// A key of another curve type is a mistake (a "line" has no amplitude), and so is a misspelt
+// table name, whose keys would otherwise be silently replaced by defaults.
+TEST(GridInput, KeysOfAnotherCurveAndMisspeltTablesAreRefused) {
+  std::string text = kSquareSides;
+  const std::string to = "to = [4.0, 0.0]\n";
+  text.replace(text.find(to), to.size(), to + "amplitude = 0.1\n");
+  const std::string e = error_of(text);
+  EXPECT_TRUE(contains(e, "test.toml:6: unknown key 'boundary.surface.amplitude'")) << e;
+  EXPECT_TRUE(contains(e, "the keys of [boundary.surface] are: from, to, type")) << e;
+  const std::string t = error_of(std::string("[relaxaton]\nmethod = \"damped\"\n") + kSquareSides);
+  EXPECT_TRUE(contains(t, "test.toml:1: unknown key 'relaxaton' (did you mean 'relaxation'?)"))
+      << t;
 }
 
 TEST(GridInput, UnparsableFileNamesFileAndLine) {
@@ -185,6 +235,26 @@ TEST(GridInput, SurfaceCurveMustSpanTheScenarioDomain) {
     EXPECT_TRUE(contains(e.what(), "scenario.toml")) << e.what();
     EXPECT_TRUE(contains(e.what(), "domain.surface")) << e.what();
     EXPECT_TRUE(contains(e.what(), "x = 0 to x = length")) << e.what();
+  }
+}
+
+// A scenario keeps a copy of [domain.surface], and a copy has no source positions: its errors
+// still name the scenario file, not a --set override that was never given.
+TEST(GridInput, SurfaceCurveErrorsNameTheScenarioFile) {
+  const toml::table parsed = toml::parse(
+      "type = \"sinusoid\"\nfrom = [0.0, 0.0]\nto = [3.0, 0.0]\namplitude = \"0.1 s\"\n"
+      "waves = 1\n");
+  const toml::table copy = parsed;
+  try {
+    grid_spec_for_surface(3.0, 1.0, 10, 5, 0.0, 0.0, copy, "scenario.toml");
+    FAIL() << "no error";
+  } catch (const GridInputError& e) {
+    EXPECT_TRUE(contains(e.what(),
+                         "scenario.toml: key 'domain.surface.amplitude': expected a "
+                         "length"))
+        << e.what();
+    EXPECT_TRUE(contains(e.what(), "found \"0.1 s\", which is a time")) << e.what();
+    EXPECT_FALSE(contains(e.what(), "--set")) << e.what();
   }
 }
 
