@@ -1,52 +1,21 @@
 #include "grid/grid_output.hpp"
 
-#include <fstream>
-#include <stdexcept>
-
 #include "grid/grid_quality.hpp"
+#include "output/vtu_writer.hpp"
 
 namespace wheelsoil {
 
 void write_grid_vtu(const StructuredMesh& mesh, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write '" + file.string() + "'");
-  out.precision(17);
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n"
-      << "  <UnstructuredGrid>\n"
-      << "    <Piece NumberOfPoints=\"" << mesh.node_count() << "\" NumberOfCells=\""
-      << mesh.element_count() << "\">\n"
-      << "      <PointData>\n        <DataArray type=\"Int32\" Name=\"i\" format=\"ascii\">\n";
-  for (int j = 0; j <= mesh.jmax; ++j)
-    for (int i = 0; i <= mesh.imax; ++i) out << i << (i == mesh.imax ? "\n" : " ");
-  out << "        </DataArray>\n        <DataArray type=\"Int32\" Name=\"j\" format=\"ascii\">\n";
-  for (int j = 0; j <= mesh.jmax; ++j)
-    for (int i = 0; i <= mesh.imax; ++i) out << j << (i == mesh.imax ? "\n" : " ");
-  out << "        </DataArray>\n      </PointData>\n"
-      << "      <CellData>\n        <DataArray type=\"Float64\" Name=\"area\" format=\"ascii\">\n";
-  for (int j = 0; j < mesh.jmax; ++j)
-    for (int i = 0; i < mesh.imax; ++i) out << element_area(mesh, i, j) << "\n";
-  out << "        </DataArray>\n      </CellData>\n"
-      << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" "
-         "format=\"ascii\">\n";
-  for (std::size_t n = 0; n < mesh.node_count(); ++n)
-    out << mesh.x[n] << " " << mesh.y[n] << " 0\n";
-  out << "        </DataArray>\n      </Points>\n"
-      << "      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" "
-         "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
-    const auto n = mesh.element_nodes(e);
-    out << n[0] << " " << n[1] << " " << n[2] << " " << n[3] << "\n";
-  }
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
-         "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) out << 4 * (e + 1) << "\n";
-  out << "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
-         "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) out << "9\n";  // VTK_QUAD
-  out << "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  if (!out) throw std::runtime_error("error while writing '" + file.string() + "'");
+  VtuArray i{"i", 1, {}, VtuType::int32}, j{"j", 1, {}, VtuType::int32};
+  for (int jj = 0; jj <= mesh.jmax; ++jj)
+    for (int ii = 0; ii <= mesh.imax; ++ii) {
+      i.values.push_back(ii);
+      j.values.push_back(jj);
+    }
+  VtuArray area{"area", 1, {}, VtuType::float64};
+  for (int jj = 0; jj < mesh.jmax; ++jj)
+    for (int ii = 0; ii < mesh.imax; ++ii) area.values.push_back(element_area(mesh, ii, jj));
+  write_vtu(file, mesh, mesh.x, mesh.y, {i, j}, {area}, vtu_digits::round_trip);
 }
 
 nlohmann::json grid_report(const GridSpec& spec, const GridResult& result) {

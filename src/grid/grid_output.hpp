@@ -10,7 +10,9 @@
 namespace wheelsoil {
 
 // Writes the nodes (z = 0) and elements of `mesh` with the point data i, j and the cell data
-// area (3.71). Throws std::runtime_error when the file cannot be written.
+// area (3.71), atomically and with every coordinate exact (the grid is an input of later runs;
+// output/vtu_writer.hpp). Throws std::runtime_error or std::filesystem::filesystem_error when the
+// file cannot be written; a previous `file` then stays as it was.
 void write_grid_vtu(const StructuredMesh& mesh, const std::filesystem::path& file);
 
 // The report: iterations, converged, final_change, scale_factor,

@@ -38,8 +38,8 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil, const WheelS
   }
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
-  write_file_atomically(directory_ / name,
-                        make_vtu(mesh, x, y, {disp, vel, acc, initial, state}, {stress, strain, density, pressure}));
+  write_vtu(directory_ / name, mesh, x, y, {disp, vel, acc, initial, state},
+            {stress, strain, density, pressure}, vtu_digits::display);
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
 }
