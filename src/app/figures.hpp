@@ -1,16 +1,12 @@
 #pragma once
 // The standard figures and report of a run (SPEC 8, 10): runs scripts/plot_run.py with
 // /usr/bin/python3 on a run directory, which writes RUN_DIR/figures/*.png and RUN_DIR/report.html
-// from the run's own files. Used by `wheelsoil plot` and at the end of `wheelsoil run` when
-// output.figures is true.
+// from the run's own files (the script is found and run by app/script_launcher.hpp). Used by
+// `wheelsoil plot` and at the end of `wheelsoil run` when output.figures is true.
 #include <filesystem>
 #include <optional>
 
 namespace wheelsoil::app {
-
-// The folder that holds plot_run.py: $WHEELSOIL_SCRIPTS when set, else the source tree's
-// scripts/ folder (compile definition WHEELSOIL_SCRIPTS_DIR).
-std::filesystem::path scripts_directory();
 
 // Draws the figures of the run in `run_dir`; `time` is the time of the contact-force and field
 // figures (the script's default, 0.02 s, when empty); `quiet` leaves only warnings and errors on

@@ -4,22 +4,21 @@
 //   wheelsoil grid examples/grids/circle.toml -o out/circle --overwrite
 //   wheelsoil grid examples/grids/triangle.toml --convergence-table   # Table 6.1 study, Markdown
 // Writes DIR/grid.vtu (ParaView), DIR/grid.json (SPEC 12 keys) and DIR/grid.png (drawn by
-// scripts/plot_grid.py with /usr/bin/python3). Exit status: 0 converged, 1 not converged (the
+// scripts/plot_grid.py with /usr/bin/python3, app/script_launcher.hpp). Both files are written
+// atomically. Exit status: 0 converged, 1 not converged (the
 // files are written all the same), 2 bad input.
-#include <unistd.h>
-
 #include <array>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/script_launcher.hpp"
 #include "grid/grid_output.hpp"
 #include "grid/grid_spec.hpp"
+#include "output/output_files.hpp"
 
 namespace wheelsoil::app {
 
@@ -33,42 +32,13 @@ struct GridOptions {
   bool convergence_table = false;
 };
 
-// scripts/plot_grid.py: $WHEELSOIL_SCRIPTS, then ./scripts, then scripts/ in a folder above the
-// executable (the build folder is inside the source tree).
-std::filesystem::path find_plot_script() {
-  const char* env = std::getenv("WHEELSOIL_SCRIPTS");
-  std::error_code ec;
-  if (env && std::filesystem::exists(std::filesystem::path(env) / "plot_grid.py", ec))
-    return std::filesystem::path(env) / "plot_grid.py";
-  if (std::filesystem::exists("scripts/plot_grid.py", ec))
-    return std::filesystem::absolute("scripts/plot_grid.py", ec);
-  std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
-  for (int up = 0; up < 5 && !ec && !dir.empty(); ++up, dir = dir.parent_path()) {
-    if (std::filesystem::exists(dir / "scripts" / "plot_grid.py", ec))
-      return dir / "scripts" / "plot_grid.py";
-    if (dir == dir.parent_path()) break;
-  }
-  return {};
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Runs the plot script; a failure is a warning, not an error: the grid files are written.
+// Runs scripts/plot_grid.py; a failure is a warning, not an error: the grid files are written.
 void plot_grid(const std::filesystem::path& directory) {
-  const std::filesystem::path script = find_plot_script();
-  if (script.empty()) {
-    std::cerr << "wheelsoil grid: warning: scripts/plot_grid.py not found (set WHEELSOIL_SCRIPTS); "
-                 "no grid.png\n";
-    return;
-  }
-  const std::string command = "/usr/bin/python3 " + shell_quote(script.string()) + " " +
-                              shell_quote(directory.string()) + " 2>&1";
-  if (std::system(command.c_str()) != 0)
-    std::cerr << "wheelsoil grid: warning: the plot script failed (" << command
+  const ScriptRun run = run_script("plot_grid.py", {directory.string()});
+  if (!run.exited())
+    std::cerr << "wheelsoil grid: warning: " << run.problem << "; no grid.png\n";
+  else if (run.exit_status != 0)
+    std::cerr << "wheelsoil grid: warning: plot_grid.py failed (exit status " << run.exit_status
               << "); no grid.png\n";
 }
 
@@ -120,11 +90,7 @@ int run_grid(const GridOptions& o) {
 
     const GridResult result = generate_grid(spec);
     write_grid_vtu(result.mesh, directory / "grid.vtu");
-    {
-      std::ofstream json(directory / "grid.json");
-      json << grid_report(spec, result).dump(2) << "\n";
-      if (!json) throw std::runtime_error("cannot write " + (directory / "grid.json").string());
-    }
+    write_file_atomically(directory / "grid.json", grid_report(spec, result).dump(2) + "\n");
     std::cout << o.file << ": " << result.message << "\n"
               << "  scale factor " << result.scale_factor << ", orthogonality deviation mean "
               << result.quality.mean_orthogonality_deviation_deg << " deg, max "

@@ -14,7 +14,7 @@
 //      (/proc/self/exe) with one OpenMP thread, its output in DIR/<name>/run.log. Child processes
 //      isolate failures and OpenMP state;
 //   4. write DIR/sweep.csv and DIR/sweep.json (one row per variant) and the comparison figures
-//      (scripts/plot_sweep.py run by /usr/bin/python3).
+//      (scripts/plot_sweep.py, run by app/script_launcher.hpp).
 // Exit status: 0 when every variant completed, 1 when any did not, 2 for bad input.
 #include <fcntl.h>
 #include <signal.h>
@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/script_launcher.hpp"
 #include "output/output_files.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
@@ -417,39 +418,15 @@ void write_tables(const SweepOptions& o, const std::vector<Axis>& axes,
   write_file_atomically(directory / "sweep.json", sweep.dump(2) + "\n");
 }
 
-// scripts/plot_sweep.py: $WHEELSOIL_SCRIPTS, ./scripts, or scripts/ in a folder above the binary.
-fs::path find_plot_script() {
-  std::error_code ec;
-  if (const char* env = std::getenv("WHEELSOIL_SCRIPTS");
-      env && fs::exists(fs::path(env) / "plot_sweep.py", ec))
-    return fs::path(env) / "plot_sweep.py";
-  if (fs::exists("scripts/plot_sweep.py", ec)) return fs::absolute("scripts/plot_sweep.py", ec);
-  fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  for (int up = 0; up < 6 && !ec && !dir.empty() && dir != dir.parent_path();
-       ++up, dir = dir.parent_path())
-    if (fs::exists(dir / "scripts" / "plot_sweep.py", ec)) return dir / "scripts" / "plot_sweep.py";
-  return {};
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// The comparison figures; a failure is a warning: the tables are written.
+// Runs scripts/plot_sweep.py (its progress lines only without --quiet); a failure is a
+// warning: the tables are written.
 void plot_sweep(const fs::path& directory, bool quiet) {
-  const fs::path script = find_plot_script();
-  if (script.empty()) {
-    std::cerr << "wheelsoil sweep: warning: scripts/plot_sweep.py not found (set "
-                 "WHEELSOIL_SCRIPTS); no figures\n";
-    return;
-  }
-  const std::string command = "/usr/bin/python3 " + shell_quote(script.string()) + " " +
-                              shell_quote(directory.string()) + (quiet ? " > /dev/null" : "") +
-                              " 2>&1";
-  if (std::system(command.c_str()) != 0)
-    std::cerr << "wheelsoil sweep: warning: the plot script failed (" << command
+  const ScriptRun run = run_script("plot_sweep.py", {directory.string()},
+                                   quiet ? ScriptOutput::errors_only : ScriptOutput::shown);
+  if (!run.exited())
+    std::cerr << "wheelsoil sweep: warning: " << run.problem << "; no figures\n";
+  else if (run.exit_status != 0)
+    std::cerr << "wheelsoil sweep: warning: plot_sweep.py failed (exit status " << run.exit_status
               << "); no figures\n";
 }
 

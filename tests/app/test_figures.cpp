@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 
 using wheelsoil::testing::run_wheelsoil;
 
-std::string read_text(const fs::path& file) { return wheelsoil::testing::read_file(file); }
+std::string read_text(const fs::path& file) {
+  return wheelsoil::testing::read_file(file);
+}
 
 bool is_png(const fs::path& file) {
   const std::string bytes = read_text(file);
@@ -90,6 +92,57 @@ TEST(Figures, PlotRefusesADirectoryWithoutARun) {
   EXPECT_EQ(run_wheelsoil("plot " + (dir / "missing").string()), 2);
   EXPECT_FALSE(fs::exists(dir / "report.html"));
   fs::remove_all(dir);
+}
+
+// Runs WHEELSOIL_BINARY with $WHEELSOIL_SCRIPTS = `scripts` and `arguments`; its exit status, and
+// what it printed (standard output and error) in `printed`.
+int run_with_scripts(const fs::path& scripts, const std::string& arguments, std::string& printed) {
+  const fs::path log = fs::temp_directory_path() /
+                       ("wheelsoil_test_figures_log_" + std::to_string(getpid()) + ".txt");
+  const std::string command = "WHEELSOIL_SCRIPTS='" + scripts.string() + "' " +
+                              std::string(WHEELSOIL_BINARY) + " " + arguments + " > '" +
+                              log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  printed = read_text(log);
+  fs::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Without the script there are no figures: exit status 1 and a message that names the path
+// looked at and the variable that changes it.
+TEST(Figures, MissingScriptIsNamedWithItsPath) {
+  const fs::path dir = fresh_directory("wheelsoil_test_figures_no_script");
+  fs::create_directories(dir);
+  std::string printed;
+  EXPECT_EQ(run_with_scripts(dir / "no-scripts", "plot " + dir.string(), printed), 1);
+  EXPECT_NE(printed.find("wheelsoil: error: " + (dir / "no-scripts" / "plot_run.py").string() +
+                         " not found (set WHEELSOIL_SCRIPTS to the folder that holds plot_run.py)"),
+            std::string::npos)
+      << printed;
+  fs::remove_all(dir);
+}
+
+// The script is started without a shell: a run directory whose name has spaces, quotes and a $
+// reaches it as one argument, unchanged; the options follow; its exit status 2 (not a run
+// directory) is the command's.
+TEST(Figures, ScriptGetsItsArgumentsVerbatimAndItsStatusIsKept) {
+  const fs::path scripts = fresh_directory("wheelsoil_test_figures_fake_scripts");
+  fs::create_directories(scripts);
+  std::ofstream(scripts / "plot_run.py")
+      << "import json, pathlib, sys\n"
+         "pathlib.Path(sys.argv[1], 'argv.json').write_text(json.dumps(sys.argv[1:]))\n"
+         "sys.exit(2)\n";
+  const fs::path run_dir = scripts / "it's a \"run\" $HOME";
+  fs::create_directories(run_dir);
+  std::string quoted = "'";  // the test's own shell needs the name quoted; the program does not
+  for (char c : run_dir.string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  quoted += "'";
+  std::string printed;
+  EXPECT_EQ(run_with_scripts(scripts, "plot " + quoted + " --time 0.5 -q", printed), 2) << printed;
+  EXPECT_EQ(read_text(run_dir / "argv.json"), "[\"" +
+                                                  (scripts / "it's a \\\"run\\\" $HOME").string() +
+                                                  "\", \"--time\", \"0.5\", \"--quiet\"]");
+  fs::remove_all(scripts);
 }
 
 }  // namespace

@@ -146,4 +146,44 @@ TEST(SweepCommand, AFailedVariantExitsOneAndIsInTheTable) {
   fs::remove_all(dir);
 }
 
+// Runs WHEELSOIL_BINARY with $WHEELSOIL_SCRIPTS = `scripts` and `arguments`; its exit status, and
+// what it printed (standard output and error) in `printed`.
+int run_with_scripts(const fs::path& scripts, const std::string& arguments, std::string& printed) {
+  const fs::path log = scripts / "printed.txt";
+  const std::string command = "WHEELSOIL_SCRIPTS='" + scripts.string() + "' " +
+                              std::string(WHEELSOIL_BINARY) + " " + arguments + " > '" +
+                              log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  printed = text.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// --quiet silences the comparison script's progress (standard output) but not its warnings and
+// errors (standard error); a failing script is a warning that does not change the exit status.
+TEST(SweepCommand, QuietKeepsOnlyThePlotScriptsWarnings) {
+  const fs::path scripts = fresh_dir("wheelsoil_test_sweep_fake_scripts");
+  fs::create_directories(scripts);
+  std::ofstream(scripts / "plot_run.py") << "import sys\nsys.exit(0)\n";
+  std::ofstream(scripts / "plot_sweep.py")
+      << "import sys\nprint('plot progress')\nprint('plot warning', file=sys.stderr)\n"
+         "sys.exit(3)\n";
+  const std::string sweep = "sweep " + kScenario +
+                            " --set solver.end_time=0.004 --set output.vtk=false"
+                            " --set output.figures=true --set wheel.radius=0.5,0.6 --jobs 2 -o " +
+                            (scripts / "out").string();
+  std::string printed;
+  ASSERT_EQ(run_with_scripts(scripts, sweep + " --quiet", printed), 0) << printed;
+  EXPECT_EQ(printed.find("plot progress"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("plot warning"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("wheelsoil sweep: warning: plot_sweep.py failed (exit status 3)"),
+            std::string::npos)
+      << printed;
+  ASSERT_EQ(run_with_scripts(scripts, sweep + " --overwrite", printed), 0) << printed;
+  EXPECT_NE(printed.find("plot progress"), std::string::npos) << printed;
+  fs::remove_all(scripts);
+}
+
 }  // namespace
