@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -160,6 +161,94 @@ double estimate_critical_damping(const OrthogonalGrid& initial, const Relaxation
   return 0.0;
 }
 
+// Phase 0: settings that cannot be relaxed are refused before any work.
+void check_settings(const RelaxationSettings& settings) {
+  if (!(settings.tolerance > 0.0))
+    throw std::invalid_argument("relaxation tolerance must be positive");
+  if (!(settings.alpha >= 1.0))
+    throw std::invalid_argument("relaxation alpha must be >= 1 for stability (4.85), got " +
+                                format_number(settings.alpha));
+  if (!(settings.dt > 0.0)) throw std::invalid_argument("relaxation dt must be positive");
+  if (settings.max_iterations < 0)
+    throw std::invalid_argument("relaxation max_iterations must be >= 0");
+  if (!(settings.damping >= 0.0)) throw std::invalid_argument("relaxation damping must be >= 0");
+}
+
+bool is_critical(RelaxationMethod method) {
+  return method == RelaxationMethod::critical_cycle || method == RelaxationMethod::critical_energy;
+}
+
+// Phase 1: the damping c/m of the main run. The critical methods measure it with an undamped
+// estimation run (its iterations go into result.estimation_iterations and `iteration`); nullopt
+// when no period was seen, with `result` then the final answer (initial grid, message).
+std::optional<double> choose_damping(const OrthogonalGrid& grid, const RelaxationSettings& settings,
+                                     RelaxationResult& result, int& iteration) {
+  if (settings.method == RelaxationMethod::damped) return settings.damping;
+  if (!is_critical(settings.method)) return 0.0;
+  Relaxation probe(grid, settings, 0.0);
+  probe.evaluate();
+  if (probe.converged()) return 0.0;
+  bool estimated_converged = false;
+  const double damping = estimate_critical_damping(
+      grid, settings, settings.max_iterations, result.estimation_iterations, estimated_converged);
+  iteration = result.estimation_iterations;
+  if (damping != 0.0 || estimated_converged) return damping;
+  result.mesh = grid.mesh();
+  result.iterations = iteration;
+  result.message = std::string("no period of the undamped problem found within ") +
+                   std::to_string(settings.max_iterations) + " iterations (method " +
+                   relaxation_method_name(settings.method) +
+                   "); raise max_iterations or use kinetic";
+  return std::nullopt;
+}
+
+// Phase 2: the damped (or kinetically damped) run from the initial grid until it converges,
+// reaches max_iterations or diverges. Returns false when a coordinate became non-finite.
+bool relax(Relaxation& run, const RelaxationSettings& settings, RelaxationResult& result,
+           int& iteration) {
+  run.evaluate();
+  double previous_kinetic = 0.0;
+  for (;;) {
+    if (run.converged()) {
+      result.converged = true;
+      return true;
+    }
+    if (iteration >= settings.max_iterations) return true;
+    ++iteration;
+    const double kinetic = run.update_velocities();
+    if (settings.method == RelaxationMethod::kinetic && !run.at_rest &&
+        kinetic < previous_kinetic) {
+      // Kinetic damping: the energy peak has passed, the grid is near the peak; stop it there.
+      run.stop();
+      previous_kinetic = 0.0;
+      ++result.kinetic_energy_resets;
+      continue;  // the grid did not move: forces and residual stay valid
+    }
+    previous_kinetic = kinetic;
+    if (!run.move()) return false;
+    run.evaluate();
+  }
+}
+
+// Phase 3: the one-line account of how the run ended.
+std::string outcome_message(const Relaxation& run, const RelaxationSettings& settings,
+                            double damping, bool converged, bool finite, int iteration) {
+  const std::string how =
+      std::string("method ") + relaxation_method_name(settings.method) +
+      (damping > 0.0 ? ", damping c/m = " + format_number(damping) : std::string()) +
+      ", tolerance " + format_number(settings.tolerance);
+  if (converged)
+    return "converged after " + std::to_string(iteration) + " iterations (" + how + ")";
+  if (!finite)
+    return "diverged at iteration " + std::to_string(iteration) +
+           ": a coordinate became non-finite (" + how + "); raise alpha";
+  return "did not converge within max_iterations = " + std::to_string(settings.max_iterations) +
+         " (" + how + "): estimated distance to the solution " +
+         format_number(run.error_estimate()) + " of the domain size (largest change " +
+         format_number(run.change) + ", largest residual " + format_number(run.residual) +
+         "); raise max_iterations or the tolerance";
+}
+
 }  // namespace
 
 const char* relaxation_method_name(RelaxationMethod method) {
@@ -177,89 +266,22 @@ const char* relaxation_method_name(RelaxationMethod method) {
 }
 
 RelaxationResult relax_grid(const OrthogonalGrid& grid, const RelaxationSettings& settings) {
-  if (!(settings.tolerance > 0.0))
-    throw std::invalid_argument("relaxation tolerance must be positive");
-  if (!(settings.alpha >= 1.0))
-    throw std::invalid_argument("relaxation alpha must be >= 1 for stability (4.85), got " +
-                                format_number(settings.alpha));
-  if (!(settings.dt > 0.0)) throw std::invalid_argument("relaxation dt must be positive");
-  if (settings.max_iterations < 0)
-    throw std::invalid_argument("relaxation max_iterations must be >= 0");
-  if (!(settings.damping >= 0.0)) throw std::invalid_argument("relaxation damping must be >= 0");
-
+  check_settings(settings);
   RelaxationResult result;
-  double damping = settings.method == RelaxationMethod::damped ? settings.damping : 0.0;
   int iteration = 0;
-  bool estimated_converged = false;
-  if (settings.method == RelaxationMethod::critical_cycle ||
-      settings.method == RelaxationMethod::critical_energy) {
-    Relaxation probe(grid, settings, 0.0);
-    probe.evaluate();
-    if (!probe.converged()) {
-      damping = estimate_critical_damping(grid, settings, settings.max_iterations,
-                                          result.estimation_iterations, estimated_converged);
-      iteration = result.estimation_iterations;
-      if (damping == 0.0 && !estimated_converged) {
-        result.mesh = grid.mesh();
-        result.iterations = iteration;
-        result.message = std::string("no period of the undamped problem found within ") +
-                         std::to_string(settings.max_iterations) + " iterations (method " +
-                         relaxation_method_name(settings.method) +
-                         "); raise max_iterations or use kinetic";
-        return result;
-      }
-    }
-  }
-  result.damping = damping;
+  const std::optional<double> damping = choose_damping(grid, settings, result, iteration);
+  if (!damping) return result;
+  result.damping = *damping;
 
-  Relaxation run(grid, settings, damping);
-  run.evaluate();
-  double previous_kinetic = 0.0;
-  bool finite = true;
-  for (;;) {
-    if (run.converged()) {
-      result.converged = true;
-      break;
-    }
-    if (iteration >= settings.max_iterations) break;
-    ++iteration;
-    const double kinetic = run.update_velocities();
-    if (settings.method == RelaxationMethod::kinetic && !run.at_rest &&
-        kinetic < previous_kinetic) {
-      // Kinetic damping: the energy peak has passed, the grid is near the peak; stop it there.
-      run.stop();
-      previous_kinetic = 0.0;
-      ++result.kinetic_energy_resets;
-      continue;  // the grid did not move: forces and residual stay valid
-    }
-    previous_kinetic = kinetic;
-    if (!(finite = run.move())) break;
-    run.evaluate();
-  }
-
+  Relaxation run(grid, settings, *damping);
+  const bool finite = relax(run, settings, result, iteration);
   result.mesh = run.grid.mesh();
   result.iterations = iteration;
   result.final_change = run.change;
   result.final_residual = run.residual;
   result.final_error_estimate = run.error_estimate();
   result.scale_factor = run.scale;
-  const std::string how =
-      std::string("method ") + relaxation_method_name(settings.method) +
-      (damping > 0.0 ? ", damping c/m = " + format_number(damping) : std::string()) +
-      ", tolerance " + format_number(settings.tolerance);
-  if (result.converged) {
-    result.message = "converged after " + std::to_string(iteration) + " iterations (" + how + ")";
-  } else if (!finite) {
-    result.message = "diverged at iteration " + std::to_string(iteration) +
-                     ": a coordinate became non-finite (" + how + "); raise alpha";
-  } else {
-    result.message =
-        "did not converge within max_iterations = " + std::to_string(settings.max_iterations) +
-        " (" + how + "): estimated distance to the solution " +
-        format_number(run.error_estimate()) + " of the domain size (largest change " +
-        format_number(run.change) + ", largest residual " + format_number(run.residual) +
-        "); raise max_iterations or the tolerance";
-  }
+  result.message = outcome_message(run, settings, *damping, result.converged, finite, iteration);
   return result;
 }
 
