@@ -521,9 +521,10 @@ class Run:
     # -- energies and probes -------------------------------------------------------------------
     def fig_energy(self):
         h = self.hist
-        names = ["ke_soil", "ke_wheel", "strain_energy", "work_external", "energy_boundary", "energy_damping",
-                 "energy_friction", "energy_impact", "energy_hourglass"]
-        present = [n for n in names if n in h and np.isfinite(h[n]).any()]
+        # The energy columns of whatever parts the run has: kinetic energies ke_*, strain_energy,
+        # work_external, and the losses energy_* (docs/model.md 12).
+        names = [n for n in h if n.startswith("ke_") or n.startswith("energy_") or n in ("strain_energy", "work_external")]
+        present = [n for n in names if np.isfinite(h[n]).any()]
         if not present:
             raise Skip("history.csv has no energy columns")
         fig, ax = plt.subplots(figsize=(8.0, 4.8), dpi=DPI)
@@ -532,8 +533,8 @@ class Run:
                 continue
             ax.plot(self.t, h[n], lw=1.2, label=n)
         extra = ""
-        if all(n in h for n in names):
-            ke0 = np.nan_to_num(h["ke_soil"][0]) + np.nan_to_num(h["ke_wheel"][0])
+        if "work_external" in h and any(n.startswith("ke_") for n in names):
+            ke0 = sum(np.nan_to_num(h[n][0]) for n in names if n.startswith("ke_"))
             accounted = sum(np.nan_to_num(h[n]) for n in names if n != "work_external")
             residual = ke0 + np.nan_to_num(h["work_external"]) - accounted
             ax.plot(self.t, residual, "k--", lw=1.0, label="supplied - accounted")
