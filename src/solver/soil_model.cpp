@@ -3,39 +3,160 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "boundary/transmitting_boundary.hpp"
+#include "solver/element_geometry.hpp"
 
 namespace wheelsoil {
 
 InvertedElementError::InvertedElementError(std::size_t e, int ei, int ej, double a)
-    : std::runtime_error("element " + std::to_string(e) + " (i=" + std::to_string(ei) +
-                         ", j=" + std::to_string(ej) + ") is inverted (area " + std::to_string(a) +
-                         " m^2)"),
-      element(e), i(ei), j(ej), area(a) {}
+    : std::runtime_error("element " + std::to_string(e) + " (i=" + std::to_string(ei) + ", j=" +
+                         std::to_string(ej) + ") is inverted (area " + std::to_string(a) + " m^2)"),
+      element(e),
+      i(ei),
+      j(ej),
+      area(a) {}
 
 namespace {
 
-// Shoelace area of the quadrilateral 1-2-3-4 (3.71).
-inline double quad_area(const double* x, const double* y) {
-  return 0.5 * ((x[2] - x[0]) * (y[3] - y[1]) - (x[3] - x[1]) * (y[2] - y[0]));
+// Largest angle, rad, that an edge of a roller side may make with the coordinate axis along the
+// side. A roller prescribes the velocity component along the other axis (4.3), which is the
+// normal one only on an axis-aligned side; on a side inclined by theta it would leave a normal
+// velocity of order theta v_t and suppress a tangential one of the same order. 1e-6 rad lies far
+// above the round-off of a straight side that a grid generator produces in floating point
+// (coordinate errors of 1e-16 of the domain size over edges of at least 1e-4 of it: below
+// 1e-11 rad) and far below any inclination meant as geometry (1e-6 rad is a 10 micrometre offset
+// over a 10 m side), and the error it admits, 1e-6 of the tangential velocity, lies far below
+// the discretisation error of any usable grid.
+constexpr double kRollerAxisTolerance = 1e-6;
+
+bool runs_along_x(BoundarySide side) {
+  return side == BoundarySide::surface || side == BoundarySide::bottom;
 }
 
-inline double sq(double v) { return v * v; }
+// Node s of a side, counted along it: surface and bottom from i = 0, rear and front from j = 0.
+std::size_t side_node(const StructuredMesh& mesh, BoundarySide side, int s) {
+  switch (side) {
+    case BoundarySide::surface:
+      return mesh.node(s, 0);
+    case BoundarySide::bottom:
+      return mesh.node(s, mesh.jmax);
+    case BoundarySide::rear:
+      return mesh.node(0, s);
+    case BoundarySide::front:
+      return mesh.node(mesh.imax, s);
+  }
+  return 0;
+}
 
-// Smallest squared inter-nodal distance: 4 sides and 2 diagonals (SPEC 2.6).
-inline double min_distance2(const double* x, const double* y) {
-  double d = sq(x[1] - x[0]) + sq(y[1] - y[0]);
-  d = std::min(d, sq(x[2] - x[1]) + sq(y[2] - y[1]));
-  d = std::min(d, sq(x[3] - x[2]) + sq(y[3] - y[2]));
-  d = std::min(d, sq(x[0] - x[3]) + sq(y[0] - y[3]));
-  d = std::min(d, sq(x[2] - x[0]) + sq(y[2] - y[0]));
-  d = std::min(d, sq(x[3] - x[1]) + sq(y[3] - y[1]));
-  return d;
+int side_edge_count(const StructuredMesh& mesh, BoundarySide side) {
+  return runs_along_x(side) ? mesh.imax : mesh.jmax;
+}
+
+// Largest angle between an edge of the side (initial geometry) and the axis along the side
+// (x for surface and bottom, y for rear and front), rad, in [0, pi/2].
+double largest_axis_angle(const StructuredMesh& mesh, BoundarySide side) {
+  const bool along_x = runs_along_x(side);
+  double largest = 0.0;
+  for (int s = 0; s < side_edge_count(mesh, side); ++s) {
+    const std::size_t a = side_node(mesh, side, s), b = side_node(mesh, side, s + 1);
+    const double dx = std::abs(mesh.x[b] - mesh.x[a]), dy = std::abs(mesh.y[b] - mesh.y[a]);
+    largest = std::max(largest, along_x ? std::atan2(dy, dx) : std::atan2(dx, dy));
+  }
+  return largest;
+}
+
+// A roller side must be axis-aligned (kRollerAxisTolerance); throws std::invalid_argument
+// naming the side, the largest angle and the remedy otherwise.
+void require_axis_aligned_roller(const StructuredMesh& mesh, BoundarySide side) {
+  const double angle = largest_axis_angle(mesh, side);
+  if (angle <= kRollerAxisTolerance) return;
+  const bool along_x = runs_along_x(side);
+  std::ostringstream message;
+  message.precision(3);
+  message << "the " << boundary_side_name(side) << " side is a roller, but an edge of it makes "
+          << angle << " rad with the " << (along_x ? 'x' : 'y') << " axis (at most "
+          << kRollerAxisTolerance << " rad allowed): a roller prescribes the "
+          << (along_x ? 'y' : 'x')
+          << " velocity, which is the normal one only on an axis-aligned side; use fixed or "
+             "transmitting, or straighten the side";
+  throw std::invalid_argument(message.str());
+}
+
+// Initial surface profile (j = 0), ascending in x: the geostatic stress uses the depth below it.
+class InitialSurface {
+ public:
+  explicit InitialSurface(const StructuredMesh& mesh)
+      : x_(std::size_t(mesh.imax + 1)), y_(std::size_t(mesh.imax + 1)), imax_(mesh.imax) {
+    for (int i = 0; i <= mesh.imax; ++i)
+      x_[std::size_t(i)] = mesh.x[mesh.node(i, 0)], y_[std::size_t(i)] = mesh.y[mesh.node(i, 0)];
+  }
+  // Surface y above the point x (linear between surface nodes, constant beyond the ends).
+  double y_at(double xq) const {
+    const std::size_t k = std::size_t(std::clamp<std::ptrdiff_t>(
+        std::upper_bound(x_.begin(), x_.end(), xq) - x_.begin(), 1, imax_));
+    const double s = std::clamp((xq - x_[k - 1]) / (x_[k] - x_[k - 1]), 0.0, 1.0);
+    return y_[k - 1] + s * (y_[k] - y_[k - 1]);
+  }
+
+ private:
+  std::vector<double> x_, y_;
+  int imax_;
+};
+
+// Strain increment and rotation increment of one element in one evaluation.
+struct StrainStep {
+  double dexx, deyy, dexy, spin;
+};
+
+// Small strain: gradient of the displacement (ux, uy at local nodes 1..4) w.r.t. the initial
+// coordinates (2.64)-(2.66), with the initial mean gradient g0. Stores the total strain of
+// element e and returns its increment (no rotation).
+inline StrainStep small_strain_step(const double* ux, const double* uy, const MeanGradient& g0,
+                                    const ElementFields& f, std::size_t e) {
+  const double dux13 = ux[0] - ux[2], dux24 = ux[1] - ux[3];
+  const double duy13 = uy[0] - uy[2], duy24 = uy[1] - uy[3];
+  const double exx = g0.d_dx(ux);
+  const double eyy = g0.d_dy(uy);
+  const double exy = 0.5 * (dux13 * g0.y13 + dux24 * g0.y24 + duy13 * g0.x13 + duy24 * g0.x24);
+  const StrainStep step{exx - f.exx[e], eyy - f.eyy[e], exy - f.exy[e], 0.0};
+  f.exx[e] = exx, f.eyy[e] = eyy, f.exy[e] = exy;
+  return step;
+}
+
+// Updated Lagrangian: increment D dt = sym grad(du) and rotation W dt = skw grad(du) of the
+// displacement increment (dx, dy) since the previous evaluation, on the mid-step configuration
+// `mid`. Rotates the stress and strain of element e (Jaumann) and adds the strain increment.
+inline StrainStep updated_lagrangian_step(const ElementGeometry& mid, const double* dx,
+                                          const double* dy, const ElementFields& f, std::size_t e) {
+  const MeanGradient g = mid.mean_gradient();
+  const double dxdx = g.d_dx(dx);
+  const double dxdy = g.d_dy(dx);
+  const double dydx = g.d_dx(dy);
+  const double dydy = g.d_dy(dy);
+  const double w = 0.5 * (dxdy - dydx);
+  const StrainStep step{dxdx, dydy, 0.5 * (dxdy + dydx), w};
+  // Jaumann rotation of stress and strain: dA = (W A - A W) dt.
+  const double rs = 2.0 * w * f.sxy[e], rsxy = w * (f.syy[e] - f.sxx[e]);
+  f.sxx[e] += rs, f.syy[e] -= rs, f.sxy[e] += rsxy;
+  const double re = 2.0 * w * f.exy[e], rexy = w * (f.eyy[e] - f.exx[e]);
+  f.exx[e] += re + step.dexx, f.eyy[e] += -re + step.deyy, f.exy[e] += rexy + step.dexy;
+  return step;
 }
 
 }  // namespace
+
+// Scratch of one block of the element pass, on the stack of the thread that runs the block.
+struct SoilModel::ElementBlock {
+  std::size_t begin = 0, end = 0;
+  double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];  // strain and rotation increments
+  double bx[4][kBlock], by[4][kBlock];  // current node coordinates of the block's elements
+  double min_dt2 = std::numeric_limits<double>::infinity();  // smallest squared stable step
+  std::size_t critical = 0;                                  // element that has it
+  std::int64_t inverted = -1;                                // first element with A <= 0
+};
 
 SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model,
                      SoilSettings settings, BoundaryConditions boundaries)
@@ -48,17 +169,19 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   if (!(settings_.density > 0.0)) throw std::invalid_argument("soil density must be positive");
   if (!(settings_.hourglass_strength >= 0.0 && settings_.hourglass_strength <= 1.0))
     throw std::invalid_argument("hourglass_strength must lie in [0, 1]");
+  for (BoundarySide s : kAllSides)
+    if (boundaries_[s] == BoundaryType::roller) require_axis_aligned_roller(mesh_, s);
   const std::size_t nn = mesh_.node_count(), ne = mesh_.element_count();
-  for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay,
-                  &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_, &fres_y_, &fbnd_x_, &fbnd_y_,
-                  &ux_prev_, &uy_prev_, &fint_x_, &fint_y_, &fload_x_,
-                  &fload_y_, &dash_x_, &dash_y_})
+  for (auto* v :
+       {&nodes_.ux, &nodes_.uy,   &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
+        &nodes_.fy, &nodes_.mass, &fres_x_,   &fres_y_,   &fbnd_x_,   &fbnd_y_,   &ux_prev_,
+        &uy_prev_,  &fint_x_,     &fint_y_,   &fload_x_,  &fload_y_,  &dash_x_,   &dash_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
   nodes_.fixed_y.assign(nn, 0);
-  for (auto* v : {&area0_, &area_, &density_, &gx13_, &gx24_, &gy13_, &gy24_, &exx_, &eyy_, &exy_,
-                  &sxx_, &syy_, &sxy_, &szz_, &sxx0_, &syy0_, &sxy0_, &szz0_, &f1x_, &f1y_, &f2x_,
-                  &f2y_, &hgx_, &hgy_})
+  for (auto* v : {&area0_, &area_, &density_, &gx13_, &gx24_, &gy13_, &gy24_, &exx_,
+                  &eyy_,   &exy_,  &sxx_,     &syy_,  &sxy_,  &szz_,  &sxx0_, &syy0_,
+                  &sxy0_,  &szz0_, &f1x_,     &f1y_,  &f2x_,  &f2y_,  &hgx_,  &hgy_})
     v->assign(ne, 0.0);
   for (auto& m : mk_) m.assign(ne, 0.0);
   const std::size_t blocks = (ne + kBlock - 1) / kBlock;
@@ -75,35 +198,38 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
 }
 
 ElementFields SoilModel::fields_view() {
-  return {exx_.data(), eyy_.data(), exy_.data(), sxx_.data(), syy_.data(), sxy_.data(), szz_.data()};
+  return {exx_.data(), eyy_.data(), exy_.data(), sxx_.data(),
+          syy_.data(), sxy_.data(), szz_.data()};
 }
 
 void SoilModel::compute_initial_state() {
+  initialize_elements();
+  prescribe_fixed_and_roller_sides();
+  collect_boundary_edges();
+  for (std::size_t n = 0; n < node_count(); ++n) inv_mass_[n] = 1.0 / nodes_.mass[n];
+  if (settings_.residual_force) compute_residual_force();
+}
+
+void SoilModel::initialize_elements() {
   const std::size_t ne = element_count();
   const double rho0 = settings_.density;
   const double nu = model_->poisson_ratio();
   const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
-  // Initial surface profile (j = 0), ascending in x: the geostatic stress uses the depth below it.
-  std::vector<double> surface_x(std::size_t(mesh_.imax + 1)), surface_y0(std::size_t(mesh_.imax + 1));
-  for (int i = 0; i <= mesh_.imax; ++i)
-    surface_x[std::size_t(i)] = mesh_.x[mesh_.node(i, 0)], surface_y0[std::size_t(i)] = mesh_.y[mesh_.node(i, 0)];
-  auto surface_y = [&](double xq) {
-    const std::size_t k = std::size_t(std::clamp<std::ptrdiff_t>(
-        std::upper_bound(surface_x.begin(), surface_x.end(), xq) - surface_x.begin(), 1, mesh_.imax));
-    const double s = std::clamp((xq - surface_x[k - 1]) / (surface_x[k] - surface_x[k - 1]), 0.0, 1.0);
-    return surface_y0[k - 1] + s * (surface_y0[k] - surface_y0[k - 1]);
-  };
+  const InitialSurface surface(mesh_);
   // Element geometry, CV mass parts (3.10)-(3.13), mean-gradient coefficients (3.62)-(3.70).
   for (std::size_t e = 0; e < ne; ++e) {
     const auto nd = mesh_.element_nodes(e);
-    double x[4], y[4];
-    for (int k = 0; k < 4; ++k) x[k] = mesh_.x[nd[k]], y[k] = mesh_.y[nd[k]];
-    const double a = quad_area(x, y);
+    ElementGeometry g;
+    for (int k = 0; k < 4; ++k) g.x[k] = mesh_.x[nd[k]], g.y[k] = mesh_.y[nd[k]];
+    const double a = g.area();
     if (!(a > 0.0)) {
-      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)), int(e / std::size_t(mesh_.imax)), a);
+      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)),
+                                 int(e / std::size_t(mesh_.imax)), a);
     }
     area0_[e] = area_[e] = a;
     density_[e] = rho0;
+    const double* x = g.x;
+    const double* y = g.y;
     const double x0 = 0.25 * (x[0] + x[1] + x[2] + x[3]), y0 = 0.25 * (y[0] + y[1] + y[2] + y[3]);
     for (int k = 0; k < 4; ++k) {
       const int kp = (k + 1) % 4, km = (k + 3) % 4;
@@ -111,37 +237,35 @@ void SoilModel::compute_initial_state() {
           rho0 * ((x[k] - x0) * (y[kp] - y[km]) - (y[k] - y0) * (x[kp] - x[km])) / 4.0;
       nodes_.mass[nd[k]] += mk_[std::size_t(k)][e];
     }
-    gx13_[e] = (y[1] - y[3]) / (2.0 * a);
-    gx24_[e] = (y[2] - y[0]) / (2.0 * a);
-    gy13_[e] = -(x[1] - x[3]) / (2.0 * a);
-    gy24_[e] = -(x[2] - x[0]) / (2.0 * a);
+    const MeanGradient g0 = g.mean_gradient_dividing(a);
+    gx13_[e] = g0.x13, gx24_[e] = g0.x24, gy13_[e] = g0.y13, gy24_[e] = g0.y24;
     // Geostatic initial stress at the centroid depth (SPEC 2.4): the depth below the initial
     // surface above the centroid (y_c for a flat surface at y = 0).
     if (settings_.initial_stress == InitialStress::geostatic) {
-      syy0_[e] = -rho0 * settings_.gravity * (y0 - surface_y(x0));
+      syy0_[e] = -rho0 * settings_.gravity * (y0 - surface.y_at(x0));
       sxx0_[e] = szz0_[e] = k0 * syy0_[e];
     }
     sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
   }
-  // Prescribed components of fixed and roller sides (corners combine both sides).
-  auto prescribe_side = [&](BoundarySide side) {
+}
+
+void SoilModel::prescribe_fixed_and_roller_sides() {
+  // Prescribed components of fixed and roller sides (corners combine both sides). A roller side
+  // is axis-aligned (checked by the constructor): its normal velocity is the y component on the
+  // surface and the bottom, the x component on the rear and the front.
+  for (BoundarySide side : kAllSides) {
     const BoundaryType type = boundaries_[side];
-    if (type != BoundaryType::fixed && type != BoundaryType::roller) return;
-    const bool horizontal = side == BoundarySide::surface || side == BoundarySide::bottom;
-    const int count = horizontal ? mesh_.imax : mesh_.jmax;
-    for (int s = 0; s <= count; ++s) {
-      std::size_t n = 0;
-      switch (side) {
-        case BoundarySide::surface: n = mesh_.node(s, 0); break;
-        case BoundarySide::bottom: n = mesh_.node(s, mesh_.jmax); break;
-        case BoundarySide::rear: n = mesh_.node(0, s); break;
-        case BoundarySide::front: n = mesh_.node(mesh_.imax, s); break;
-      }
+    if (type != BoundaryType::fixed && type != BoundaryType::roller) continue;
+    const bool horizontal = runs_along_x(side);
+    for (int s = 0; s <= side_edge_count(mesh_, side); ++s) {
+      const std::size_t n = side_node(mesh_, side, s);
       if (type == BoundaryType::fixed || !horizontal) nodes_.fixed_x[n] = 1;
       if (type == BoundaryType::fixed || horizontal) nodes_.fixed_y[n] = 1;
     }
-  };
-  for (BoundarySide s : kAllSides) prescribe_side(s);
+  }
+}
+
+void SoilModel::collect_boundary_edges() {
   // Boundary edges: transmitting sides and the surface (for the surface load).
   auto add_edges = [&](BoundarySide side, std::vector<BoundaryEdge>& out) {
     if (side == BoundarySide::surface || side == BoundarySide::bottom) {
@@ -161,28 +285,29 @@ void SoilModel::compute_initial_state() {
   if (boundaries_[BoundarySide::surface] == BoundaryType::free && boundaries_.surface_load.enabled)
     add_edges(BoundarySide::surface, surface_edges_);
   for (const auto* edges : {&transmitting_edges_, &surface_edges_})
-    for (const auto& edge : *edges) boundary_nodes_.push_back(edge.n1), boundary_nodes_.push_back(edge.n2);
+    for (const auto& edge : *edges)
+      boundary_nodes_.push_back(edge.n1), boundary_nodes_.push_back(edge.n2);
   std::sort(boundary_nodes_.begin(), boundary_nodes_.end());
-  boundary_nodes_.erase(std::unique(boundary_nodes_.begin(), boundary_nodes_.end()), boundary_nodes_.end());
+  boundary_nodes_.erase(std::unique(boundary_nodes_.begin(), boundary_nodes_.end()),
+                        boundary_nodes_.end());
   for (std::size_t n : boundary_nodes_) on_boundary_[n] = 1;
-  for (std::size_t n = 0; n < node_count(); ++n) inv_mass_[n] = 1.0 / nodes_.mass[n];
+}
 
+void SoilModel::compute_residual_force() {
   // Residual force (3.18): the discrete right-hand side of the initial state at rest.
-  if (settings_.residual_force) {
-    element_pass(0.0);
-    for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
-    std::fill(fres_x_.begin(), fres_x_.end(), 0.0);
-    std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
-    const double damping = settings_.damping;
-    settings_.damping = 0.0;
-    node_pass();
-    settings_.damping = damping;
-    for (std::size_t n = 0; n < node_count(); ++n) {
-      fres_x_[n] = -nodes_.fx[n];
-      fres_y_[n] = -nodes_.fy[n];
-    }
-    energies_ = SoilEnergies{};
+  element_pass(0.0);
+  for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
+  std::fill(fres_x_.begin(), fres_x_.end(), 0.0);
+  std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
+  const double damping = settings_.damping;
+  settings_.damping = 0.0;
+  node_pass();
+  settings_.damping = damping;
+  for (std::size_t n = 0; n < node_count(); ++n) {
+    fres_x_[n] = -nodes_.fx[n];
+    fres_y_[n] = -nodes_.fy[n];
   }
+  energies_ = SoilEnergies{};
 }
 
 double SoilModel::evaluate_forces(double t, double dt_since_last) {
@@ -190,12 +315,14 @@ double SoilModel::evaluate_forces(double t, double dt_since_last) {
   for (std::size_t b = 0; b < block_inverted_.size(); ++b) {
     if (block_inverted_[b] >= 0) {
       const std::size_t e = std::size_t(block_inverted_[b]);
-      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)), int(e / std::size_t(mesh_.imax)), area_[e]);
+      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)),
+                                 int(e / std::size_t(mesh_.imax)), area_[e]);
     }
   }
   double min_dt2 = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < block_min_dt2_.size(); ++b) {
-    if (block_min_dt2_[b] < min_dt2) min_dt2 = block_min_dt2_[b], critical_element_ = block_critical_[b];
+    if (block_min_dt2_[b] < min_dt2)
+      min_dt2 = block_min_dt2_[b], critical_element_ = block_critical_[b];
   }
   boundary_pass(t);
   node_pass();
@@ -208,6 +335,33 @@ void SoilModel::element_pass(double dt_since_last) {
   const std::size_t ne = element_count();
   const std::size_t blocks = block_min_dt2_.size();
   const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
+  ElementFields f = fields_view();
+
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    ElementBlock block;
+    block.begin = b * kBlock, block.end = std::min(ne, block.begin + kBlock);
+    block.critical = block.begin;
+    element_kinematics(block, f);
+    // Constitutive update of the block (SPEC 3).
+    StrainIncrementBlock inc{block.begin,  block.end,  block.dexx,
+                             block.deyy,   block.dexy, updated_lagrangian ? block.spin : nullptr,
+                             dt_since_last};
+    model_->update_stress(inc, f);
+    element_forces(block, f);
+    block_min_dt2_[b] = block.min_dt2;
+    block_critical_[b] = block.critical;
+    block_inverted_[b] = block.inverted;
+  }
+  if (updated_lagrangian) {
+    std::copy(nodes_.ux.begin(), nodes_.ux.end(), ux_prev_.begin());
+    std::copy(nodes_.uy.begin(), nodes_.uy.end(), uy_prev_.begin());
+  }
+}
+
+void SoilModel::element_kinematics(ElementBlock& block, const ElementFields& f) {
+  // Kinematics: geometry, density, stable time step and strain increment of each element.
+  const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
   const double c11 = model_->constrained_modulus();
   const double* X = mesh_.x.data();
   const double* Y = mesh_.y.data();
@@ -215,90 +369,53 @@ void SoilModel::element_pass(double dt_since_last) {
   const double* UY = nodes_.uy.data();
   const double* PX = ux_prev_.data();
   const double* PY = uy_prev_.data();
-  ElementFields f = fields_view();
   const int imax = mesh_.imax;
   const std::size_t row = std::size_t(imax + 1);
-
-#pragma omp parallel for schedule(static) if (parallel_)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = b * kBlock, end = std::min(ne, begin + kBlock);
-    double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];
-    double bx[4][kBlock], by[4][kBlock];  // current node coordinates of the block's elements
-    double min_dt2 = std::numeric_limits<double>::infinity();
-    std::size_t critical = begin;
-    std::int64_t inverted = -1;
-    // Kinematics: geometry, density and strain increment of each element.
-    for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
-      const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
-      const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-      double x[4], y[4], ux[4], uy[4];
+  double min_dt2 = block.min_dt2;
+  std::size_t critical = block.critical;
+  std::int64_t inverted = block.inverted;
+  for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
+    const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
+    const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
+    ElementGeometry g;
+    double ux[4], uy[4];
+    for (int q = 0; q < 4; ++q) {
+      ux[q] = UX[nd[q]], uy[q] = UY[nd[q]];
+      g.x[q] = X[nd[q]] + ux[q], g.y[q] = Y[nd[q]] + uy[q];
+      block.bx[q][k] = g.x[q], block.by[q][k] = g.y[q];
+    }
+    const double a = g.area();
+    area_[e] = a;
+    if (!(a > 0.0) && inverted < 0) inverted = std::int64_t(e);
+    const double rho = settings_.density * area0_[e] / a;  // mass conservation (2.24)
+    density_[e] = rho;
+    const double dt2 = g.shortest_distance2() * rho / c11;
+    if (dt2 < min_dt2) min_dt2 = dt2, critical = e;
+    StrainStep step;
+    if (!updated_lagrangian) {
+      step = small_strain_step(ux, uy, MeanGradient{gx13_[e], gx24_[e], gy13_[e], gy24_[e]}, f, e);
+    } else {
+      double dx[4], dy[4];
+      ElementGeometry mid;
       for (int q = 0; q < 4; ++q) {
-        ux[q] = UX[nd[q]], uy[q] = UY[nd[q]];
-        x[q] = X[nd[q]] + ux[q], y[q] = Y[nd[q]] + uy[q];
-        bx[q][k] = x[q], by[q][k] = y[q];
+        dx[q] = ux[q] - PX[nd[q]], dy[q] = uy[q] - PY[nd[q]];
+        mid.x[q] = g.x[q] - 0.5 * dx[q], mid.y[q] = g.y[q] - 0.5 * dy[q];
       }
-      const double a = quad_area(x, y);
-      area_[e] = a;
-      if (!(a > 0.0) && inverted < 0) inverted = std::int64_t(e);
-      const double rho = settings_.density * area0_[e] / a;  // mass conservation (2.24)
-      density_[e] = rho;
-      const double dt2 = min_distance2(x, y) * rho / c11;
-      if (dt2 < min_dt2) min_dt2 = dt2, critical = e;
-      if (!updated_lagrangian) {
-        // Small strain: gradient of the displacement w.r.t. the initial coordinates (2.64)-(2.66).
-        const double dux13 = ux[0] - ux[2], dux24 = ux[1] - ux[3];
-        const double duy13 = uy[0] - uy[2], duy24 = uy[1] - uy[3];
-        const double exx = dux13 * gx13_[e] + dux24 * gx24_[e];
-        const double eyy = duy13 * gy13_[e] + duy24 * gy24_[e];
-        const double exy = 0.5 * (dux13 * gy13_[e] + dux24 * gy24_[e] + duy13 * gx13_[e] + duy24 * gx24_[e]);
-        dexx[k] = exx - f.exx[e], deyy[k] = eyy - f.eyy[e], dexy[k] = exy - f.exy[e];
-        f.exx[e] = exx, f.eyy[e] = eyy, f.exy[e] = exy;
-      } else {
-        // Updated Lagrangian: increment D dt = sym grad(du) and rotation W dt = skw grad(du) of the
-        // displacement increment since the previous evaluation, on the mid-step configuration.
-        double dx[4], dy[4], xm[4], ym[4];
-        for (int q = 0; q < 4; ++q) {
-          dx[q] = ux[q] - PX[nd[q]], dy[q] = uy[q] - PY[nd[q]];
-          xm[q] = x[q] - 0.5 * dx[q], ym[q] = y[q] - 0.5 * dy[q];
-        }
-        const double inv2a = 1.0 / (2.0 * quad_area(xm, ym));
-        const double gx13 = (ym[1] - ym[3]) * inv2a, gx24 = (ym[2] - ym[0]) * inv2a;
-        const double gy13 = -(xm[1] - xm[3]) * inv2a, gy24 = -(xm[2] - xm[0]) * inv2a;
-        const double dxdx = (dx[0] - dx[2]) * gx13 + (dx[1] - dx[3]) * gx24;
-        const double dxdy = (dx[0] - dx[2]) * gy13 + (dx[1] - dx[3]) * gy24;
-        const double dydx = (dy[0] - dy[2]) * gx13 + (dy[1] - dy[3]) * gx24;
-        const double dydy = (dy[0] - dy[2]) * gy13 + (dy[1] - dy[3]) * gy24;
-        const double w = 0.5 * (dxdy - dydx);
-        spin[k] = w;
-        dexx[k] = dxdx, deyy[k] = dydy, dexy[k] = 0.5 * (dxdy + dydx);
-        // Jaumann rotation of stress and strain: dA = (W A - A W) dt.
-        const double rs = 2.0 * w * f.sxy[e], rsxy = w * (f.syy[e] - f.sxx[e]);
-        f.sxx[e] += rs, f.syy[e] -= rs, f.sxy[e] += rsxy;
-        const double re = 2.0 * w * f.exy[e], rexy = w * (f.eyy[e] - f.exx[e]);
-        f.exx[e] += re + dexx[k], f.eyy[e] += -re + deyy[k], f.exy[e] += rexy + dexy[k];
-      }
+      step = updated_lagrangian_step(mid, dx, dy, f, e);
+      block.spin[k] = step.spin;
     }
-    // Constitutive update of the block (SPEC 3).
-    StrainIncrementBlock inc{begin, end, dexx, deyy, dexy, updated_lagrangian ? spin : nullptr, dt_since_last};
-    model_->update_stress(inc, f);
-    // Element nodal forces (3.80)-(3.87) on the current geometry.
-    for (std::size_t k = 0, e = begin; e < end; ++k, ++e) {
-      const double x[4] = {bx[0][k], bx[1][k], bx[2][k], bx[3][k]};
-      const double y[4] = {by[0][k], by[1][k], by[2][k], by[3][k]};
-      const double sxx = f.sxx[e], syy = f.syy[e], sxy = f.sxy[e];
-      // Local node 1: k-1 = 4, k+1 = 2; local node 2: k-1 = 1, k+1 = 3; f3 = -f1, f4 = -f2.
-      f1x_[e] = 0.5 * (sxx * (y[3] - y[1]) - sxy * (x[3] - x[1]));
-      f1y_[e] = 0.5 * (sxy * (y[3] - y[1]) - syy * (x[3] - x[1]));
-      f2x_[e] = 0.5 * (sxx * (y[0] - y[2]) - sxy * (x[0] - x[2]));
-      f2y_[e] = 0.5 * (sxy * (y[0] - y[2]) - syy * (x[0] - x[2]));
-    }
-    block_min_dt2_[b] = min_dt2;
-    block_critical_[b] = critical;
-    block_inverted_[b] = inverted;
+    block.dexx[k] = step.dexx, block.deyy[k] = step.deyy, block.dexy[k] = step.dexy;
   }
-  if (updated_lagrangian) {
-    std::copy(nodes_.ux.begin(), nodes_.ux.end(), ux_prev_.begin());
-    std::copy(nodes_.uy.begin(), nodes_.uy.end(), uy_prev_.begin());
+  block.min_dt2 = min_dt2, block.critical = critical, block.inverted = inverted;
+}
+
+void SoilModel::element_forces(const ElementBlock& block, const ElementFields& f) {
+  // Element nodal forces (3.80)-(3.87) on the current geometry.
+  for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
+    const ElementGeometry g{{block.bx[0][k], block.bx[1][k], block.bx[2][k], block.bx[3][k]},
+                            {block.by[0][k], block.by[1][k], block.by[2][k], block.by[3][k]}};
+    const ElementNodalForces force = g.nodal_forces(f.sxx[e], f.syy[e], f.sxy[e]);
+    f1x_[e] = force.f1x, f1y_[e] = force.f1y, f2x_[e] = force.f2x, f2y_[e] = force.f2y;
   }
 }
 
@@ -320,9 +437,9 @@ void SoilModel::boundary_pass(double t) {
     if (nx * (0.5 * (x1 + x2) - xc) + ny * (0.5 * (y1 + y2) - yc) < 0.0) nx = -nx, ny = -ny;
     const double rho = density_[edge.element];
     const double cd = std::sqrt(c11 / rho), cs = std::sqrt(g / rho);
-    const EdgeForces ef = transmitting_edge_forces(boundaries_.transmitting, rho, cd, cs, x1, y1, x2,
-                                                   y2, nx, ny, vx[edge.n1], vy[edge.n1],
-                                                   vx[edge.n2], vy[edge.n2]);
+    const EdgeForces ef =
+        transmitting_edge_forces(boundaries_.transmitting, rho, cd, cs, x1, y1, x2, y2, nx, ny,
+                                 vx[edge.n1], vy[edge.n1], vx[edge.n2], vy[edge.n2]);
     fbnd_x_[edge.n1] += ef.f1x, fbnd_y_[edge.n1] += ef.f1y;
     fbnd_x_[edge.n2] += ef.f2x, fbnd_y_[edge.n2] += ef.f2y;
     // Diagonal of the derivative of the linear part with respect to the node's own velocity,
@@ -365,10 +482,22 @@ void SoilModel::node_pass() {
       // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
       // (i,j-1) as 4 (f3 = -f1, f4 = -f2).
       double fx = 0.0, fy = 0.0;
-      if (i < imax && j < jmax) { const std::size_t e = mesh_.element(i, j); fx += f1x_[e], fy += f1y_[e]; }
-      if (i > 0 && j < jmax) { const std::size_t e = mesh_.element(i - 1, j); fx += f2x_[e], fy += f2y_[e]; }
-      if (i > 0 && j > 0) { const std::size_t e = mesh_.element(i - 1, j - 1); fx -= f1x_[e], fy -= f1y_[e]; }
-      if (i < imax && j > 0) { const std::size_t e = mesh_.element(i, j - 1); fx -= f2x_[e], fy -= f2y_[e]; }
+      if (i < imax && j < jmax) {
+        const std::size_t e = mesh_.element(i, j);
+        fx += f1x_[e], fy += f1y_[e];
+      }
+      if (i > 0 && j < jmax) {
+        const std::size_t e = mesh_.element(i - 1, j);
+        fx += f2x_[e], fy += f2y_[e];
+      }
+      if (i > 0 && j > 0) {
+        const std::size_t e = mesh_.element(i - 1, j - 1);
+        fx -= f1x_[e], fy -= f1y_[e];
+      }
+      if (i < imax && j > 0) {
+        const std::size_t e = mesh_.element(i, j - 1);
+        fx -= f2x_[e], fy -= f2y_[e];
+      }
       fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
       const double m = nodes_.mass[n];
       const double vx = nodes_.vx[n], vy = nodes_.vy[n];
@@ -420,7 +549,10 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
         if (!nodes_.fixed_x[n]) ax = nodes_.fx[n] * inv_m;
         if (!nodes_.fixed_y[n]) ay = nodes_.fy[n] * inv_m;
         if (c > 0.0 || on_boundary) ex = nodes_.vx[n], ey = nodes_.vy[n];
-        if (on_boundary) boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) + fbnd_y_[n] * (vby[n] + 0.5 * kick_dt * ay)) * kick_dt;
+        if (on_boundary)
+          boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) +
+                       fbnd_y_[n] * (vby[n] + 0.5 * kick_dt * ay)) *
+                      kick_dt;
       }
       nodes_.ax[n] = ax;
       nodes_.ay[n] = ay;
@@ -433,7 +565,8 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
       kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
     }
     double* row = &row_energy_[6 * std::size_t(j)];
-    row[0] = boundary, row[1] = damping, row[2] = load, row[3] = internal, row[4] = constant, row[5] = kinetic;
+    row[0] = boundary, row[1] = damping, row[2] = load, row[3] = internal, row[4] = constant,
+    row[5] = kinetic;
   }
   double total[6] = {0, 0, 0, 0, 0, 0};
   for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
@@ -469,19 +602,17 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   for (std::size_t e = 0; e < ne; ++e) {
     const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
     const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-    double x[4], y[4], u[4], v[4];
+    ElementGeometry g;
+    double u[4], v[4];
     for (int q = 0; q < 4; ++q) {
-      x[q] = X[nd[q]] + UX[nd[q]], y[q] = Y[nd[q]] + UY[nd[q]];
+      g.x[q] = X[nd[q]] + UX[nd[q]], g.y[q] = Y[nd[q]] + UY[nd[q]];
       u[q] = vx[nd[q]], v[q] = vy[nd[q]];
     }
-    const double inv2a = 1.0 / (2.0 * quad_area(x, y));
-    const double gx13 = (y[1] - y[3]) * inv2a, gx24 = (y[2] - y[0]) * inv2a;
-    const double gy13 = -(x[1] - x[3]) * inv2a, gy24 = -(x[2] - x[0]) * inv2a;
-    const double gam_x = x[0] - x[1] + x[2] - x[3], gam_y = y[0] - y[1] + y[2] - y[3];
-    const double dudx = (u[0] - u[2]) * gx13 + (u[1] - u[3]) * gx24;
-    const double dudy = (u[0] - u[2]) * gy13 + (u[1] - u[3]) * gy24;
-    const double dvdx = (v[0] - v[2]) * gx13 + (v[1] - v[3]) * gx24;
-    const double dvdy = (v[0] - v[2]) * gy13 + (v[1] - v[3]) * gy24;
+    const MeanGradient grad = g.mean_gradient();
+    const double gam_x = g.x[0] - g.x[1] + g.x[2] - g.x[3],
+                 gam_y = g.y[0] - g.y[1] + g.y[2] - g.y[3];
+    const double dudx = grad.d_dx(u), dudy = grad.d_dy(u);
+    const double dvdx = grad.d_dx(v), dvdy = grad.d_dy(v);
     hgx_[e] = (u[0] - u[1] + u[2] - u[3]) - gam_x * dudx - gam_y * dudy;
     hgy_[e] = (v[0] - v[1] + v[2] - v[3]) - gam_x * dvdx - gam_y * dvdy;
   }
@@ -494,10 +625,22 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       double sx = 0.0, sy = 0.0;
-      if (i < imax && j < jmax) { const std::size_t e = mesh_.element(i, j); sx += mk_[0][e] * hgx_[e], sy += mk_[0][e] * hgy_[e]; }
-      if (i > 0 && j < jmax) { const std::size_t e = mesh_.element(i - 1, j); sx -= mk_[1][e] * hgx_[e], sy -= mk_[1][e] * hgy_[e]; }
-      if (i > 0 && j > 0) { const std::size_t e = mesh_.element(i - 1, j - 1); sx += mk_[2][e] * hgx_[e], sy += mk_[2][e] * hgy_[e]; }
-      if (i < imax && j > 0) { const std::size_t e = mesh_.element(i, j - 1); sx -= mk_[3][e] * hgx_[e], sy -= mk_[3][e] * hgy_[e]; }
+      if (i < imax && j < jmax) {
+        const std::size_t e = mesh_.element(i, j);
+        sx += mk_[0][e] * hgx_[e], sy += mk_[0][e] * hgy_[e];
+      }
+      if (i > 0 && j < jmax) {
+        const std::size_t e = mesh_.element(i - 1, j);
+        sx -= mk_[1][e] * hgx_[e], sy -= mk_[1][e] * hgy_[e];
+      }
+      if (i > 0 && j > 0) {
+        const std::size_t e = mesh_.element(i - 1, j - 1);
+        sx += mk_[2][e] * hgx_[e], sy += mk_[2][e] * hgy_[e];
+      }
+      if (i < imax && j > 0) {
+        const std::size_t e = mesh_.element(i, j - 1);
+        sx -= mk_[3][e] * hgx_[e], sy -= mk_[3][e] * hgy_[e];
+      }
       const double m = nodes_.mass[n];
       const double scale = -0.25 * kappa / m;
       const double ox = vx[n], oy = vy[n];
@@ -555,6 +698,8 @@ double SoilModel::constant_force_work() const {
 double SoilModel::dilatational_wave_speed() const {
   return std::sqrt(model_->constrained_modulus() / settings_.density);
 }
-double SoilModel::shear_wave_speed() const { return std::sqrt(model_->shear_modulus() / settings_.density); }
+double SoilModel::shear_wave_speed() const {
+  return std::sqrt(model_->shear_modulus() / settings_.density);
+}
 
 }  // namespace wheelsoil

@@ -37,7 +37,7 @@ struct SoilSettings {
   double damping = 0.0;     // mass-proportional damping c, 1/s
   double gravity = 9.81;    // m/s^2, acting in +y (down)
   InitialStress initial_stress = InitialStress::geostatic;
-  std::optional<double> k0;  // lateral earth pressure coefficient; nu/(1-nu) when absent
+  std::optional<double> k0;    // lateral earth pressure coefficient; nu/(1-nu) when absent
   bool residual_force = true;  // add -r of the initial state (3.18) at all times
   Kinematics kinematics = Kinematics::small_strain;
   HourglassControl hourglass = HourglassControl::last_harkness;
@@ -56,16 +56,19 @@ struct NodalState {
 
 // Cumulative energies, J per unit width, from t = 0 (SPEC 12 history columns).
 struct SoilEnergies {
-  double internal_work = 0.0;      // strain_energy: work of the stresses (stored + viscous)
-  double boundary = 0.0;           // absorbed by transmitting boundaries
-  double damping = 0.0;            // mass-proportional damping
-  double hourglass = 0.0;          // kinetic energy removed by hour-glass control
-  double surface_load_work = 0.0;  // work of the surface load
+  double internal_work = 0.0;        // strain_energy: work of the stresses (stored + viscous)
+  double boundary = 0.0;             // absorbed by transmitting boundaries
+  double damping = 0.0;              // mass-proportional damping
+  double hourglass = 0.0;            // kinetic energy removed by hour-glass control
+  double surface_load_work = 0.0;    // work of the surface load
   double constant_force_work = 0.0;  // work of gravity and of the residual force
 };
 
 class SoilModel {
  public:
+  // Throws std::invalid_argument for an empty mesh, invalid settings or a roller side that is
+  // not axis-aligned (a roller prescribes an axis component of the velocity, SPEC 4.3), and
+  // InvertedElementError for an element of the initial mesh with A <= 0.
   SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model, SoilSettings settings,
             BoundaryConditions boundaries);
 
@@ -86,7 +89,8 @@ class SoilModel {
   double evaluate_forces(double t, double dt_since_last);
   // Step 5: accelerations for the coming velocity update v_new = v_before + kick_dt a (velocity-
   // proportional forces centred on it, see the .cpp), zero on prescribed components.
-  void accelerations_from_forces(double kick_dt, const double* v_before_x, const double* v_before_y);
+  void accelerations_from_forces(double kick_dt, const double* v_before_x,
+                                 const double* v_before_y);
   // Nodes whose forces a coupling (the wheel) has used in its own equations: a = F/m there.
   std::vector<std::uint8_t>& coupled_nodes() { return coupled_; }
   // Hour-glass correction of SPEC 2.7 applied to the velocities (vx, vy) in place, on the current
@@ -96,8 +100,8 @@ class SoilModel {
   void enforce_prescribed(double* vx, double* vy) const;
 
   // Element fields (constant per element).
-  const std::vector<double>& density() const { return density_; }      // current, kg/m^3
-  const std::vector<double>& area() const { return area_; }            // current, m^2
+  const std::vector<double>& density() const { return density_; }  // current, kg/m^3
+  const std::vector<double>& area() const { return area_; }        // current, m^2
   const std::vector<double>& initial_area() const { return area0_; }
   ElementFields fields() { return fields_view(); }
   const std::vector<double>& sxx() const { return sxx_; }
@@ -152,8 +156,18 @@ class SoilModel {
   ElementFields fields_view();
   // The arrays a checkpoint holds (everything that influences later steps), in a fixed order.
   std::vector<std::vector<double>*> state_arrays();
+  // Construction, in this order: element geometry, CV masses, mean-gradient coefficients and
+  // initial stress; prescribed components; boundary edges; inverse masses; residual force.
   void compute_initial_state();
+  void initialize_elements();
+  void prescribe_fixed_and_roller_sides();
+  void collect_boundary_edges();
+  void compute_residual_force();
+  // Step 1 above, block by block: kinematics, constitutive update, element nodal forces.
+  struct ElementBlock;
   void element_pass(double dt_since_last);
+  void element_kinematics(ElementBlock& block, const ElementFields& f);
+  void element_forces(const ElementBlock& block, const ElementFields& f);
   void boundary_pass(double t);
   void node_pass();
 
@@ -165,22 +179,22 @@ class SoilModel {
 
   // Element arrays.
   std::vector<double> area0_, area_, density_;
-  std::array<std::vector<double>, 4> mk_;              // CV mass parts m_k,e
-  std::vector<double> gx13_, gx24_, gy13_, gy24_;       // initial mean-gradient coefficients
+  std::array<std::vector<double>, 4> mk_;          // CV mass parts m_k,e
+  std::vector<double> gx13_, gx24_, gy13_, gy24_;  // initial mean-gradient coefficients
   std::vector<double> exx_, eyy_, exy_, sxx_, syy_, sxy_, szz_;
-  std::vector<double> sxx0_, syy0_, sxy0_, szz0_;      // initial stress
-  std::vector<double> f1x_, f1y_, f2x_, f2y_;          // element nodal forces of local nodes 1, 2
-  std::vector<double> hgx_, hgy_;                      // hour-glass amplitudes h of SPEC 2.7
+  std::vector<double> sxx0_, syy0_, sxy0_, szz0_;  // initial stress
+  std::vector<double> f1x_, f1y_, f2x_, f2y_;      // element nodal forces of local nodes 1, 2
+  std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of SPEC 2.7
 
   // Nodal arrays beyond NodalState.
-  std::vector<double> fres_x_, fres_y_;     // residual force -r (3.18)
-  std::vector<double> fbnd_x_, fbnd_y_;     // transmitting-boundary forces
-  std::vector<double> fload_x_, fload_y_;   // surface-load forces
-  std::vector<double> dash_x_, dash_y_;     // diagonal dashpot coefficients of boundary nodes
-  std::vector<std::uint8_t> coupled_;       // nodes in the equations of a coupling
-  std::vector<std::uint8_t> on_boundary_;   // nodes of transmitting or loaded edges
-  std::vector<double> inv_mass_;            // 1 / m
-  std::vector<double> ux_prev_, uy_prev_;   // displacement of the previous evaluation (UL)
+  std::vector<double> fres_x_, fres_y_;    // residual force -r (3.18)
+  std::vector<double> fbnd_x_, fbnd_y_;    // transmitting-boundary forces
+  std::vector<double> fload_x_, fload_y_;  // surface-load forces
+  std::vector<double> dash_x_, dash_y_;    // diagonal dashpot coefficients of boundary nodes
+  std::vector<std::uint8_t> coupled_;      // nodes in the equations of a coupling
+  std::vector<std::uint8_t> on_boundary_;  // nodes of transmitting or loaded edges
+  std::vector<double> inv_mass_;           // 1 / m
+  std::vector<double> ux_prev_, uy_prev_;  // displacement of the previous evaluation (UL)
   std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
   std::vector<std::size_t> boundary_nodes_;
 

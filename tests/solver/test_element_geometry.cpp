@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "solver/element_geometry.hpp"
 #include "test_helpers.hpp"
 
 namespace wheelsoil {
@@ -109,10 +110,53 @@ TEST(ElementGeometry, ElementForcesSumToZero) {
   EXPECT_NEAR(sy, 0.0, 1e-12 * scale * double(soil.node_count()));
 }
 
+// A general convex quadrilateral (local nodes 1..4 clockwise on the screen with y down).
+ElementGeometry general_quad() {
+  return {{0.1, 1.3, 1.1, -0.2}, {-0.1, 0.2, 1.05, 0.9}};
+}
+
+// Both scalings of the mean gradient (dividing by 2A, multiplying by 1/(2A)) are exact for a
+// linear field u = a x + b y on any quadrilateral (3.62)-(3.70); they differ by round-off only
+// (1e-15 relative to the coefficients of the field).
+TEST(ElementGeometry, MeanGradientOfLinearFieldBothScalings) {
+  const ElementGeometry g = general_quad();
+  const double a = 2.5, b = -0.75;
+  double u[4];
+  for (int k = 0; k < 4; ++k) u[k] = a * g.x[k] + b * g.y[k];
+  ASSERT_GT(g.area(), 0.0);
+  for (const MeanGradient& grad : {g.mean_gradient(), g.mean_gradient_dividing(g.area())}) {
+    EXPECT_NEAR(grad.d_dx(u), a, 1e-14 * std::abs(a));
+    EXPECT_NEAR(grad.d_dy(u), b, 1e-14 * std::abs(a));
+  }
+}
+
+// The nodal forces (3.80)-(3.87) are f_k = -A sigma grad N_k (the one-point quadrature of the
+// divergence of the stress); agreement to round-off relative to |sigma| times the element size.
+TEST(ElementGeometry, NodalForcesAreMinusAreaStressDotMeanGradient) {
+  const ElementGeometry g = general_quad();
+  const double sxx = -3e4, syy = -5e4, sxy = 1.2e4;
+  const double a = g.area();
+  const MeanGradient n = g.mean_gradient_dividing(a);
+  const ElementNodalForces f = g.nodal_forces(sxx, syy, sxy);
+  const double tol = 1e-14 * 5e4 * 1.5;
+  EXPECT_NEAR(f.f1x, -a * (sxx * n.x13 + sxy * n.y13), tol);
+  EXPECT_NEAR(f.f1y, -a * (sxy * n.x13 + syy * n.y13), tol);
+  EXPECT_NEAR(f.f2x, -a * (sxx * n.x24 + sxy * n.y24), tol);
+  EXPECT_NEAR(f.f2y, -a * (sxy * n.x24 + syy * n.y24), tol);
+}
+
+// The characteristic length of the time step (SPEC 2.6) is the shortest of the 4 sides and the
+// 2 diagonals: for a flat kite the short diagonal 2-4, 0.6 m long, while every side is 2.02 m.
+TEST(ElementGeometry, ShortestDistanceIncludesTheDiagonals) {
+  const ElementGeometry kite{{0.0, 2.0, 4.0, 2.0}, {0.0, -0.3, 0.0, 0.3}};
+  EXPECT_NEAR(kite.shortest_distance2(), 0.36, 1e-15);
+}
+
 // A rigid translation produces no strain (the gradient of a constant field is zero).
 TEST(RigidBodyMotion, TranslationGivesZeroStrain) {
   SoilModel soil = distorted_block();
-  for (std::size_t n = 0; n < soil.node_count(); ++n) soil.nodes().ux[n] = 0.37, soil.nodes().uy[n] = -0.21;
+  for (std::size_t n = 0; n < soil.node_count(); ++n)
+    soil.nodes().ux[n] = 0.37, soil.nodes().uy[n] = -0.21;
   soil.evaluate_forces(0.0, 0.0);
   for (std::size_t e = 0; e < soil.element_count(); ++e) {
     EXPECT_NEAR(soil.exx()[e], 0.0, 1e-14);
