@@ -60,9 +60,6 @@ class ConstitutiveModel {
   // History variables, for checkpoints: size and raw access.
   virtual std::size_t history_size() const = 0;
   virtual double* history_data() = 0;
-  // Quantities that follow from the model's parameters, by name, for summary.json `derived`
-  // (e.g. a relaxation time); none by default.
-  virtual std::vector<std::pair<std::string, double>> derived_quantities() const { return {}; }
 };
 
 }  // namespace wheelsoil

@@ -6,8 +6,6 @@
 #include "material/constitutive_model.hpp"
 #include "material/model_registry.hpp"
 #include "scenario/parameter_values.hpp"
-// Code that names the class of a model (Simulation::derived) finds it here.
-#include "material/standard_linear_solid.hpp"
 
 namespace wheelsoil {
 

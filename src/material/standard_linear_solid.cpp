@@ -79,10 +79,6 @@ void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFi
   }
 }
 
-std::vector<std::pair<std::string, double>> StandardLinearSolid::derived_quantities() const {
-  return {{"relaxation_time", relaxation_time()}, {"relaxed_modulus", relaxed_modulus()}};
-}
-
 namespace {
 
 constexpr double kPsi = 6894.757293168361;  // Pa

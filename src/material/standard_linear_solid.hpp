@@ -44,8 +44,6 @@ class StandardLinearSolid final : public ConstitutiveModel {
   double poisson_ratio() const override { return nu_; }
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
-  // relaxation_time and relaxed_modulus.
-  std::vector<std::pair<std::string, double>> derived_quantities() const override;
 
   double relaxation_time() const { return relaxation_time_; }  // T, s
   // Long-term Young's modulus E1 E2/(E1+E2), Pa.

@@ -36,8 +36,4 @@ inline const FrictionLawRegistry& friction_laws() {
 // The law the contact parameters name. Throws std::invalid_argument for an unknown law.
 std::unique_ptr<FrictionLaw> make_friction_law(const ContactParameters& contact);
 
-// Copies the law's values into the fields of ContactParameters that the contact code reads
-// (friction, adhesion, law, rate_a, rate_v0). Throws std::invalid_argument like make_friction_law.
-void copy_friction_law_fields(ContactParameters& contact);
-
 }  // namespace wheelsoil

@@ -37,21 +37,14 @@ struct WheelParameters {
   double moment_of_inertia() const { return inertia ? *inertia : 0.5 * mass * radius * radius; }
 };
 
-enum class FrictionLawKind { mohr_coulomb, rate_dependent };
-
 struct ContactParameters {
   std::string friction_law = "mohr-coulomb";  // a registered law (wheel/friction_law.hpp)
   ParameterValues friction_parameters;        // its [contact] keys, SI; absent: the law's defaults
   bool centripetal = true;  // include kappa_i = ((v_i - v_w).t_i)^2 / r (SPEC 5.3)
   int max_iterations = 50;  // stick-slip iterations per step
-
-  // Copies of the law's values for the contact code that reads them as fields rather than
-  // through make_friction_law; copy_friction_law_fields (friction_law.hpp) fills them.
-  double friction = 0.33;  // mu, -
-  double adhesion = 0.0;   // C_a, Pa
-  FrictionLawKind law = FrictionLawKind::mohr_coulomb;
-  double rate_a = 0.0;   // A of sigma_t = C_a + mu sigma_n + A ln(1 + v_s/v0), Pa
-  double rate_v0 = 1.0;  // v0, m/s
+  // mu of the law, friction_coefficient() of make_friction_law(*this), for code that reads it as a
+  // field; the scenario reader sets it.
+  double friction = 0.33;
 };
 
 }  // namespace wheelsoil

@@ -94,21 +94,12 @@ TEST(FrictionLawRegistry, StrengthIsTheFormulaBitForBit) {
   for (double v : {0.0, 1e-6, 0.3, -2.5, 42.4})
     EXPECT_EQ(rate->strength(v), adhesion + rate_a * std::log(1.0 + std::abs(v) / rate_v0)) << v;
   EXPECT_EQ(rate->friction_coefficient(), 0.4);
-  copy_friction_law_fields(c);
-  EXPECT_EQ(c.law, FrictionLawKind::rate_dependent);
-  EXPECT_EQ(c.friction, 0.4);
-  EXPECT_EQ(c.adhesion, 1000.0);
-  EXPECT_EQ(c.rate_a, 2000.0);
-  EXPECT_EQ(c.rate_v0, 0.7);
 
   ContactParameters mc;
   mc.friction_parameters.set_number("adhesion", 500.0);
   const std::unique_ptr<FrictionLaw> coulomb = make_friction_law(mc);
   EXPECT_EQ(coulomb->name(), "mohr-coulomb");
   for (double v : {0.0, 3.0, -7.0}) EXPECT_EQ(coulomb->strength(v), 500.0);
-  copy_friction_law_fields(mc);
-  EXPECT_EQ(mc.law, FrictionLawKind::mohr_coulomb);
-  EXPECT_EQ(mc.rate_a, 0.0);
 }
 
 }  // namespace

@@ -148,7 +148,7 @@ TEST(ComponentRegistry, KeysOfAnotherModelOrLawAreRefused) {
 TEST(ComponentRegistry, TheReaderTakesTheKeysOfTheChosenPart) {
   const Scenario s = parse_scenario(
       "[soil]\nmodel = \"elastic\"\nE = \"20 MPa\"\npoisson = 0.3\n"
-      "[contact]\nlaw = \"rate-dependent\"\nrate_A = \"2 kPa\"\nadhesion = 1000\n",
+      "[contact]\nlaw = \"rate-dependent\"\nrate_A = \"2 kPa\"\nadhesion = 1000\nfriction = 0.4\n",
       "keys.toml");
   EXPECT_EQ(s.soil_model.model, "elastic");
   EXPECT_DOUBLE_EQ(s.soil_model.values.number("E"), 20e6);
@@ -160,6 +160,7 @@ TEST(ComponentRegistry, TheReaderTakesTheKeysOfTheChosenPart) {
   EXPECT_DOUBLE_EQ(s.inputs["contact"]["rate_v0"].get<double>(), 1.0);
   EXPECT_EQ(make_constitutive_model(s.soil_model)->name(), "elastic");
   EXPECT_EQ(make_friction_law(s.contact)->name(), "rate-dependent");
+  EXPECT_EQ(s.contact.friction, 0.4);  // the law's mu, also as a field
 }
 
 TEST(ComponentRegistry, AKeyTakesItsWordsOrAQuantity) {
