@@ -41,7 +41,7 @@ target_include_directories(wheelsoil_core PUBLIC src ${CMAKE_BINARY_DIR}/generat
 target_link_libraries(wheelsoil_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json PkgConfig::TOMLPP
   PRIVATE wheelsoil_warnings)
 
-# The fuzz build (issue 6): the core library and the fuzz targets only (fuzz/CMakeLists.txt).
+# The fuzz build: the core library and the fuzz targets only (fuzz/CMakeLists.txt).
 if(WHEELSOIL_FUZZ)
   add_subdirectory(fuzz)
   return()

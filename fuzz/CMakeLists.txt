@@ -1,4 +1,4 @@
-# Fuzz build (issue 6): clang with libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer.
+# Fuzz build: clang with libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer.
 # The core library is instrumented for coverage; the app, tests and benchmarks are not built.
 #   cmake -S . -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DWHEELSOIL_FUZZ=ON -DWHEELSOIL_BENCHMARKS=OFF
 #   cmake --build build/fuzz && bash scripts/fuzz.sh 60

@@ -1,4 +1,4 @@
-// libFuzzer target for the scenario reader and the unit parser (issue 6). The input bytes are
+// libFuzzer target for the scenario reader and the unit parser. The input bytes are
 // read as TOML scenario text (parse_scenario) and as a quantity with a unit (parse_quantity).
 // The readers may only reject bad input with their documented errors -- InputError,
 // std::invalid_argument, CheckpointError; any other exception, a crash or a sanitizer report is a

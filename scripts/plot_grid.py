@@ -4,7 +4,7 @@
 Sample runs:
   /usr/bin/python3 scripts/plot_grid.py out/grid/triangle
   /usr/bin/python3 scripts/plot_grid.py out/grid/circle -o docs/figures/grid-circle.png --title "circular domain"
-y points down (SPEC 1), so the surface (j = 0) is drawn at the top.
+y points down (model.md 1), so the surface (j = 0) is drawn at the top.
 """
 import argparse
 import json

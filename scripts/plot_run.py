@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Draw the standard figures of a wheelsoil run (SPEC 8 and 10) and write its report.
+"""Draw the standard figures of a wheelsoil run (model.md 8 and 10) and write its report.
 
 Reads the run's own files in RUN_DIR (summary.json, history.csv, contacts.csv, fields.pvd with
 fields/*.vtu, probes.csv) and writes RUN_DIR/figures/*.png and RUN_DIR/report.html.
@@ -14,7 +14,7 @@ angular velocity, contact nodes and contact angles versus time; contact forces w
 the deformed grid, velocity contour maps and 3-D velocity surfaces at the chosen time (default
 0.02 s, the nearest snapshot); energies versus time; probes versus time when probes.csv exists.
 A soil-only run (wheel columns NaN) gets the energies, field and probe figures.
-y points down (SPEC 1): every x-y plot is drawn with down as down.
+y points down (model.md 1): every x-y plot is drawn with down as down.
 
 Exit status: 0 every figure drawn (those whose files are missing are skipped and listed in the
 report), 2 RUN_DIR lacks a readable summary.json or history.csv, 1 a figure failed.
@@ -247,7 +247,7 @@ class Run:
         ax.legend(fontsize=8)
         self.save(fig, "drag_ratio.png")
         peak = int(np.nanargmax(d))
-        return (f"Drag ratio versus time (SPEC 8, Figs 6.8-6.10), peak {d[peak]:.3g} at t = {t[peak]:.4g} s; "
+        return (f"Drag ratio versus time (model.md 8, Figs 6.8-6.10), peak {d[peak]:.3g} at t = {t[peak]:.4g} s; "
                 f"the fluctuations come from stick-slip and from nodes entering and leaving contact.{fit_text}")
 
     def fig_sinkage_ratio(self):

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Comparison figures of a `wheelsoil sweep` directory (SPEC 8: effect of the wheel radius on
+"""Comparison figures of a `wheelsoil sweep` directory (model.md 8: effect of the wheel radius on
 drag and sinkage, Figs 6.37-6.38).
 
 Usage: /usr/bin/python3 scripts/plot_sweep.py SWEEP_DIR

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The reference landing study of docs/reference-landing.md (SPEC 8): soils A, B, C; the moment of
+# The reference landing study of docs/reference-landing.md (model.md 8): soils A, B, C; the moment of
 # inertia and centripetal-term study; the wheel-radius study; a mesh-refinement study of soil A
-# (the source's 45 x 10 grid and three refinements by 2). Writes out/study/<case>/ run
+# (the thesis's 45 x 10 grid and three refinements by 2). Writes out/study/<case>/ run
 # directories and out/study/study.csv, one row per case.
 #   bash scripts/reference_study.sh [OUT_DIR]
 set -euo pipefail
@@ -26,7 +26,7 @@ for inertia in 0.774 20; do run "soil-a-towed-inertia-$inertia" scenarios/landin
 # Wheel radius (mass, load fixed; inertia m r^2/2 follows the radius)
 for r in 20 26 30; do run "soil-a-radius-$r-in" scenarios/landing-soil-a.toml --set "wheel.radius=\"$r in\""; done
 # Mesh refinement: element sizes halved; touch-down at the same x; the sinh packing keeps the
-# source's grid lines (B j fixed: B halves as jmax doubles).
+# thesis's grid lines (B j fixed: B halves as jmax doubles).
 for level in 1 2 3; do
   f=$((1 << level))
   run "soil-a-mesh-$level" scenarios/landing-soil-a.toml --set domain.nodes_x=$((44 * f + 1)) \

@@ -1,7 +1,7 @@
 #pragma once
-// Sub-commands of the `wheelsoil` program (SPEC 12). Each file src/app/<name>_command.cpp
+// Sub-commands of the `wheelsoil` program (model.md 12). Each file src/app/<name>_command.cpp
 // registers one sub-command on the CLI11 application; its callback stores the process exit
-// status in `exit_status`: 0 success, 2 bad input, 1 a run that failed (SPEC 12).
+// status in `exit_status`: 0 success, 2 bad input, 1 a run that failed (model.md 12).
 #include <CLI/CLI.hpp>
 
 namespace wheelsoil::app {

@@ -1,5 +1,5 @@
 #pragma once
-// The standard figures and report of a run (SPEC 8, 10): runs scripts/plot_run.py with
+// The standard figures and report of a run (model.md 8, 10): runs scripts/plot_run.py with
 // /usr/bin/python3 on a run directory, which writes RUN_DIR/figures/*.png and RUN_DIR/report.html
 // from the run's own files (the script is found and run by app/script_launcher.hpp). Used by
 // `wheelsoil plot` and at the end of `wheelsoil run` when output.figures is true.

@@ -1,9 +1,9 @@
-// `wheelsoil grid GRID.toml [-o DIR]` (SPEC 6, 12): body-fitted orthogonal grid generation by
+// `wheelsoil grid GRID.toml [-o DIR]` (model.md 6, 12): body-fitted orthogonal grid generation by
 // dynamic relaxation. Sample runs:
 //   wheelsoil grid examples/grids/triangle.toml                  # into out/grid/triangle
 //   wheelsoil grid examples/grids/circle.toml -o out/circle --overwrite
 //   wheelsoil grid examples/grids/triangle.toml --convergence-table   # Table 6.1 study, Markdown
-// Writes DIR/grid.vtu (ParaView), DIR/grid.json (SPEC 12 keys) and DIR/grid.png (drawn by
+// Writes DIR/grid.vtu (ParaView), DIR/grid.json (model.md 12 keys) and DIR/grid.png (drawn by
 // scripts/plot_grid.py with /usr/bin/python3, app/script_launcher.hpp). Both files are written
 // atomically. Exit status: 0 converged, 1 not converged (the
 // files are written all the same), 2 bad input.
@@ -42,7 +42,7 @@ void plot_grid(const std::filesystem::path& directory) {
               << "); no grid.png\n";
 }
 
-// The tolerance study of the source's Table 6.1, as a Markdown table on standard output.
+// The tolerance study of the thesis's Table 6.1, as a Markdown table on standard output.
 int print_convergence_table(GridSpec spec) {
   constexpr std::array<double, 5> tolerances{1e-1, 1e-2, 1e-3, 1e-4, 1e-5};
   constexpr std::array<int, 5> source_steps{16, 132, 337, 706,
@@ -119,16 +119,16 @@ int run_grid(const GridOptions& o) {
 
 void add_grid_command(CLI::App& app, int& exit_status) {
   auto* cmd = app.add_subcommand("grid",
-                                 "Generate a body-fitted orthogonal grid from a grid file (SPEC "
+                                 "Generate a body-fitted orthogonal grid from a grid file (docs/model.md "
                                  "6.4): grid.vtu, grid.json, grid.png");
   auto o = std::make_shared<GridOptions>();
-  cmd->add_option("grid_file", o->file, "Grid file (TOML, SPEC 6.4)")->required();
+  cmd->add_option("grid_file", o->file, "Grid file (TOML, model.md 6.4)")->required();
   cmd->add_option("-o,--output", o->directory, "Output directory (default out/grid/<file stem>)");
   cmd->add_flag("--overwrite", o->overwrite, "Write into a directory that already holds a grid");
   cmd->add_flag("--no-plot", o->no_plot, "Do not draw grid.png");
   cmd->add_flag(
       "--convergence-table", o->convergence_table,
-      "Print the tolerance study of the source's Table 6.1 (tolerances 1e-1 to 1e-5) as a Markdown "
+      "Print the tolerance study of the thesis's Table 6.1 (tolerances 1e-1 to 1e-5) as a Markdown "
       "table instead of writing files");
   cmd->callback([o, &exit_status] { exit_status = run_grid(*o); });
 }

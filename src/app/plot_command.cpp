@@ -1,4 +1,4 @@
-// `wheelsoil plot RUN_DIR [--time T]` (SPEC 12): the standard figures (RUN_DIR/figures/*.png) and
+// `wheelsoil plot RUN_DIR [--time T]` (model.md 12): the standard figures (RUN_DIR/figures/*.png) and
 // RUN_DIR/report.html of a run, drawn from its own files by scripts/plot_run.py. Sample runs:
 //   wheelsoil plot out/reference
 //   wheelsoil plot out/b --time 0.03      # contact forces and fields at the snapshot nearest 0.03

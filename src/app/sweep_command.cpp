@@ -1,5 +1,5 @@
 // `wheelsoil sweep SCENARIO.toml --set KEY=V1,V2,... [--set OTHER=X]... [-o DIR] [--jobs N]`
-// (SPEC 8, 12): a parameter study. Sample runs:
+// (model.md 8, 12): a parameter study. Sample runs:
 //   wheelsoil sweep scenarios/radius-sweep.toml --set 'wheel.radius=20 in,23 in,26 in,30 in'
 //   wheelsoil sweep scenarios/landing-soil-a.toml --set wheel.inertia=0.774,1.548,20 --set
 //   contact.centripetal=true,false

@@ -1,5 +1,5 @@
 #pragma once
-// Convective viscous transmitting boundary (SPEC 4.4, (2.119)-(2.121), (3.88)-(3.128)).
+// Convective viscous transmitting boundary (model.md 4.4, (2.119)-(2.121), (3.88)-(3.128)).
 #include <algorithm>
 
 #include "boundary/boundary_conditions.hpp"

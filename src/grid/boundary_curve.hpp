@@ -1,17 +1,17 @@
 #pragma once
-// Boundary curves of a body-fitted grid (SPEC 6.2, 6.4): the four sides of the computational
+// Boundary curves of a body-fitted grid (model.md 6.2, 6.4): the four sides of the computational
 // domain, y = b0(x) on the surface (j = 0), x = b1(y) on the front (i = imax), y = b2(x) on the
 // bottom (j = jmax) and x = b3(y) on the rear (i = 0). The source writes them as explicit
 // functions; here every side is a parametric curve P(t), t in [0, 1], from its start corner to
 // its end corner, so that arcs (the circular domain) and profiles that are not graphs fit too.
 // Boundary nodes slide along P(t) during the relaxation (the Dirichlet condition).
 //
-// Kinds (keys of SPEC 6.4):
+// Kinds (keys of model.md 6.4):
 //   line      from -> to
 //   sinusoid  the chord from -> to plus amplitude (1 - cos(2 pi waves t)) along the chord's normal
 //             (the +y side of a left-to-right chord): y = y_from + amplitude (1 - cos(2 pi waves
-//             (x - x_from)/(x_to - x_from))) for a horizontal chord, exactly SPEC 6.4
-//   arc       center + radius (cos a, sin a), a from from_deg to to_deg; angles as SPEC 1
+//             (x - x_from)/(x_to - x_from))) for a horizontal chord, exactly model.md 6.4
+//   arc       center + radius (cos a, sin a), a from from_deg to to_deg; angles as model.md 1
 //             (atan2(y, x) with y down, so they increase clockwise on the screen)
 //   polyline  straight segments through points, parametrised by arc length
 //   profile   a polyline read from a CSV file with columns x, y

@@ -1,5 +1,5 @@
 #pragma once
-// Dynamic relaxation (SPEC 6.3, (4.48)-(4.96)): the orthogonal grid equations I = 0 are solved
+// Dynamic relaxation (model.md 6.3, (4.48)-(4.96)): the orthogonal grid equations I = 0 are solved
 // as the steady state of the fictitious dynamic problem m x'' + c x' = I, integrated with the
 // central-difference scheme
 //   x'^{1/2}   = I^0 dt / (2 m)                                        (4.80)
@@ -12,7 +12,7 @@
 // Damping methods:
 //   kinetic          undamped; the total kinetic energy KE = sum m x'.x' / 2 (4.93) is watched,
 //                    and when it falls (a peak has passed) all velocities are set to zero and
-//                    the step restarts with (4.80). What the source used for its results.
+//                    the step restarts with (4.80). What the thesis used for its results.
 //   critical-cycle   critical damping c = 2 m omega_0 (4.88) with omega_0 = 2 pi / (N dt) from the
 //                    iteration count N of one cycle of the undamped problem (4.89)-(4.90):
 //                    c = 4 pi m / (N dt). The representative coordinate is the projection
@@ -24,7 +24,7 @@
 // For the two critical methods the undamped estimation run starts from the initial grid and
 // its iterations are counted in the total; the damped run then restarts from the initial grid.
 //
-// Convergence (SPEC 6.3: "the largest change of a coordinate between iterations (or the largest
+// Convergence (model.md 6.3: "the largest change of a coordinate between iterations (or the largest
 // residual) falls below the tolerance"), made a measure of the distance still to go: a change
 // per iteration of `change` in the slowest mode, of frequency omega, is an amplitude of
 // change / (omega dt); a residual r (the largest |I| dt^2 / m, twice the first step from rest

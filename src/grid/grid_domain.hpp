@@ -1,6 +1,6 @@
 #pragma once
 // The computational domain of a body-fitted grid: four boundary curves that meet at four
-// prescribed corners (SPEC 6.2, 6.4).
+// prescribed corners (model.md 6.2, 6.4).
 //
 //        (0,0) ---- surface, j = 0 ----> (imax,0)        x to the right, y down
 //          |                                |
@@ -33,7 +33,7 @@ struct GridDomain {
 //  - adjacent sides end at the same corner (to 1e-9 of the domain size);
 //  - no side crosses another side or itself (apart from the shared corners);
 //  - the sides enclose the domain the right way round (the bottom on the +y side of the
-//    surface), so that the elements (SPEC 2.1) have positive area.
+//    surface), so that the elements (model.md 2.1) have positive area.
 GridDomain assemble_domain(const BoundaryCurve& surface, const BoundaryCurve& front,
                            const BoundaryCurve& bottom, const BoundaryCurve& rear);
 

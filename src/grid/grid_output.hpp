@@ -1,5 +1,5 @@
 #pragma once
-// Files of `wheelsoil grid` (SPEC 12): grid.vtu (VTK XML UnstructuredGrid, ASCII, VTK_QUAD cells,
+// Files of `wheelsoil grid` (model.md 12): grid.vtu (VTK XML UnstructuredGrid, ASCII, VTK_QUAD cells,
 // for ParaView) and the grid.json report.
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -17,7 +17,7 @@ void write_grid_vtu(const StructuredMesh& mesh, const std::filesystem::path& fil
 
 // The report: iterations, converged, final_change, scale_factor,
 // max_orthogonality_deviation_deg, mean_orthogonality_deviation_deg, min_cell_area,
-// inverted_cells (SPEC 12) and more (method, tolerance, nodes, message, ...).
+// inverted_cells (model.md 12) and more (method, tolerance, nodes, message, ...).
 nlohmann::json grid_report(const GridSpec& spec, const GridResult& result);
 
 }  // namespace wheelsoil

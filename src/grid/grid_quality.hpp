@@ -1,5 +1,5 @@
 #pragma once
-// Quality measures of a structured grid (SPEC 12, `wheelsoil grid` output).
+// Quality measures of a structured grid (model.md 12, `wheelsoil grid` output).
 #include "mesh/structured_mesh.hpp"
 
 namespace wheelsoil {

@@ -116,7 +116,7 @@ BoundaryCurve make_curve(TableReader& r, const std::string& type) {
   }
 }
 
-// One curve table (SPEC 6.4): type and the keys of that type; other keys are refused.
+// One curve table (model.md 6.4): type and the keys of that type; other keys are refused.
 BoundaryCurve read_curve(TableReader& r) {
   require(r, "type", "one of line, sinusoid, arc, polyline, profile");
   const std::string type = r.word("type", "", {"line", "sinusoid", "arc", "polyline", "profile"});

@@ -1,5 +1,5 @@
 #pragma once
-// Grid files (SPEC 6.4) and the grid generator's entry points.
+// Grid files (model.md 6.4) and the grid generator's entry points.
 //
 //   [grid]                 nodes_x, nodes_y (>= 3; default 22, 12), packing_x, packing_y (0)
 //   [boundary.surface]     j = 0, from the rear to the front
@@ -43,7 +43,7 @@ class GridInputError : public InputError {
 struct GridSpec {
   int nodes_x = 22;        // grid lines along i, i = 0..nodes_x-1
   int nodes_y = 12;        // grid lines along j, j = 0 is the surface
-  double packing_x = 0.0;  // sinh intensity factor along i (0 = uniform), SPEC 6.1
+  double packing_x = 0.0;  // sinh intensity factor along i (0 = uniform), model.md 6.1
   double packing_y = 0.0;  // sinh intensity factor along j, packing toward the surface
   GridDomain domain;       // the four sides, oriented and checked
   RelaxationSettings relaxation;
@@ -63,7 +63,7 @@ struct GridResult {
   std::string message;  // "converged after N iterations (...)" or why it did not
 };
 
-// Reads a grid file's root table (SPEC 6.4). `source_file` names the file in messages and is the
+// Reads a grid file's root table (model.md 6.4). `source_file` names the file in messages and is the
 // base of relative profile paths. Throws GridInputError.
 GridSpec read_grid_spec(const toml::table& table, const std::filesystem::path& source_file);
 
@@ -71,9 +71,9 @@ GridSpec read_grid_spec(const toml::table& table, const std::filesystem::path& s
 // not valid TOML).
 GridSpec load_grid_file(const std::filesystem::path& path);
 
-// The grid of a scenario's `[domain]` with an uneven surface (SPEC 6.4, 9): the rectangle
+// The grid of a scenario's `[domain]` with an uneven surface (model.md 6.4, 9): the rectangle
 // [0, length] x [0, depth] (y down) whose surface side is the curve in `surface_curve` (the curve
-// keys of SPEC 6.4: type, from, to, ...; it must run from x = 0 to x = length above y = depth),
+// keys of model.md 6.4: type, from, to, ...; it must run from x = 0 to x = length above y = depth),
 // straight rear x = 0, front x = length and bottom y = depth, relaxed with the default
 // RelaxationSettings (change spec.relaxation before generate_grid to tune). Errors name
 // `source_file` and the keys as `domain.surface.<key>`. Throws GridInputError.

@@ -1,6 +1,6 @@
 #pragma once
-// The orthogonal grid-generation equations of Mobley & Stewart (SPEC 6.2, (4.18)-(4.47)) on a
-// four-sided domain, with the algebraic initial grid (SPEC 6.1, 6.3, (4.50)-(4.59)).
+// The orthogonal grid-generation equations of Mobley & Stewart (model.md 6.2, (4.18)-(4.47)) on a
+// four-sided domain, with the algebraic initial grid (model.md 6.1, 6.3, (4.50)-(4.59)).
 //
 // On the unit (i, j) lattice, with packing functions f(i) (along i) and g(j) (along j),
 //   I_x = x_ii + delta^2 x_jj - F x_i - delta^2 G x_j = 0                      (4.20), (4.33)
@@ -11,14 +11,14 @@
 //   y(-1,j) = y(1,j) + delta (x(0,j+1) - x(0,j-1)),  x(-1,j) = x(1,j) - delta (y(0,j+1) -
 //   y(0,j-1)).
 //
-// Our choices where the source leaves things open (documented in docs/grid-generation.md):
+// Our choices where the thesis leaves things open (documented in docs/grid-generation.md):
 // - f', f'', g', g'' are the central differences of the packing functions on the lattice (the
 //   functions extended analytically to i = -1, imax+1), not the analytic derivatives: then the
 //   algebraic grid of a rectangle solves the discrete equations exactly, as it solves the
 //   continuous ones.
 // - A boundary node keeps its Dirichlet condition by sliding along its side's curve; it is driven
 //   by the component along the curve's tangent of (I_x, I_y), both evaluated with the ghost
-//   values of both Neumann conditions. For a straight side x = const this is exactly the source's
+//   values of both Neumann conditions. For a straight side x = const this is exactly the thesis's
 //   pairing (x from the Dirichlet condition, y from I_y with the reflected y ghost).
 // - The scale factor is the Neumann condition integrated along each interior j-line
 //   (4.44)-(4.47) in its rotation-free form |r_i| = delta |r_j|:
@@ -33,7 +33,7 @@
 
 namespace wheelsoil {
 
-// Packing function f(i) = n packing_fraction(i, n, B) of SPEC 6.1 on the lattice 0..n, with its
+// Packing function f(i) = n packing_fraction(i, n, B) of model.md 6.1 on the lattice 0..n, with its
 // central differences.
 struct PackingFunction {
   int n = 1;

@@ -8,7 +8,7 @@ namespace wheelsoil {
 
 double packing_fraction(int j, int jmax, double intensity) {
   if (jmax <= 0) return 0.0;
-  if (std::abs(intensity) < 1e-12) return double(j) / double(jmax);  // B -> 0 limit (SPEC 6.1)
+  if (std::abs(intensity) < 1e-12) return double(j) / double(jmax);  // B -> 0 limit (model.md 6.1)
   return std::sinh(intensity * j) / std::sinh(intensity * jmax);
 }
 

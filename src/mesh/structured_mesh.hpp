@@ -1,5 +1,5 @@
 #pragma once
-// Structured quadrilateral grid of the soil (SPEC 2.1).
+// Structured quadrilateral grid of the soil (model.md 2.1).
 //
 // Nodes (i, j): i = 0..imax along x (direction of travel), j = 0..jmax from
 // the surface (j = 0) downward; y points down. Node index n = j*(imax+1) + i.
@@ -35,7 +35,7 @@ struct StructuredMesh {
   }
 };
 
-// Normalised sinh packing g(j)/jmax in [0, 1] of SPEC 6.1 (4.1)-(4.17):
+// Normalised sinh packing g(j)/jmax in [0, 1] of model.md 6.1 (4.1)-(4.17):
 // g(j) = jmax sinh(B j) / sinh(B jmax), packing toward j = 0; the linear limit j for B = 0.
 double packing_fraction(int j, int jmax, double intensity);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Field snapshots for ParaView (SPEC 10): fields/field_NNNN.vtu on the current (deformed) grid with
+// Field snapshots for ParaView (model.md 10): fields/field_NNNN.vtu on the current (deformed) grid with
 // displacement, velocity, acceleration, contact_state (0 none, 1 stick, 2 slip; surface nodes),
 // initial_position (point data) and stress, strain (symmetric tensors xx yy zz xy yz xz),
 // density, pressure (cell data); fields.pvd, the time collection, rewritten after each snapshot.

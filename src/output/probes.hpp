@@ -1,5 +1,5 @@
 #pragma once
-// Virtual gauges (SPEC 12): at initial positions (x, y); per probe and output step, the nearest
+// Virtual gauges (model.md 12): at initial positions (x, y); per probe and output step, the nearest
 // node's displacement and velocity and the containing element's stress, in probes.csv with the
 // columns time, probe, x, y, ux, uy, vx, vy, sxx, syy, sxy.
 #include <array>

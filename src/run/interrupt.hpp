@@ -1,6 +1,6 @@
 #pragma once
 // SIGINT and SIGTERM during a run: the handler only raises a flag; the time loop stops at the end
-// of the current step, flushes every output and writes a checkpoint (SPEC 11).
+// of the current step, flushes every output and writes a checkpoint (model.md 11).
 namespace wheelsoil {
 
 // Installs the handlers (idempotent) and clears the flag.

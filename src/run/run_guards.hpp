@@ -1,5 +1,5 @@
 #pragma once
-// Run guards (SPEC 11): conditions that stop a run with a message naming the step, the time, the
+// Run guards (model.md 11): conditions that stop a run with a message naming the step, the time, the
 // element or node, the likely cause and the remedy. Inverted elements are detected in the element
 // kernel (InvertedElementError); the rest are checked here after each history step.
 #include <optional>

@@ -1,8 +1,8 @@
 #pragma once
-// Geometry of one quadrilateral element from its four corner coordinates (SPEC 2.1-2.6): the
+// Geometry of one quadrilateral element from its four corner coordinates (model.md 2.1-2.6): the
 // shoelace area (3.71), the coefficients of the one-point mean gradient (3.62)-(3.70), the
 // element nodal forces of a constant stress (3.80)-(3.87) and the shortest inter-nodal distance
-// of the stable time step (SPEC 2.6). Every pass of the soil model (initial state, element pass,
+// of the stable time step (model.md 2.6). Every pass of the soil model (initial state, element pass,
 // hour-glass correction) evaluates its element geometry here.
 //
 // Local nodes 1..4 are the array positions 0..3 (mesh/structured_mesh.hpp). The mean gradient
@@ -65,7 +65,7 @@ struct ElementGeometry {
             0.5 * (sxy * (y[0] - y[2]) - syy * (x[0] - x[2]))};
   }
 
-  // Square of the characteristic length of the stable time step (SPEC 2.6, (3.32)-(3.44)): the
+  // Square of the characteristic length of the stable time step (model.md 2.6, (3.32)-(3.44)): the
   // smallest inter-nodal distance, over the 4 sides and the 2 diagonals.
   double shortest_distance2() const {
     double d = sq(x[1] - x[0]) + sq(y[1] - y[0]);

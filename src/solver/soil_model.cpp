@@ -239,7 +239,7 @@ void SoilModel::initialize_elements() {
     }
     const MeanGradient g0 = g.mean_gradient_dividing(a);
     gx13_[e] = g0.x13, gx24_[e] = g0.x24, gy13_[e] = g0.y13, gy24_[e] = g0.y24;
-    // Geostatic initial stress at the centroid depth (SPEC 2.4): the depth below the initial
+    // Geostatic initial stress at the centroid depth (model.md 2.4): the depth below the initial
     // surface above the centroid (y_c for a flat surface at y = 0).
     if (settings_.initial_stress == InitialStress::geostatic) {
       syy0_[e] = -rho0 * settings_.gravity * (y0 - surface.y_at(x0));
@@ -343,7 +343,7 @@ void SoilModel::element_pass(double dt_since_last) {
     block.begin = b * kBlock, block.end = std::min(ne, block.begin + kBlock);
     block.critical = block.begin;
     element_kinematics(block, f);
-    // Constitutive update of the block (SPEC 3).
+    // Constitutive update of the block (model.md 3).
     StrainIncrementBlock inc{block.begin,  block.end,  block.dexx,
                              block.deyy,   block.dexy, updated_lagrangian ? block.spin : nullptr,
                              dt_since_last};
@@ -451,7 +451,7 @@ void SoilModel::boundary_pass(double t) {
     dash_x_[edge.n1] += kx, dash_y_[edge.n1] += ky;
     dash_x_[edge.n2] += kx, dash_y_[edge.n2] += ky;
   }
-  // Surface load (4.2, SPEC 12): uniform pressure on the part of each half edge (the CV boundary
+  // Surface load (4.2, model.md 12): uniform pressure on the part of each half edge (the CV boundary
   // segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the inward
   // normal of the current surface.
   const SurfaceLoad& load = boundaries_.surface_load;
@@ -519,7 +519,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   //   m a = F + D (v - v_c)  =>  a = (F + D (v - v_before)) / (m + D kick/2).
   // Energies: every force F is booked with its discrete work over the update, F . v_c kick, so
   // that the kinetic energy after the update equals the kinetic energy before it plus the work
-  // of all forces, exactly (the energy statement of the scheme; SPEC 12 energy columns).
+  // of all forces, exactly (the energy statement of the scheme; model.md 12 energy columns).
   // Nodes coupled to the wheel keep a = F/m (its equations used F).
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping;
@@ -596,7 +596,7 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   const double* Y = mesh_.y.data();
   const double* UX = nodes_.ux.data();
   const double* UY = nodes_.uy.data();
-  // Element hour-glass amplitudes (SPEC 2.7): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
+  // Element hour-glass amplitudes (model.md 2.7): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
   // G = (+1, -1, +1, -1), the mean gradient on the current geometry.
 #pragma omp parallel for schedule(static) if (parallel_)
   for (std::size_t e = 0; e < ne; ++e) {

@@ -1,6 +1,6 @@
 #pragma once
 // The soil as a discrete dynamical system: nodal state, element state, and the evaluation of
-// nodal forces and accelerations (SPEC 2-4). Time integration is separate (solver/integrator.hpp):
+// nodal forces and accelerations (model.md 2-4). Time integration is separate (solver/integrator.hpp):
 // the integrators move displacements and velocities; this class turns them into accelerations
 // and a stable time step.
 //
@@ -54,7 +54,7 @@ struct NodalState {
   std::vector<std::uint8_t> fixed_x, fixed_y;  // prescribed (zero) velocity components
 };
 
-// Cumulative energies, J per unit width, from t = 0 (SPEC 12 history columns).
+// Cumulative energies, J per unit width, from t = 0 (model.md 12 history columns).
 struct SoilEnergies {
   double internal_work = 0.0;        // strain_energy: work of the stresses (stored + viscous)
   double boundary = 0.0;             // absorbed by transmitting boundaries
@@ -67,7 +67,7 @@ struct SoilEnergies {
 class SoilModel {
  public:
   // Throws std::invalid_argument for an empty mesh, invalid settings or a roller side that is
-  // not axis-aligned (a roller prescribes an axis component of the velocity, SPEC 4.3), and
+  // not axis-aligned (a roller prescribes an axis component of the velocity, model.md 4.3), and
   // InvertedElementError for an element of the initial mesh with A <= 0.
   SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model, SoilSettings settings,
             BoundaryConditions boundaries);
@@ -93,7 +93,7 @@ class SoilModel {
                                  const double* v_before_y);
   // Nodes whose forces a coupling (the wheel) has used in its own equations: a = F/m there.
   std::vector<std::uint8_t>& coupled_nodes() { return coupled_; }
-  // Hour-glass correction of SPEC 2.7 applied to the velocities (vx, vy) in place, on the current
+  // Hour-glass correction of model.md 2.7 applied to the velocities (vx, vy) in place, on the current
   // geometry. Accumulates the kinetic energy it removes.
   void apply_hourglass_correction(double* vx, double* vy);
   // Sets prescribed velocity components of (vx, vy) to zero.
@@ -113,7 +113,7 @@ class SoilModel {
   const std::vector<double>& exy() const { return exy_; }
   // Mass of the part of CV(k) inside element e (3.10)-(3.13), k = 0..3 for local nodes 1..4.
   double cv_mass_part(std::size_t e, int k) const { return mk_[std::size_t(k)][e]; }
-  // Initial stress of element e (SPEC 2.4).
+  // Initial stress of element e (model.md 2.4).
   double initial_syy(std::size_t e) const { return syy0_[e]; }
 
   const std::vector<double>& residual_force_x() const { return fres_x_; }
@@ -183,7 +183,7 @@ class SoilModel {
   std::vector<double> exx_, eyy_, exy_, sxx_, syy_, sxy_, szz_;
   std::vector<double> sxx0_, syy0_, sxy0_, szz0_;  // initial stress
   std::vector<double> f1x_, f1y_, f2x_, f2y_;      // element nodal forces of local nodes 1, 2
-  std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of SPEC 2.7
+  std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of model.md 2.7
 
   // Nodal arrays beyond NodalState.
   std::vector<double> fres_x_, fres_y_;    // residual force -r (3.18)
@@ -213,7 +213,7 @@ class SoilModel {
   std::uint64_t element_updates_ = 0;
 };
 
-// Thrown by SoilModel::evaluate_forces for an element whose area is not positive (SPEC 2.2, 11).
+// Thrown by SoilModel::evaluate_forces for an element whose area is not positive (model.md 2.2, 11).
 struct InvertedElementError : std::runtime_error {
   InvertedElementError(std::size_t e, int i, int j, double a);
   std::size_t element;

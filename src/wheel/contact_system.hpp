@@ -1,5 +1,5 @@
 #pragma once
-// The wheel-soil interface equations (SPEC 5.3, (2.123)-(2.135), (3.129)-(3.176)) reduced to the
+// The wheel-soil interface equations (model.md 5.3, (2.123)-(2.135), (3.129)-(3.176)) reduced to the
 // 3 x 3 linear system in the wheel accelerations (a_wx, a_wy, alpha_w), for a given set of
 // contact nodes in stick or slip. Pure functions of their arguments: no soil, no I/O.
 //
@@ -52,7 +52,7 @@ struct ContactSolution {
   std::array<double, 3> constraint{0.0, 0.0, 0.0};  // force x, force y (N/m), torque (N) added
 };
 
-// Assembles the 3 x 3 system of SPEC 5.3 (matrix row-major, right-hand side) for the given
+// Assembles the 3 x 3 system of model.md 5.3 (matrix row-major, right-hand side) for the given
 // states; exposed for the tests.
 void assemble_contact_system(const WheelEquation& wheel, const std::vector<ContactNodeEquation>& nodes,
                              std::array<double, 9>& matrix, std::array<double, 3>& rhs);

@@ -1,7 +1,7 @@
-// End to end (issue 5): a short run of the reference case through the program writes every output
-// of SPEC 10 and 12 with the names scripts rely on: history.csv with the SPEC 12 header,
+// End to end: a short run of the reference case through the program writes every output
+// of model.md 10 and 12 with the names scripts rely on: history.csv with the model.md 12 header,
 // contacts.csv, probes.csv, the .vtu snapshots and the .pvd collection (read back: arrays, point
-// and cell counts, times), summary.json with the SPEC 12 keys; and a second run into the same
+// and cell counts, times), summary.json with the model.md 12 keys; and a second run into the same
 // directory without --overwrite fails with exit status 2 and leaves the first run's files
 // untouched.
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ TEST(EndToEnd, ShortReferenceRunWritesEveryOutput) {
                            " --set output.probes=[[1.0,0.2]] --set output.figures=false --quiet -o " + dir.string();
   ASSERT_EQ(run_wheelsoil("run" + args), 0);
 
-  // CSV headers: the names of SPEC 12.
+  // CSV headers: the names of model.md 12.
   EXPECT_EQ(first_line(dir / "history.csv"),
             "time,x_w,y_w,vx_w,vy_w,omega,alpha,drag,drag_total,drag_ratio,sinkage,sinkage_ratio,thrust,"
             "rolling_resistance,drawbar_pull,slip,contact_first,contact_last,angle_first,angle_last,n_contact,"
@@ -58,7 +58,7 @@ TEST(EndToEnd, ShortReferenceRunWritesEveryOutput) {
             "time,node,x,y,angle,normal_force,tangential_force,normal_ratio,tangential_ratio,state");
   EXPECT_EQ(first_line(dir / "probes.csv"), "time,probe,x,y,ux,uy,vx,vy,sxx,syy,sxy");
 
-  // summary.json: the SPEC 12 keys.
+  // summary.json: the model.md 12 keys.
   const nlohmann::json s = nlohmann::json::parse(read_text(dir / "summary.json"));
   for (const char* path : {"/program/version", "/inputs/wheel/radius", "/derived/dt", "/derived/c_d", "/derived/c_s",
                            "/derived/elements", "/results/steps", "/results/end_time", "/results/peak_drag_ratio",

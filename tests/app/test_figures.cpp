@@ -1,4 +1,4 @@
-// End-to-end test of the figures (SPEC 8, 10, 12): a short reference landing makes
+// End-to-end test of the figures (model.md 8, 10, 12): a short reference landing makes
 // RUN_DIR/figures/*.png and RUN_DIR/report.html at the end of `wheelsoil run`; `wheelsoil plot`
 // redraws them, and refuses (exit status 2) a directory that holds no run.
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ bool is_png(const fs::path& file) {
   return bytes.size() > 1000 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
 }
 
-// The figures of a wheel run (SPEC 8) and the energies; probes.png only with output.probes.
+// The figures of a wheel run (model.md 8) and the energies; probes.png only with output.probes.
 constexpr const char* kWheelFigures[] = {
     "drag_ratio.png",       "sinkage_ratio.png",     "velocity.png",          "distance.png",
     "angular_velocity.png", "contact_nodes.png",     "contact_angles.png",    "contact_forces.png",

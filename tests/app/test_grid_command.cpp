@@ -1,4 +1,4 @@
-// End-to-end test of `wheelsoil grid` (SPEC 12): files, keys, exit statuses, overwrite refusal.
+// End-to-end test of `wheelsoil grid` (model.md 12): files, keys, exit statuses, overwrite refusal.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// End-to-end tests of `wheelsoil sweep` (SPEC 12): one row per variant, the Cartesian product of
+// End-to-end tests of `wheelsoil sweep` (model.md 12): one row per variant, the Cartesian product of
 // several axes, plain overrides with commas inside brackets, validation before any run (bad input
 // exits 2 and writes nothing), refusal to overwrite a previous sweep.
 #include <gtest/gtest.h>
@@ -132,7 +132,7 @@ TEST(SweepCommand, BadValueInOneVariantExitsTwoAndWritesNothing) {
 
 TEST(SweepCommand, AFailedVariantExitsOneAndIsInTheTable) {
   const fs::path dir = fresh_dir("wheelsoil_test_sweep_failed");
-  // A safety factor of 4 is accepted (with a warning) but exceeds the stability limit (SPEC 2.6):
+  // A safety factor of 4 is accepted (with a warning) but exceeds the stability limit (model.md 2.6):
   // that variant stops within a few steps; the other completes.
   EXPECT_EQ(run_wheelsoil(
                 "sweep " + kScenario +

@@ -1,4 +1,4 @@
-// Roller sides (SPEC 4.3): a roller prescribes the velocity normal to its side and leaves the
+// Roller sides (model.md 4.3): a roller prescribes the velocity normal to its side and leaves the
 // tangential one free. The soil model prescribes an axis component, the normal one only on an
 // axis-aligned side, so it refuses a roller side with an edge more than 1e-6 rad off the axis
 // (std::invalid_argument naming the side, the angle and the remedy).

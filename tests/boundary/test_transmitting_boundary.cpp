@@ -1,4 +1,4 @@
-// Transmitting (non-reflecting) bottom boundary (SPEC 4.4) at normal incidence.
+// Transmitting (non-reflecting) bottom boundary (model.md 4.4) at normal incidence.
 //
 // Set-up: a column 10 m deep and two elements wide, elastic soil, no gravity, free surface. A
 // smooth (Gaussian) plane pulse travelling down is set as the initial state: for a wave

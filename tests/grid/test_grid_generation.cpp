@@ -1,4 +1,4 @@
-// Tests of the body-fitted grid generator (SPEC 6, issue 3): algebraic grids, the orthogonal grid
+// Tests of the body-fitted grid generator (model.md 6): algebraic grids, the orthogonal grid
 // equations, dynamic relaxation with its four damping methods, and the six example domains.
 #include <gtest/gtest.h>
 
@@ -136,7 +136,7 @@ TEST(GridGeneration, SideNodesStayOnTheirCurves) {
 }
 
 TEST(GridGeneration, IterationsGrowAndOrthogonalityImprovesAsToleranceFalls) {
-  // SPEC 6.3 / Table 6.1 trend on the triangular domain. The mean deviation may settle to its
+  // model.md 6.3 / Table 6.1 trend on the triangular domain. The mean deviation may settle to its
   // converged value from above only: a slack of 1e-3 deg allows for the last digits at the two
   // tightest tolerances, where the grids agree to 1e-5 of the domain size.
   int previous_iterations = -1;
@@ -194,7 +194,7 @@ TEST(GridGeneration, NonConvergenceIsReported) {
 }
 
 TEST(GridGeneration, SurfaceCurveOfAScenarioDomain) {
-  // [domain.surface] of SPEC 6.4/9: a flat surface gives the scenario's rectangle exactly (see
+  // [domain.surface] of model.md 6.4/9: a flat surface gives the scenario's rectangle exactly (see
   // RectangleReturnsTheAlgebraicGridAtOnce); a sinusoid gives a converged grid whose surface
   // nodes lie on y = R (1 - cos(2 pi n x / L)) (Dirichlet condition; tolerance: rounding).
   const toml::table flat = toml::parse("type = \"line\"\nfrom = [0.0, 0.0]\nto = [3.658, 0.0]\n");

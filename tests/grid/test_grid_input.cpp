@@ -1,4 +1,4 @@
-// Tests of grid-file reading (SPEC 6.4): curves, and clear errors for bad input.
+// Tests of grid-file reading (model.md 6.4): curves, and clear errors for bad input.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -164,7 +164,7 @@ TEST(GridInput, WrongTypesNameFileLineKeyExpectedAndFound) {
   EXPECT_TRUE(contains(missing, "found nothing (the key is missing)")) << missing;
 }
 
-// Grid files share the scenario's reader, so lengths and angles may carry units (SPEC 9).
+// Grid files share the scenario's reader, so lengths and angles may carry units (model.md 9).
 TEST(GridInput, LengthsAndAnglesMayCarryUnits) {
   std::string text = kSquareSides;
   const std::string to = "to = [4.0, 0.0]";

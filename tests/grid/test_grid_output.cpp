@@ -1,4 +1,4 @@
-// Tests of grid.vtu (SPEC 12): the grid of `wheelsoil grid` is an input of later runs, so its
+// Tests of grid.vtu (model.md 12): the grid of `wheelsoil grid` is an input of later runs, so its
 // coordinates must read back bit for bit, and a failed write must never leave half a file.
 #include <gtest/gtest.h>
 #include <unistd.h>

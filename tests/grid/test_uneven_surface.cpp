@@ -1,5 +1,5 @@
-// A simulation on a body-fitted grid of an uneven soil surface (SPEC 6.4, issue 3): the
-// sinusoidal surface y = R (1 - cos(2 pi n x / L)) of the source's grid tests meshes, runs, and
+// A simulation on a body-fitted grid of an uneven soil surface (model.md 6.4): the
+// sinusoidal surface y = R (1 - cos(2 pi n x / L)) of the thesis's grid tests meshes, runs, and
 // an undisturbed domain under gravity with the residual force stays at rest.
 #include <gtest/gtest.h>
 

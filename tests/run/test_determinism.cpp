@@ -1,4 +1,4 @@
-// Determinism across thread counts (issue 6): the same scenario gives a bit-identical final state
+// Determinism across thread counts: the same scenario gives a bit-identical final state
 // for 1 and 2 OpenMP threads. The landing runs on a mesh above SoilModel's parallel threshold
 // (4096 elements: 180 x 36 here), so the element and node kernels really run on 2 threads.
 //

@@ -1,4 +1,4 @@
-// Interrupt, checkpoint and restart (SPEC 11, issue 6), through the wheelsoil binary:
+// Interrupt, checkpoint and restart (model.md 11), through the wheelsoil binary:
 // - a landing sent SIGINT stops promptly with exit status 1, run.status "interrupted", its outputs
 //   and DIR/checkpoint.bin; `wheelsoil run --restart DIR` completes it, and the joined history,
 //   contacts and field list equal those of an uninterrupted run byte for byte (same thread count);

@@ -1,4 +1,4 @@
-// Run guards (SPEC 11, issue 6): each guard is tripped by a scenario made to trip it, through the
+// Run guards (model.md 11): each guard is tripped by a scenario made to trip it, through the
 // wheelsoil binary, and the run must stop with exit status 1 and a message naming the step, the
 // time, the element or node and the likely cause; history.csv flushed up to the stop, a last field
 // snapshot at the stop time in fields.pvd, and summary.json run.status = "stopped: <reason>".

@@ -1,4 +1,4 @@
-// 1-D compression wave in a laterally confined column (SPEC 2, 4.2, 4.3): rollers on the rear
+// 1-D compression wave in a laterally confined column (model.md 2, 4.2, 4.3): rollers on the rear
 // and front sides (no lateral motion: uniaxial strain), a free surface with a pressure step p
 // applied at t = 0 (surface_load), transmitting bottom, elastic soil, no gravity.
 //

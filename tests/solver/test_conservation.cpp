@@ -1,4 +1,4 @@
-// Conservation of momentum and energy (SPEC 2.3, 2.5) in an undamped elastic body with free
+// Conservation of momentum and energy (model.md 2.3, 2.5) in an undamped elastic body with free
 // boundaries, no gravity, no initial stress, on a distorted mesh, started with a smooth velocity
 // field that has a net momentum (a translation plus the lowest vibration modes).
 //  - Momentum: the element forces sum to zero (f3 = -f1, f4 = -f2) and the hour-glass correction
@@ -16,7 +16,7 @@
 // invariant (test_rigid_rotation.cpp), so a spinning body would build up spurious strain energy
 // of order theta^2 that has nothing to do with the conservation of the scheme.
 //
-// Hour-glass control: the Last-Harkness filter of SPEC 2.7 is dissipative by design, and the
+// Hour-glass control: the Last-Harkness filter of model.md 2.7 is dissipative by design, and the
 // mass-weighted averaging of the element corrections is not a mass-orthogonal projection, so it
 // also takes energy from smooth motion (bending and Poisson coupling put bilinear content in the
 // elements whose amplitude varies from element to element); the loss falls like h^2. The first

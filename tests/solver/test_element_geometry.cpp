@@ -1,4 +1,4 @@
-// Geometry of the constant-strain quadrilateral and its control volumes (SPEC 2.1-2.3).
+// Geometry of the constant-strain quadrilateral and its control volumes (model.md 2.1-2.3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -145,7 +145,7 @@ TEST(ElementGeometry, NodalForcesAreMinusAreaStressDotMeanGradient) {
   EXPECT_NEAR(f.f2y, -a * (sxy * n.x24 + syy * n.y24), tol);
 }
 
-// The characteristic length of the time step (SPEC 2.6) is the shortest of the 4 sides and the
+// The characteristic length of the time step (model.md 2.6) is the shortest of the 4 sides and the
 // 2 diagonals: for a flat kite the short diagonal 2-4, 0.6 m long, while every side is 2.02 m.
 TEST(ElementGeometry, ShortestDistanceIncludesTheDiagonals) {
   const ElementGeometry kite{{0.0, 2.0, 4.0, 2.0}, {0.0, -0.3, 0.0, 0.3}};

@@ -1,4 +1,4 @@
-// Geostatic initial state and the residual force (SPEC 2.4, (3.18)).
+// Geostatic initial state and the residual force (model.md 2.4, (3.18)).
 //
 // Soil A (sls model, defaults of StandardLinearSolidParameters), gravity 9.81 m/s^2, geostatic
 // initial stress with K0 = nu/(1-nu), default boundaries (free surface, transmitting rear, front

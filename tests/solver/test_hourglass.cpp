@@ -1,4 +1,4 @@
-// Hour-glass control of Last & Harkness type (SPEC 2.7).
+// Hour-glass control of Last & Harkness type (model.md 2.7).
 //
 // The hour-glass pattern of the structured grid is the checkerboard v_n = a (-1)^(i+j): on every
 // element it is a Gamma = (+1, -1, +1, -1) pattern (up to sign) with zero mean gradient, i.e. a
@@ -8,7 +8,7 @@
 // mesh: one correction leaves (1 - kappa) of the pattern, and removes it (kappa = 1) to round-off.
 // A general (random) field has element corrections that differ at shared nodes; their
 // mass-weighted average is not a projection, so its hour-glass content decays over repeated
-// corrections instead (the averaging is the SPEC's, not a least-squares projection). Any correction conserves linear momentum exactly (sum_k m_k,e dv_k,e =
+// corrections instead (the averaging is the model.md's, not a least-squares projection). Any correction conserves linear momentum exactly (sum_k m_k,e dv_k,e =
 // -(h/4)(m1 - m2 + m3 - m4) = 0 per element, (3.14)-(3.17)), so the tolerance 1e-12 relative is
 // round-off; a linear velocity field has h = 0 and is untouched.
 #include <gtest/gtest.h>
@@ -60,7 +60,7 @@ std::array<double, 2> momentum(const SoilModel& soil) {
   return {px, py};
 }
 
-// Root-mean-square hour-glass amplitude of the elements (the h of SPEC 2.7 for vx and vy),
+// Root-mean-square hour-glass amplitude of the elements (the h of model.md 2.7 for vx and vy),
 // computed independently of the solver on the current geometry.
 double hourglass_content(const SoilModel& soil) {
   double sum = 0.0;

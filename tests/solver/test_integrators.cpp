@@ -1,4 +1,4 @@
-// The three explicit integrators of SPEC 2.5 on a smooth problem: a damped (viscoelastic)
+// The three explicit integrators of model.md 2.5 on a smooth problem: a damped (viscoelastic)
 // vibration of a block fixed at the bottom, free elsewhere, started from a smooth velocity field,
 // integrated with fixed steps dt = 0.4, 0.2, 0.1 ms (the stability limit of the distorted mesh is 0.78 ms) to
 // t = 80 ms, about one period of the lowest mode. The damping comes from the standard linear
@@ -17,7 +17,7 @@
 // With mass-proportional damping (a velocity-dependent force) central difference stays second
 // order thanks to the extrapolated velocity (3.25) (second test). Newmark-explicit and the
 // predictor-corrector evaluate such forces with the predictor v~ = v^n + (1 - gamma) dt a^n, as
-// SPEC 2.5 prescribes, which lags v^{n+1} by half a step: they are first order there (measured
+// model.md 2.5 prescribes, which lags v^{n+1} by half a step: they are first order there (measured
 // ratio 2.0), so they are not compared with damping.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// No heap allocation inside the time loop (issue 2): the global operator new of the test program
+// No heap allocation inside the time loop: the global operator new of the test program
 // counts its calls, and a landing (soil, wheel in contact, hour-glass control, transmitting
 // boundaries) is stepped with the counter watched. Every buffer of the solver and of the contact
 // is sized before the first step.

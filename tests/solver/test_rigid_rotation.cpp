@@ -1,4 +1,4 @@
-// Rigid-body rotation and the two kinematic formulations (SPEC 2.2).
+// Rigid-body rotation and the two kinematic formulations (model.md 2.2).
 //
 // The displacement field of a rigid rotation by theta about the block centre,
 // u = (R(theta) - 1)(X - Xc), is imposed in many small increments, with evaluate_forces(t, dt)
@@ -36,7 +36,7 @@ SoilModel block(Kinematics kinematics, SoilSettings settings = weightless()) {
 }
 
 // Imposes the rotation by theta about (1, 0.5) (positive theta turns +x toward +y: clockwise on
-// the screen with y down, the SPEC 1 sign of rotations).
+// the screen with y down, the model.md 1 sign of rotations).
 void rotate(SoilModel& soil, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   for (std::size_t n = 0; n < soil.node_count(); ++n) {

@@ -1,4 +1,4 @@
-// Kinematic compatibility of the contact nodes (SPEC 5.2, 5.3).
+// Kinematic compatibility of the contact nodes (model.md 5.2, 5.3).
 //  - After projection every contact node lies on the wheel surface: |x_i - x_w| = r to 1e-6 r
 //    (the projection puts it there to round-off, ~1e-16 r; 1e-6 r is the bound). The
 //    exception is a node that has just entered contact speculatively (design choice (1) of
@@ -17,7 +17,7 @@
 //    |v_i - v_w| of a contact node in the step, the size of the drift of a scheme that got the
 //    curvature wrong at first order. Measured in the reference landing: median 0.006 (u dt)^2/r,
 //    at most 0.17 (u dt)^2/r in the spin-up step right after touch-down, 6e-5 r in absolute
-//    terms. Control run: with centripetal = false (the source's equations) the node moves along
+//    terms. Control run: with centripetal = false (the thesis's equations) the node moves along
 //    the tangent and ends outside by (u_t dt)^2 / (2r) each step: measured median 0.50
 //    (u dt)^2/r, as the argument says.
 #include <gtest/gtest.h>

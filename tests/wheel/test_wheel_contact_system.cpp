@@ -1,4 +1,4 @@
-// The wheel equations of SPEC 5.1 and 5.3 (wheel/contact_system.hpp):
+// The wheel equations of model.md 5.1 and 5.3 (wheel/contact_system.hpp):
 //  - Without contact the accelerations are (3.174)-(3.176): alpha = T/I, a_wy = (P_y + W)/m_w,
 //    a_wx = P_x/m_w, both from the pure solver and from the coupled wheel in flight.
 //  - The 3 x 3 system: for random contact configurations (mixed stick and slip, random n_i on
@@ -7,7 +7,7 @@
 //    system, assembled here from the physical equations without any elimination:
 //      unknowns   a_w (2), alpha, a_i (2) and p_i (2) of every contact node, and the constraint
 //                 force (torque) of every prescribed acceleration;
-//      equations  m_w a_w + sum p_i = P + W + C_xy          (wheel translation, SPEC 5.1)
+//      equations  m_w a_w + sum p_i = P + W + C_xy          (wheel translation, model.md 5.1)
 //                 I alpha + r sum p_i.t_i = T + C_alpha     (wheel rotation)
 //                 m_i a_i - p_i = f_i                       (node i: f_i all forces but p_i)
 //                 a_i.n_i - a_w.n_i = -kappa_i + g_i/dt     (normal compatibility, velocity level)
@@ -21,7 +21,7 @@
 //    well-conditioned systems (masses within a factor 100, friction <= 1), whose round-off is
 //    a few 1e-16 times the condition number; 1e-10 leaves a margin of 1e4-1e5 and still detects
 //    any wrong coefficient (those change the solution at order 1).
-//  - The matrix of assemble_contact_system equals the vector form printed in SPEC 5.3, evaluated
+//  - The matrix of assemble_contact_system equals the vector form printed in model.md 5.3, evaluated
 //    term by term (1e-12 relative: sums of a dozen O(1) terms).
 #include <gtest/gtest.h>
 
@@ -78,7 +78,7 @@ TEST(WheelContactSystem, NoContactGivesFreeFlightAccelerations) {
 
   // The coupled wheel in flight: an axle pull upward larger than the weight, a forward push and a
   // torque; the wheel leaves the surface moving up and never touches the soil. Every step its
-  // accelerations are those of (3.174)-(3.176), per unit width (SPEC 1).
+  // accelerations are those of (3.174)-(3.176), per unit width (model.md 1).
   Simulation sim(testing::wheel_scenario({"wheel.load=[500.0, -2000.0]", "wheel.torque=35.0",
                                                  "wheel.angle=-20.0", "wheel.inertia=1.3",
                                                  "solver.end_time=0.005"}));
@@ -270,7 +270,7 @@ TEST(WheelContactSystem, AssembledMatrixIsTheVectorFormOfTheSpec) {
     assemble_contact_system(c.wheel, c.nodes, A, b);
     const WheelEquation& w = c.wheel;
     const double r = w.radius, mu = w.friction;
-    // SPEC 5.3, term by term.
+    // model.md 5.3, term by term.
     double M[3][3] = {{w.mass, 0, 0}, {0, w.mass, 0}, {0, 0, w.inertia}};
     double F[3] = {w.force_x, w.force_y, w.torque};
     for (const auto& e : c.nodes) {

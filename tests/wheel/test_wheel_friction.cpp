@@ -1,4 +1,4 @@
-// Friction limits of the Mohr-Coulomb interface (SPEC 5.3).
+// Friction limits of the Mohr-Coulomb interface (model.md 5.3).
 //  - mu = 0, no adhesion: the interface strength C_a l_i + mu p_n is zero, so every contact
 //    node slips with p_t = zeta (0 + 0 p_n) = 0 exactly, the wheel's rotation equation is
 //    I alpha = T - r sum p_t = 0, and a free wheel (T = 0) landing without spin keeps omega = 0.

@@ -1,5 +1,5 @@
 // Quasi-static indentation of an elastic block by the rigid wheel against the plane-strain
-// Hertz solution (SPEC 5): contact half-width a = sqrt(4 P R (1 - nu^2) / (pi E)), P per width.
+// Hertz solution (model.md 5): contact half-width a = sqrt(4 P R (1 - nu^2) / (pi E)), P per width.
 //
 // Setup: R = 0.5 m, frictionless interface (frictionless Hertz), E = 10 MPa, nu = 0.3, no
 // gravity (no initial stress, no residual force), a wheel at rest whose lowest point touches

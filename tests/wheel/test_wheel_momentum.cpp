@@ -1,6 +1,6 @@
-// Momentum of wheel plus soil through a landing (SPEC 2.3, 5.1-5.3).
+// Momentum of wheel plus soil through a landing (model.md 2.3, 5.1-5.3).
 //
-// Setup: the reference landing (SPEC 8: soil A, geostatic stress, gravity, residual force, the
+// Setup: the reference landing (model.md 8: soil A, geostatic stress, gravity, residual force, the
 // light wheel at 42.4 m/s) with every side of the soil free, so that every external force is
 // known: the axle load P and the weight W on the wheel, gravity m_k g and the residual force
 // -r_k on every soil node, all constant in time. Fixed or roller supports would exert unknown

@@ -1,4 +1,4 @@
-// Stick and slip zones along the contact (SPEC 5.3, stick-slip iteration after (3.173)).
+// Stick and slip zones along the contact (model.md 5.3, stick-slip iteration after (3.173)).
 // A towed wheel (v_x held, rotation free) on soil A with a finer surface mesh (120 elements
 // along x, ~3 cm: 10-15 contact nodes), mu = 0.33 and an adhesion C_a = 5 kPa: after the
 // touch-down spin-up the rolling wheel carries stick and slip nodes at the same time (the
