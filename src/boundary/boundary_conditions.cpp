@@ -11,23 +11,23 @@ using TransmittingFormRegistrar = Registrar<TransmittingFormRegistration>;
 
 const BoundaryTypeRegistrar free_side{
     {.info = {.name = "free",
-              .doc = "zero traction; the surface may carry a surface load (SPEC 4.2)"},
+              .doc = "zero traction; the surface may carry a surface load (model.md 4.2)"},
      .type = BoundaryType::free}};
 const BoundaryTypeRegistrar fixed_side{
-    {.info = {.name = "fixed", .doc = "both displacement components zero (SPEC 4.3)"},
+    {.info = {.name = "fixed", .doc = "both displacement components zero (model.md 4.3)"},
      .type = BoundaryType::fixed}};
 const BoundaryTypeRegistrar roller_side{
-    {.info = {.name = "roller", .doc = "normal velocity zero, tangential velocity free (SPEC 4.3)"},
+    {.info = {.name = "roller", .doc = "normal velocity zero, tangential velocity free (model.md 4.3)"},
      .type = BoundaryType::roller}};
 const BoundaryTypeRegistrar transmitting_side{
     {.info = {.name = "transmitting",
               .doc = "non-reflecting viscous boundary, in the form `boundaries.transmitting` "
-                     "names (SPEC 4.4)"},
+                     "names (model.md 4.4)"},
      .type = BoundaryType::transmitting}};
 
 const TransmittingFormRegistrar second_order_form{
     {.info = {.name = "second-order",
-              .doc = "sigma_n = -rho c_d v_n - rho v_n^2, the source's choice"},
+              .doc = "sigma_n = -rho c_d v_n - rho v_n^2, the thesis's choice"},
      .form = TransmittingForm::second_order}};
 const TransmittingFormRegistrar exact_form{
     {.info = {.name = "exact", .doc = "sigma_n = -rho c_d v_n / (1 - v_n/c_d)"},

@@ -1,5 +1,5 @@
 #pragma once
-// Boundary conditions of the four sides of the soil domain (SPEC 4).
+// Boundary conditions of the four sides of the soil domain (model.md 4).
 #include <array>
 #include <string>
 #include <vector>
@@ -25,9 +25,9 @@ enum class BoundaryType {
   transmitting,  // convective viscous non-reflecting boundary (4.4)
 };
 
-// Forms of the transmitting boundary traction (SPEC 4.4), for outward normal velocity vn:
+// Forms of the transmitting boundary traction (model.md 4.4), for outward normal velocity vn:
 //   exact:        sigma_n = -rho c_d vn / (1 - vn/c_d)
-//   second-order: sigma_n = -rho c_d vn - rho vn^2    (the source's choice, (3.95)-(3.98))
+//   second-order: sigma_n = -rho c_d vn - rho vn^2    (the thesis's choice, (3.95)-(3.98))
 //   linear:       sigma_n = -rho c_d vn              (Lysmer & Kuhlemeyer 1969)
 // and the same with c_s and the tangential velocity vt for sigma_t.
 enum class TransmittingForm { linear, second_order, exact };
@@ -43,7 +43,7 @@ struct SurfaceLoad {
 };
 
 struct BoundaryConditions {
-  // Default domain: free surface on top, transmitting rear, front and bottom (SPEC 4.4).
+  // Default domain: free surface on top, transmitting rear, front and bottom (model.md 4.4).
   std::array<BoundaryType, 4> type{BoundaryType::free, BoundaryType::transmitting,
                                    BoundaryType::transmitting, BoundaryType::transmitting};
   TransmittingForm transmitting = TransmittingForm::second_order;

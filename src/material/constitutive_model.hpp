@@ -1,5 +1,5 @@
 #pragma once
-// Interface of the soil constitutive models (SPEC 3).
+// Interface of the soil constitutive models (model.md 3).
 //
 // A model advances the stress of a contiguous block of elements from the strain increment of
 // the step. Models are called once per block (not once per element) so that the virtual call
@@ -47,10 +47,10 @@ class ConstitutiveModel {
   virtual std::string name() const = 0;
   // Allocates the history of `element_count` elements (called once, before the time loop).
   virtual void allocate_history(std::size_t element_count) = 0;
-  // Advances the stress of the elements of `block` (SPEC 3.1, 3.2).
+  // Advances the stress of the elements of `block` (model.md 3.1, 3.2).
   virtual void update_stress(const StrainIncrementBlock& block, ElementFields& fields) = 0;
   // Instantaneous constrained (P-wave) modulus C11, Pa: gives c_d for the stable time step
-  // (SPEC 2.6) and for the transmitting boundaries (SPEC 4.4).
+  // (model.md 2.6) and for the transmitting boundaries (model.md 4.4).
   virtual double constrained_modulus() const = 0;
   // Shear modulus G, Pa: gives c_s for the transmitting boundaries.
   virtual double shear_modulus() const = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// Recursive hereditary integral of the three-element viscoelastic model (SPEC 3.2):
+// Recursive hereditary integral of the three-element viscoelastic model (model.md 3.2):
 //   I(t) = int_{-inf}^{t} k(t - tau) eps(tau) dtau,  k(t) = (E2/eta1) exp(-t/T),
 // advanced with the trapezoidal rule (3.47)-(3.50), exact for piecewise-linear strain up to
 // O(dt^2):

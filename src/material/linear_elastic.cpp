@@ -37,7 +37,7 @@ std::unique_ptr<ConstitutiveModel> make_linear_elastic(const ParameterValues& v)
 // soil.model = "elastic" and its [soil] keys; the defaults are soil A's instantaneous moduli.
 const ConstitutiveModelRegistrar registrar{
     {.info = {.name = "elastic",
-              .doc = "linear elastic plane strain (SPEC 3.1)",
+              .doc = "linear elastic plane strain (model.md 3.1)",
               .keys = {{.name = "E",
                         .dimension = dimensions::pressure,
                         .fallback = LinearElasticParameters{}.youngs_modulus,

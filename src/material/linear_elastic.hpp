@@ -1,5 +1,5 @@
 #pragma once
-// Linear elastic plane-strain soil (SPEC 3.1), in incremental form:
+// Linear elastic plane-strain soil (model.md 3.1), in incremental form:
 // d(sxx) = C11 dexx + C12 deyy, d(syy) = C12 dexx + C11 deyy, d(sxy) = 2 G dexy,
 // d(szz) = nu (d(sxx) + d(syy)). With small strain the sum of increments is the total law of 3.1.
 #include "material/constitutive_model.hpp"

@@ -134,8 +134,8 @@ std::vector<ParameterKey> standard_linear_solid_keys() {
 const ConstitutiveModelRegistrar registrar{
     {.info = {.name = "sls",
               .doc =
-                  "the source's three-element viscoelastic soil: spring E2 in series with spring "
-                  "E1 parallel to dashpot eta1 (SPEC 3.2)",
+                  "the thesis's three-element viscoelastic soil: spring E2 in series with spring "
+                  "E1 parallel to dashpot eta1 (model.md 3.2)",
               .keys = standard_linear_solid_keys()},
      .make = make_standard_linear_solid}};
 

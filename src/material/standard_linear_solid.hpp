@@ -1,10 +1,10 @@
 #pragma once
-// Three-element viscoelastic soil, the "standard linear solid" of the source (SPEC 3.2).
+// Three-element viscoelastic soil, the "standard linear solid" of the thesis (model.md 3.2).
 //
 // Spring E1 in parallel with dashpot eta1, in series with spring E2. Uniaxially
 //   sigma + T dsigma/dt = (E1 E2/(E1+E2)) eps + (E2 eta1/(E1+E2)) deps/dt,  T = eta1/(E1+E2),
 // i.e. sigma = E2 (eps - I) with the hereditary integral I of hereditary_integral.hpp.
-// Plane strain: volumetric strain elastic, deviatoric strain viscoelastic (the source ignores the
+// Plane strain: volumetric strain elastic, deviatoric strain viscoelastic (the thesis ignores the
 // time dependence of the volumetric strain):
 //   sxx = sxx0 + C11 { exx + nu/(1-nu) eyy - (1-2nu)/(1-nu) (2 Ixx - Iyy)/3 }
 //   syy = syy0 + C11 { eyy + nu/(1-nu) exx - (1-2nu)/(1-nu) (2 Iyy - Ixx)/3 }
@@ -14,7 +14,7 @@
 // source's reproduction mode after Pi 1988; not frame-indifferent); otherwise G = E2/(2(1+nu)).
 //
 // The model is applied in incremental form (stress += increment of the law), which equals the
-// total form above to round-off. Unloading (our reading of the source's remark that unloading
+// total form above to round-off. Unloading (our reading of the thesis's remark that unloading
 // "may be modelled by a smaller E2"): while the element's volumetric strain is compressive and
 // its magnitude decreases during the step, the whole increment is scaled by unloading_ratio.
 #include <optional>

@@ -151,7 +151,7 @@ GeneratedDocBlock boundary_block() {
     word_row(out, std::string("boundaries.") + boundary_side_name(side), side_meaning(side),
              to_string(fallback[side]), boundary_types().names());
   word_row(out, "boundaries.transmitting",
-           "form of the transmitting (non-reflecting) boundary, SPEC 4.4",
+           "form of the transmitting (non-reflecting) boundary, model.md 4.4",
            to_string(fallback.transmitting), transmitting_forms().names());
   out << "\nBoundary types:\n\n";
   word_list(out, boundary_types().entries());

@@ -38,7 +38,7 @@ void read_domain(TableReader& r, Scenario& s) {
     if (d.grid_file)
       r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
     d.surface_curve = *surface;
-    // Fix: the surface curve was not echoed into `inputs` (SPEC 10: every scenario value).
+    // Echoed into `inputs` like every scenario value (model.md 10).
     std::ostringstream json;
     json << toml::json_formatter{*surface};
     r.echo_value("surface", nlohmann::json::parse(json.str()));
@@ -116,7 +116,7 @@ void read_wheel(TableReader& r, Scenario& s) {
   } else if (node) {
     w.touchdown_node = int(*node);
   } else if (w.touchdown_node) {
-    r.echo_value("touchdown_node", *w.touchdown_node);  // Fix: the default node was not echoed.
+    r.echo_value("touchdown_node", *w.touchdown_node);  // the default node, echoed too
   }
   w.motion = parse_wheel_motion(
       r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
@@ -149,7 +149,7 @@ void read_solver(TableReader& r, Scenario& s) {
   if (p.time_step.safety > 1.0)
     s.warnings.push_back(r.where("safety") +
                          ": a safety factor above 1 exceeds the stability limit of "
-                         "SPEC 2.6; the run will probably become unstable");
+                         "model.md 2.6; the run will probably become unstable");
   p.time_step.fixed_dt = r.optional_quantity("dt", D::time, Range::positive());
   p.end_time = r.quantity("end_time", D::time, p.end_time, Range::positive());
   p.max_steps = r.integer("max_steps", p.max_steps, 1, 1'000'000'000'000LL);
@@ -175,8 +175,8 @@ void read_output(TableReader& r, Scenario& s) {
     r.echo_value("snapshot_times", o.snapshot_times);
   o.snapshot_every = r.optional_quantity("snapshot_every", D::time, Range::positive());
   o.probes = r.points("probes");
-  // Fix: a probe outside the rectangle was found only when the run had made its directory (exit 1);
-  // refuse it here as bad input. (Grid files and surface curves: checked when the run starts.)
+  // A probe outside the rectangle is bad input, refused before the run makes its directory.
+  // (Grid files and surface curves: checked when the run starts.)
   if (!s.domain.grid_file && !s.domain.surface_curve) {
     const double tol = 1e-9 * std::max(s.domain.length, s.domain.depth);
     for (std::size_t p = 0; p < o.probes.size(); ++p) {
@@ -310,7 +310,7 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   Scenario s;
   if (file) {
     std::ifstream in(*file, std::ios::binary);
-    // Fix: a directory opens as an empty stream on Linux and was read as an empty scenario.
+    // A directory opens as an empty stream on Linux: refuse it rather than read an empty scenario.
     if (!in || std::filesystem::is_directory(*file))
       throw InputError(file->string() + ": cannot read the scenario file (does it exist?)");
     std::stringstream text;

@@ -1,6 +1,6 @@
 #pragma once
-// A run described by one TOML scenario file (SPEC 9, 12). Every key has a default, so an empty
-// file (or no file) is the reference landing of SPEC 8 on soil A. docs/scenario.md lists the keys.
+// A run described by one TOML scenario file (model.md 9, 12). Every key has a default, so an empty
+// file (or no file) is the reference landing of model.md 8 on soil A. docs/scenario.md lists the keys.
 #include <array>
 #include <filesystem>
 #include <optional>
@@ -26,7 +26,7 @@ struct DomainParameters {
   int nodes_y = 10;       // grid lines along y (j = 0..9)
   double packing_x = 0.0;
   double packing_y = 0.3;  // sinh intensity, packing toward the surface
-  std::optional<std::filesystem::path> grid_file;  // a grid file (SPEC 6.4) instead of the rectangle
+  std::optional<std::filesystem::path> grid_file;  // a grid file (model.md 6.4) instead of the rectangle
   std::optional<toml::table> surface_curve;        // [domain.surface]: uneven surface curve
 };
 
@@ -34,14 +34,14 @@ struct SolverParameters {
   IntegratorKind integrator = IntegratorKind::central_difference;
   double beta = 0.0, gamma = 0.5;
   TimeStepControl time_step;
-  double end_time = 0.06;  // s; the source's results run to about 0.06 s
+  double end_time = 0.06;  // s; the thesis's results run to about 0.06 s
   long long max_steps = 10'000'000;
 };
 
 struct OutputParameters {
   std::filesystem::path directory;  // out/<scenario name> unless given
   int history_every = 1;
-  std::vector<double> snapshot_times{0.02};  // s: field and contact snapshots (the source's 0.02 s)
+  std::vector<double> snapshot_times{0.02};  // s: field and contact snapshots (the thesis's 0.02 s)
   std::optional<double> snapshot_every;      // s
   std::vector<std::array<double, 2>> probes; // initial positions of virtual gauges, m
   bool vtk = true;
@@ -74,7 +74,7 @@ Scenario parse_scenario(const std::string& toml_text, const std::string& source_
                         const std::vector<std::string>& overrides = {});
 
 // Applies one "dotted.key=VALUE" override to a TOML table: VALUE is read as a TOML value, a
-// bare word that is not one is taken as a string (SPEC 12).
+// bare word that is not one is taken as a string (model.md 12).
 void apply_override(toml::table& root, const std::string& assignment);
 
 // The soil mesh the scenario describes (rectangle, or generated grid).

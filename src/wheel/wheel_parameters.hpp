@@ -1,6 +1,6 @@
 #pragma once
-// Parameters of the rigid wheel and of the wheel-soil interface (SPEC 5, 8, 9). Defaults: the
-// Boeing 367-80 main-gear tire of the reference landing (SPEC 8).
+// Parameters of the rigid wheel and of the wheel-soil interface (model.md 5, 8, 9). Defaults: the
+// Boeing 367-80 main-gear tire of the reference landing (model.md 8).
 #include <array>
 #include <optional>
 #include <string>
@@ -40,7 +40,7 @@ struct WheelParameters {
 struct ContactParameters {
   std::string friction_law = "mohr-coulomb";  // a registered law (wheel/friction_law.hpp)
   ParameterValues friction_parameters;        // its [contact] keys, SI; absent: the law's defaults
-  bool centripetal = true;  // include kappa_i = ((v_i - v_w).t_i)^2 / r (SPEC 5.3)
+  bool centripetal = true;  // include kappa_i = ((v_i - v_w).t_i)^2 / r (model.md 5.3)
   int max_iterations = 50;  // stick-slip iterations per step
   // mu of the law, friction_coefficient() of make_friction_law(*this), for code that reads it as a
   // field; the scenario reader sets it.

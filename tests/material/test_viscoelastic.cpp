@@ -1,4 +1,4 @@
-// Three-element viscoelastic soil ("standard linear solid", SPEC 3.2) against the closed forms of
+// Three-element viscoelastic soil ("standard linear solid", model.md 3.2) against the closed forms of
 // the uniaxial law (2.41)-(2.51):
 //   relaxation under a constant strain eps applied at t = 0:
 //     sigma(t) = psi(t) eps,  psi(t) = E1 E2/(E1+E2) + E2^2/(E1+E2) exp(-t/T),  T = eta1/(E1+E2);
@@ -43,7 +43,7 @@ StandardLinearSolidParameters params(std::optional<double> g = kG, double unload
   return p;
 }
 
-// Relaxation function psi(t) of SPEC 3.2.
+// Relaxation function psi(t) of model.md 3.2.
 double psi(double t) { return kE1 * kE2 / (kE1 + kE2) + kE2 * kE2 / (kE1 + kE2) * std::exp(-t / kT); }
 // Closed-form hereditary integral for eps = R t.
 double integral_constant_rate(double rate, double t) {
@@ -207,7 +207,7 @@ TEST(Viscoelastic, ConstantStrainRateCurveMatchesClosedFormToSecondOrder) {
   EXPECT_GT(std::abs(stress_at(rate)), kE1 * kE2 / (kE1 + kE2) * std::abs(strain));
 }
 
-// Unloading ratio (our reading of "unloading may be modelled by a smaller E2", SPEC 3.2): the
+// Unloading ratio (our reading of "unloading may be modelled by a smaller E2", model.md 3.2): the
 // hereditary integrals depend on the strain only, so the stress increment of a step with the
 // reduced modulus is exactly unloading_ratio times that of the reference model (ratio 1) while
 // the volumetric strain is compressive and shrinking, and identical otherwise. The comparison is

@@ -1,4 +1,4 @@
-// Scenario reader (SPEC 9, 12): unit conversions against known factors, each kind of bad input
+// Scenario reader (model.md 9, 12): unit conversions against known factors, each kind of bad input
 // (an InputError naming the key and the line), --set overrides, and via the binary: bad input
 // exits 2 and writes nothing.
 #include <gtest/gtest.h>
