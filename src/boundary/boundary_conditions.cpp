@@ -17,7 +17,8 @@ const BoundaryTypeRegistrar fixed_side{
     {.info = {.name = "fixed", .doc = "both displacement components zero (model.md 4.3)"},
      .type = BoundaryType::fixed}};
 const BoundaryTypeRegistrar roller_side{
-    {.info = {.name = "roller", .doc = "normal velocity zero, tangential velocity free (model.md 4.3)"},
+    {.info = {.name = "roller",
+              .doc = "normal velocity zero, tangential velocity free (model.md 4.3)"},
      .type = BoundaryType::roller}};
 const BoundaryTypeRegistrar transmitting_side{
     {.info = {.name = "transmitting",

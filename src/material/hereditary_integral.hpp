@@ -9,8 +9,8 @@
 namespace wheelsoil {
 
 struct HereditaryStep {
-  double decay;       // exp(-dt/T)
-  double half_gain;   // (E2/eta1) dt / 2
+  double decay;      // exp(-dt/T)
+  double half_gain;  // (E2/eta1) dt / 2
   HereditaryStep(double dt, double relaxation_time, double e2_over_eta1)
       : decay(std::exp(-dt / relaxation_time)), half_gain(0.5 * e2_over_eta1 * dt) {}
   double advance(double integral, double strain_old, double strain_new) const {

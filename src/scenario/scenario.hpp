@@ -1,14 +1,15 @@
 #pragma once
 // A run described by one TOML scenario file (model.md 9, 12). Every key has a default, so an empty
-// file (or no file) is the reference landing of model.md 8 on soil A. docs/scenario.md lists the keys.
+// file (or no file) is the reference landing of model.md 8 on soil A. docs/scenario.md lists the
+// keys.
+#include <toml++/toml.h>
+
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "boundary/boundary_conditions.hpp"
 #include "material/model_factory.hpp"
@@ -26,8 +27,9 @@ struct DomainParameters {
   int nodes_y = 10;       // grid lines along y (j = 0..9)
   double packing_x = 0.0;
   double packing_y = 0.3;  // sinh intensity, packing toward the surface
-  std::optional<std::filesystem::path> grid_file;  // a grid file (model.md 6.4) instead of the rectangle
-  std::optional<toml::table> surface_curve;        // [domain.surface]: uneven surface curve
+  std::optional<std::filesystem::path>
+      grid_file;                             // a grid file (model.md 6.4) instead of the rectangle
+  std::optional<toml::table> surface_curve;  // [domain.surface]: uneven surface curve
 };
 
 struct SolverParameters {
@@ -43,7 +45,7 @@ struct OutputParameters {
   int history_every = 1;
   std::vector<double> snapshot_times{0.02};  // s: field and contact snapshots (the thesis's 0.02 s)
   std::optional<double> snapshot_every;      // s
-  std::vector<std::array<double, 2>> probes; // initial positions of virtual gauges, m
+  std::vector<std::array<double, 2>> probes;  // initial positions of virtual gauges, m
   bool vtk = true;
   bool figures = true;
 };

@@ -1,5 +1,5 @@
-// Three-element viscoelastic soil ("standard linear solid", model.md 3.2) against the closed forms of
-// the uniaxial law (2.41)-(2.51):
+// Three-element viscoelastic soil ("standard linear solid", model.md 3.2) against the closed forms
+// of the uniaxial law (2.41)-(2.51):
 //   relaxation under a constant strain eps applied at t = 0:
 //     sigma(t) = psi(t) eps,  psi(t) = E1 E2/(E1+E2) + E2^2/(E1+E2) exp(-t/T),  T = eta1/(E1+E2);
 //   constant strain rate eps = R t (hereditary form sigma = E2 (eps - I), k = E2/eta1):
@@ -23,14 +23,14 @@ namespace wheelsoil {
 namespace {
 
 // Parameters chosen so that T is short and E2/E1 != 1 (distinguishes E1 from E2 in the formulas).
-constexpr double kE2 = 10.0e6;          // Pa
-constexpr double kE2OverE1 = 2.0;       // E1 = 5 MPa
-constexpr double kE2OverEta1 = 100.0;   // 1/s: eta1 = 1e5 Pa s
+constexpr double kE2 = 10.0e6;         // Pa
+constexpr double kE2OverE1 = 2.0;      // E1 = 5 MPa
+constexpr double kE2OverEta1 = 100.0;  // 1/s: eta1 = 1e5 Pa s
 constexpr double kE1 = kE2 / kE2OverE1;
 constexpr double kEta1 = kE2 / kE2OverEta1;
 constexpr double kT = kEta1 / (kE1 + kE2);  // 6.67 ms (2.44)
 constexpr double kNu = 0.25;
-constexpr double kG = 3.0e6;            // independent shear modulus (reproduction mode)
+constexpr double kG = 3.0e6;  // independent shear modulus (reproduction mode)
 
 StandardLinearSolidParameters params(std::optional<double> g = kG, double unloading = 1.0) {
   StandardLinearSolidParameters p;
@@ -44,7 +44,9 @@ StandardLinearSolidParameters params(std::optional<double> g = kG, double unload
 }
 
 // Relaxation function psi(t) of model.md 3.2.
-double psi(double t) { return kE1 * kE2 / (kE1 + kE2) + kE2 * kE2 / (kE1 + kE2) * std::exp(-t / kT); }
+double psi(double t) {
+  return kE1 * kE2 / (kE1 + kE2) + kE2 * kE2 / (kE1 + kE2) * std::exp(-t / kT);
+}
 // Closed-form hereditary integral for eps = R t.
 double integral_constant_rate(double rate, double t) {
   return kE2OverEta1 * rate * (kT * t - kT * kT * (1.0 - std::exp(-t / kT)));
@@ -53,7 +55,9 @@ double integral_constant_rate(double rate, double t) {
 // One element driven through a strain history by direct calls of the model interface.
 class OneElement {
  public:
-  explicit OneElement(const StandardLinearSolidParameters& p) : model_(p) { model_.allocate_history(1); }
+  explicit OneElement(const StandardLinearSolidParameters& p) : model_(p) {
+    model_.allocate_history(1);
+  }
   // Sets the total strain to (exx, eyy, exy) and advances the model over dt.
   void strain_to(double exx, double eyy, double exy, double dt) {
     std::array<double, 1> dexx{exx - exx_}, deyy{eyy - eyy_}, dexy{exy - exy_};
@@ -73,10 +77,13 @@ class OneElement {
 };
 
 // Observed order of convergence between two step sizes in ratio 2.
-double order(double e_coarse, double e_fine) { return std::log2(e_coarse / e_fine); }
+double order(double e_coarse, double e_fine) {
+  return std::log2(e_coarse / e_fine);
+}
 
 void expect_second_order(const std::function<double(double)>& max_error, const char* what) {
-  const double e50 = max_error(kT / 50.0), e100 = max_error(kT / 100.0), e200 = max_error(kT / 200.0);
+  const double e50 = max_error(kT / 50.0), e100 = max_error(kT / 100.0),
+               e200 = max_error(kT / 200.0);
   SCOPED_TRACE(what);
   std::printf("  %s: max error %.3g (T/50) %.3g (T/100) %.3g (T/200)\n", what, e50, e100, e200);
   EXPECT_LT(e100, 5e-3) << "error at dt = T/100";
@@ -138,11 +145,19 @@ TEST(Viscoelastic, ModelShearAndNormalRelaxationMatchClosedForm) {
   };
   auto run = [&](double dt, bool shear) {
     OneElement el(params());
-    if (shear) el.strain_to(0, 0, eps, 0.0); else el.strain_to(eps, 0, 0, 0.0);
+    if (shear)
+      el.strain_to(0, 0, eps, 0.0);
+    else
+      el.strain_to(eps, 0, 0, 0.0);
     double err = 0.0;
     const int n = int(std::lround(5.0 * kT / dt));
     for (int s = 0; s <= n; ++s) {
-      if (s > 0) { if (shear) el.strain_to(0, 0, eps, dt); else el.strain_to(eps, 0, 0, dt); }
+      if (s > 0) {
+        if (shear)
+          el.strain_to(0, 0, eps, dt);
+        else
+          el.strain_to(eps, 0, 0, dt);
+      }
       const double t = s * dt;
       if (shear) {
         const double exact = 2.0 * kG * eps * psi(t) / kE2;
@@ -276,10 +291,11 @@ TEST(Viscoelastic, IsotropicVariantUsesE2AndNuAndIsFrameIndifferent) {
 // the strain and the time step correctly).
 TEST(Viscoelastic, SolverRelaxationUnderHeldShear) {
   StructuredMesh mesh = testing::distort(make_rectangular_mesh(1.0, 1.0, 5, 5, 0.0, 0.0), 0.2);
-  SoilModel soil(std::move(mesh), std::make_unique<StandardLinearSolid>(params()), testing::weightless(),
-                 testing::all_sides(BoundaryType::free));
+  SoilModel soil(std::move(mesh), std::make_unique<StandardLinearSolid>(params()),
+                 testing::weightless(), testing::all_sides(BoundaryType::free));
   const double eps = 1e-4, dt = kT / 100.0;
-  for (std::size_t n = 0; n < soil.node_count(); ++n) soil.nodes().ux[n] = 2.0 * eps * soil.mesh().y[n];
+  for (std::size_t n = 0; n < soil.node_count(); ++n)
+    soil.nodes().ux[n] = 2.0 * eps * soil.mesh().y[n];
   double worst = 0.0;
   for (int s = 0; s <= 300; ++s) {
     soil.evaluate_forces(s * dt, s == 0 ? 0.0 : dt);
