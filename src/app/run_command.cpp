@@ -1,4 +1,4 @@
-// `wheelsoil run` and `wheelsoil info` (SPEC 12).
+// `wheelsoil run` and `wheelsoil info` (docs/model.md 12).
 #include <unistd.h>
 
 #include <iostream>

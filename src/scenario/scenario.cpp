@@ -130,7 +130,6 @@ void read_contact(TableReader& r, Scenario& s) {
   c.friction_law = r.word("law", c.friction_law, laws.names());
   c.friction_parameters =
       read_component_keys(r, "law", laws.at(c.friction_law, "friction law").info, laws.infos());
-  c.friction = make_friction_law(c)->friction_coefficient();
   c.centripetal = r.boolean("centripetal", c.centripetal);
   c.max_iterations = int(r.integer("max_iterations", c.max_iterations, 1, 10000));
   r.finish();

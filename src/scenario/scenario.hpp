@@ -51,7 +51,7 @@ struct OutputParameters {
 };
 
 struct Scenario {
-  std::string title = "Boeing 367-80 main-gear tire landing on unpaved soil A (SPEC 8)";
+  std::string title = "Boeing 367-80 main-gear tire landing on unpaved soil A (docs/model.md 8)";
   std::string name = "reference";  // scenario file stem
   std::optional<std::filesystem::path> file;
   std::vector<std::string> overrides;  // the --set assignments applied, in order

@@ -1,6 +1,6 @@
 #pragma once
 // Checked reading of one TOML table of a scenario: every value is converted to SI (with units,
-// SPEC 9), range-checked, echoed into a JSON object, and keys that are never read are refused
+// docs/model.md 9), range-checked, echoed into a JSON object, and keys that are never read are refused
 // with a "did you mean" hint.
 #include <array>
 #include <filesystem>

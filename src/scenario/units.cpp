@@ -113,8 +113,8 @@ Quantity parse_unit(std::string_view unit) {
       const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), power);
       if (ec != std::errc{} || ptr != p.data() + p.size())
         throw std::invalid_argument("malformed power in unit \"" + std::string(unit) + "\"");
-      // Fix (found by fuzzing, tests/scenario/test_fuzz_regressions.cpp): a power such as ^-2147483648
-      // overflowed int in sign * power (undefined behaviour); no unit needs more than a few.
+      // A power such as ^-2147483648 would overflow int in sign * power (undefined behaviour); no
+      // unit needs more than a few (tests/scenario/test_fuzz_regressions.cpp).
       if (power < -kMaxPower || power > kMaxPower)
         throw std::invalid_argument("power out of range (at most " + std::to_string(kMaxPower) + ") in unit \"" +
                                     std::string(unit) + "\"");
@@ -131,8 +131,8 @@ Quantity parse_unit(std::string_view unit) {
       throw std::invalid_argument("unknown unit \"" + std::string(factor) + "\" in \"" + std::string(unit) + "\"");
     q.value_si *= std::pow(it->second.value_si, sign * power);
     q.dimension = q.dimension * it->second.dimension.power(sign * power);
-    // Fix (fuzzing): the exponents of a long product ("m^12*m^12*...") overflowed int; each
-    // factor adds at most a few tens, so checking after each keeps them far from the limit.
+    // The exponents of a long product ("m^12*m^12*...") could overflow int; each factor adds at
+    // most a few tens, so checking after each keeps them far from the limit.
     for (int e : q.dimension.exponent)
       if (e < -kMaxExponent || e > kMaxExponent)
         throw std::invalid_argument("unit \"" + std::string(unit) + "\" has a dimension with too large a power");
@@ -150,8 +150,8 @@ Quantity parse_quantity(std::string_view text) {
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc{} || ptr == s.data())
     throw std::invalid_argument("expected a number followed by a unit, such as \"23 in\"");
-  // Fix (fuzzing): from_chars reads "inf" and "nan", and a large value times a unit factor can
-  // overflow; a scenario value must be a finite number.
+  // from_chars reads "inf" and "nan", and a large value times a unit factor can overflow; a
+  // scenario value must be a finite number.
   if (!std::isfinite(value)) throw std::invalid_argument("expected a finite number, found \"" + std::string(s) + "\"");
   const std::string_view rest = trim(std::string_view(ptr, std::size_t(s.data() + s.size() - ptr)));
   if (rest.empty()) return {value, dimensions::dimensionless};

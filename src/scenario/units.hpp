@@ -1,5 +1,5 @@
 #pragma once
-// Physical quantities written with units in scenario files (SPEC 9): "23 in", "9300 lbf",
+// Physical quantities written with units in scenario files (docs/model.md 9): "23 in", "9300 lbf",
 // "80 psi", "95 mph", "13.9 deg", "0.000114 lbf*s^2/in^4". A unit expression is a product of
 // unit symbols with optional integer powers, joined by '*' or '/', e.g. "kg*m^2", "N*s/m".
 #include <array>

@@ -42,9 +42,6 @@ struct ContactParameters {
   ParameterValues friction_parameters;        // its [contact] keys, SI; absent: the law's defaults
   bool centripetal = true;  // include kappa_i = ((v_i - v_w).t_i)^2 / r (model.md 5.3)
   int max_iterations = 50;  // stick-slip iterations per step
-  // mu of the law, friction_coefficient() of make_friction_law(*this), for code that reads it as a
-  // field; the scenario reader sets it.
-  double friction = 0.33;
 };
 
 }  // namespace wheelsoil

@@ -160,7 +160,7 @@ TEST(ComponentRegistry, TheReaderTakesTheKeysOfTheChosenPart) {
   EXPECT_DOUBLE_EQ(s.inputs["contact"]["rate_v0"].get<double>(), 1.0);
   EXPECT_EQ(make_constitutive_model(s.soil_model)->name(), "elastic");
   EXPECT_EQ(make_friction_law(s.contact)->name(), "rate-dependent");
-  EXPECT_EQ(s.contact.friction, 0.4);  // the law's mu, also as a field
+  EXPECT_EQ(make_friction_law(s.contact)->friction_coefficient(), 0.4);
 }
 
 TEST(ComponentRegistry, AKeyTakesItsWordsOrAQuantity) {

@@ -35,7 +35,7 @@ TEST(WheelStickSlip, StickAndSlipZonesCoexistWithinTheCoulombLimit) {
   Simulation sim(testing::wheel_scenario({"domain.nodes_x=121", "wheel.motion=towed", "contact.friction=0.33",
                                                  "contact.adhesion=" + std::to_string(adhesion), "solver.end_time=0.02"}));
   const SoilContactInterface& contact = *sim.contact();
-  const double mu = sim.scenario().contact.friction;
+  const double mu = contact.friction_law().friction_coefficient();
   int mixed_steps = 0, interleaved_steps = 0, max_contact = 0;
   long stick_checked = 0, slip_checked = 0;
   double worst_slip = 0.0, worst_stick = 0.0, min_pn = 1e300, friction_prev = 0.0, friction_drop = 0.0;
