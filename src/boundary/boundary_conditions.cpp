@@ -18,7 +18,7 @@ const BoundaryTypeRegistrar fixed_side{
      .type = BoundaryType::fixed}};
 const BoundaryTypeRegistrar roller_side{
     {.info = {.name = "roller",
-              .doc = "normal velocity zero, tangential velocity free (model.md 4.3)"},
+              .doc = "normal velocity zero, tangential velocity free, on a side along x or y (an inclined roller side is refused; model.md 4.3)"},
      .type = BoundaryType::roller}};
 const BoundaryTypeRegistrar transmitting_side{
     {.info = {.name = "transmitting",

@@ -190,7 +190,8 @@ TEST(ScenarioDocs, TheKeyTablesOfTheRegistriesAreTheGeneratedText) {
   for (const GeneratedDocBlock& b : blocks)
     EXPECT_NE(docs.find(b.text), std::string::npos)
         << "docs/scenario.md lacks the generated block '" << b.name << "' or holds an old one: "
-        << "replace it by its part of `wheelsoil info --keys-markdown`:\n"
+        << "run /usr/bin/python3 scripts/update_scenario_docs.py (it pastes the blocks of `wheelsoil "
+           "info --keys-markdown`):\n"
         << b.text;
   // No generated block that the registries no longer make.
   std::size_t begins = 0;
