@@ -1,7 +1,7 @@
 # wheelsoil: the two commands of the README, and a few more.
 #   make demo   install dependencies, build, run the reference landing on soil A (outputs, figures, report)
 #   make test   install dependencies, build, run the test suite
-.PHONY: all deps build demo test test-sanitize bench clean
+.PHONY: all deps configure build program demo test test-sanitize bench clean
 
 JOBS ?= $(shell nproc)
 DEMO_DIR ?= out/demo-landing-soil-a
@@ -11,12 +11,19 @@ all: build
 deps:
 	@bash scripts/install-deps
 
-build: deps
+configure: deps
 	@cmake --preset release -DWHEELSOIL_WERROR=$${WHEELSOIL_WERROR:-OFF} >/dev/null
+
+build: configure
 	@cmake --build --preset release -j $(JOBS)
 
+# Only the program (not the tests or the benchmark): what the demo needs.
+program: configure
+	@echo "building wheelsoil (first build takes a few minutes)..."
+	@cmake --build --preset release -j $(JOBS) --target wheelsoil
+
 # The demo directory is the demo's own: each `make demo` replaces the previous demo's outputs.
-demo: build
+demo: program
 	@./build/release/wheelsoil run scenarios/landing-soil-a.toml -o $(DEMO_DIR) --overwrite
 	@echo "Report: $(DEMO_DIR)/report.html (figures in $(DEMO_DIR)/figures, ParaView: $(DEMO_DIR)/fields.pvd)"
 

@@ -6,12 +6,28 @@
 //   wheelsoil grid examples/grids/triangle.toml -o out/triangle
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
+#include "app/openmp_wait_policy.hpp"
 #include "wheelsoil/version.hpp"
 
+namespace {
+
+// A command-line error as one line: what was wrong and where the help is.
+std::string one_line_failure(const CLI::App* app, const CLI::Error& e) {
+  const std::vector<CLI::App*> used = app->get_subcommands();
+  const std::string help = used.empty() ? "wheelsoil --help" : "wheelsoil " + used.front()->get_name() + " --help";
+  return std::string("wheelsoil: error: ") + e.what() + " (see " + help + ")\n";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  wheelsoil::app::prefer_passive_openmp_wait(argv);
   CLI::App app{"wheelsoil: transient high-speed wheel-soil interaction (2-D CVFEM)", "wheelsoil"};
+  app.failure_message(one_line_failure);
   app.set_version_flag("--version", std::string("wheelsoil ") + wheelsoil::kVersion);
   app.require_subcommand(1);
   int exit_status = wheelsoil::app::kExitSuccess;

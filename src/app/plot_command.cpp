@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/figures.hpp"
+#include "app/number_options.hpp"
 
 namespace wheelsoil::app {
 
@@ -29,7 +30,7 @@ void add_plot_command(CLI::App& app, int& exit_status) {
                                "nearest snapshot is used)");
   auto* exaggeration = cmd->add_option("--exaggeration", o->exaggeration,
                                        "Scale of the displacements in the deformed-grid figure (default: automatic)")
-                           ->check(CLI::PositiveNumber);
+                           ->check(positive_number());
   cmd->add_flag("-q,--quiet", o->quiet, "Print only warnings and errors");
   cmd->callback([o, time, exaggeration, &exit_status] {
     const std::optional<double> t =

@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/figures.hpp"
+#include "app/number_options.hpp"
 #include "output/output_files.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
@@ -35,6 +36,19 @@ void print_warnings(const Scenario& s) {
   for (const auto& w : s.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
 }
 
+// --checkpoint-every: a positive time, seconds or with a time unit.
+double checkpoint_interval(const std::string& text) {
+  Quantity q{};
+  try {
+    q = parse_quantity(text);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--checkpoint-every " + text + ": expected a time; " + e.what());
+  }
+  if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) || !(q.value_si > 0.0))
+    throw InputError("--checkpoint-every " + text + ": expected a positive time, e.g. 0.01 or \"10 ms\"");
+  return q.value_si;
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, int& exit_status) {
@@ -57,7 +71,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("-o,--output", *directory, "Run directory (default: output.directory, or out/<scenario name>)");
   cmd->add_flag("--overwrite", *overwrite, "Replace the outputs of a previous run in the run directory");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line and no summary on the terminal");
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")->check(positive_integer());
   cmd->callback([=, &exit_status] {
     try {
       RunOptions opt;
@@ -71,17 +85,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
         opt.restart = true;
         *directory = *restart;
       }
-      if (!checkpoint_every->empty()) {
-        Quantity q{};
-        try {
-          q = parse_quantity(*checkpoint_every);
-        } catch (const std::invalid_argument& e) {
-          throw InputError("--checkpoint-every " + *checkpoint_every + ": expected a time; " + e.what());
-        }
-        if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) || !(q.value_si > 0.0))
-          throw InputError("--checkpoint-every " + *checkpoint_every + ": expected a positive time, e.g. 0.01 or \"10 ms\"");
-        opt.checkpoint_every = q.value_si;
-      }
+      if (!checkpoint_every->empty()) opt.checkpoint_every = checkpoint_interval(*checkpoint_every);
       Scenario s = load_scenario(file, overrides);
       if (!*quiet) print_warnings(s);
       Simulation sim(std::move(s));
@@ -90,6 +94,14 @@ void add_run_command(CLI::App& app, int& exit_status) {
       opt.threads = *threads;
       opt.progress = !*quiet && isatty(STDERR_FILENO);
       const RunOutcome r = sim.run(opt);
+      if (r.already_completed) {
+        std::cout << "wheelsoil: the run in " << r.directory.string()
+                  << " is complete (summary.json: run.status = \"completed\"); nothing to continue, nothing "
+                     "written. To compute it again from the start: wheelsoil run ... -o "
+                  << r.directory.string() << " --overwrite\n";
+        exit_status = kExitSuccess;
+        return;
+      }
       if (!*quiet)
         std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time << " s in "
                   << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/number_options.hpp"
 #include "app/script_launcher.hpp"
 #include "output/output_files.hpp"
 #include "run/simulation.hpp"
@@ -501,9 +502,9 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
       "-o,--output", o->directory,
       "Sweep directory; variant runs in DIR/<key>=<value> (default out/sweep/<scenario name>)");
   cmd->add_option("--jobs", o->jobs, "Variants run at the same time (default: the number of cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer());
   cmd->add_option("--threads", o->threads, "OpenMP threads of each variant (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer());
   cmd->add_flag("--overwrite", o->overwrite,
                 "Replace a previous sweep and the previous runs of its variants");
   cmd->add_flag("-q,--quiet", o->quiet, "No progress lines on the terminal");

@@ -101,7 +101,7 @@ std::vector<ParameterKey> standard_linear_solid_keys() {
   return {
       {.name = "E2",
        .dimension = D::pressure,
-       .fallback = soil_a.e2,
+       .fallback = 1600.0 * kPsi,
        .range = Range::positive(),
        .doc = "instantaneous Young's modulus E2 (soil A: 1600 psi)"},
       {.name = "poisson",

@@ -20,6 +20,7 @@ struct RunReport {
   int threads = 1;
   double element_updates_per_second = 0.0;
   nlohmann::json warnings = nlohmann::json::array();
+  std::string directory;  // the run directory the outputs were written to, absolute
 };
 
 struct SummaryParts {

@@ -43,6 +43,8 @@ struct RunOutcome {
   double end_time = 0.0;
   double wall_seconds = 0.0;
   std::filesystem::path directory;
+  // A restart of a run whose summary.json says "completed": nothing was computed or written.
+  bool already_completed = false;
   bool ok() const { return status == "completed"; }
 };
 

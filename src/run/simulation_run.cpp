@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 
 #include "output/output_files.hpp"
 #include "output/run_outputs.hpp"
@@ -15,6 +16,20 @@
 #include "wheelsoil/version.hpp"
 
 namespace wheelsoil {
+
+namespace {
+
+// True when DIR/summary.json says its run completed: a restart has nothing to continue.
+bool summary_says_completed(const std::filesystem::path& directory) {
+  std::ifstream in(directory / "summary.json");
+  if (!in) return false;
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (!summary.is_object() || !summary.contains("run") || !summary["run"].is_object()) return false;
+  const nlohmann::json& run = summary["run"];
+  return run.contains("status") && run["status"] == "completed";
+}
+
+}  // namespace
 
 // The state of one run() beside the simulation's: outputs, guards, peaks, checkpoint schedule.
 struct Simulation::Run {
@@ -86,8 +101,18 @@ struct Simulation::Run {
     out.directory = options.directory.empty() ? sim.scenario_.output.directory : options.directory;
     if (options.threads > 0) omp_set_num_threads(options.threads);
     threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-    if (options.restart) load_checkpoint();
-    else prepare_run_directory(out.directory, options.overwrite);
+    if (options.restart) {
+      load_checkpoint();  // refuses a checkpoint of another scenario or version first
+      // A completed run is not computed again from its last checkpoint: its outputs stay as they are.
+      if (summary_says_completed(out.directory)) {
+        out.status = "completed";
+        out.end_reason = "completed before this restart";
+        out.already_completed = true;
+        return;
+      }
+    } else {
+      prepare_run_directory(out.directory, options.overwrite);
+    }
     if (options.handle_signals) install_interrupt_handlers();
     outputs.emplace(out.directory, sim.scenario_.output, sim.scenario_.solver.end_time, sim.time(), *sim.system_,
                     sim.contact_.get(), options.restart ? &restart_positions : nullptr);
@@ -179,7 +204,8 @@ struct Simulation::Run {
                  out.wall_seconds,
                  threads,
                  double(sim.soil_->element_updates() - updates_start) / std::max(out.wall_seconds, 1e-9),
-                 sim.scenario_.warnings};
+                 sim.scenario_.warnings,
+                 std::filesystem::absolute(out.directory).lexically_normal().string()};
     write_summary(out.directory, make_summary(parts));
   }
 };
@@ -187,6 +213,7 @@ struct Simulation::Run {
 RunOutcome Simulation::run(const RunOptions& options) {
   Run r(*this, options);
   r.open();
+  if (r.out.already_completed) return r.out;
   r.advance();
   r.finish();
   return r.out;

@@ -21,8 +21,9 @@
 namespace wheelsoil {
 
 struct DomainParameters {
-  double length = 3.658;  // m (12 ft)
-  double depth = 1.219;   // m (4 ft)
+  // In SI as the unit parser reads the reference file's "12 ft" and "4 ft" (model.md 8).
+  double length = 12.0 * 0.3048;  // m (12 ft)
+  double depth = 4.0 * 0.3048;    // m (4 ft)
   int nodes_x = 45;       // grid lines along x (i = 0..44)
   int nodes_y = 10;       // grid lines along y (j = 0..9)
   double packing_x = 0.0;

@@ -53,7 +53,11 @@ std::string describe_node(const toml::node& n) {
   } else if (n.is_integer()) {
     s << n.value_or(0LL);
   } else if (n.is_floating_point()) {
-    s << n.value_or(0.0);
+    // A float keeps its decimal point: 45.0 must not read as the integer 45.
+    std::ostringstream f;
+    f << n.value_or(0.0);
+    const std::string text = f.str();
+    s << text << (text.find_first_of(".eEin") == std::string::npos ? ".0" : "");
   } else {
     s << "a date or time";
   }
@@ -103,11 +107,33 @@ const toml::table* TableReader::sub_table(const std::string& key) {
   return n->as_table();
 }
 
+std::string unit_example(Dimension dim) {
+  namespace D = dimensions;
+  static const std::vector<std::pair<Dimension, const char*>> examples = {
+      {D::length, "23 in"},
+      {D::mass, "10 lb"},
+      {D::time, "10 ms"},
+      {D::rate, "0.7 1/s"},
+      {D::velocity, "95 mph"},
+      {D::acceleration, "9.81 m/s^2"},
+      {D::force, "9300 lbf"},
+      {D::pressure, "80 psi"},
+      {D::density, "1218 kg/m^3"},
+      {D::moment_of_inertia, "0.8 kg*m^2"},
+      {D::torque, "500 N*m"},
+      {D::angle, "13.9 deg"},
+      {D::angular_velocity, "100 rpm"},
+  };
+  for (const auto& [d, text] : examples)
+    if (d == dim) return text;
+  return "1 " + dim.describe();
+}
+
 double TableReader::to_si(const std::string& key, const toml::node& n, Dimension dim,
                           const char* plain_unit, double plain_factor) {
   const std::string expected = dimension_name(dim) + " (a number" +
                                (plain_unit ? std::string(" in ") + plain_unit : std::string(" in SI units")) +
-                               ", or a string with a unit such as \"23 in\")";
+                               ", or a string with a unit such as \"" + unit_example(dim) + "\")";
   if (n.is_integer() || n.is_floating_point()) return n.value_or(0.0) * plain_factor;
   if (!n.is_string()) fail(key, expected, describe_node(n));
   Quantity q{};
@@ -199,6 +225,13 @@ std::vector<double> TableReader::quantities(const std::string& key, Dimension di
 std::optional<long long> TableReader::optional_integer(const std::string& key, long long min, long long max) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
+  if (n->is_floating_point()) {
+    const double f = n->value_or(0.0);
+    const std::string hint = std::isfinite(f) && f == std::floor(f) && std::abs(f) < 1e15
+                                 ? "; write it without a decimal point: " + std::to_string((long long)f)
+                                 : "";
+    fail(key, "an integer", describe_node(*n) + " (a floating-point number" + hint + ")");
+  }
   if (!n->is_integer()) fail(key, "an integer", describe_node(*n));
   const long long v = n->value_or(0LL);
   if (v < min || v > max)

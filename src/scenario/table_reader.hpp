@@ -86,6 +86,9 @@ class TableReader {
 
 // Levenshtein distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);
+// A value of dimension `dim` written with a unit ("13.9 deg" for an angle), the example that
+// messages about such a key show.
+std::string unit_example(Dimension dim);
 // Text of a TOML node as the user wrote it (strings quoted), for "found ..." in messages.
 std::string describe_node(const toml::node& n);
 

@@ -20,13 +20,14 @@ const char* to_string(WheelMotion motion);
 
 struct WheelParameters {
   bool enabled = true;
-  double radius = 0.5842;         // r, m (23 in)
+  // The reference tire in SI as the unit parser reads scenarios/landing-soil-a.toml (model.md 8).
+  double radius = 23.0 * 0.0254;  // r, m (23 in)
   double width = 0.4064;          // b, m (16 in)
-  double mass = 4.5359;           // m_w, kg (10 lb), whole tire
+  double mass = 10.0 * 0.45359237;  // m_w, kg (10 lb), whole tire
   std::optional<double> inertia;  // I, kg m^2, whole tire; solid disc m r^2 / 2 when absent
-  std::array<double, 2> load{0.0, 41366.0};  // axle load (P_x, P_y), N, whole tire (9300 lbf)
+  std::array<double, 2> load{0.0, 9300.0 * 4.4482216152605};  // (P_x, P_y), N, whole tire (9300 lbf)
   double torque = 0.0;                       // T, N m, whole tire (positive driving)
-  double speed = 42.4;                       // touch-down speed, m/s (95 mph)
+  double speed = 95.0 * 0.44704;             // touch-down speed, m/s (95 mph)
   double angle_deg = 13.9;                   // touch-down path angle below the horizontal, deg
   double omega = 0.0;  // initial angular velocity, rad/s (positive clockwise = rolling in +x)
   std::optional<int> touchdown_node = 11;  // surface node i of first contact

@@ -2,8 +2,9 @@
 // - a landing sent SIGINT stops promptly with exit status 1, run.status "interrupted", its outputs
 //   and DIR/checkpoint.bin; `wheelsoil run --restart DIR` completes it, and the joined history,
 //   contacts and field list equal those of an uninterrupted run byte for byte (same thread count);
-// - a run with --checkpoint-every that completed, restarted from its last checkpoint: it redoes
-//   the steps after that checkpoint and ends with the same files (the history is not corrupted);
+// - a run with --checkpoint-every that completed, restarted: nothing is computed or written (exit
+//   0, a message saying the run is complete; its files, summary.json included, stay byte for byte
+//   and are not rewritten);
 // - a checkpoint is refused for another scenario, for another program version, when damaged or
 //   truncated, and when there is none (exit 2, a clear message, the run directory left as it was).
 #include <gtest/gtest.h>
@@ -190,24 +191,27 @@ TEST(Restart, SigtermStopsTheRunLikeSigint) {
 // The reference landing on its own small mesh (about 4 steps per ms).
 const std::string kSmall = " --quiet --threads 1 --set output.figures=false --set output.snapshot_times=[0.01,0.02]";
 
-TEST(Restart, RestartOfACompletedRunRedoesTheTailIdentically) {
+TEST(Restart, RestartOfACompletedRunComputesNothing) {
   const fs::path dir = fresh_dir("completed");
   const Result first = wheelsoil("run" + kSmall + " --set solver.end_time=0.025 --checkpoint-every 0.01 -o " + dir.string(), dir.string() + ".log");
   ASSERT_EQ(first.status, 0) << first.output;
   ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
   const std::string history = read_bytes(dir / "history.csv"), contacts = read_bytes(dir / "contacts.csv"),
-                    pvd = read_bytes(dir / "fields.pvd");
-  const long long steps = summary_of(dir)["results"]["steps"].get<long long>();
-  // Defined behaviour: --restart continues from the last checkpoint whatever happened after it;
-  // for a completed run it recomputes the steps after that checkpoint (here those after
-  // t = 0.02 s; none if it was written at the end) and rewrites the same outputs.
-  const Result again = wheelsoil("run --restart " + dir.string() + " --threads 1 --quiet", dir.string() + ".log");
+                    pvd = read_bytes(dir / "fields.pvd"), summary = read_bytes(dir / "summary.json");
+  const auto history_written = fs::last_write_time(dir / "history.csv");
+  const auto summary_written = fs::last_write_time(dir / "summary.json");
+  // The last checkpoint is at t = 0.02 s; recomputing from it would rewrite the history's tail
+  // and summary.json (another wall_seconds). Without --quiet the program says why it stops.
+  const Result again = wheelsoil("run --restart " + dir.string() + " --threads 1", dir.string() + ".log");
   ASSERT_EQ(again.status, 0) << again.output;
-  EXPECT_EQ(summary_of(dir)["run"]["status"], "completed");
-  EXPECT_EQ(summary_of(dir)["results"]["steps"].get<long long>(), steps);
+  EXPECT_NE(again.output.find("is complete"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  EXPECT_TRUE(read_bytes(dir / "summary.json") == summary);
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "contacts.csv") == contacts);
   EXPECT_TRUE(read_bytes(dir / "fields.pvd") == pvd);
+  EXPECT_TRUE(fs::last_write_time(dir / "history.csv") == history_written);
+  EXPECT_TRUE(fs::last_write_time(dir / "summary.json") == summary_written);
   fs::remove_all(dir);
 }
 

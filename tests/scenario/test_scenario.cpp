@@ -94,7 +94,8 @@ TEST(Scenario, EmptyFileIsTheReferenceLandingOnSoilA) {
   EXPECT_EQ(s.domain.nodes_y, 10);
   EXPECT_EQ(s.wheel.touchdown_node.value_or(-1), 11);
   EXPECT_EQ(s.inputs["wheel"]["touchdown_node"].get<int>(), 11);
-  EXPECT_NEAR(s.inputs["wheel"]["inertia"].get<double>(), 0.5 * 4.5359 * 0.5842 * 0.5842, 1e-12);
+  // 10 lb = 4.5359237 kg exactly; 1e-12: round-off of the product.
+  EXPECT_NEAR(s.inputs["wheel"]["inertia"].get<double>(), 0.5 * 4.5359237 * 0.5842 * 0.5842, 1e-12);
   EXPECT_EQ(s.output.directory, fs::path("out") / "empty");
 }
 
