@@ -18,7 +18,8 @@ namespace {
 // A command-line error as one line: what was wrong and where the help is.
 std::string one_line_failure(const CLI::App* app, const CLI::Error& e) {
   const std::vector<CLI::App*> used = app->get_subcommands();
-  const std::string help = used.empty() ? "wheelsoil --help" : "wheelsoil " + used.front()->get_name() + " --help";
+  const std::string help =
+      used.empty() ? "wheelsoil --help" : "wheelsoil " + used.front()->get_name() + " --help";
   return std::string("wheelsoil: error: ") + e.what() + " (see " + help + ")\n";
 }
 

@@ -23,7 +23,8 @@ CLI::Validator positive_integer() {
       [](std::string& text) -> std::string {
         long long v = 0;
         if (read_whole(text, v) && v >= 1) return "";
-        return "expected a positive integer (1, 2, ...); found " + (text.empty() ? "nothing" : text);
+        return "expected a positive integer (1, 2, ...); found " +
+               (text.empty() ? "nothing" : text);
       },
       "POSITIVE", "positive integer");
 }

@@ -28,9 +28,10 @@ void add_plot_command(CLI::App& app, int& exit_status) {
   auto* time = cmd->add_option("--time", o->time,
                                "Time of the contact-force and field figures, s (default 0.02; the "
                                "nearest snapshot is used)");
-  auto* exaggeration = cmd->add_option("--exaggeration", o->exaggeration,
-                                       "Scale of the displacements in the deformed-grid figure (default: automatic)")
-                           ->check(positive_number());
+  auto* exaggeration =
+      cmd->add_option("--exaggeration", o->exaggeration,
+                      "Scale of the displacements in the deformed-grid figure (default: automatic)")
+          ->check(positive_number());
   cmd->add_flag("-q,--quiet", o->quiet, "Print only warnings and errors");
   cmd->callback([o, time, exaggeration, &exit_status] {
     const std::optional<double> t =

@@ -44,8 +44,10 @@ double checkpoint_interval(const std::string& text) {
   } catch (const std::invalid_argument& e) {
     throw InputError("--checkpoint-every " + text + ": expected a time; " + e.what());
   }
-  if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) || !(q.value_si > 0.0))
-    throw InputError("--checkpoint-every " + text + ": expected a positive time, e.g. 0.01 or \"10 ms\"");
+  if (!(q.dimension == dimensions::time || q.dimension == dimensions::dimensionless) ||
+      !(q.value_si > 0.0))
+    throw InputError("--checkpoint-every " + text +
+                     ": expected a positive time, e.g. 0.01 or \"10 ms\"");
   return q.value_si;
 }
 
@@ -71,7 +73,8 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("-o,--output", *directory, "Run directory (default: output.directory, or out/<scenario name>)");
   cmd->add_flag("--overwrite", *overwrite, "Replace the outputs of a previous run in the run directory");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line and no summary on the terminal");
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")->check(positive_integer());
+  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")
+      ->check(positive_integer());
   cmd->callback([=, &exit_status] {
     try {
       RunOptions opt;
@@ -96,7 +99,8 @@ void add_run_command(CLI::App& app, int& exit_status) {
       const RunOutcome r = sim.run(opt);
       if (r.already_completed) {
         std::cout << "wheelsoil: the run in " << r.directory.string()
-                  << " is complete (summary.json: run.status = \"completed\"); nothing to continue, nothing "
+                  << " is complete (summary.json: run.status = \"completed\"); nothing to "
+                     "continue, nothing "
                      "written. To compute it again from the start: wheelsoil run ... -o "
                   << r.directory.string() << " --overwrite\n";
         exit_status = kExitSuccess;

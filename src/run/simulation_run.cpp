@@ -103,7 +103,8 @@ struct Simulation::Run {
     threads = options.threads > 0 ? options.threads : omp_get_max_threads();
     if (options.restart) {
       load_checkpoint();  // refuses a checkpoint of another scenario or version first
-      // A completed run is not computed again from its last checkpoint: its outputs stay as they are.
+      // A completed run is not computed again from its last checkpoint: its outputs stay as they
+      // are.
       if (summary_says_completed(out.directory)) {
         out.status = "completed";
         out.end_reason = "completed before this restart";
@@ -197,15 +198,16 @@ struct Simulation::Run {
                        {"projection_work", c->energies().projection}};
     parts.last = &outputs->last_record();
     parts.initial_kinetic = initial_kinetic;
-    parts.run = {out.status,
-                 out.end_reason,
-                 out.steps,
-                 out.end_time,
-                 out.wall_seconds,
-                 threads,
-                 double(sim.soil_->element_updates() - updates_start) / std::max(out.wall_seconds, 1e-9),
-                 sim.scenario_.warnings,
-                 std::filesystem::absolute(out.directory).lexically_normal().string()};
+    parts.run = {
+        out.status,
+        out.end_reason,
+        out.steps,
+        out.end_time,
+        out.wall_seconds,
+        threads,
+        double(sim.soil_->element_updates() - updates_start) / std::max(out.wall_seconds, 1e-9),
+        sim.scenario_.warnings,
+        std::filesystem::absolute(out.directory).lexically_normal().string()};
     write_summary(out.directory, make_summary(parts));
   }
 };

@@ -131,9 +131,10 @@ std::string unit_example(Dimension dim) {
 
 double TableReader::to_si(const std::string& key, const toml::node& n, Dimension dim,
                           const char* plain_unit, double plain_factor) {
-  const std::string expected = dimension_name(dim) + " (a number" +
-                               (plain_unit ? std::string(" in ") + plain_unit : std::string(" in SI units")) +
-                               ", or a string with a unit such as \"" + unit_example(dim) + "\")";
+  const std::string expected =
+      dimension_name(dim) + " (a number" +
+      (plain_unit ? std::string(" in ") + plain_unit : std::string(" in SI units")) +
+      ", or a string with a unit such as \"" + unit_example(dim) + "\")";
   if (n.is_integer() || n.is_floating_point()) return n.value_or(0.0) * plain_factor;
   if (!n.is_string()) fail(key, expected, describe_node(n));
   Quantity q{};
@@ -227,9 +228,10 @@ std::optional<long long> TableReader::optional_integer(const std::string& key, l
   if (!n) return std::nullopt;
   if (n->is_floating_point()) {
     const double f = n->value_or(0.0);
-    const std::string hint = std::isfinite(f) && f == std::floor(f) && std::abs(f) < 1e15
-                                 ? "; write it without a decimal point: " + std::to_string((long long)f)
-                                 : "";
+    const std::string hint =
+        std::isfinite(f) && f == std::floor(f) && std::abs(f) < 1e15
+            ? "; write it without a decimal point: " + std::to_string((long long)f)
+            : "";
     fail(key, "an integer", describe_node(*n) + " (a floating-point number" + hint + ")");
   }
   if (!n->is_integer()) fail(key, "an integer", describe_node(*n));

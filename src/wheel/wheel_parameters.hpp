@@ -25,7 +25,7 @@ struct WheelParameters {
   double width = 0.4064;          // b, m (16 in)
   double mass = 10.0 * 0.45359237;  // m_w, kg (10 lb), whole tire
   std::optional<double> inertia;  // I, kg m^2, whole tire; solid disc m r^2 / 2 when absent
-  std::array<double, 2> load{0.0, 9300.0 * 4.4482216152605};  // (P_x, P_y), N, whole tire (9300 lbf)
+  std::array<double, 2> load{0.0, 9300.0 * 4.4482216152605};  // (P_x, P_y), N (9300 lbf)
   double torque = 0.0;                       // T, N m, whole tire (positive driving)
   double speed = 95.0 * 0.44704;             // touch-down speed, m/s (95 mph)
   double angle_deg = 13.9;                   // touch-down path angle below the horizontal, deg

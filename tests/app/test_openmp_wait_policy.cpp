@@ -23,7 +23,8 @@ std::string last_reported(const std::string& output, const std::string& name) {
 }
 
 TEST(OpenMPWaitPolicy, ThreadsWaitPassivelyByDefault) {
-  const auto r = run_wheelsoil_output("--version", "-u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose");
+  const auto r = run_wheelsoil_output(
+      "--version", "-u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose");
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_NE(r.output.find("wheelsoil "), std::string::npos) << r.output;
   EXPECT_EQ(last_reported(r.output, "OMP_WAIT_POLICY"), "PASSIVE") << r.output;
@@ -31,10 +32,12 @@ TEST(OpenMPWaitPolicy, ThreadsWaitPassivelyByDefault) {
 }
 
 TEST(OpenMPWaitPolicy, ThePolicyTheUserSetIsKept) {
-  const auto active = run_wheelsoil_output("--version", "-u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=verbose");
+  const auto active = run_wheelsoil_output(
+      "--version", "-u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE OMP_DISPLAY_ENV=verbose");
   ASSERT_EQ(active.status, 0) << active.output;
   EXPECT_EQ(last_reported(active.output, "OMP_WAIT_POLICY"), "ACTIVE") << active.output;
-  const auto spin = run_wheelsoil_output("--version", "-u OMP_WAIT_POLICY GOMP_SPINCOUNT=1000 OMP_DISPLAY_ENV=verbose");
+  const auto spin = run_wheelsoil_output(
+      "--version", "-u OMP_WAIT_POLICY GOMP_SPINCOUNT=1000 OMP_DISPLAY_ENV=verbose");
   ASSERT_EQ(spin.status, 0) << spin.output;
   EXPECT_EQ(last_reported(spin.output, "GOMP_SPINCOUNT"), "1000") << spin.output;
 }

@@ -27,12 +27,14 @@ TEST(OptionErrors, EachBadNumericOptionIsOneReadableLine) {
       {"plot out/none --exaggeration -3", "--exaggeration", "found -3"},
       {"run --checkpoint-every -1 -o out/none", "--checkpoint-every", "-1"},
       {"run --checkpoint-every '-5 ms' -o out/none", "--checkpoint-every", "-5 ms"},
-      {"sweep " + std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml --jobs 0", "--jobs", "found 0"},
+      {"sweep " + std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml --jobs 0",
+       "--jobs", "found 0"},
   };
   for (const BadOption& c : cases) {
     const auto r = run_wheelsoil_output(c.arguments);
     EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.output;
-    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.arguments << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.arguments << "\n"
+                                                                     << r.output;
     EXPECT_NE(r.output.find(c.option), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("expected a positive"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(c.found), std::string::npos) << r.output;
@@ -43,7 +45,8 @@ TEST(OptionErrors, EachBadNumericOptionIsOneReadableLine) {
 TEST(OptionErrors, GoodValuesPassTheChecks) {
   // Valid values get past the option checks: the commands then fail for their own reason (no run
   // to continue or to plot), and the message is about that, not about the option.
-  for (const std::string arguments : {"run --threads 2 --restart out/none-such-run", "plot out/none-such-run --exaggeration 0.5"}) {
+  for (const std::string arguments : {"run --threads 2 --restart out/none-such-run",
+                                      "plot out/none-such-run --exaggeration 0.5"}) {
     const auto r = run_wheelsoil_output(arguments);
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_EQ(r.output.find("--threads"), std::string::npos) << r.output;

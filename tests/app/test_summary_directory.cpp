@@ -1,6 +1,6 @@
-// summary.json records the run directory the outputs were written to (model.md 12, `run.directory`):
-// an absolute path, also when -o gives a relative one, naming the directory that holds that
-// summary.json.
+// summary.json records the run directory the outputs were written to (model.md 12,
+// `run.directory`): an absolute path, also when -o gives a relative one, naming the directory that
+// holds that summary.json.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -20,7 +20,8 @@ TEST(SummaryDirectory, RunDirectoryIsTheAbsolutePathUsed) {
   const fs::path relative = "summary_directory_" + std::to_string(getpid());
   fs::remove_all(relative);
   const auto r = wheelsoil::testing::run_wheelsoil_output(
-      "run --quiet --threads 1 --set solver.end_time=0.002 --set output.figures=false --set output.vtk=false -o ./" +
+      "run --quiet --threads 1 --set solver.end_time=0.002 --set output.figures=false --set "
+      "output.vtk=false -o ./" +
       relative.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json summary =

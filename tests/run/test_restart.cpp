@@ -196,13 +196,16 @@ TEST(Restart, RestartOfACompletedRunComputesNothing) {
   const Result first = wheelsoil("run" + kSmall + " --set solver.end_time=0.025 --checkpoint-every 0.01 -o " + dir.string(), dir.string() + ".log");
   ASSERT_EQ(first.status, 0) << first.output;
   ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
-  const std::string history = read_bytes(dir / "history.csv"), contacts = read_bytes(dir / "contacts.csv"),
-                    pvd = read_bytes(dir / "fields.pvd"), summary = read_bytes(dir / "summary.json");
+  const std::string history = read_bytes(dir / "history.csv"),
+                    contacts = read_bytes(dir / "contacts.csv"),
+                    pvd = read_bytes(dir / "fields.pvd"),
+                    summary = read_bytes(dir / "summary.json");
   const auto history_written = fs::last_write_time(dir / "history.csv");
   const auto summary_written = fs::last_write_time(dir / "summary.json");
   // The last checkpoint is at t = 0.02 s; recomputing from it would rewrite the history's tail
   // and summary.json (another wall_seconds). Without --quiet the program says why it stops.
-  const Result again = wheelsoil("run --restart " + dir.string() + " --threads 1", dir.string() + ".log");
+  const Result again =
+      wheelsoil("run --restart " + dir.string() + " --threads 1", dir.string() + ".log");
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("is complete"), std::string::npos) << again.output;
   EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;

@@ -20,7 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::string, nlohmann::json>& out) {
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::map<std::string, nlohmann::json>& out) {
   for (const auto& [key, value] : j.items()) {
     if (value.is_object())
       flatten(value, prefix + key + ".", out);
@@ -30,28 +31,32 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::s
 }
 
 bool differs_on_purpose(const std::string& key) {
-  return key == "meta.title" || key.rfind("solver.hourglass", 0) == 0 || key == "wheel.touchdown_node" ||
-         key == "wheel.touchdown_x";
+  return key == "meta.title" || key.rfind("solver.hourglass", 0) == 0 ||
+         key == "wheel.touchdown_node" || key == "wheel.touchdown_x";
 }
 
 TEST(ReferenceDefaults, EmptyScenarioEqualsTheShippedReferenceFile) {
   // An empty file of the same name, so that output.directory (out/<file stem>) is the same too.
-  const fs::path dir = fs::temp_directory_path() / ("reference_defaults_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("reference_defaults_" + std::to_string(getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "landing-soil-a.toml") << "";
   std::map<std::string, nlohmann::json> defaults, file;
   flatten(load_scenario(dir / "landing-soil-a.toml").inputs, "", defaults);
-  flatten(load_scenario(fs::path(WHEELSOIL_SOURCE_DIR) / "scenarios/landing-soil-a.toml").inputs, "", file);
+  flatten(load_scenario(fs::path(WHEELSOIL_SOURCE_DIR) / "scenarios/landing-soil-a.toml").inputs,
+          "", file);
   fs::remove_all(dir);
   ASSERT_GT(defaults.size(), 40u);  // the whole echo, not a part of it
   for (const auto& [key, value] : file) {
     if (differs_on_purpose(key)) continue;
     ASSERT_TRUE(defaults.count(key)) << key << " is in the file's inputs only";
     // Exact: the defaults are the file's values as the unit parser converts them.
-    EXPECT_EQ(defaults[key], value) << key << ": default " << defaults[key].dump() << ", file " << value.dump();
+    EXPECT_EQ(defaults[key], value)
+        << key << ": default " << defaults[key].dump() << ", file " << value.dump();
   }
   for (const auto& [key, value] : defaults)
-    EXPECT_TRUE(differs_on_purpose(key) || file.count(key)) << key << " is in the defaults' inputs only";
+    EXPECT_TRUE(differs_on_purpose(key) || file.count(key))
+        << key << " is in the defaults' inputs only";
 }
 
 }  // namespace

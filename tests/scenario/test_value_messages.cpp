@@ -47,10 +47,12 @@ TEST(ValueMessages, AngleKeyShowsAnAngleExample) {
 
 TEST(ValueMessages, EveryExampleHasItsDimension) {
   namespace D = dimensions;
-  for (const Dimension d : {D::length, D::mass, D::time, D::rate, D::velocity, D::acceleration, D::force, D::pressure,
-                            D::density, D::moment_of_inertia, D::torque, D::angle, D::angular_velocity}) {
+  for (const Dimension d :
+       {D::length, D::mass, D::time, D::rate, D::velocity, D::acceleration, D::force, D::pressure,
+        D::density, D::moment_of_inertia, D::torque, D::angle, D::angular_velocity}) {
     const std::string example = unit_example(d);
-    EXPECT_TRUE(parse_quantity(example).dimension == d) << example << " is not " << dimension_name(d);
+    EXPECT_TRUE(parse_quantity(example).dimension == d)
+        << example << " is not " << dimension_name(d);
   }
 }
 
