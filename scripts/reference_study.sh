@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The reference landing study of docs/reference-landing.md (model.md 8): soils A, B, C; the moment of
 # inertia and centripetal-term study; the wheel-radius study; a mesh-refinement study of soil A
-# (the thesis's 45 x 10 grid and three refinements by 2). Writes out/study/<case>/ run
+# (domain.refine = 1, 2, 4, 8 of the thesis's 45 x 10 grid). Writes out/study/<case>/ run
 # directories and out/study/study.csv, one row per case.
 #   bash scripts/reference_study.sh [OUT_DIR]
 set -euo pipefail
@@ -25,13 +25,12 @@ run "soil-a-inertia-20-no-centripetal" scenarios/landing-soil-a.toml --set wheel
 for inertia in 0.774 20; do run "soil-a-towed-inertia-$inertia" scenarios/landing-soil-a.toml --set wheel.motion=towed --set wheel.inertia=$inertia; done
 # Wheel radius (mass, load fixed; inertia m r^2/2 follows the radius)
 for r in 20 26 30; do run "soil-a-radius-$r-in" scenarios/landing-soil-a.toml --set "wheel.radius=\"$r in\""; done
-# Mesh refinement: element sizes halved; touch-down at the same x; the sinh packing keeps the
-# thesis's grid lines (B j fixed: B halves as jmax doubles).
+# Mesh refinement: domain.refine = 1, 2, 4, 8 splits every element of the thesis's 45 x 10 grid
+# into k x k; the grid lines, the grading and the touch-down point stay (model.md 6.1). refine = 1
+# is the case soil-a; soil-a-mesh-LEVEL is refine = 2^LEVEL (the names scripts/plot_study.py reads).
 for level in 1 2 3; do
-  f=$((1 << level))
-  run "soil-a-mesh-$level" scenarios/landing-soil-a.toml --set domain.nodes_x=$((44 * f + 1)) \
-      --set domain.nodes_y=$((9 * f + 1)) --set wheel.touchdown_node=$((11 * f)) \
-      --set domain.packing_y=$(/usr/bin/python3 -c "print(0.3 / $f)") --set output.figures=false
+  run "soil-a-mesh-$level" scenarios/landing-soil-a.toml --set domain.refine=$((1 << level)) \
+      --set output.figures=false
 done
 
 /usr/bin/python3 - "$out" <<'PY'

@@ -1,11 +1,14 @@
 #include "scenario/scenario.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include "grid/grid_spec.hpp"
+#include "mesh/mesh_refinement.hpp"
 #include "scenario/component_keys_reader.hpp"
 #include "scenario/table_reader.hpp"
 #include "wheel/friction_law.hpp"
@@ -21,19 +24,77 @@ void read_meta(TableReader& r, Scenario& s) {
   r.finish();
 }
 
+std::string short_number(double v) {
+  std::ostringstream out;
+  out << std::setprecision(3) << v;
+  return out.str();
+}
+
+// The largest fraction of the given packing intensities for which the rectangle's cells pass
+// check_grid_cells (the uniform grid, fraction 0, always does), to three digits, rounded down.
+double passing_packing_fraction(DomainParameters d) {
+  const double beta_x = d.packing_x, beta_y = d.packing_y;
+  double pass = 0.0, fail = 1.0;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (pass + fail);
+    d.packing_x = mid * beta_x;
+    d.packing_y = mid * beta_y;
+    (check_grid_cells(rectangle_mesh(d)).passes() ? pass : fail) = mid;
+  }
+  const double largest = std::max(beta_x, beta_y) * pass;
+  if (!(largest > 0.0)) return 0.0;
+  const double digits = std::pow(10.0, 2.0 - std::floor(std::log10(largest)));
+  return std::floor(largest * digits) / digits / std::max(beta_x, beta_y);
+}
+
+// Refuses a rectangle whose cells fail check_grid_cells (model.md 6.1), naming the packing key and
+// the largest packing that passes.
+void check_rectangle(const TableReader& r, const DomainParameters& d) {
+  const GridCellCheck check = check_grid_cells(rectangle_mesh(d));
+  if (check.passes()) return;
+  const double f = passing_packing_fraction(d);
+  const bool y = d.packing_y > 0.0;
+  const std::string lines = "domain.nodes_x = " + std::to_string(d.nodes_x) +
+                            ", domain.nodes_y = " + std::to_string(d.nodes_y) +
+                            ", domain.refine = " + std::to_string(d.refine);
+  std::ostringstream fix;
+  fix << std::setprecision(3) << (y ? "packing_y = " : "packing_x = ") << f * (y ? d.packing_y : d.packing_x);
+  if (y && d.packing_x > 0.0) fix << " with packing_x = " << f * d.packing_x;
+  r.fail(y ? "packing_y" : "packing_x",
+         "a grid without cells below " + short_number(kMinCellSizeRatio) +
+             " of the mean cell size, inverted or degenerate (model.md 6.1); with " + lines +
+             ", " + fix.str() + " or less gives one",
+         check.problem());
+}
+
+std::filesystem::path read_grid_path(TableReader& r, const std::string& value,
+                                     const std::optional<std::filesystem::path>& scenario_file) {
+  std::filesystem::path p(value);
+  const std::filesystem::path base = scenario_file ? scenario_file->parent_path() : "";
+  if (p.is_relative() && scenario_file) p = base / p;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec))
+    r.fail("grid",
+           "a grid file (model.md 6.4); a relative path is relative to the folder of the scenario "
+           "file (" + (scenario_file ? "'" + base.string() + "'" : "none given: the working directory") + ")",
+           "'" + value + "': " + p.string() + " is not a readable file");
+  return p;
+}
+
 void read_domain(TableReader& r, Scenario& s) {
   DomainParameters& d = s.domain;
   d.length = r.quantity("length", D::length, d.length, Range::positive());
   d.depth = r.quantity("depth", D::length, d.depth, Range::positive());
   d.nodes_x = int(r.integer("nodes_x", d.nodes_x, 2, 100000));
   d.nodes_y = int(r.integer("nodes_y", d.nodes_y, 2, 100000));
-  d.packing_x = r.quantity("packing_x", D::dimensionless, d.packing_x, Range::closed(0.0, 20.0));
-  d.packing_y = r.quantity("packing_y", D::dimensionless, d.packing_y, Range::closed(0.0, 20.0));
-  if (auto g = r.optional_string("grid")) {
-    std::filesystem::path p(*g);
-    if (p.is_relative() && s.file) p = s.file->parent_path() / p;
-    d.grid_file = p;
-  }
+  d.refine = int(r.integer("refine", d.refine, 1, 1000));
+  if (refined_line_count(std::max(d.nodes_x, d.nodes_y), d.refine) > 100000)
+    r.fail("refine", "at most 100000 grid lines in each direction after refinement",
+           std::to_string(refined_line_count(d.nodes_x, d.refine)) + " x " +
+               std::to_string(refined_line_count(d.nodes_y, d.refine)));
+  d.packing_x = r.quantity("packing_x", D::dimensionless, d.packing_x, Range::closed(0.0, 100.0));
+  d.packing_y = r.quantity("packing_y", D::dimensionless, d.packing_y, Range::closed(0.0, 100.0));
+  if (auto g = r.optional_string("grid")) d.grid_file = read_grid_path(r, *g, s.file);
   if (const toml::table* surface = r.sub_table("surface")) {
     if (d.grid_file)
       r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
@@ -43,6 +104,7 @@ void read_domain(TableReader& r, Scenario& s) {
     json << toml::json_formatter{*surface};
     r.echo_value("surface", nlohmann::json::parse(json.str()));
   }
+  if (!d.grid_file && !d.surface_curve) check_rectangle(r, d);
   r.finish();
 }
 
@@ -88,6 +150,31 @@ void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
   r.finish();
 }
 
+// The touch-down point: touchdown_x (default 3 ft) or touchdown_node, a node of the unrefined
+// grid, so that domain.refine keeps the touch-down position (model.md 6.1, 8).
+void read_touchdown(TableReader& r, Scenario& s) {
+  WheelParameters& w = s.wheel;
+  const auto node = r.optional_integer("touchdown_node", 0, s.domain.nodes_x - 1);
+  const auto x = r.optional_quantity("touchdown_x", D::length);
+  if (node && x) r.fail("touchdown_x", "either touchdown_node or touchdown_x, not both", "both");
+  if (node) {
+    w.touchdown_x.reset();
+    w.touchdown_node = int(*node) * s.domain.refine;
+    return;
+  }
+  if (x) {
+    w.touchdown_node.reset();
+    w.touchdown_x = *x;
+    if (*x < 0.0 || *x > s.domain.length)
+      r.fail("touchdown_x", "a point of the surface, in [0, domain.length]",
+             std::to_string(*x) + " m");
+  } else if (w.touchdown_x) {
+    r.echo_value("touchdown_x", *w.touchdown_x);  // the default point, echoed too
+  } else if (w.touchdown_node) {
+    r.echo_value("touchdown_node", *w.touchdown_node);
+  }
+}
+
 void read_wheel(TableReader& r, Scenario& s) {
   WheelParameters& w = s.wheel;
   w.enabled = r.boolean("enabled", w.enabled);
@@ -104,20 +191,7 @@ void read_wheel(TableReader& r, Scenario& s) {
                            Range::closed(-M_PI / 2, M_PI / 2), "deg", kDeg) /
                 kDeg;
   w.omega = r.quantity("omega", D::angular_velocity, w.omega, {}, "rad/s");
-  const auto node = r.optional_integer("touchdown_node", 0, s.domain.nodes_x - 1);
-  w.touchdown_x = r.optional_quantity("touchdown_x", D::length);
-  if (node && w.touchdown_x)
-    r.fail("touchdown_x", "either touchdown_node or touchdown_x, not both", "both");
-  if (w.touchdown_x) {
-    w.touchdown_node.reset();
-    if (*w.touchdown_x < 0.0 || *w.touchdown_x > s.domain.length)
-      r.fail("touchdown_x", "a point of the surface, in [0, domain.length]",
-             std::to_string(*w.touchdown_x) + " m");
-  } else if (node) {
-    w.touchdown_node = int(*node);
-  } else if (w.touchdown_node) {
-    r.echo_value("touchdown_node", *w.touchdown_node);  // the default node, echoed too
-  }
+  read_touchdown(r, s);
   w.motion = parse_wheel_motion(
       r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
   w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
@@ -250,6 +324,28 @@ toml::table parse_toml(const std::string& text, const std::string& source_name) 
   }
 }
 
+// Keys that say the same thing in two ways (docs/scenario.md): a scenario gives one of them.
+constexpr std::array<std::array<const char*, 2>, 1> kAlternativeKeys{
+    {{"wheel.touchdown_x", "wheel.touchdown_node"}}};
+
+// A --set of one of two alternative keys replaces the other one of the file (its table is
+// `table`); both given with --set is an error.
+void replace_alternative(toml::table& table, const std::string& key, const std::string& source) {
+  for (const auto& pair : kAlternativeKeys)
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (key != pair[k]) continue;
+      const std::string other = pair[1 - k];
+      const std::string other_name = other.substr(other.rfind('.') + 1);
+      const toml::node* given = table.get(other_name);
+      if (!given) continue;
+      // Values put in by --set carry no file position (TableReader::where).
+      if (given->source().begin.line == 0)
+        throw InputError(source + ": " + key + " and " + other +
+                         " are alternatives; give one of them, not both");
+      table.erase(other_name);
+    }
+}
+
 }  // namespace
 
 void apply_override(toml::table& root, const std::string& assignment) {
@@ -289,6 +385,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
                        "' is a value, not a section, so it cannot hold '" + path[k + 1] + "'");
     t = n->as_table();
   }
+  replace_alternative(*t, key, source);
   t->insert_or_assign(path.back(), *parsed.get("v"));
 }
 
@@ -323,21 +420,63 @@ Scenario load_scenario(const std::optional<std::filesystem::path>& file,
   return read_root(root, s);
 }
 
+StructuredMesh rectangle_mesh(const DomainParameters& d) {
+  const int nodes_x = refined_line_count(d.nodes_x, d.refine);
+  const int nodes_y = refined_line_count(d.nodes_y, d.refine);
+  return make_rectangular_mesh(d.length, d.depth, nodes_x, nodes_y,
+                               packing_per_interval(d.packing_x, nodes_x - 1),
+                               packing_per_interval(d.packing_y, nodes_y - 1));
+}
+
+namespace {
+
+// The grid file's or the surface curve's grid spec, refined: the per-interval packing of a grid
+// file ([grid] packing_y, model.md 6.4) is divided by the refinement to keep its grading.
+GridSpec generated_grid_spec(const Scenario& s) {
+  const DomainParameters& d = s.domain;
+  if (d.grid_file) {
+    GridSpec spec = load_grid_file(*d.grid_file);
+    spec.nodes_x = refined_line_count(spec.nodes_x, d.refine);
+    spec.nodes_y = refined_line_count(spec.nodes_y, d.refine);
+    spec.packing_x *= 1.0 / double(d.refine);
+    spec.packing_y *= 1.0 / double(d.refine);
+    return spec;
+  }
+  const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");
+  const int nodes_x = refined_line_count(d.nodes_x, d.refine);
+  const int nodes_y = refined_line_count(d.nodes_y, d.refine);
+  return grid_spec_for_surface(d.length, d.depth, nodes_x, nodes_y,
+                               packing_per_interval(d.packing_x, nodes_x - 1),
+                               packing_per_interval(d.packing_y, nodes_y - 1), *d.surface_curve,
+                               source);
+}
+
+}  // namespace
+
 StructuredMesh build_mesh(const Scenario& s) {
   const DomainParameters& d = s.domain;
+  if (!d.grid_file && !d.surface_curve) return rectangle_mesh(d);  // checked by read_domain
+  StructuredMesh mesh;
   try {
-    if (d.grid_file) return generate_grid(load_grid_file(*d.grid_file)).mesh;
-    if (d.surface_curve) {
-      const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");
-      return generate_grid(grid_spec_for_surface(d.length, d.depth, d.nodes_x, d.nodes_y,
-                                                 d.packing_x, d.packing_y, *d.surface_curve,
-                                                 source))
-          .mesh;
-    }
+    mesh = generate_grid(generated_grid_spec(s)).mesh;
   } catch (const GridInputError& e) {
     throw InputError(e.what());
   }
-  return make_rectangular_mesh(d.length, d.depth, d.nodes_x, d.nodes_y, d.packing_x, d.packing_y);
+  const GridCellCheck check = check_grid_cells(mesh);
+  if (check.passes()) return mesh;
+  const std::string scenario = s.file ? s.file->string() : std::string("<scenario>");
+  const std::string keys =
+      d.grid_file ? "key 'domain.grid' (" + d.grid_file->string() +
+                        ": its [grid] nodes_x, nodes_y, packing_x, packing_y and boundaries)"
+                  : "keys 'domain.surface', 'domain.nodes_x', 'domain.nodes_y', 'domain.packing_x', "
+                    "'domain.packing_y'";
+  throw InputError(scenario + ": " + keys + ", domain.refine = " + std::to_string(d.refine) +
+                   ": expected a generated grid without cells below " +
+                   short_number(kMinCellSizeRatio) +
+                   " of the mean cell size, inverted or degenerate (model.md 6.1); found " +
+                   check.problem() +
+                   ". A weaker packing (packing_y / 2), fewer grid lines or a smoother boundary "
+                   "gives cells of more even size; `wheelsoil grid` shows the grid");
 }
 
 }  // namespace wheelsoil

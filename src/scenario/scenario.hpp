@@ -21,12 +21,15 @@
 namespace wheelsoil {
 
 struct DomainParameters {
-  double length = 3.658;  // m (12 ft)
-  double depth = 1.219;   // m (4 ft)
-  int nodes_x = 45;       // grid lines along x (i = 0..44)
-  int nodes_y = 10;       // grid lines along y (j = 0..9)
+  double length = 12 * 0.3048;  // m (12 ft, the double of "12 ft")
+  double depth = 4 * 0.3048;    // m (4 ft)
+  int nodes_x = 45;             // grid lines along x (i = 0..44) before refinement
+  int nodes_y = 10;             // grid lines along y (j = 0..9) before refinement
+  int refine = 1;               // elements per unrefined element along each direction
+  // sinh packing intensities per unit of the normalised coordinate (model.md 6.1): the grading
+  // does not depend on the number of grid lines. 2.7 = the thesis's B = 0.3 per line on 9 lines.
   double packing_x = 0.0;
-  double packing_y = 0.3;  // sinh intensity, packing toward the surface
+  double packing_y = 2.7;  // packing toward the surface
   std::optional<std::filesystem::path>
       grid_file;                             // a grid file (model.md 6.4) instead of the rectangle
   std::optional<toml::table> surface_curve;  // [domain.surface]: uneven surface curve
@@ -79,7 +82,11 @@ Scenario parse_scenario(const std::string& toml_text, const std::string& source_
 // bare word that is not one is taken as a string (model.md 12).
 void apply_override(toml::table& root, const std::string& assignment);
 
-// The soil mesh the scenario describes (rectangle, or generated grid).
+// The soil mesh the scenario describes (rectangle, or generated grid), refined by domain.refine.
+// Throws InputError for a generated grid whose cells fail check_grid_cells (the rectangle is
+// checked when the scenario is read).
 StructuredMesh build_mesh(const Scenario& scenario);
+// The rectangle of `domain` (model.md 6.1): refined line counts, per-interval packing factors.
+StructuredMesh rectangle_mesh(const DomainParameters& domain);
 
 }  // namespace wheelsoil

@@ -29,8 +29,9 @@ struct WheelParameters {
   double speed = 42.4;                       // touch-down speed, m/s (95 mph)
   double angle_deg = 13.9;                   // touch-down path angle below the horizontal, deg
   double omega = 0.0;  // initial angular velocity, rad/s (positive clockwise = rolling in +x)
-  std::optional<int> touchdown_node = 11;  // surface node i of first contact
-  std::optional<double> touchdown_x;       // or x of first contact, m
+  std::optional<int> touchdown_node;  // surface node i of first contact (of the refined grid)
+  // or x of first contact, m: 3 ft, node 11 of the thesis's 45 x 10 grid of 12 ft (model.md 8)
+  std::optional<double> touchdown_x = 3 * 0.3048;
   WheelMotion motion = WheelMotion::free;
   double slip = 0.0;  // imposed slip ratio for `driven`
 

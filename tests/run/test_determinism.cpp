@@ -44,7 +44,7 @@ struct Fnv1a {
 };
 
 const std::vector<std::string> kFineLanding{"domain.nodes_x=181", "domain.nodes_y=37", "wheel.touchdown_node=44",
-                                            "domain.packing_y=0.075", "output.vtk=false", "output.figures=false"};
+                                            "domain.packing_y=2.7", "output.vtk=false", "output.figures=false"};
 
 // The records of an archive (ArchiveWriter's layout: u32 tag length, tag, u64 length, bytes), as
 // "index tag" and the hash of the bytes, to name the first record that differs.

@@ -66,7 +66,7 @@ std::vector<std::string> fine_landing(double end_time) {
           "--set",             "domain.nodes_x=181",
           "--set",             "domain.nodes_y=37",
           "--set",             "wheel.touchdown_node=44",
-          "--set",             "domain.packing_y=0.075",
+          "--set",             "domain.packing_y=2.7",
           "--set",             "output.snapshot_times=[0.006]",
           "--set",             "solver.end_time=" + std::to_string(end_time)};
 }

@@ -92,8 +92,11 @@ TEST(Scenario, EmptyFileIsTheReferenceLandingOnSoilA) {
   EXPECT_DOUBLE_EQ(s.soil_model.values.number("poisson"), 0.185);
   EXPECT_EQ(s.domain.nodes_x, 45);
   EXPECT_EQ(s.domain.nodes_y, 10);
-  EXPECT_EQ(s.wheel.touchdown_node.value_or(-1), 11);
-  EXPECT_EQ(s.inputs["wheel"]["touchdown_node"].get<int>(), 11);
+  EXPECT_EQ(s.domain.refine, 1);
+  // Touch-down 3 ft from the rear: node 11 of the 45 lines over 12 ft (model.md 8).
+  EXPECT_FALSE(s.wheel.touchdown_node);
+  EXPECT_EQ(s.wheel.touchdown_x.value_or(-1.0), 3 * 0.3048);
+  EXPECT_EQ(s.inputs["wheel"]["touchdown_x"].get<double>(), 3 * 0.3048);
   EXPECT_NEAR(s.inputs["wheel"]["inertia"].get<double>(), 0.5 * 4.5359 * 0.5842 * 0.5842, 1e-12);
   EXPECT_EQ(s.output.directory, fs::path("out") / "empty");
 }
