@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -79,8 +79,8 @@ double smallest_corner_angle_deg(const StructuredMesh& m, const std::array<std::
     const double bx = m.x[prev] - m.x[here], by = m.y[prev] - m.y[here];
     const double corner = ax * by - bx * ay;  // twice the corner triangle's area, sense of (3.71)
     if (corner < -1e-12 * std::abs(area)) return -1.0;
-    smallest = std::min(smallest, std::atan2(std::abs(corner), ax * bx + ay * by) * 180.0 /
-                                      std::numbers::pi);
+    smallest = std::min(smallest,
+                        std::atan2(std::abs(corner), ax * bx + ay * by) * 180.0 / std::numbers::pi);
   }
   return smallest;
 }
@@ -141,8 +141,8 @@ std::string GridCellCheck::problem() const {
            short_number(kMinCellSizeRatio) + " is needed, model.md 6.1)";
   if (too_sharp())
     return "the cell " + cell_name(angle_i, angle_j) + " is nearly degenerate: a corner angle of " +
-           short_number(smallest_angle_deg) + " deg (at least " +
-           short_number(kMinCornerAngleDeg) + " deg is needed, model.md 6.1)";
+           short_number(smallest_angle_deg) + " deg (at least " + short_number(kMinCornerAngleDeg) +
+           " deg is needed, model.md 6.1)";
   return "";
 }
 

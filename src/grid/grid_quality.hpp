@@ -27,8 +27,8 @@ GridQuality measure_grid_quality(const StructuredMesh& mesh);
 
 // The cells of a soil grid, checked before the first step of a run (model.md 6.1).
 // - Size: a cell's size is its smallest inter-nodal distance (sides and diagonals), the length of
-//   the stable time step (model.md 2.6). A cell below kMinCellSizeRatio of the mean cell size sets a
-//   time step a thousand times below what the grid resolves, and a cell that thin inverts as soon
+//   the stable time step (model.md 2.6). A cell below kMinCellSizeRatio of the mean cell size sets
+//   a time step a thousand times below what the grid resolves, and a cell that thin inverts as soon
 //   as the surface moves by its depth (the 4.6 um top cell of 41 lines packed with B = 0.3 per
 //   line inverted after 1.2e-5 s).
 // - Shape: a cell is nearly degenerate when one of its corner angles is below kMinCornerAngleDeg:

@@ -58,27 +58,14 @@ void check_rectangle(const TableReader& r, const DomainParameters& d) {
                             ", domain.nodes_y = " + std::to_string(d.nodes_y) +
                             ", domain.refine = " + std::to_string(d.refine);
   std::ostringstream fix;
-  fix << std::setprecision(3) << (y ? "packing_y = " : "packing_x = ") << f * (y ? d.packing_y : d.packing_x);
+  fix << std::setprecision(3) << (y ? "packing_y = " : "packing_x = ")
+      << f * (y ? d.packing_y : d.packing_x);
   if (y && d.packing_x > 0.0) fix << " with packing_x = " << f * d.packing_x;
   r.fail(y ? "packing_y" : "packing_x",
          "a grid without cells below " + short_number(kMinCellSizeRatio) +
-             " of the mean cell size, inverted or degenerate (model.md 6.1); with " + lines +
-             ", " + fix.str() + " or less gives one",
+             " of the mean cell size, inverted or degenerate (model.md 6.1); with " + lines + ", " +
+             fix.str() + " or less gives one",
          check.problem());
-}
-
-std::filesystem::path read_grid_path(TableReader& r, const std::string& value,
-                                     const std::optional<std::filesystem::path>& scenario_file) {
-  std::filesystem::path p(value);
-  const std::filesystem::path base = scenario_file ? scenario_file->parent_path() : "";
-  if (p.is_relative() && scenario_file) p = base / p;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec))
-    r.fail("grid",
-           "a grid file (model.md 6.4); a relative path is relative to the folder of the scenario "
-           "file (" + (scenario_file ? "'" + base.string() + "'" : "none given: the working directory") + ")",
-           "'" + value + "': " + p.string() + " is not a readable file");
-  return p;
 }
 
 void read_domain(TableReader& r, Scenario& s) {
@@ -94,7 +81,11 @@ void read_domain(TableReader& r, Scenario& s) {
                std::to_string(refined_line_count(d.nodes_y, d.refine)));
   d.packing_x = r.quantity("packing_x", D::dimensionless, d.packing_x, Range::closed(0.0, 100.0));
   d.packing_y = r.quantity("packing_y", D::dimensionless, d.packing_y, Range::closed(0.0, 100.0));
-  if (auto g = r.optional_string("grid")) d.grid_file = read_grid_path(r, *g, s.file);
+  if (auto g = r.optional_string("grid")) {
+    std::filesystem::path p(*g);
+    if (p.is_relative() && s.file) p = s.file->parent_path() / p;
+    d.grid_file = p;
+  }
   if (const toml::table* surface = r.sub_table("surface")) {
     if (d.grid_file)
       r.fail("surface", "either [domain] grid or [domain.surface], not both", "both");
@@ -430,11 +421,25 @@ StructuredMesh rectangle_mesh(const DomainParameters& d) {
 
 namespace {
 
+// Refuses a domain.grid that is not a readable file, saying what a relative path is relative to.
+void check_grid_file(const Scenario& s) {
+  const std::filesystem::path& p = *s.domain.grid_file;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(p, ec)) return;
+  const std::string folder = s.file ? "'" + s.file->parent_path().string() + "'"
+                                    : std::string("none: the working directory");
+  throw InputError((s.file ? s.file->string() : std::string("<scenario>")) +
+                   ": key 'domain.grid': expected a grid file (model.md 6.4); a relative path is "
+                   "relative to the folder of the scenario file (" +
+                   folder + "); found '" + p.string() + "', which is not a readable file");
+}
+
 // The grid file's or the surface curve's grid spec, refined: the per-interval packing of a grid
 // file ([grid] packing_y, model.md 6.4) is divided by the refinement to keep its grading.
 GridSpec generated_grid_spec(const Scenario& s) {
   const DomainParameters& d = s.domain;
   if (d.grid_file) {
+    check_grid_file(s);
     GridSpec spec = load_grid_file(*d.grid_file);
     spec.nodes_x = refined_line_count(spec.nodes_x, d.refine);
     spec.nodes_y = refined_line_count(spec.nodes_y, d.refine);
@@ -445,10 +450,9 @@ GridSpec generated_grid_spec(const Scenario& s) {
   const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");
   const int nodes_x = refined_line_count(d.nodes_x, d.refine);
   const int nodes_y = refined_line_count(d.nodes_y, d.refine);
-  return grid_spec_for_surface(d.length, d.depth, nodes_x, nodes_y,
-                               packing_per_interval(d.packing_x, nodes_x - 1),
-                               packing_per_interval(d.packing_y, nodes_y - 1), *d.surface_curve,
-                               source);
+  return grid_spec_for_surface(
+      d.length, d.depth, nodes_x, nodes_y, packing_per_interval(d.packing_x, nodes_x - 1),
+      packing_per_interval(d.packing_y, nodes_y - 1), *d.surface_curve, source);
 }
 
 }  // namespace
@@ -466,17 +470,17 @@ StructuredMesh build_mesh(const Scenario& s) {
   if (check.passes()) return mesh;
   const std::string scenario = s.file ? s.file->string() : std::string("<scenario>");
   const std::string keys =
-      d.grid_file ? "key 'domain.grid' (" + d.grid_file->string() +
-                        ": its [grid] nodes_x, nodes_y, packing_x, packing_y and boundaries)"
-                  : "keys 'domain.surface', 'domain.nodes_x', 'domain.nodes_y', 'domain.packing_x', "
-                    "'domain.packing_y'";
-  throw InputError(scenario + ": " + keys + ", domain.refine = " + std::to_string(d.refine) +
-                   ": expected a generated grid without cells below " +
-                   short_number(kMinCellSizeRatio) +
-                   " of the mean cell size, inverted or degenerate (model.md 6.1); found " +
-                   check.problem() +
-                   ". A weaker packing (packing_y / 2), fewer grid lines or a smoother boundary "
-                   "gives cells of more even size; `wheelsoil grid` shows the grid");
+      d.grid_file
+          ? "key 'domain.grid' (" + d.grid_file->string() +
+                ": its [grid] nodes_x, nodes_y, packing_x, packing_y and boundaries)"
+          : "keys 'domain.surface', 'domain.nodes_x', 'domain.nodes_y', 'domain.packing_x', "
+            "'domain.packing_y'";
+  throw InputError(
+      scenario + ": " + keys + ", domain.refine = " + std::to_string(d.refine) +
+      ": expected a generated grid without cells below " + short_number(kMinCellSizeRatio) +
+      " of the mean cell size, inverted or degenerate (model.md 6.1); found " + check.problem() +
+      ". A weaker packing (packing_y / 2), fewer grid lines or a smoother boundary "
+      "gives cells of more even size; `wheelsoil grid` shows the grid");
 }
 
 }  // namespace wheelsoil

@@ -13,10 +13,10 @@ double touchdown_x(const WheelParameters& w, const SurfaceProfile& surface) {
   if (w.touchdown_x) {
     const double xt = *w.touchdown_x;
     if (xt < surface.rear() || xt > surface.front())
-      throw std::invalid_argument("the touch-down point wheel.touchdown_x = " + std::to_string(xt) +
-                                  " m (default 3 ft) lies outside the soil surface, x = " +
-                                  std::to_string(surface.rear()) + " .. " + std::to_string(surface.front()) +
-                                  " m");
+      throw std::invalid_argument(
+          "the touch-down point wheel.touchdown_x = " + std::to_string(xt) +
+          " m (default 3 ft) lies outside the soil surface, x = " + std::to_string(surface.rear()) +
+          " .. " + std::to_string(surface.front()) + " m");
     return xt;
   }
   const int node = w.touchdown_node.value_or(0);

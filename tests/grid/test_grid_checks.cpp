@@ -51,7 +51,9 @@ TEST(GridChecks, ThinTopCellOfThePerLinePackingIsFound) {
   EXPECT_FALSE(c.passes());
 }
 
-StructuredMesh unit_square() { return make_rectangular_mesh(1.0, 1.0, 2, 2, 0.0, 0.0); }
+StructuredMesh unit_square() {
+  return make_rectangular_mesh(1.0, 1.0, 2, 2, 0.0, 0.0);
+}
 
 // The parallelogram (0, 0), (1, 0), (1 - cos a, sin a), (-cos a, sin a) (y down): corners of
 // `deg` degrees at local nodes 2 and 4, 180 - deg at 1 and 3; convex, not inverted.
@@ -91,7 +93,8 @@ TEST(GridChecks, ShippedExampleGridsPass) {
   // straight corners, all above the limits with margin (their smallest corner is the figure in
   // the message; the limit is 5 deg).
   for (const char* name : {"circle", "triangle", "inclined-slope-1-10", "sinusoid-r1-n3"}) {
-    const fs::path file = fs::path(WHEELSOIL_SOURCE_DIR) / "examples/grids" / (std::string(name) + ".toml");
+    const fs::path file =
+        fs::path(WHEELSOIL_SOURCE_DIR) / "examples/grids" / (std::string(name) + ".toml");
     const GridCellCheck c = check_grid_cells(generate_grid(load_grid_file(file)).mesh);
     EXPECT_TRUE(c.passes()) << name << ": " << c.problem();
     EXPECT_GT(c.smallest_angle_deg, 4 * kMinCornerAngleDeg) << name;
@@ -130,19 +133,19 @@ TEST(GridChecks, BadGridPathNamesTheKeyAndWhatItIsRelativeTo) {
   const fs::path dir = fs::temp_directory_path() / "wheelsoil_grid_path";
   fs::create_directories(dir);
   const fs::path scenario = dir / "scenario.toml";
-  {
-    std::ofstream(scenario) << "[domain]\ngrid = \"grids/missing.toml\"\n";
-  }
+  { std::ofstream(scenario) << "[domain]\ngrid = \"grids/missing.toml\"\n"; }
   std::string m;
   try {
-    load_scenario(scenario);
+    build_mesh(load_scenario(scenario));
   } catch (const InputError& e) {
     m = e.what();
   }
   EXPECT_NE(m.find("key 'domain.grid'"), std::string::npos) << m;
   EXPECT_NE(m.find("relative to the folder of the scenario file"), std::string::npos) << m;
   EXPECT_NE(m.find(dir.string()), std::string::npos) << m;
-  EXPECT_NE(m.find("grids/missing.toml"), std::string::npos) << m;
+  EXPECT_NE(m.find((dir / "grids/missing.toml").string()), std::string::npos) << m;
+  EXPECT_EQ(testing::run_wheelsoil("run " + scenario.string() + " -o " + (dir / "out").string()),
+            2);
   fs::remove_all(dir);
 }
 

@@ -98,8 +98,7 @@ TEST(Refinement, TouchDownStaysAtThreeFeet) {
   for (int k : {1, 2, 4}) {
     EXPECT_EQ(touchdown_x_of(reference(k)), 3 * 0.3048) << "k = " << k;
     // touchdown_node counts the nodes of the unrefined grid: node 11 is 3 ft at any k.
-    EXPECT_EQ(touchdown_x_of(reference(k, {"wheel.touchdown_node=11"})), 3 * 0.3048)
-        << "k = " << k;
+    EXPECT_EQ(touchdown_x_of(reference(k, {"wheel.touchdown_node=11"})), 3 * 0.3048) << "k = " << k;
   }
 }
 
@@ -119,7 +118,8 @@ TEST(Refinement, ReferenceLandingRunsRefinedTwice) {
   ASSERT_EQ(testing::run_wheelsoil("run " + kScenario +
                                    " --quiet --threads 1 --set domain.refine=2 --set "
                                    "solver.end_time=0.01 --set output.figures=false "
-                                   "--set output.vtk=false -o " + dir.string()),
+                                   "--set output.vtk=false -o " +
+                                   dir.string()),
             0);
   EXPECT_EQ(run_status(dir), "completed");
   fs::remove_all(dir);
