@@ -100,13 +100,13 @@ std::string short_number(double v) {
 GridCellCheck check_grid_cells(const StructuredMesh& mesh) {
   GridCellCheck c;
   c.smallest_size = std::numeric_limits<double>::infinity();
-  double sum = 0.0;
+  double total_area = 0.0;
   for (int j = 0; j < mesh.jmax; ++j)
     for (int i = 0; i < mesh.imax; ++i) {
       const auto n = mesh.element_nodes(i, j);
       const double area = element_area(mesh, i, j);
       const double size = cell_size(mesh, n);
-      sum += size;
+      total_area += area;
       if (size < c.smallest_size) {
         c.smallest_size = size;
         c.smallest_i = i;
@@ -126,7 +126,7 @@ GridCellCheck check_grid_cells(const StructuredMesh& mesh) {
     }
   const std::size_t cells = mesh.element_count();
   if (cells == 0) c.smallest_size = 0.0;
-  c.mean_size = cells > 0 ? sum / double(cells) : 0.0;
+  c.mean_size = cells > 0 ? std::sqrt(std::max(total_area, 0.0) / double(cells)) : 0.0;
   return c;
 }
 

@@ -27,7 +27,8 @@ GridQuality measure_grid_quality(const StructuredMesh& mesh);
 
 // The cells of a soil grid, checked before the first step of a run (model.md 6.1).
 // - Size: a cell's size is its smallest inter-nodal distance (sides and diagonals), the length of
-//   the stable time step (model.md 2.6). A cell below kMinCellSizeRatio of the mean cell size sets
+//   the stable time step (model.md 2.6); the mean cell size is sqrt(grid area / cells), the size
+//   of the cells of a uniform grid of as many cells. A cell below kMinCellSizeRatio of it sets
 //   a time step a thousand times below what the grid resolves, and a cell that thin inverts as soon
 //   as the surface moves by its depth (the 4.6 um top cell of 41 lines packed with B = 0.3 per
 //   line inverted after 1.2e-5 s).
@@ -43,7 +44,7 @@ inline constexpr double kMinCornerAngleDeg = 5.0;
 
 struct GridCellCheck {
   double smallest_size = 0.0;  // m, the smallest cell size
-  double mean_size = 0.0;      // m, the mean over the cells
+  double mean_size = 0.0;      // m, sqrt(area of the grid / number of cells)
   int smallest_i = 0, smallest_j = 0;
   double smallest_angle_deg = 180.0;  // smallest corner angle of a cell that is not inverted
   int angle_i = 0, angle_j = 0;

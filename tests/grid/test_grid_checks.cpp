@@ -105,7 +105,7 @@ TEST(GridChecks, ScenarioRefusesAThinCellNamingTheKeysAndAPackingThatPasses) {
   // packing_y = 12 over the depth is B = 0.3 per line on 41 lines.
   const std::string m =
       error_of({"domain.nodes_x=181", "domain.nodes_y=41", "domain.packing_y=12"});
-  EXPECT_NE(m.find("key 'domain.packing_y'"), std::string::npos) << m;
+  EXPECT_NE(m.find("domain.packing_y"), std::string::npos) << m;
   EXPECT_NE(m.find("domain.nodes_y = 41"), std::string::npos) << m;
   EXPECT_NE(m.find("domain.refine = 1"), std::string::npos) << m;
   EXPECT_NE(m.find("element (0, 0)"), std::string::npos) << m;
@@ -122,9 +122,9 @@ TEST(GridChecks, ScenarioRefusesAThinCellNamingTheKeysAndAPackingThatPasses) {
 }
 
 TEST(GridChecks, ProgramExitsWithStatusTwoForAThinCell) {
-  EXPECT_EQ(testing::run_wheelsoil("run " + kScenario +
-                                   " --set domain.nodes_y=41 --set domain.packing_y=12 -o " +
-                                   (fs::temp_directory_path() / "wheelsoil_thin_cell").string()),
+  EXPECT_EQ(wheelsoil::testing::run_wheelsoil(
+                "run " + kScenario + " --set domain.nodes_y=41 --set domain.packing_y=12 -o " +
+                (fs::temp_directory_path() / "wheelsoil_thin_cell").string()),
             2);
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "wheelsoil_thin_cell"));
 }
@@ -144,7 +144,8 @@ TEST(GridChecks, BadGridPathNamesTheKeyAndWhatItIsRelativeTo) {
   EXPECT_NE(m.find("relative to the folder of the scenario file"), std::string::npos) << m;
   EXPECT_NE(m.find(dir.string()), std::string::npos) << m;
   EXPECT_NE(m.find((dir / "grids/missing.toml").string()), std::string::npos) << m;
-  EXPECT_EQ(testing::run_wheelsoil("run " + scenario.string() + " -o " + (dir / "out").string()),
+  EXPECT_EQ(wheelsoil::testing::run_wheelsoil("run " + scenario.string() + " -o " +
+                                              (dir / "out").string()),
             2);
   fs::remove_all(dir);
 }

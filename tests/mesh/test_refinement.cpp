@@ -109,17 +109,17 @@ fs::path scratch(const std::string& name) {
 }
 
 std::string run_status(const fs::path& dir) {
-  const auto summary = nlohmann::json::parse(testing::read_file(dir / "summary.json"));
+  const auto summary = nlohmann::json::parse(wheelsoil::testing::read_file(dir / "summary.json"));
   return summary["run"]["status"].get<std::string>();
 }
 
 TEST(Refinement, ReferenceLandingRunsRefinedTwice) {
   const fs::path dir = scratch("k2");
-  ASSERT_EQ(testing::run_wheelsoil("run " + kScenario +
-                                   " --quiet --threads 1 --set domain.refine=2 --set "
-                                   "solver.end_time=0.01 --set output.figures=false "
-                                   "--set output.vtk=false -o " +
-                                   dir.string()),
+  ASSERT_EQ(wheelsoil::testing::run_wheelsoil("run " + kScenario +
+                                              " --quiet --threads 1 --set domain.refine=2 --set "
+                                              "solver.end_time=0.01 --set output.figures=false "
+                                              "--set output.vtk=false -o " +
+                                              dir.string()),
             0);
   EXPECT_EQ(run_status(dir), "completed");
   fs::remove_all(dir);
@@ -129,11 +129,11 @@ TEST(Refinement, The181By41GridRunsWithTheSameGrading) {
   // 181 x 41 lines with packing_y = 2.7 over the depth: the 45 x 10 grading, a top cell of
   // 11 mm (it was 4.6 um with B = 0.3 per line), past the 1.2e-5 s where that grid inverted.
   const fs::path dir = scratch("181x41");
-  ASSERT_EQ(testing::run_wheelsoil("run " + kScenario +
-                                   " --quiet --threads 1 --set domain.nodes_x=181 --set "
-                                   "domain.nodes_y=41 --set solver.end_time=0.002 --set "
-                                   "output.figures=false --set output.vtk=false -o " +
-                                   dir.string()),
+  ASSERT_EQ(wheelsoil::testing::run_wheelsoil("run " + kScenario +
+                                              " --quiet --threads 1 --set domain.nodes_x=181 --set "
+                                              "domain.nodes_y=41 --set solver.end_time=0.002 --set "
+                                              "output.figures=false --set output.vtk=false -o " +
+                                              dir.string()),
             0);
   EXPECT_EQ(run_status(dir), "completed");
   fs::remove_all(dir);
