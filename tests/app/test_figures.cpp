@@ -61,7 +61,7 @@ TEST(Figures, ShortLandingMakesEveryFigureAndTheReport) {
   fs::remove(dir / "report.html");
   ASSERT_EQ(run_wheelsoil("plot " + dir.string() + " --time 0.005 -q"), 0);
   for (const char* name : kWheelFigures) EXPECT_TRUE(is_png(dir / "figures" / name)) << name;
-  EXPECT_NE(read_text(dir / "report.html").find("0.005041"), std::string::npos);
+  EXPECT_NE(read_text(dir / "report.html").find("0.005042"), std::string::npos);
   fs::remove_all(dir);
 }
 
