@@ -36,7 +36,7 @@ GridQuality measure_grid_quality(const StructuredMesh& mesh);
 //   the corner's node is then within sin(5 deg) = 0.09 of a side length of the opposite side's
 //   line, so a motion of 9 % of the cell inverts it, and its mean-gradient coefficients (1/2A)
 //   grow as 1/sin of the angle. The grids of the thesis (the reference rectangle, the body-fitted
-//   examples) have no corner below 40 deg. A straight (180 deg) corner is allowed, as in
+//   examples) have no corner below 20 deg. A straight (180 deg) corner is allowed, as in
 //   measure_grid_quality.
 // - Inversion: inverted cells as counted by measure_grid_quality.
 inline constexpr double kMinCellSizeRatio = 1e-3;
