@@ -11,8 +11,10 @@ Sample runs:
 
 Figures of a wheel run: drag ratio with its cubic fit, sinkage ratio, wheel velocities, distance,
 angular velocity, contact nodes and contact angles versus time; contact forces with stick/slip,
-the deformed grid, velocity contour maps and 3-D velocity surfaces at the chosen time (default
-0.02 s, the nearest snapshot); energies versus time; probes versus time when probes.csv exists.
+the deformed grid, velocity contour maps and 3-D velocity surfaces at the snapshot nearest the
+figure time (--time, else the scenario's output.plot_time, else the snapshot after t = 0 nearest
+the middle of the run, so that the soil is moving); energies versus time with the balance
+residual of summary.json's terms; probes versus time when probes.csv exists.
 A soil-only run (wheel columns NaN) gets the energies, field and probe figures.
 y points down (model.md 1): every x-y plot is drawn with down as down.
 
@@ -39,6 +41,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.colors import Normalize  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 DPI = 110
 
@@ -175,6 +178,7 @@ class Run:
         self.exaggeration = exaggeration
         self._contacts = None
         self._snapshot = None
+        self._figure_time = None
 
     # -- shared helpers ------------------------------------------------------------------------
     def require_wheel(self):
@@ -189,18 +193,49 @@ class Run:
             self._contacts = c
         return self._contacts
 
+    def snapshot_entries(self):
+        """[(time, vtu path)] of the field snapshots that exist; [] without fields.pvd."""
+        pvd = self.dir / "fields.pvd"
+        return [(t, p) for t, p in read_pvd(pvd) if p.is_file()] if pvd.is_file() else []
+
+    def figure_time(self):
+        """(time, why): the time the contact-force and field figures show the snapshot nearest to.
+
+        --time, else output.plot_time of the scenario (summary.json inputs), else the snapshot
+        nearest the middle of the run among those after t = 0: the t = 0 snapshot is the soil at
+        rest, which shows an undeformed grid and blank contours."""
+        if self._figure_time is None:
+            plot_time = self.summary.get("inputs", {}).get("output", {}).get("plot_time")
+            if self.requested_time is not None:
+                self._figure_time = (self.requested_time, "requested with --time")
+            elif isinstance(plot_time, (int, float)) and not isinstance(plot_time, bool):
+                self._figure_time = (float(plot_time), "output.plot_time")
+            else:
+                middle = 0.5 * float(self.t[-1]) if self.t.size else 0.0
+                moving = [t for t, _ in self.snapshot_entries() if t > 0.0]
+                if moving:
+                    t = min(moving, key=lambda t: abs(t - middle))
+                    self._figure_time = (t, f"the snapshot after t = 0 nearest the middle of the run, {middle:.4g} s")
+                else:
+                    self._figure_time = (middle, "the middle of the run")
+        return self._figure_time
+
     def snapshot(self):
-        """(time, fields) of the field snapshot nearest to the requested time."""
+        """(time, fields, path) of the field snapshot nearest to the figure time."""
         if self._snapshot is None:
-            pvd = self.dir / "fields.pvd"
-            if not pvd.is_file():
+            if not (self.dir / "fields.pvd").is_file():
                 raise Skip("fields.pvd missing (output.vtk = false?)")
-            entries = [(t, p) for t, p in read_pvd(pvd) if p.is_file()]
+            entries = self.snapshot_entries()
             if not entries:
                 raise Skip("fields.pvd lists no existing .vtu file")
-            t, p = min(entries, key=lambda e: abs(e[0] - self.requested_time))
+            target = self.figure_time()[0]
+            t, p = min(entries, key=lambda e: abs(e[0] - target))
             self._snapshot = (t, read_vtu(p), p)
         return self._snapshot
+
+    def figure_time_text(self):
+        t, why = self.figure_time()
+        return f"{t:.4g} s ({why})"
 
     def time_plot(self, name, caption, series, ylabel, title, legend=True):
         fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
@@ -296,6 +331,7 @@ class Run:
         a1.step(self.t, first, where="post", label="first (rear) contact node")
         a1.step(self.t, last, where="post", label="last (front) contact node")
         a1.set_ylabel("surface node index i")
+        a1.yaxis.set_major_locator(MaxNLocator(integer=True))
         a1.set_title("Contact nodes")
         a1.legend(fontsize=8)
         a1.grid(alpha=0.3)
@@ -303,6 +339,7 @@ class Run:
         a2.step(self.t, h["n_stick"], where="post", label="stick", color="tab:green")
         a2.step(self.t, h["n_slip"], where="post", label="slip", color="tab:red")
         a2.set_ylabel("number of nodes")
+        a2.yaxis.set_major_locator(MaxNLocator(integer=True))
         a2.set_xlabel("time (s)")
         a2.legend(fontsize=8)
         a2.grid(alpha=0.3)
@@ -323,7 +360,7 @@ class Run:
         self.require_wheel()
         c = self.contacts()
         times = np.unique(c["time"])
-        t = float(times[np.argmin(np.abs(times - self.requested_time))])
+        t = float(times[np.argmin(np.abs(times - self.figure_time()[0]))])
         sel = c["time"] == t
         order = np.argsort(c["node"][sel])
         pick = {k: v[sel][order] for k, v in c.items()}
@@ -354,8 +391,8 @@ class Run:
         fig.legend(handles=handles, fontsize=8, ncol=4, loc="lower center")
         fig.savefig(self.figdir / "contact_forces.png")
         plt.close(fig)
-        return (f"Contact force distribution at t = {t:.4g} s (the contacts.csv time nearest to the requested "
-                f"{self.requested_time:g} s; Figs 6.22-6.24): normal and tangential nodal force over the vertical "
+        return (f"Contact force distribution at t = {t:.4g} s (the contacts.csv time nearest to "
+                f"{self.figure_time_text()}; Figs 6.22-6.24): normal and tangential nodal force over the vertical "
                 "load, against the contact angle (left, drawn with the front to the right) and against the "
                 "position relative to the wheel's vertical centre line (right); filled circles stick, open "
                 f"triangles slip. {int(stick.sum())} stick and {int(slip.sum())} slip nodes.")
@@ -451,8 +488,8 @@ class Run:
             if ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=8, loc="lower right")
         self.save(fig, "deformed_grid.png")
-        return (f"Deformed grid at t = {t:.4g} s (snapshot {path.name}, nearest to the requested "
-                f"{self.requested_time:g} s; Figs 6.25-6.27). Top: the whole domain with the displacements "
+        return (f"Deformed grid at t = {t:.4g} s (snapshot {path.name}, nearest to "
+                f"{self.figure_time_text()}; Figs 6.25-6.27). Top: the whole domain with the displacements "
                 f"multiplied by {factor:g} (grey: the initial grid); the largest displacement is {umax:.3g} m. "
                 + ("Bottom: the region under the wheel at true scale with the wheel at its position from "
                    "history.csv; " if zoom else "")
@@ -519,10 +556,23 @@ class Run:
                 "increases toward the viewer.")
 
     # -- energies and probes -------------------------------------------------------------------
+    def initial_kinetic_energy(self, names):
+        """(KE(0) in J/m, where it comes from): summary.json's, the state before the first step.
+
+        history.csv's kinetic energies are those after the update that follows each row (model.md
+        2.8), so its first row's is not KE(0); it stands in only for a summary without the value."""
+        ke0 = self.summary.get("results", {}).get("initial_kinetic_energy")
+        if isinstance(ke0, (int, float)) and not isinstance(ke0, bool):
+            return float(ke0), "summary.json initial_kinetic_energy"
+        row0 = float(sum(np.nan_to_num(self.hist[n][0]) for n in names if n.startswith("ke_")))
+        return row0, ("the first row of history.csv (summary.json has no initial_kinetic_energy), after the "
+                      "first update, so the residual is off by the work of that update")
+
     def fig_energy(self):
         h = self.hist
-        # The energy columns of whatever parts the run has: kinetic energies ke_*, strain_energy,
-        # work_external, and the losses energy_* (docs/model.md 12).
+        # The energy columns of whatever parts the run has, the terms of the summary's balance
+        # (docs/model.md 12): supplied, work_external (+ KE(0)); accounted, the kinetic energies
+        # ke_*, strain_energy and the losses energy_*.
         names = [n for n in h if n.startswith("ke_") or n.startswith("energy_") or n in ("strain_energy", "work_external")]
         present = [n for n in names if np.isfinite(h[n]).any()]
         if not present:
@@ -534,12 +584,18 @@ class Run:
             ax.plot(self.t, h[n], lw=1.2, label=n)
         extra = ""
         if "work_external" in h and any(n.startswith("ke_") for n in names):
-            ke0 = sum(np.nan_to_num(h[n][0]) for n in names if n.startswith("ke_"))
+            ke0, ke0_source = self.initial_kinetic_energy(names)
+            supplied = ke0 + np.nan_to_num(h["work_external"])
             accounted = sum(np.nan_to_num(h[n]) for n in names if n != "work_external")
-            residual = ke0 + np.nan_to_num(h["work_external"]) - accounted
+            residual = supplied - accounted
             ax.plot(self.t, residual, "k--", lw=1.0, label="supplied - accounted")
-            extra = (" The dashed line is the balance residual, initial kinetic energy + work of external forces "
-                     f"- (kinetic + strain + dissipated), {residual[-1]:.3g} J/m at the end.")
+            worst = float(np.max(np.abs(residual)))
+            relative = (f", {worst / abs(supplied[-1]):.3g} of the energy supplied by the end "
+                        f"({supplied[-1]:.6g} J/m)") if supplied[-1] != 0.0 else ""
+            extra = (" The dashed line is the balance residual, supplied (KE(0) + work_external) - accounted "
+                     f"(kinetic + strain + losses), with KE(0) = {ke0:.6g} J/m from {ke0_source}: "
+                     f"{residual[-1]:.3g} J/m at the end; balance residual max |supplied - accounted| = "
+                     f"{worst:.3g} J/m{relative}.")
         ax.set_xlabel("time (s)")
         ax.set_ylabel("energy per unit width (J/m)")
         ax.set_title("Energies (cumulative from t = 0)")
@@ -679,7 +735,7 @@ def write_report(run, drawn, skipped, failed):
         f"<h1>{html.escape(str(title))}</h1>",
         f"<p>Run directory <code>{html.escape(str(run.dir))}</code>; "
         f"{html.escape(str(program.get('name', 'wheelsoil')))} {html.escape(str(program.get('version', '')))}; "
-        f"figures at t = {run.requested_time:g} s (nearest snapshot). "
+        f"contact-force and field figures at the snapshot nearest t = {run.figure_time_text()}. "
         "Outputs: <a href=\"history.csv\">history.csv</a>, <a href=\"summary.json\">summary.json</a>"
         + (", <a href=\"contacts.csv\">contacts.csv</a>" if (run.dir / "contacts.csv").is_file() else "")
         + (", <a href=\"fields.pvd\">fields.pvd</a> (ParaView)" if (run.dir / "fields.pvd").is_file() else "")
@@ -712,8 +768,9 @@ def write_report(run, drawn, skipped, failed):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run_dir", type=pathlib.Path, help="run directory written by `wheelsoil run`")
-    parser.add_argument("--time", type=float, default=0.02,
-                        help="time of the contact-force and field figures, s (default 0.02; the nearest snapshot)")
+    parser.add_argument("--time", type=float, default=None,
+                        help="time of the contact-force and field figures, s: the nearest snapshot (default: "
+                             "output.plot_time, else the snapshot after t = 0 nearest the middle of the run)")
     parser.add_argument("--exaggeration", type=float, default=None,
                         help="displacement factor of the whole-domain deformed grid (default: automatic)")
     parser.add_argument("-q", "--quiet", action="store_true", help="print nothing but warnings and errors")
@@ -721,7 +778,7 @@ def main(argv=None):
     if args.exaggeration is not None and not args.exaggeration > 0:
         print("plot_run.py: error: --exaggeration must be positive", file=sys.stderr)
         return 2
-    if not math.isfinite(args.time):
+    if args.time is not None and not math.isfinite(args.time):
         print("plot_run.py: error: --time must be a number", file=sys.stderr)
         return 2
     try:

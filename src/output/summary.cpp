@@ -17,6 +17,9 @@ nlohmann::json make_summary(const SummaryParts& p) {
   res["steps"] = p.run.steps;
   res["end_time"] = p.run.end_time;
   res["end_reason"] = p.run.end_reason;
+  // KE(0) of the balance, before the first step: history.csv's kinetic energies are those after
+  // the update that follows each row (model.md 2.8), so its first row's is not KE(0).
+  res["initial_kinetic_energy"] = p.initial_kinetic;
   const HistoryRecord& row = *p.last;
   const double supplied = row.total(ColumnRole::external_work) + p.initial_kinetic;
   res["energy_balance_error"] =

@@ -32,6 +32,8 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
   system_ = std::make_unique<SoilSystem>(*soil_);
   const SurfaceProfile surface(soil_->mesh());
   front_x_ = surface.front();
+  rear_x_ = surface.rear();
+  last_surface_node_ = int(surface.size()) - 1;
   if (scenario_.wheel.enabled) {
     try {
       wheel_ = std::make_unique<RigidWheel>(scenario_.wheel, soil_->settings().gravity, surface);
@@ -50,6 +52,8 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
     throw InputError("key 'solver.dt': expected a time step at most the stability limit " +
                      std::to_string(initial_stable_dt_) + " s (docs/model.md 2.6); found " +
                      std::to_string(*p.time_step.fixed_dt) + " s");
+  // A run that could not take its first step would write an empty result and call it completed.
+  if (const auto reason = stop_reason()) throw InputError(no_step_message(*reason));
 }
 
 Simulation::~Simulation() = default;
@@ -62,8 +66,44 @@ void Simulation::step() {
 std::optional<std::string> Simulation::stop_reason() const {
   if (integrator_->time() >= scenario_.solver.end_time * (1.0 - 1e-12)) return "end time reached";
   if (steps_ >= scenario_.solver.max_steps) return "max_steps reached";
-  if (wheel_ && wheel_->x() + wheel_->radius() >= front_x_) return "the wheel reached the front end of the domain";
+  return domain_end_reason();
+}
+
+// The end of the domain as the contact sees it (model.md 8): the contact patch touches the first
+// or last surface node, or, with no node in contact, the rim's lowest point is at or beyond an
+// end. The rest of the rim may hang over the end: a wheel larger than the domain is fine while
+// its patch is inside.
+std::optional<std::string> Simulation::domain_end_reason() const {
+  if (!wheel_) return std::nullopt;
+  const std::vector<ContactNodeReport>& patch = contact_->contact_nodes();
+  if (!patch.empty()) {
+    const auto [rear, front] = std::minmax_element(
+        patch.begin(), patch.end(),
+        [](const ContactNodeReport& a, const ContactNodeReport& b) { return a.i < b.i; });
+    if (front->i >= last_surface_node_)
+      return "the wheel's contact patch reached the front end of the domain (surface node " +
+             std::to_string(last_surface_node_) + ")";
+    if (rear->i <= 0)
+      return "the wheel's contact patch reached the rear end of the domain (surface node 0)";
+    return std::nullopt;
+  }
+  const double x_lowest = wheel_->surface().lowest_point().x;
+  if (x_lowest >= front_x_)
+    return "the wheel's lowest point passed the front end of the domain in flight";
+  if (x_lowest <= rear_x_)
+    return "the wheel's lowest point passed the rear end of the domain in flight";
   return std::nullopt;
+}
+
+std::string Simulation::no_step_message(const std::string& reason) const {
+  std::string message = "the run would take no step: " + reason + " at t = 0";
+  if (domain_end_reason())
+    message += "; the wheel's lowest point starts at x = " +
+               std::to_string(wheel_->surface().lowest_point().x) +
+               " m on a surface from x = " + std::to_string(rear_x_) + " to " +
+               std::to_string(front_x_) +
+               " m: move it inside with wheel.touchdown_x or wheel.touchdown_node";
+  return message;
 }
 
 long long Simulation::run_until(double t) {

@@ -48,7 +48,8 @@ struct RunOutcome {
 
 class Simulation {
  public:
-  // Throws InputError for a scenario that cannot be run (e.g. a fixed dt above the stability limit).
+  // Throws InputError for a scenario that cannot be run (e.g. a fixed dt above the stability
+  // limit, or a wheel that starts at an end of the domain, so that no step could be taken).
   explicit Simulation(Scenario scenario);
   ~Simulation();
 
@@ -56,8 +57,9 @@ class Simulation {
   void step();
   // Steps until the time reaches `t` or the run cannot go on (stop_reason()); the steps taken.
   long long run_until(double t);
-  // Why the run cannot take another step: the end time, max_steps, or the wheel at the front end
-  // of the domain; nothing while it can.
+  // Why the run cannot take another step: the end time, max_steps, or the wheel at an end of the
+  // domain (its contact patch on the first or last surface node, or in flight its lowest point
+  // beyond an end; model.md 8); nothing while it can.
   std::optional<std::string> stop_reason() const;
   double time() const { return integrator_->time(); }
   long long steps() const { return steps_; }
@@ -94,7 +96,12 @@ class Simulation {
   std::unique_ptr<SoilSystem> system_;
   std::unique_ptr<Integrator> integrator_;
   double initial_stable_dt_ = 0.0;
-  double front_x_ = 0.0;  // x of the front end of the soil surface
+  std::optional<std::string> domain_end_reason() const;
+  std::string no_step_message(const std::string& reason) const;
+
+  double front_x_ = 0.0;       // x of the front end of the soil surface
+  double rear_x_ = 0.0;        // x of the rear end
+  int last_surface_node_ = 0;  // index i of the front-most surface node
   long long steps_ = 0;
 };
 

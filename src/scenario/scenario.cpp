@@ -173,6 +173,7 @@ void read_output(TableReader& r, Scenario& s) {
   else
     r.echo_value("snapshot_times", o.snapshot_times);
   o.snapshot_every = r.optional_quantity("snapshot_every", D::time, Range::positive());
+  o.plot_time = r.optional_quantity("plot_time", D::time, Range::non_negative());
   o.probes = r.points("probes");
   // A probe outside the rectangle is bad input, refused before the run makes its directory.
   // (Grid files and surface curves: checked when the run starts.)

@@ -45,6 +45,9 @@ struct OutputParameters {
   int history_every = 1;
   std::vector<double> snapshot_times{0.02};  // s: field and contact snapshots (the thesis's 0.02 s)
   std::optional<double> snapshot_every;      // s
+  // s: the figures' time (their snapshot is the one nearest it); none: the snapshot nearest the
+  // middle of the run. Read by scripts/plot_run.py from summary.json `inputs`.
+  std::optional<double> plot_time;
   std::vector<std::array<double, 2>> probes;  // initial positions of virtual gauges, m
   bool vtk = true;
   bool figures = true;

@@ -55,10 +55,10 @@ Indentation indent(int elements_x) {
        "wheel.width=1", "wheel.mass=20", "wheel.load=[0, " + std::to_string(kP) + "]", "wheel.speed=0",
        "wheel.angle=0", "wheel.touchdown_x=" + std::to_string(0.5 * length), "contact.friction=0",
        "solver.end_time=0.08"}));
-  // The wheel (0.5 m) is larger than the block: the run's end-of-domain rule, which looks at the
-  // wheel's bounding box, would stop the run at once, so the test steps to the end time itself.
-  const double end_time = sim.scenario().solver.end_time;
-  while (sim.time() < end_time * (1.0 - 1e-12)) sim.step();
+  // The wheel (0.5 m) is larger than the block, but its contact patch is well inside it: the
+  // end-of-domain rule (model.md 8) lets the run go to its end time.
+  sim.run_until(sim.scenario().solver.end_time);
+  EXPECT_EQ(sim.stop_reason().value_or("none"), "end time reached");
   const RigidWheel& w = *sim.wheel();
   const SoilContactInterface& contact = *sim.contact();
   double sum_f = 0.0, sum_fx2 = 0.0, x_first = 1e300, x_last = -1e300;
