@@ -266,37 +266,22 @@ Scenario read_root(const toml::table& root, Scenario s) {
   auto section = [&](const char* name) {
     return TableReader(top.sub_table(name), name, file, in[name]);
   };
-  {
-    TableReader r = section("meta");
-    read_meta(r, s);
-  }
-  {
-    TableReader r = section("domain");
-    read_domain(r, s);
-  }
-  {
-    TableReader r = section("soil");
-    read_soil(r, s);
-  }
-  {
-    TableReader r = section("boundaries");
-    read_boundaries(r, s, in["boundaries"]);
-  }
-  {
-    TableReader r = section("wheel");
-    read_wheel(r, s);
-  }
-  {
-    TableReader r = section("contact");
-    read_contact(r, s);
-  }
-  {
-    TableReader r = section("solver");
-    read_solver(r, s);
-  }
-  {
-    TableReader r = section("output");
-    read_output(r, s);
+  // The sections in an order their keys can depend on: the domain before the wheel (whose
+  // touch-down point is checked against it).
+  using SectionReader = void (*)(TableReader&, Scenario&);
+  const std::pair<const char*, SectionReader> readers[] = {
+      {"meta", read_meta},
+      {"domain", read_domain},
+      {"soil", read_soil},
+      {"boundaries",
+       [](TableReader& r, Scenario& sc) { read_boundaries(r, sc, sc.inputs["boundaries"]); }},
+      {"wheel", read_wheel},
+      {"contact", read_contact},
+      {"solver", read_solver},
+      {"output", read_output}};
+  for (const auto& [name, read] : readers) {
+    TableReader r = section(name);
+    read(r, s);
   }
   top.finish();
   if (s.output.directory.empty()) s.output.directory = std::filesystem::path("out") / s.name;
