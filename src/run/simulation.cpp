@@ -37,7 +37,7 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
   if (scenario_.wheel.enabled) {
     try {
       wheel_ = std::make_unique<RigidWheel>(scenario_.wheel, soil_->settings().gravity, surface);
-      contact_ = std::make_unique<SoilContactInterface>(*wheel_, scenario_.contact, *soil_);
+      contact_ = std::make_unique<SoilContactInterface>(*wheel_, scenario_.contact, surface);
     } catch (const std::invalid_argument& e) {
       throw InputError(std::string("[wheel]: ") + e.what());
     }

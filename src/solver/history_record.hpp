@@ -70,12 +70,8 @@ class HistoryRecord {
   // Energy supplied minus energy accounted for, J per unit width.
   double energy_residual(double initial_kinetic) const {
     double accounted = 0.0;
-    bool first = true;
-    for (const HistoryColumn& c : columns_) {
-      if (c.role == ColumnRole::state || c.role == ColumnRole::external_work) continue;
-      accounted = first ? c.value : accounted + c.value;
-      first = false;
-    }
+    for (const HistoryColumn& c : columns_)
+      if (c.role != ColumnRole::state && c.role != ColumnRole::external_work) accounted += c.value;
     return total(ColumnRole::external_work) + initial_kinetic - accounted;
   }
 

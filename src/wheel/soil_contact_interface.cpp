@@ -6,13 +6,14 @@
 
 namespace wheelsoil {
 
-SoilContactInterface::SoilContactInterface(RigidWheel& wheel, const ContactParameters& c, const SoilModel& soil)
+SoilContactInterface::SoilContactInterface(RigidWheel& wheel, const ContactParameters& c,
+                                           const SurfaceProfile& surface)
     : wheel_(wheel),
       law_(make_friction_law(c)),
       centripetal_(c.centripetal),
       max_iterations_(c.max_iterations),
-      surface_(soil.mesh()),
-      imax_(soil.mesh().imax) {
+      surface_(surface),
+      imax_(int(surface.size()) - 1) {
   const std::size_t cap = std::size_t(imax_ + 1);
   in_contact_.assign(cap, 0);
   contact_list_.reserve(cap);

@@ -60,7 +60,8 @@ struct ContactEnergies {
 
 class SoilContactInterface final : public Coupling {
  public:
-  SoilContactInterface(RigidWheel& wheel, const ContactParameters& contact, const SoilModel& soil);
+  // `surface`: the undisturbed soil surface of `soil`'s mesh (the one the wheel was placed on).
+  SoilContactInterface(RigidWheel& wheel, const ContactParameters& contact, const SurfaceProfile& surface);
 
   std::string name() const override { return "wheel-soil contact"; }
   void bind(const DofLayout& layout) override;
@@ -99,7 +100,7 @@ class SoilContactInterface final : public Coupling {
   bool centripetal_;
   int max_iterations_;
   SurfaceProfile surface_;  // the undisturbed soil surface
-  int imax_;
+  int imax_;                // last surface node index
   std::size_t soil_x_ = 0, soil_y_ = 1, wheel_block_ = 2;  // DofBlock positions (bind)
   std::vector<std::uint8_t> in_contact_;
   std::vector<int> contact_list_;                 // surface indices i in contact, ascending
