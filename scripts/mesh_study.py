@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 scripts/mesh_study.py RUN_DIR...   (coarsest first, each
 
 For each run: the peak sinkage ratio, the windowed mean drag ratio over 0.01-0.06 s (the part of
 the run after touch-down, as in docs/reference-landing.md) and the touch-down impulse (the
-integral of the drag over the first 5 ms after first contact, N s per unit width). For three
+integral of the drag over the first 5 ms after first contact, N s per unit width), and the
+hour-glass energy ratio of the summary (model.md 2.7). For three
 successive levels q1, q2, q3 (h, h/2, h/4) the observed order is p = log2((q1 - q2) / (q2 - q3))
 and the Richardson estimate of the converged value is q3 + (q3 - q2) / (2^p - 1); a ratio of
 differences that is not positive (no monotone convergence yet) gives no order.
@@ -32,6 +33,7 @@ def quantities(run):
     impulse = np.trapz(drag[first], t[first])
     return {"elements": s["derived"]["elements"], "peak_sinkage_ratio": float(np.nanmax(h["sinkage_ratio"])),
             "mean_drag_ratio": float(mean_drag_ratio), "impulse": float(impulse),
+            "hourglass_energy_ratio": s["results"].get("hourglass_energy_ratio"),
             "end_time": s["results"]["end_time"], "status": s["run"]["status"]}
 
 
@@ -56,6 +58,9 @@ def main():
         p, extrapolated = order(q)
         print(f"| {label} | " + " | ".join(f"{v:.5g}" for v in q) + " | " + (f"{p:.2f}" if p is not None else "-") +
               " | " + (f"{extrapolated:.5g}" if extrapolated is not None else "-") + " |")
+    ratios = [r["hourglass_energy_ratio"] for r in runs]
+    if all(isinstance(v, (int, float)) for v in ratios):
+        print("| hour-glass energy / largest strain energy | " + " | ".join(f"{v:.3g}" for v in ratios) + " | - | - |")
     for r in runs:
         if r["status"] != "completed" or r["end_time"] < 0.06 * (1 - 1e-9):
             print(f"\nnote: a run ended at {r['end_time']:.4g} s ({r['status']})")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The reference landing study of docs/reference-landing.md (model.md 8): soils A, B, C; the moment of
 # inertia and centripetal-term study; the wheel-radius study; a mesh-refinement study of soil A
-# (domain.refine = 1, 2, 4, 8 of the thesis's 45 x 10 grid). Writes out/study/<case>/ run
+# (domain.refine = 1, 2, 4, 8 of the thesis's 45 x 10 grid), with the thesis's hour-glass control and
+# with the two Flanagan-Belytschko forms (model.md 2.7). Writes out/study/<case>/ run
 # directories and out/study/study.csv, one row per case.
 #   bash scripts/reference_study.sh [OUT_DIR]
 set -euo pipefail
@@ -32,6 +33,14 @@ for level in 1 2 3; do
   run "soil-a-mesh-$level" scenarios/landing-soil-a.toml --set domain.refine=$((1 << level)) \
       --set output.figures=false
 done
+# Hour-glass control: the same mesh study with the Flanagan-Belytschko stiffness (the default of a
+# scenario that names none) and viscous forms; soil-a-hg-FORM-mesh-LEVEL is refine = 2^LEVEL.
+for form in flanagan-belytschko flanagan-belytschko-viscous; do
+  for level in 0 1 2 3; do
+    run "soil-a-hg-$form-mesh-$level" scenarios/landing-soil-a.toml --set solver.hourglass=$form \
+        --set domain.refine=$((1 << level)) --set output.figures=false
+  done
+done
 
 /usr/bin/python3 - "$out" <<'PY'
 import csv, json, pathlib, sys
@@ -47,6 +56,8 @@ for d in sorted(p for p in out.iterdir() if (p / "summary.json").exists()):
                  "peak_sinkage_ratio": r.get("peak_sinkage_ratio"), "t_peak_sinkage": r.get("t_peak_sinkage"),
                  "max_contact_nodes": r.get("max_contact_nodes"), "end_time": r["end_time"],
                  "final_vx": r["final"]["vx_w"], "final_omega": r["final"]["omega"],
+                 "hourglass": s["inputs"]["solver"]["hourglass"],
+                 "hourglass_energy_ratio": r.get("hourglass_energy_ratio"),
                  "energy_balance_error": r["energy_balance_error"], "steps": r["steps"],
                  "wall_seconds": s["run"]["wall_seconds"]})
 with open(out / "study.csv", "w", newline="") as f:

@@ -109,6 +109,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
       if (!*quiet)
         std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time << " s in "
                   << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
+      for (const auto& w : r.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
       if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
       if (r.status == "interrupted")
         std::cerr << "wheelsoil: continue it with: wheelsoil run --restart " << r.directory.string() << "\n";

@@ -1,11 +1,34 @@
 #include "output/summary.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "output/output_files.hpp"
 #include "wheelsoil/version.hpp"
 
 namespace wheelsoil {
+
+double hourglass_energy_ratio(const HistoryRecord& last, double max_strain_energy) {
+  const double hourglass = last.value("energy_hourglass");
+  if (max_strain_energy > 0.0) return hourglass / max_strain_energy;
+  return hourglass > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
+std::string hourglass_warning(double ratio, const nlohmann::json& inputs) {
+  if (!(ratio > kHourglassEnergyLimit)) return "";
+  std::string method = "?";
+  if (inputs.contains("solver") && inputs["solver"].contains("hourglass"))
+    method = inputs["solver"]["hourglass"].get<std::string>();
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "hour-glass energy is %.3g of the largest strain energy (solver.hourglass = \"%s\"), "
+                "above the %.2g that explicit FE practice accepts: the results carry a spurious "
+                "deformation mode; use solver.hourglass = \"flanagan-belytschko\" or a finer mesh "
+                "(docs/reference-landing.md)",
+                ratio, method.c_str(), kHourglassEnergyLimit);
+  return text;
+}
 
 nlohmann::json make_summary(const SummaryParts& p) {
   nlohmann::json summary;
@@ -28,6 +51,9 @@ nlohmann::json make_summary(const SummaryParts& p) {
   for (const char* name : {"x_w", "y_w", "vx_w", "vy_w", "omega", "sinkage_ratio", "drag_ratio"})
     final_state[name] = row.value(name);
   res["final"] = final_state;
+  const double ratio = hourglass_energy_ratio(row, p.max_strain_energy);
+  res["hourglass_energy_ratio"] = std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr);
+  res["max_strain_energy"] = p.max_strain_energy;
   if (p.contact.is_object())
     for (const auto& [key, value] : p.contact.items()) res[key] = value;
   summary["results"] = res;

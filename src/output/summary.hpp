@@ -31,8 +31,19 @@ struct SummaryParts {
   nlohmann::json contact;     // results of the contact (unsettled steps, projection work); may be null
   const HistoryRecord* last = nullptr;  // the last history row
   double initial_kinetic = 0.0;         // kinetic energy before the first step, J/m
+  double max_strain_energy = 0.0;       // largest strain_energy of the history, J/m
   RunReport run;
 };
+
+// Hour-glass energy ratio above which a run is warned about (the usual practice of explicit FE
+// codes: hour-glass energy below 10 % of the internal energy).
+inline constexpr double kHourglassEnergyLimit = 0.10;
+
+// results.hourglass_energy_ratio: energy_hourglass of the last row over the largest strain energy
+// (0 when neither has any; infinity for hour-glass energy without strain energy).
+double hourglass_energy_ratio(const HistoryRecord& last, double max_strain_energy);
+// The warning of a run whose ratio exceeds kHourglassEnergyLimit, or "" when it does not.
+std::string hourglass_warning(double ratio, const nlohmann::json& inputs);
 
 nlohmann::json make_summary(const SummaryParts& parts);
 void write_summary(const std::filesystem::path& run_directory, const nlohmann::json& summary);

@@ -1,6 +1,7 @@
 #pragma once
 // Peaks of the history (summary `results`: peak drag ratio and sinkage ratio with their times,
-// the largest number of contact nodes), from the history records of the run.
+// the largest number of contact nodes, the largest strain energy of the hour-glass energy
+// ratio), from the history records of the run.
 #include <algorithm>
 #include <cmath>
 
@@ -16,8 +17,10 @@ struct ResultsTracker {
   double peak_sinkage_ratio = -1e300, t_peak_sinkage = 0.0;
   int max_contact_nodes = 0;
   bool any_wheel = false;
+  double max_strain_energy = 0.0;  // J/m, over the history rows
 
   void add(const HistoryRecord& h) {
+    max_strain_energy = std::max(max_strain_energy, h.value("strain_energy"));
     const double drag_ratio = h.value("drag_ratio");
     if (!std::isfinite(drag_ratio)) return;
     any_wheel = true;
@@ -41,6 +44,7 @@ struct ResultsTracker {
     for (double* v : {&peak_drag_ratio, &t_peak_drag, &peak_sinkage_ratio, &t_peak_sinkage}) a.value("results.value", *v);
     a.value("results.max_contact_nodes", max_contact_nodes);
     a.value("results.any_wheel", any_wheel);
+    a.value("results.max_strain_energy", max_strain_energy);
   }
 };
 

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -43,6 +44,8 @@ struct RunOutcome {
   double end_time = 0.0;
   double wall_seconds = 0.0;
   std::filesystem::path directory;
+  // Warnings about the results of the run (the hour-glass energy ratio), also in summary.json.
+  std::vector<std::string> warnings;
   // A restart of a run whose summary.json says "completed": nothing was computed or written.
   bool already_completed = false;
   bool ok() const { return status == "completed"; }

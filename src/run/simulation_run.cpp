@@ -198,6 +198,12 @@ struct Simulation::Run {
                        {"projection_work", c->energies().projection}};
     parts.last = &outputs->last_record();
     parts.initial_kinetic = initial_kinetic;
+    parts.max_strain_energy = results.max_strain_energy;
+    const std::string hourglass = hourglass_warning(
+        hourglass_energy_ratio(outputs->last_record(), results.max_strain_energy), sim.scenario_.inputs);
+    if (!hourglass.empty()) out.warnings.push_back(hourglass);
+    nlohmann::json warnings = sim.scenario_.warnings;
+    for (const auto& w : out.warnings) warnings.push_back(w);
     parts.run = {
         out.status,
         out.end_reason,
@@ -206,7 +212,7 @@ struct Simulation::Run {
         out.wall_seconds,
         threads,
         double(sim.soil_->element_updates() - updates_start) / std::max(out.wall_seconds, 1e-9),
-        sim.scenario_.warnings,
+        warnings,
         std::filesystem::absolute(out.directory).lexically_normal().string()};
     write_summary(out.directory, make_summary(parts));
   }

@@ -218,13 +218,24 @@ void read_solver(TableReader& r, Scenario& s) {
   p.end_time = r.quantity("end_time", D::time, p.end_time, Range::positive());
   p.max_steps = r.integer("max_steps", p.max_steps, 1, 1'000'000'000'000LL);
   st.gravity = r.quantity("gravity", D::acceleration, st.gravity, Range::non_negative());
+  // Updated Lagrangian by default: with small strain the stick zone under a rolling wheel turns
+  // the top elements of a fine grid until they collapse (refine 8 of the reference landing),
+  // and the mean drag converges to another value (docs/reference-landing.md). The shipped
+  // reference scenarios name the source's small strain.
   const std::string kin =
-      r.word("kinematics", "small-strain", {"small-strain", "updated-lagrangian"});
+      r.word("kinematics", "updated-lagrangian", {"small-strain", "updated-lagrangian"});
   st.kinematics = kin == "small-strain" ? Kinematics::small_strain : Kinematics::updated_lagrangian;
-  const std::string hg = r.word("hourglass", "last-harkness", {"last-harkness", "none"});
-  st.hourglass = hg == "none" ? HourglassControl::none : HourglassControl::last_harkness;
-  st.hourglass_strength = r.quantity("hourglass_strength", D::dimensionless, st.hourglass_strength,
-                                     Range::closed(0.0, 1.0));
+  // The default control is the one that meets the 10 % rule on the reference landing
+  // (docs/reference-landing.md); the shipped reference scenarios name the source's.
+  const std::string hg =
+      r.word("hourglass", "flanagan-belytschko",
+             {"flanagan-belytschko", "flanagan-belytschko-viscous", "last-harkness", "none"});
+  st.hourglass = hg == "none"                          ? HourglassControl::none
+                 : hg == "last-harkness"               ? HourglassControl::last_harkness
+                 : hg == "flanagan-belytschko-viscous" ? HourglassControl::flanagan_belytschko_viscous
+                                                       : HourglassControl::flanagan_belytschko;
+  st.hourglass_strength = r.quantity("hourglass_strength", D::dimensionless,
+                                     default_hourglass_strength(st.hourglass), Range::closed(0.0, 1.0));
   st.residual_force = r.boolean("residual_force", st.residual_force);
   r.finish();
 }

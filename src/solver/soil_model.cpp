@@ -8,6 +8,7 @@
 
 #include "boundary/transmitting_boundary.hpp"
 #include "solver/element_geometry.hpp"
+#include "solver/flanagan_belytschko.hpp"
 
 namespace wheelsoil {
 
@@ -175,21 +176,25 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (auto* v :
        {&nodes_.ux, &nodes_.uy,   &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
         &nodes_.fy, &nodes_.mass, &fres_x_,   &fres_y_,   &fbnd_x_,   &fbnd_y_,   &ux_prev_,
-        &uy_prev_,  &fint_x_,     &fint_y_,   &fload_x_,  &fload_y_,  &dash_x_,   &dash_y_})
+        &uy_prev_,  &fint_x_,     &fint_y_,   &fload_x_,  &fload_y_,  &dash_x_,   &dash_y_,
+        &fhg_x_,    &fhg_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
   nodes_.fixed_y.assign(nn, 0);
   for (auto* v : {&area0_, &area_, &density_, &gx13_, &gx24_, &gy13_, &gy24_, &exx_,
                   &eyy_,   &exy_,  &sxx_,     &syy_,  &sxy_,  &szz_,  &sxx0_, &syy0_,
-                  &sxy0_,  &szz0_, &f1x_,     &f1y_,  &f2x_,  &f2y_,  &hgx_,  &hgy_})
+                  &sxy0_,  &szz0_, &f1x_,     &f1y_,  &f2x_,  &f2y_,  &hgx_,  &hgy_,
+                  &hg_qx_, &hg_qy_})
     v->assign(ne, 0.0);
   for (auto& m : mk_) m.assign(ne, 0.0);
+  if (hourglass_forces_active())
+    for (auto& g : hg_gamma_) g.assign(ne, 0.0);
   const std::size_t blocks = (ne + kBlock - 1) / kBlock;
   block_min_dt2_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
   block_critical_.assign(blocks, 0);
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
-  row_energy_.assign(6 * std::size_t(mesh_.jmax + 1), 0.0);
+  row_energy_.assign(kEnergyTerms * std::size_t(mesh_.jmax + 1), 0.0);
   coupled_.assign(nn, 0);
   on_boundary_.assign(nn, 0);
   inv_mass_.assign(nn, 0.0);
@@ -349,11 +354,12 @@ void SoilModel::element_pass(double dt_since_last) {
                              dt_since_last};
     model_->update_stress(inc, f);
     element_forces(block, f);
+    if (hourglass_forces_active()) element_hourglass_forces(block);
     block_min_dt2_[b] = block.min_dt2;
     block_critical_[b] = block.critical;
     block_inverted_[b] = block.inverted;
   }
-  if (updated_lagrangian) {
+  if (updated_lagrangian) {  // the displacement increments of the next evaluation
     std::copy(nodes_.ux.begin(), nodes_.ux.end(), ux_prev_.begin());
     std::copy(nodes_.uy.begin(), nodes_.uy.end(), uy_prev_.begin());
   }
@@ -419,6 +425,73 @@ void SoilModel::element_forces(const ElementBlock& block, const ElementFields& f
   }
 }
 
+bool SoilModel::hourglass_forces_active() const {
+  return (settings_.hourglass == HourglassControl::flanagan_belytschko ||
+          settings_.hourglass == HourglassControl::flanagan_belytschko_viscous) &&
+         settings_.hourglass_strength > 0.0;
+}
+
+void SoilModel::element_hourglass_forces(const ElementBlock& block) {
+  // Generalised hour-glass forces Q of the Flanagan-Belytschko forms (model.md 2.7.2):
+  //  - stiffness form, small strain: a linear spring on the initial geometry, Q = k_hg,0 q with
+  //    q = sum gamma_0,k u_k, like the small-strain stress (an exactly conservative force);
+  //  - stiffness form, updated Lagrangian: Q accumulated from the displacement increments on the
+  //    current geometry and turned with the element (dQ = W Q dt, the Jaumann rotation of the
+  //    stress): a Q left in place while the element turns would push along the wrong axis;
+  //  - viscous form: Q from the velocities of this evaluation, on the current geometry.
+  const bool viscous = settings_.hourglass == HourglassControl::flanagan_belytschko_viscous;
+  const bool initial_geometry = !viscous && settings_.kinematics == Kinematics::small_strain;
+  const double s = settings_.hourglass_strength, c11 = model_->constrained_modulus();
+  const int imax = mesh_.imax;
+  const std::size_t row = std::size_t(imax + 1);
+  for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
+    const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
+    const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
+    ElementGeometry g;
+    double px[4], py[4];  // displacements, displacement increments or velocities
+    for (int q = 0; q < 4; ++q) {
+      const std::size_t n = nd[q];
+      g.x[q] = initial_geometry ? mesh_.x[n] : block.bx[q][k];
+      g.y[q] = initial_geometry ? mesh_.y[n] : block.by[q][k];
+      px[q] = viscous ? nodes_.vx[n] : nodes_.ux[n] - (initial_geometry ? 0.0 : ux_prev_[n]);
+      py[q] = viscous ? nodes_.vy[n] : nodes_.uy[n] - (initial_geometry ? 0.0 : uy_prev_[n]);
+    }
+    const double a = initial_geometry ? area0_[e] : area_[e];
+    const MeanGradient grad = g.mean_gradient();
+    const HourglassShape shape = hourglass_shape(g, grad, a);
+    for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
+    const double qx = hourglass_amplitude(shape, px), qy = hourglass_amplitude(shape, py);
+    if (viscous) {
+      const double c = s * std::sqrt(density_[e] * c11 * a * shape.beta);
+      hg_qx_[e] = c * qx, hg_qy_[e] = c * qy;
+    } else if (initial_geometry) {
+      const double stiffness = s * c11 * shape.beta;
+      hg_qx_[e] = stiffness * qx, hg_qy_[e] = stiffness * qy;
+    } else {
+      const double w = 0.5 * (grad.d_dy(px) - grad.d_dx(py));  // rotation increment
+      const double rx = hg_qx_[e] + w * hg_qy_[e], ry = hg_qy_[e] - w * hg_qx_[e];
+      const double stiffness = s * c11 * shape.beta;
+      hg_qx_[e] = rx + stiffness * qx, hg_qy_[e] = ry + stiffness * qy;
+    }
+  }
+}
+
+void SoilModel::gather_hourglass_force(int i, int j, std::size_t n) {
+  // f_k = -Q gamma_k from each element of the node, in the fixed order of node_pass.
+  const int imax = mesh_.imax, jmax = mesh_.jmax;
+  double fx = 0.0, fy = 0.0;
+  auto add = [&](int ei, int ej, int local) {
+    const std::size_t e = mesh_.element(ei, ej);
+    const double gk = hg_gamma_[std::size_t(local)][e];
+    fx -= hg_qx_[e] * gk, fy -= hg_qy_[e] * gk;
+  };
+  if (i < imax && j < jmax) add(i, j, 0);
+  if (i > 0 && j < jmax) add(i - 1, j, 1);
+  if (i > 0 && j > 0) add(i - 1, j - 1, 2);
+  if (i < imax && j > 0) add(i, j - 1, 3);
+  fhg_x_[n] = fx, fhg_y_[n] = fy;
+}
+
 void SoilModel::boundary_pass(double t) {
   for (std::size_t n : boundary_nodes_)
     fbnd_x_[n] = fbnd_y_[n] = fload_x_[n] = fload_y_[n] = dash_x_[n] = dash_y_[n] = 0.0;
@@ -475,6 +548,7 @@ void SoilModel::boundary_pass(double t) {
 void SoilModel::node_pass() {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping, g = settings_.gravity;
+  const bool hourglass = hourglass_forces_active();
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     for (int i = 0; i <= imax; ++i) {
@@ -499,6 +573,10 @@ void SoilModel::node_pass() {
         fx -= f2x_[e], fy -= f2y_[e];
       }
       fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
+      if (hourglass) {
+        gather_hourglass_force(i, j, n);
+        fx += fhg_x_[n], fy += fhg_y_[n];
+      }
       const double m = nodes_.mass[n];
       const double vx = nodes_.vx[n], vy = nodes_.vy[n];
       fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
@@ -524,9 +602,11 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping;
   const double g = settings_.gravity;
+  const bool hourglass_forces = hourglass_forces_active();
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
+    double hourglass = 0.0;
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       const double m = nodes_.mass[n];
@@ -560,23 +640,26 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
       if (c > 0.0) damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
       if (on_boundary) load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
       internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
+      if (hourglass_forces) hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
       constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
       const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
       kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
     }
-    double* row = &row_energy_[6 * std::size_t(j)];
+    double* row = &row_energy_[kEnergyTerms * std::size_t(j)];
     row[0] = boundary, row[1] = damping, row[2] = load, row[3] = internal, row[4] = constant,
-    row[5] = kinetic;
+    row[5] = kinetic, row[6] = hourglass;
   }
-  double total[6] = {0, 0, 0, 0, 0, 0};
+  double total[kEnergyTerms] = {0, 0, 0, 0, 0, 0, 0};
   for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
-    for (int k = 0; k < 6; ++k) total[k] += row_energy_[6 * std::size_t(j) + std::size_t(k)];
+    for (std::size_t k = 0; k < kEnergyTerms; ++k)
+      total[k] += row_energy_[kEnergyTerms * std::size_t(j) + k];
   energies_.boundary += total[0];
   energies_.damping += total[1];
   energies_.surface_load_work += total[2];
   energies_.internal_work += total[3];
   energies_.constant_force_work += total[4];
   kinetic_after_update_ = total[5];
+  energies_.hourglass += total[6];
 }
 
 void SoilModel::enforce_prescribed(double* vx, double* vy) const {
@@ -588,7 +671,8 @@ void SoilModel::enforce_prescribed(double* vx, double* vy) const {
 }
 
 void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
-  if (settings_.hourglass == HourglassControl::none || settings_.hourglass_strength == 0.0) return;
+  if (settings_.hourglass != HourglassControl::last_harkness || settings_.hourglass_strength == 0.0)
+    return;
   const std::size_t ne = element_count();
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const std::size_t row = std::size_t(imax + 1);
@@ -596,7 +680,7 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   const double* Y = mesh_.y.data();
   const double* UX = nodes_.ux.data();
   const double* UY = nodes_.uy.data();
-  // Element hour-glass amplitudes (model.md 2.7): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
+  // Element hour-glass amplitudes (model.md 2.7.1): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
   // G = (+1, -1, +1, -1), the mean gradient on the current geometry.
 #pragma omp parallel for schedule(static) if (parallel_)
   for (std::size_t e = 0; e < ne; ++e) {
@@ -655,7 +739,8 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
 
 std::vector<std::vector<double>*> SoilModel::state_arrays() {
   return {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
-          &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_};
+          &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_,
+          &hg_qx_, &hg_qy_, &fhg_x_, &fhg_y_};
 }
 
 void SoilModel::visit(Archive& a) {

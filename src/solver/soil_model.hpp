@@ -15,6 +15,7 @@
 //   4. (a coupling such as the wheel may add forces to contact nodes here);
 //   5. accelerations a = F/m, zero for prescribed components.
 // No heap allocation happens after construction.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -29,7 +30,14 @@
 namespace wheelsoil {
 
 enum class Kinematics { small_strain, updated_lagrangian };
-enum class HourglassControl { last_harkness, none };
+// Hour-glass control (model.md 2.7): the source's velocity correction (Last and Harkness), the
+// stiffness and the viscous forms of Flanagan and Belytschko (1981), or none.
+enum class HourglassControl { last_harkness, flanagan_belytschko, flanagan_belytschko_viscous, none };
+// Default solver.hourglass_strength of each control: the source's full correction, kappa = 1, and
+// s = 0.1 for the Flanagan-Belytschko forms (their typical range is 0.03-0.15).
+inline double default_hourglass_strength(HourglassControl c) {
+  return c == HourglassControl::last_harkness ? 1.0 : 0.1;
+}
 enum class InitialStress { geostatic, none };
 
 struct SoilSettings {
@@ -40,8 +48,10 @@ struct SoilSettings {
   std::optional<double> k0;    // lateral earth pressure coefficient; nu/(1-nu) when absent
   bool residual_force = true;  // add -r of the initial state (3.18) at all times
   Kinematics kinematics = Kinematics::small_strain;
+  // The kernel's default is the source's control; a scenario that does not name one gets the
+  // Flanagan-Belytschko stiffness form (scenario.cpp, docs/scenario.md).
   HourglassControl hourglass = HourglassControl::last_harkness;
-  double hourglass_strength = 1.0;  // kappa in [0, 1]
+  double hourglass_strength = 1.0;  // kappa (last-harkness) or s (flanagan-belytschko*), in [0, 1]
 };
 
 // Nodal arrays (structure of arrays), index n = j*(imax+1) + i.
@@ -59,7 +69,7 @@ struct SoilEnergies {
   double internal_work = 0.0;        // strain_energy: work of the stresses (stored + viscous)
   double boundary = 0.0;             // absorbed by transmitting boundaries
   double damping = 0.0;              // mass-proportional damping
-  double hourglass = 0.0;            // kinetic energy removed by hour-glass control
+  double hourglass = 0.0;            // removed by hour-glass control (kinetic energy or work)
   double surface_load_work = 0.0;    // work of the surface load
   double constant_force_work = 0.0;  // work of gravity and of the residual force
 };
@@ -93,8 +103,9 @@ class SoilModel {
                                  const double* v_before_y);
   // Nodes whose forces a coupling (the wheel) has used in its own equations: a = F/m there.
   std::vector<std::uint8_t>& coupled_nodes() { return coupled_; }
-  // Hour-glass correction of model.md 2.7 applied to the velocities (vx, vy) in place, on the current
-  // geometry. Accumulates the kinetic energy it removes.
+  // Hour-glass correction of model.md 2.7.1 (last-harkness; nothing for the other controls)
+  // applied to the velocities (vx, vy) in place, on the current geometry. Accumulates the kinetic
+  // energy it removes.
   void apply_hourglass_correction(double* vx, double* vy);
   // Sets prescribed velocity components of (vx, vy) to zero.
   void enforce_prescribed(double* vx, double* vy) const;
@@ -167,6 +178,10 @@ class SoilModel {
   void element_pass(double dt_since_last);
   void element_kinematics(ElementBlock& block, const ElementFields& f);
   void element_forces(const ElementBlock& block, const ElementFields& f);
+  void element_hourglass_forces(const ElementBlock& block);
+  // Hour-glass force of the Flanagan-Belytschko forms on node (i, j), gathered from its elements.
+  void gather_hourglass_force(int i, int j, std::size_t n);
+  bool hourglass_forces_active() const;
   void boundary_pass(double t);
   void node_pass();
 
@@ -183,12 +198,15 @@ class SoilModel {
   std::vector<double> exx_, eyy_, exy_, sxx_, syy_, sxy_, szz_;
   std::vector<double> sxx0_, syy0_, sxy0_, szz0_;  // initial stress
   std::vector<double> f1x_, f1y_, f2x_, f2y_;      // element nodal forces of local nodes 1, 2
-  std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of model.md 2.7
+  std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of model.md 2.7.1
+  std::array<std::vector<double>, 4> hg_gamma_;    // hour-glass shape gamma_k (model.md 2.7.2)
+  std::vector<double> hg_qx_, hg_qy_;              // generalised hour-glass forces Q (2.7.2)
 
   // Nodal arrays beyond NodalState.
   std::vector<double> fres_x_, fres_y_;    // residual force -r (3.18)
   std::vector<double> fbnd_x_, fbnd_y_;    // transmitting-boundary forces
   std::vector<double> fload_x_, fload_y_;  // surface-load forces
+  std::vector<double> fhg_x_, fhg_y_;      // hour-glass forces (flanagan-belytschko*)
   std::vector<double> dash_x_, dash_y_;    // diagonal dashpot coefficients of boundary nodes
   std::vector<std::uint8_t> coupled_;      // nodes in the equations of a coupling
   std::vector<std::uint8_t> on_boundary_;  // nodes of transmitting or loaded edges
@@ -200,6 +218,7 @@ class SoilModel {
   // Per-block results of the element pass (reduced in block order: deterministic).
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
+  static constexpr std::size_t kEnergyTerms = 7;  // booked per row by accelerations_from_forces
   std::vector<double> row_sums_, row_energy_;  // per grid row j partial sums of the node passes
   static double sum_rows(const std::vector<double>& rows);
   std::vector<double> fint_x_, fint_y_;  // element forces gathered at the nodes (internal work)

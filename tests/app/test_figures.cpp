@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "test_program.hpp"
 
@@ -17,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using wheelsoil::testing::pvd_times;
 using wheelsoil::testing::run_wheelsoil;
 
 std::string read_text(const fs::path& file) {
@@ -61,8 +65,16 @@ TEST(Figures, ShortLandingMakesEveryFigureAndTheReport) {
   fs::remove(dir / "report.html");
   ASSERT_EQ(run_wheelsoil("plot " + dir.string() + " --time 0.005 -q"), 0);
   for (const char* name : kWheelFigures) EXPECT_TRUE(is_png(dir / "figures" / name)) << name;
-  // The snapshot nearest 0.005 s is at t = 0.0050417 s (the first step after it), shown as 0.005042.
-  EXPECT_NE(read_text(dir / "report.html").find("0.005042"), std::string::npos);
+  // The snapshot nearest 0.005 s is the one written at the first step after it (one step is
+  // about 2.5e-4 s), named in the report with 4 significant digits.
+  double nearest = -1.0;
+  for (double t : pvd_times(dir / "fields.pvd"))
+    if (std::abs(t - 0.005) < std::abs(nearest - 0.005)) nearest = t;
+  EXPECT_GE(nearest, 0.005);
+  EXPECT_LT(nearest, 0.0053);
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.4g s", nearest);
+  EXPECT_NE(read_text(dir / "report.html").find(shown), std::string::npos) << shown;
   fs::remove_all(dir);
 }
 

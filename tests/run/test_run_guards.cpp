@@ -94,15 +94,7 @@ std::vector<std::vector<std::string>> csv_rows(const fs::path& file) {
   return rows;
 }
 
-// Times of the DataSet entries of fields.pvd.
-std::vector<double> pvd_times(const fs::path& file) {
-  const std::string text = read_text(file);
-  const std::regex entry("timestep=\"([^\"]+)\"");
-  std::vector<double> times;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
-    times.push_back(std::stod((*it)[1].str()));
-  return times;
-}
+using wheelsoil::testing::pvd_times;
 
 // The checks every stopped run must pass; `reason` is a word of the status ("inverted", ...).
 // Returns the step named in the message.
@@ -172,10 +164,12 @@ TEST(RunGuards, StripLoadOnSoftSoilInvertsAnElement) {
   const long long step = expect_stopped(r, "is inverted");
   const nlohmann::json summary = nlohmann::json::parse(read_text(r.dir / "summary.json"));
   const std::string status = summary["run"]["status"].get<std::string>();
-  // An element of the top row (j = 0) under the load (x in [1.5, 2.0] m: i = 18..24 of 44).
+  // An element of the top two rows (j = 0, 1) under the load (x in [1.5, 2.0] m: i = 18..24 of
+  // 44): the soil inverts where the strip load bends the surface (the top row with the source's
+  // hour-glass correction, the second with the default Flanagan-Belytschko forces).
   std::smatch m;
   ASSERT_TRUE(std::regex_search(status, m, std::regex("element [0-9]+ \\(i=([0-9]+), j=([0-9]+)\\)"))) << status;
-  EXPECT_EQ(std::stoi(m[2].str()), 0);
+  EXPECT_LE(std::stoi(m[2].str()), 1);
   EXPECT_GE(std::stoi(m[1].str()), 17);
   EXPECT_LE(std::stoi(m[1].str()), 25);
   // Several steps ran before the inversion; their rows are in the history (one per step).

@@ -2,7 +2,8 @@
 // scenarios/landing-soil-a.toml writes it: an empty scenario and that file give the same `inputs`
 // (every value in SI, as `wheelsoil info` prints them), value for value and bit for bit, apart from
 // the title and the keys whose default differs from the file on purpose: the hour-glass control
-// (solver.hourglass*: the file names the thesis's method, the default is another) and the
+// (solver.hourglass* and solver.kinematics: the file names the thesis's methods, the defaults are
+// others that converge under refinement) and the
 // touch-down point (wheel.touchdown_node / touchdown_x: the default is a position).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -31,7 +32,7 @@ void flatten(const nlohmann::json& j, const std::string& prefix,
 }
 
 bool differs_on_purpose(const std::string& key) {
-  return key == "meta.title" || key.rfind("solver.hourglass", 0) == 0 ||
+  return key == "meta.title" || key.rfind("solver.hourglass", 0) == 0 || key == "solver.kinematics" ||
          key == "wheel.touchdown_node" || key == "wheel.touchdown_x";
 }
 

@@ -161,5 +161,46 @@ TEST(Kinematics, SmallStrainAndUpdatedLagrangianAgreeToSecondOrder) {
   EXPECT_LT(d3 / d4, 130.0);
 }
 
+// Every hour-glass control leaves a rigid rotation alone (model.md 2.7): with updated-Lagrangian
+// kinematics the body turns by 90 degrees with zero stress and zero nodal force. The
+// Flanagan-Belytschko forces vanish because the displacement increments of a rotation are linear
+// in x (gamma is orthogonal to them), and the Last-Harkness correction because the velocity of a
+// rigid rotation is linear (its h = 0). Tolerance the round-off of the test above: forces below
+// 1e-9 C11 h, velocities unchanged to 1e-12.
+TEST(RigidBodyMotion, NinetyDegreeRotationIsUntouchedByEveryHourglassControl) {
+  for (HourglassControl control : {HourglassControl::flanagan_belytschko, HourglassControl::flanagan_belytschko_viscous,
+                                   HourglassControl::last_harkness}) {
+    SoilSettings settings = weightless();
+    settings.hourglass = control;
+    settings.hourglass_strength = default_hourglass_strength(control);
+    SoilModel soil = block(Kinematics::updated_lagrangian, settings);
+    const double omega = 10.0;  // rad/s of the velocity field, for the viscous form and the correction
+    double force = 0.0, stress = 0.0, velocity_change = 0.0;
+    rotate_in_increments(soil, 0.5 * std::numbers::pi, 900, [&](double theta) {
+      auto& nodes = soil.nodes();
+      for (std::size_t n = 0; n < soil.node_count(); ++n) {
+        // v = omega x (x - xc), the velocity of the rotation at angle theta
+        const double X = soil.mesh().x[n] - 1.0, Y = soil.mesh().y[n] - 0.5;
+        const double x = std::cos(theta) * X - std::sin(theta) * Y, y = std::sin(theta) * X + std::cos(theta) * Y;
+        nodes.vx[n] = -omega * y, nodes.vy[n] = omega * x;
+        force = std::max({force, std::abs(nodes.fx[n]), std::abs(nodes.fy[n])});
+      }
+      std::vector<double> vx(nodes.vx), vy(nodes.vy);
+      soil.apply_hourglass_correction(vx.data(), vy.data());
+      for (std::size_t n = 0; n < soil.node_count(); ++n)
+        velocity_change = std::max({velocity_change, std::abs(vx[n] - nodes.vx[n]), std::abs(vy[n] - nodes.vy[n])});
+      stress = std::max(stress, max_abs_stress(soil));
+    });
+    // The forces of the last evaluation used the velocities set after the one before it; one more
+    // evaluation with the final velocities checks the viscous form as well.
+    soil.evaluate_forces(1.0, 1e-4);
+    for (std::size_t n = 0; n < soil.node_count(); ++n)
+      force = std::max({force, std::abs(soil.nodes().fx[n]), std::abs(soil.nodes().fy[n])});
+    EXPECT_LT(stress, 1e-9 * kC11) << int(control);
+    EXPECT_LT(force, 1e-9 * kC11 * 0.25) << int(control);
+    EXPECT_LT(velocity_change, 1e-12 * omega) << int(control);
+  }
+}
+
 }  // namespace
 }  // namespace wheelsoil

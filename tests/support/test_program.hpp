@@ -5,8 +5,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace wheelsoil::testing {
 
@@ -24,6 +26,16 @@ inline std::string read_file(const std::filesystem::path& file) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Times of the DataSet entries of a fields.pvd.
+inline std::vector<double> pvd_times(const std::filesystem::path& file) {
+  const std::string text = read_file(file);
+  const std::regex entry("timestep=\"([^\"]+)\"");
+  std::vector<double> times;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
+    times.push_back(std::stod((*it)[1].str()));
+  return times;
 }
 
 }  // namespace wheelsoil::testing

@@ -19,9 +19,11 @@
 // Why not exact: the finite block (fixed bottom at 10 a makes it stiffer than a half-space:
 // a smaller), the lumped nodal forces (the moment of a discretised ellipse), and the constant-
 // strain elements near the edge of contact. Bounds: within 10 % of Hertz on the two finer meshes
-// (the bound), and the error decreasing from mesh to mesh. Measured (a_m, a_n):
-//   h = a/2: +12.3 %, +23.5 % (5 contact nodes);  h = a/4: +4.3 %, +10.9 % (9);
-//   h = a/8: +2.2 %, +4.7 % (17): the error roughly halves with h. Wheel at rest to 6e-6 m/s,
+// (the bound), and the error decreasing from mesh to mesh. Measured (a_m, a_n) with the
+// defaults (updated-Lagrangian kinematics, Flanagan-Belytschko hour-glass forces):
+//   h = a/2: +9.2 %, +23.6 % (5 contact nodes);  h = a/4: +2.0 %, +11.0 % (9);
+//   h = a/8: +0.1 %, +4.7 % (17); with the source's small strain and Last-Harkness control
+//   +12.3 %, +4.3 %, +2.2 % (the geometric terms of a 4 % strain). Wheel at rest to 6e-6 m/s,
 // the contact forces carry P to 1e-5. About 2 s in Release.
 #include <gtest/gtest.h>
 
@@ -43,11 +45,11 @@ struct Indentation {
   int contact_nodes;
 };
 
-Indentation indent(int elements_x) {
+Indentation indent(int elements_x, const std::string& hourglass = "flanagan-belytschko") {
   const int elements_y = elements_x / 2;
   const double length = 20.0 * kA, depth = 10.0 * kA;
   Simulation sim(testing::wheel_scenario(
-      {"domain.length=" + std::to_string(length), "domain.depth=" + std::to_string(depth),
+      {"solver.hourglass=" + hourglass, "domain.length=" + std::to_string(length), "domain.depth=" + std::to_string(depth),
        "domain.nodes_x=" + std::to_string(elements_x + 1), "domain.nodes_y=" + std::to_string(elements_y + 1),
        "domain.packing_y=0", "soil.model=elastic", "soil.E=1e7", "soil.poisson=0.3", "soil.density=2000",
        "soil.damping=300", "soil.initial_stress=none", "solver.gravity=0", "solver.residual_force=false",
@@ -73,9 +75,9 @@ Indentation indent(int elements_x) {
   const double h = length / elements_x;
   Indentation r{2.0 * std::sqrt(sum_fx2 / sum_fn), 0.5 * (x_last - x_first) + 0.5 * h, h, w.vy(), sum_f,
                 int(contact.contact_nodes().size())};
-  std::printf("  h = a/%.0f: %d contact nodes, a_moment = %.5f m (%+.2f %%), a_nodes = %.5f m (%+.2f %%), "
+  std::printf("  %s, h = a/%.0f: %d contact nodes, a_moment = %.5f m (%+.2f %%), a_nodes = %.5f m (%+.2f %%), "
               "vertical contact force %.5f P, wheel v_y %.2e m/s\n",
-              kA / h, r.contact_nodes, r.a_moment, 100.0 * (r.a_moment / kA - 1.0), r.a_nodes,
+              hourglass.c_str(), kA / h, r.contact_nodes, r.a_moment, 100.0 * (r.a_moment / kA - 1.0), r.a_nodes,
               100.0 * (r.a_nodes / kA - 1.0), sum_f / kP, r.vy_end);
   return r;
 }
@@ -91,6 +93,17 @@ TEST(WheelHertz, ContactHalfWidthConvergesToPlaneStrainHertz) {
   EXPECT_LT(std::abs(runs[2].a_moment / kA - 1.0), 0.10);
   EXPECT_LT(std::abs(runs[2].a_moment / kA - 1.0), std::abs(runs[1].a_moment / kA - 1.0));
   EXPECT_LT(std::abs(runs[1].a_moment / kA - 1.0), std::abs(runs[0].a_moment / kA - 1.0));
+}
+
+// Every hour-glass control gives the half-width within 5 % at h = a/8 (model.md 2.7): the
+// quasi-static indentation has no hour-glass motion to resist, so the controls may differ only
+// by the small hour-glass content of the contact edge. Measured: +0.1 %, +0.2 %, +0.2 %.
+TEST(WheelHertz, HalfWidthWithinFivePercentWithEveryHourglassControl) {
+  for (const char* control : {"flanagan-belytschko-viscous", "last-harkness"}) {
+    const Indentation r = indent(160, control);
+    EXPECT_LT(std::abs(r.a_moment / kA - 1.0), 0.05) << control;
+    EXPECT_NEAR(r.force, kP, 0.01 * kP) << control;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+#pragma once
+// Hour-glass resistance of Flanagan and Belytschko (1981) for the one-point quadrilateral
+// (model.md 2.7.2): the shape vector gamma of the element's hour-glass mode and the element's
+// hour-glass stiffness and viscosity. Inline, on values, for the element pass.
+//
+// With h = (+1, -1, +1, -1) and the mean gradient dN_k/dx, dN_k/dy of element-geometry.hpp,
+//   gamma_k = (h_k - (h . x) dN_k/dx - (h . y) dN_k/dy) / 2.
+// gamma is orthogonal to every linear nodal field (sum_k gamma_k = 0, sum_k gamma_k x_k =
+// sum_k gamma_k y_k = 0), so rigid motion and uniform strain produce no hour-glass force; on a
+// parallelogram gamma = h/2, a unit vector. The generalised hour-glass rate of a velocity
+// component v is q_dot = sum_k gamma_k v_k, and the element's hour-glass force on its node k is
+// f_k = -Q gamma_k, with Q the generalised hour-glass force of that component:
+//   stiffness form: Q += k_hg sum_k gamma_k du_k,   k_hg = s C11 beta,
+//   viscous form:   Q  = c_hg q_dot,                c_hg = s sqrt(rho C11 A beta),
+// beta = A (b . b) / 2 with b the mean-gradient vectors (beta = 1 on a square), C11 the
+// constrained modulus, rho the current density, s = solver.hourglass_strength.
+#include "solver/element_geometry.hpp"
+
+namespace wheelsoil {
+
+struct HourglassShape {
+  double gamma[4];  // gamma_k of local nodes 1..4
+  double beta;      // A (b . b) / 2, dimensionless
+};
+
+inline HourglassShape hourglass_shape(const ElementGeometry& g, const MeanGradient& grad,
+                                      double area) {
+  const double hx = g.x[0] - g.x[1] + g.x[2] - g.x[3];
+  const double hy = g.y[0] - g.y[1] + g.y[2] - g.y[3];
+  // dN_3 = -dN_1 and dN_4 = -dN_2, so gamma_3 = 1 - gamma_1 and gamma_4 = -1 - gamma_2.
+  const double c13 = hx * grad.x13 + hy * grad.y13, c24 = hx * grad.x24 + hy * grad.y24;
+  const double beta =
+      area * (grad.x13 * grad.x13 + grad.x24 * grad.x24 + grad.y13 * grad.y13 + grad.y24 * grad.y24);
+  return {{0.5 * (1.0 - c13), 0.5 * (-1.0 - c24), 0.5 * (1.0 + c13), 0.5 * (-1.0 + c24)}, beta};
+}
+
+// sum_k gamma_k u_k.
+inline double hourglass_amplitude(const HourglassShape& s, const double* u) {
+  return s.gamma[0] * u[0] + s.gamma[1] * u[1] + s.gamma[2] * u[2] + s.gamma[3] * u[3];
+}
+
+}  // namespace wheelsoil
