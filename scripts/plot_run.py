@@ -714,6 +714,16 @@ def table(rows, caption):
             f"{body}\n</table>")
 
 
+def warnings_section(summary):
+    """The run's warnings (summary.json run.warnings, e.g. the hour-glass energy ratio), or ""."""
+    run = summary.get("run", {}) if isinstance(summary.get("run"), dict) else {}
+    warnings_ = [w for w in run.get("warnings", []) if isinstance(w, str)]
+    if not warnings_:
+        return ""
+    items = "".join(f"<li class=\"fail\">{html.escape(w)}</li>" for w in warnings_)
+    return f"<h2>Warnings</h2><ul>{items}</ul>"
+
+
 def write_report(run, drawn, skipped, failed):
     s = run.summary
     title = s.get("title") or s.get("inputs", {}).get("meta", {}).get("title") or run.dir.name
@@ -740,6 +750,7 @@ def write_report(run, drawn, skipped, failed):
         + (", <a href=\"contacts.csv\">contacts.csv</a>" if (run.dir / "contacts.csv").is_file() else "")
         + (", <a href=\"fields.pvd\">fields.pvd</a> (ParaView)" if (run.dir / "fields.pvd").is_file() else "")
         + (", <a href=\"probes.csv\">probes.csv</a>" if (run.dir / "probes.csv").is_file() else "") + ".</p>",
+        warnings_section(s),
         "<h2>Summary</h2>",
         table([(k, v, UNITS.get(k, "")) for k, v in results], "Results"),
         table([(k, v, UNITS.get(k, "")) for k, v in derived], "Derived quantities"),

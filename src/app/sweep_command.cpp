@@ -361,6 +361,7 @@ const char* const kResultColumns[] = {"peak_drag_ratio",
                                       "t_peak_sinkage",
                                       "max_contact_nodes",
                                       "energy_balance_error",
+                                      "hourglass_energy_ratio",
                                       "steps"};
 
 std::string csv_field(const std::string& s) {

@@ -49,7 +49,7 @@ TEST(SweepCommand, TwoVariantsGiveOneRowEach) {
   EXPECT_EQ(
       csv[0].rfind(
           "variant,wheel.radius,wheel.radius_si,peak_drag_ratio,t_peak_drag,peak_sinkage_ratio,"
-          "t_peak_sinkage,max_contact_nodes,energy_balance_error,steps,status",
+          "t_peak_sinkage,max_contact_nodes,energy_balance_error,hourglass_energy_ratio,steps,status",
           0),
       0u)
       << csv[0];
