@@ -51,20 +51,23 @@ TEST(HourglassEnergy, DefaultControlMeetsTheTenPercentRuleOnTheReferenceLanding)
 struct ProgramRun {
   testing::ProgramResult result;
   nlohmann::json summary;
+  std::string report;  // report.html ("" without figures)
 };
 
-ProgramRun run_landing(const std::string& name, const std::string& arguments) {
+ProgramRun run_landing(const std::string& name, const std::string& arguments, bool figures = false) {
   const fs::path dir = fs::temp_directory_path() / ("wheelsoil_hourglass_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   ProgramRun r;
-  r.result = testing::run_wheelsoil_output("run " + arguments + " -o " + dir.string() + " --set output.figures=false");
+  r.result = testing::run_wheelsoil_output("run " + arguments + " -o " + dir.string() +
+                                           (figures ? "" : " --set output.figures=false"));
   r.summary = nlohmann::json::parse(testing::read_file(dir / "summary.json"), nullptr, false);
+  r.report = testing::read_file(dir / "report.html");
   fs::remove_all(dir);
   return r;
 }
 
 TEST(HourglassEnergy, TheSourcesControlOnTheReferenceLandingIsWarnedAbout) {
-  const ProgramRun r = run_landing("lh", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml");
+  const ProgramRun r = run_landing("lh", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml", true);
   EXPECT_EQ(r.result.status, 0) << r.result.output;
   ASSERT_TRUE(r.summary.is_object());
   EXPECT_EQ(r.summary["inputs"]["solver"]["hourglass"], "last-harkness");
@@ -73,6 +76,8 @@ TEST(HourglassEnergy, TheSourcesControlOnTheReferenceLandingIsWarnedAbout) {
   EXPECT_NE(r.result.output.find("wheelsoil: warning: hour-glass energy is"), std::string::npos) << r.result.output;
   ASSERT_EQ(r.summary["run"]["warnings"].size(), 1u);
   EXPECT_NE(r.summary["run"]["warnings"][0].get<std::string>().find("last-harkness"), std::string::npos);
+  EXPECT_NE(r.report.find("<h2>Warnings</h2>"), std::string::npos);  // and the report says it
+  EXPECT_NE(r.report.find("hour-glass energy is"), std::string::npos);
 }
 
 TEST(HourglassEnergy, TheDefaultControlGetsNoWarning) {
