@@ -35,7 +35,7 @@ configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/wheelsoil/versio
 
 file(GLOB_RECURSE WHEELSOIL_LIB_SOURCES CONFIGURE_DEPENDS
   src/mesh/*.cpp src/material/*.cpp src/boundary/*.cpp src/solver/*.cpp
-  src/wheel/*.cpp src/grid/*.cpp src/scenario/*.cpp src/output/*.cpp src/run/*.cpp)
+  src/wheel/*.cpp src/gear/*.cpp src/grid/*.cpp src/scenario/*.cpp src/output/*.cpp src/run/*.cpp)
 # An object library, not a static one: every object is linked, so the parts that register
 # themselves with static objects (src/scenario/component_registry.hpp) are never dropped.
 add_library(wheelsoil_core OBJECT ${WHEELSOIL_LIB_SOURCES})

@@ -103,7 +103,7 @@ void HistoryWriter::write(const HistoryRecord& r) {
 
 void HistoryWriter::write_contacts(double time, const SoilContactInterface& contact) {
   if (!contacts_) return;
-  const double load = contact.wheel().load_y_per_width();
+  const double load = contact.wheel().reference_load_per_width();
   for (const ContactNodeReport& c : contact.contact_nodes())
     std::fprintf(contacts_, "%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%s\n", time, c.i, c.x, c.y, c.angle_deg,
                  c.normal_force, c.tangential_force, c.normal_force / load, c.tangential_force / load,

@@ -18,9 +18,26 @@ struct ResultsTracker {
   int max_contact_nodes = 0;
   bool any_wheel = false;
   double max_strain_energy = 0.0;  // J/m, over the history rows
+  // Landing gear (wheel.motion = "gear"): peaks of the strut, and the spin-up time, the first
+  // time after the first contact at which |slip| < 5 %.
+  bool any_gear = false;
+  double peak_strut_force = -1e300, t_peak_strut_force = 0.0, peak_stroke = -1e300, t_peak_stroke = 0.0;
+  double t_first_contact = -1.0, t_spin_up = -1.0;
+
+  void add_gear(const HistoryRecord& h) {
+    const double force = h.value("strut_force");
+    if (!std::isfinite(force)) return;
+    any_gear = true;
+    if (force > peak_strut_force) peak_strut_force = force, t_peak_strut_force = h.time();
+    const double stroke = h.value("strut_stroke");
+    if (stroke > peak_stroke) peak_stroke = stroke, t_peak_stroke = h.time();
+    if (t_first_contact < 0.0 && h.value("n_contact") > 0) t_first_contact = h.time();
+    if (t_first_contact >= 0.0 && t_spin_up < 0.0 && std::abs(h.value("slip")) < 0.05) t_spin_up = h.time();
+  }
 
   void add(const HistoryRecord& h) {
     max_strain_energy = std::max(max_strain_energy, h.value("strain_energy"));
+    add_gear(h);
     const double drag_ratio = h.value("drag_ratio");
     if (!std::isfinite(drag_ratio)) return;
     any_wheel = true;
@@ -37,6 +54,14 @@ struct ResultsTracker {
     j["peak_sinkage_ratio"] = peak_sinkage_ratio;
     j["t_peak_sinkage"] = t_peak_sinkage;
     j["max_contact_nodes"] = max_contact_nodes;
+    if (any_gear) {
+      j["peak_strut_force"] = peak_strut_force;
+      j["t_peak_strut_force"] = t_peak_strut_force;
+      j["peak_stroke"] = peak_stroke;
+      j["t_peak_stroke"] = t_peak_stroke;
+      // Time from the first contact to spin-up; null when the wheel never spun up.
+      j["spin_up_time"] = t_spin_up >= 0.0 ? nlohmann::json(t_spin_up - t_first_contact) : nlohmann::json(nullptr);
+    }
     return j;
   }
   // Field by field: the struct has padding, whose bytes must not reach the checkpoint.
@@ -45,6 +70,9 @@ struct ResultsTracker {
     a.value("results.max_contact_nodes", max_contact_nodes);
     a.value("results.any_wheel", any_wheel);
     a.value("results.max_strain_energy", max_strain_energy);
+    a.value("results.any_gear", any_gear);
+    for (double* v : {&peak_strut_force, &t_peak_strut_force, &peak_stroke, &t_peak_stroke, &t_first_contact, &t_spin_up})
+      a.value("results.gear", *v);
   }
 };
 

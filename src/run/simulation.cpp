@@ -42,6 +42,7 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
       throw InputError(std::string("[wheel]: ") + e.what());
     }
     system_->add_body(*wheel_);
+    if (scenario_.wheel.motion == WheelMotion::gear) attach_landing_gear();
     system_->add_coupling(*contact_);
   }
   const SolverParameters& p = scenario_.solver;
@@ -57,6 +58,29 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::attach_landing_gear() {
+  // docs/model.md 5.5: both masses start at the touch-down velocity with the strut extended, at
+  // rest against its top-out stop under the flight load: with lift L on the sprung mass the two
+  // fall together with a = ((m_s + m_w) g - L) / (m_s + m_w), so the strut holds the wheel with
+  // F = m_w (a - g) = -m_w L / (m_s + m_w) (tension), which the stop carries at the stroke
+  // s_0 = (F - A_a p_0) / k_e.
+  const GearParameters& g = scenario_.gear;
+  const double b = scenario_.wheel.width, gravity = soil_->settings().gravity;
+  const double mw = scenario_.wheel.mass, ms = g.sprung_mass, lift = g.lift_factor * ms * gravity;
+  wheel_->attach_gear(ms / b, g.horizontal_force / b, (ms + mw) * gravity / b);
+  const double flight_force = -mw * lift / (ms + mw);
+  const double s0 = (flight_force - g.strut.preload()) / g.strut.end_stop_stiffness;
+  wheel_->set_axle_force(flight_force / b);
+  try {
+    sprung_ = std::make_unique<SprungMass>(ms / b, (ms * gravity - lift) / b, wheel_->y() + s0, wheel_->vy());
+    strut_ = std::make_unique<StrutCoupling>(*wheel_, *sprung_, g.strut, b);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("[gear]: ") + e.what());
+  }
+  system_->add_body(*sprung_);
+  system_->add_coupling(*strut_);
+}
 
 void Simulation::step() {
   integrator_->step(*system_);

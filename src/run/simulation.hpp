@@ -23,6 +23,8 @@
 #include "solver/soil_model.hpp"
 #include "solver/soil_system.hpp"
 #include "wheel/rigid_wheel.hpp"
+#include "gear/sprung_mass.hpp"
+#include "gear/strut_coupling.hpp"
 #include "wheel/soil_contact_interface.hpp"
 
 namespace wheelsoil {
@@ -78,6 +80,9 @@ class Simulation {
   const SoilModel& soil() const { return *soil_; }
   const RigidWheel* wheel() const { return wheel_.get(); }
   const SoilContactInterface* contact() const { return contact_.get(); }
+  // The landing gear of wheel.motion = "gear" (null otherwise).
+  const SprungMass* sprung_mass() const { return sprung_.get(); }
+  const StrutCoupling* strut() const { return strut_.get(); }
   Integrator& integrator() { return *integrator_; }
   const Integrator& integrator() const { return *integrator_; }
   SoilSystem& system() { return *system_; }
@@ -95,9 +100,13 @@ class Simulation {
   struct Run;
 
   Scenario scenario_;
+  // Adds the sprung mass and the strut (before the contact, which uses the strut force).
+  void attach_landing_gear();
   std::unique_ptr<SoilModel> soil_;
   std::unique_ptr<RigidWheel> wheel_;
   std::unique_ptr<SoilContactInterface> contact_;
+  std::unique_ptr<SprungMass> sprung_;
+  std::unique_ptr<StrutCoupling> strut_;
   std::unique_ptr<SoilSystem> system_;
   std::unique_ptr<Integrator> integrator_;
   double initial_stable_dt_ = 0.0;

@@ -184,8 +184,59 @@ void read_wheel(TableReader& r, Scenario& s) {
   w.omega = r.quantity("omega", D::angular_velocity, w.omega, {}, "rad/s");
   read_touchdown(r, s);
   w.motion = parse_wheel_motion(
-      r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque"}));
+      r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque", "gear"}));
+  if (w.motion == WheelMotion::gear) {
+    // The axle force comes from the strut (docs/model.md 5.5).
+    if (r.has("load"))
+      r.fail("load", "no wheel.load with motion = \"gear\" (the strut carries the axle; set [gear] sprung_mass "
+                     "and lift_factor instead)",
+             "a load");
+    w.load = {0.0, 0.0};
+    r.echo_value("load", {0.0, 0.0});
+  }
   w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
+  r.finish();
+}
+
+// A quantity that must be given (no default), in the range.
+double required_quantity(TableReader& r, const std::string& key, Dimension dim, Range range, const char* example) {
+  const std::optional<double> v = r.optional_quantity(key, dim, range);
+  if (!v) r.fail(key, std::string("a value (required with wheel.motion = \"gear\"), e.g. ") + example, "nothing");
+  return *v;
+}
+
+void read_strut(TableReader& r, StrutParameters& p) {
+  p.stroke = required_quantity(r, "stroke", D::length, Range::non_negative(), "\"16 in\"");
+  p.piston_area = required_quantity(r, "piston_area", D::area, Range::positive(), "\"0.0284 m^2\"");
+  p.air_pressure = required_quantity(r, "air_pressure", D::pressure, Range::non_negative(), "\"1.5 MPa\"");
+  p.air_volume = required_quantity(r, "air_volume", D::volume, Range::positive(), "\"17.9 L\"");
+  p.polytropic_exponent = r.quantity("polytropic_exponent", D::dimensionless, p.polytropic_exponent,
+                                     Range::closed(1.0, 1.4));
+  p.orifice_area = required_quantity(r, "orifice_area", D::area, Range::positive(), "\"470 mm^2\"");
+  p.discharge_coefficient =
+      r.quantity("discharge_coefficient", D::dimensionless, p.discharge_coefficient, Range{0.0, 1.0, false, true});
+  p.oil_density = r.quantity("oil_density", D::density, p.oil_density, Range::positive());
+  p.hydraulic_area = r.optional_quantity("hydraulic_area", D::area, Range::positive());
+  r.echo_value("hydraulic_area", p.oil_area());
+  p.end_stop_stiffness = r.quantity("end_stop_stiffness", D::stiffness, p.end_stop_stiffness, Range::positive());
+  if (!(p.air_volume > p.piston_area * p.stroke))
+    r.fail("air_volume", "more than piston_area * stroke = " + std::to_string(p.piston_area * p.stroke) +
+                             " m^3 (the gas cannot be compressed to nothing)",
+           std::to_string(p.air_volume) + " m^3");
+  r.finish();
+}
+
+// [gear] and [gear.strut] (docs/scenario.md): read only with wheel.motion = "gear".
+void read_gear(TableReader& r, Scenario& s, nlohmann::json& echo) {
+  if (s.wheel.motion != WheelMotion::gear)
+    throw InputError(r.where_table() + ": [gear] is read only with wheel.motion = \"gear\"; found wheel.motion = \"" +
+                     to_string(s.wheel.motion) + "\"");
+  GearParameters& g = s.gear;
+  g.sprung_mass = required_quantity(r, "sprung_mass", D::mass, Range::positive(), "\"17000 kg\"");
+  g.lift_factor = r.quantity("lift_factor", D::dimensionless, g.lift_factor, Range::closed(0.0, 1.5));
+  g.horizontal_force = r.quantity("horizontal_force", D::force, g.horizontal_force);
+  TableReader sr(r.sub_table("strut"), "gear.strut", r.file(), echo["strut"]);
+  read_strut(sr, g.strut);
   r.finish();
 }
 
@@ -293,6 +344,10 @@ Scenario read_root(const toml::table& root, Scenario s) {
   for (const auto& [name, read] : readers) {
     TableReader r = section(name);
     read(r, s);
+  }
+  if (s.wheel.motion == WheelMotion::gear || root.contains("gear")) {
+    TableReader r = section("gear");
+    read_gear(r, s, in["gear"]);
   }
   top.finish();
   if (s.output.directory.empty()) s.output.directory = std::filesystem::path("out") / s.name;

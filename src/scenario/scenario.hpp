@@ -16,6 +16,7 @@
 #include "mesh/structured_mesh.hpp"
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
+#include "gear/gear_parameters.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {
@@ -66,6 +67,7 @@ struct Scenario {
   SoilSettings soil;
   BoundaryConditions boundaries;
   WheelParameters wheel;
+  GearParameters gear;  // wheel.motion = "gear" only
   ContactParameters contact;
   SolverParameters solver;
   OutputParameters output;

@@ -40,7 +40,8 @@ std::string dimension_name(const Dimension& d) {
       {D::velocity, "a velocity"}, {D::acceleration, "an acceleration"}, {D::force, "a force"},
       {D::pressure, "a pressure or modulus"}, {D::density, "a density"},
       {D::moment_of_inertia, "a moment of inertia"}, {D::torque, "a torque"},
-      {D::angle, "an angle"}, {D::angular_velocity, "an angular velocity"}};
+      {D::angle, "an angle"}, {D::angular_velocity, "an angular velocity"},
+      {D::area, "an area"}, {D::volume, "a volume"}, {D::stiffness, "a stiffness (force/length)"}};
   for (const auto& [dim, name] : names)
     if (dim == d) return name;
   return "a quantity of dimension " + d.describe();
@@ -55,6 +56,8 @@ const std::map<std::string, Quantity, std::less<>>& unit_table() {
       {"m", {1.0, D::length}}, {"cm", {0.01, D::length}}, {"mm", {0.001, D::length}},
       {"km", {1000.0, D::length}}, {"in", {0.0254, D::length}}, {"ft", {0.3048, D::length}},
       {"yd", {0.9144, D::length}}, {"mi", {1609.344, D::length}},
+      // volume
+      {"L", {1e-3, D::volume}},
       // mass
       {"kg", {1.0, D::mass}}, {"g", {0.001, D::mass}}, {"Mg", {1000.0, D::mass}},
       {"t", {1000.0, D::mass}}, {"lb", {0.45359237, D::mass}}, {"lbm", {0.45359237, D::mass}},

@@ -34,6 +34,9 @@ inline constexpr Dimension moment_of_inertia = make(1, 2, 0);
 inline constexpr Dimension torque = make(1, 2, -2);
 inline constexpr Dimension angle = make(0, 0, 0, 1);
 inline constexpr Dimension angular_velocity = make(0, 0, -1, 1);
+inline constexpr Dimension area = make(0, 2, 0);
+inline constexpr Dimension volume = make(0, 3, 0);
+inline constexpr Dimension stiffness = make(1, 0, -2);  // N/m
 }  // namespace dimensions
 
 // Human name of a dimension for messages ("a length", "a pressure", ...).

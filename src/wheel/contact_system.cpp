@@ -8,7 +8,7 @@ namespace wheelsoil {
 void assemble_contact_system(const WheelEquation& w, const std::vector<ContactNodeEquation>& nodes,
                              std::array<double, 9>& A, std::array<double, 3>& b) {
   const double r = w.radius, mu = w.friction;
-  A = {w.mass, 0.0, 0.0, 0.0, w.mass, 0.0, 0.0, 0.0, w.inertia};
+  A = {w.horizontal_mass(), 0.0, 0.0, 0.0, w.mass, 0.0, 0.0, 0.0, w.inertia};
   b = {w.force_x, w.force_y, w.torque};
   for (const ContactNodeEquation& c : nodes) {
     const double m = c.mass, nx = c.nx, ny = c.ny, tx = c.tx(), ty = c.ty();

@@ -11,6 +11,7 @@
 // with F_n,i = f_i.n_i - m_i g_i/dt and F_t,i = f_i.t_i - m_i v_s,i/dt (the velocity-level
 // form; f_i all forces on the node except p_i). Wheel, per unit width:
 //   m_w a_w = P + W - sum p_i ,   I alpha_w = T - r sum p_i.t_i
+// (with a landing gear the horizontal equation has the mass m_w + m_s, P_y the strut force).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -34,7 +35,7 @@ struct ContactNodeEquation {
 };
 
 struct WheelEquation {
-  double mass;      // m_w per unit width, kg/m
+  double mass;      // m_w per unit width, kg/m (the vertical equation)
   double inertia;   // I per unit width, kg m
   double radius;    // r, m
   double force_x, force_y;  // P + W per unit width, N/m
@@ -44,6 +45,10 @@ struct WheelEquation {
   // torque that realises them is returned.
   std::array<bool, 3> prescribed{false, false, false};
   std::array<double, 3> prescribed_value{0.0, 0.0, 0.0};
+  // Mass of the horizontal equation, kg/m: m_w, or m_w + the sprung mass of a landing gear that
+  // moves with the axle (docs/model.md 5.5); `mass` when not set.
+  double mass_x = 0.0;
+  double horizontal_mass() const { return mass_x > 0.0 ? mass_x : mass; }
 };
 
 struct ContactSolution {

@@ -37,6 +37,8 @@ RigidWheel::RigidWheel(const WheelParameters& w, double gravity, const SurfacePr
       load_{w.load[0] / w.width, w.load[1] / w.width},
       torque_(w.torque / w.width),
       weight_(w.mass / w.width * gravity),
+      mass_x_(w.mass / w.width),
+      reference_load_(w.load[1] / w.width),
       surface_(d_.data(), w.radius) {
   const double r = w.radius;
   const double xt = touchdown_x(w, surface);
@@ -60,10 +62,18 @@ RigidWheel::RigidWheel(const WheelParameters& w, double gravity, const SurfacePr
   a_ = {load_[0] / mass_, (load_[1] + weight_) / mass_, torque_ / inertia_};
 }
 
+void RigidWheel::attach_gear(double sprung_mass, double horizontal_force, double reference_load) {
+  mass_x_ = mass_ + sprung_mass;
+  load_[0] = horizontal_force;
+  reference_load_ = reference_load;
+  a_[0] = load_[0] / mass_x_;
+}
+
 std::vector<DofBlock> RigidWheel::dof_blocks() { return {{name(), d_.data(), v_.data(), a_.data(), 3}}; }
 
 WheelEquation RigidWheel::equation(const double* v_before, double kick_dt, double friction) const {
-  WheelEquation e{mass_, inertia_, radius(), load_[0], load_[1] + weight_, torque_, friction, {}, {}};
+  WheelEquation e{mass_, inertia_, radius(), load_[0], load_[1] + weight_ + axle_force_, torque_, friction, {}, {},
+                  mass_x_};
   if (x_prescribed()) e.prescribed[0] = true;  // a_wx = 0
   if (motion_ == WheelMotion::driven) {
     e.prescribed[2] = true;
@@ -80,13 +90,14 @@ void RigidWheel::accept_accelerations(const std::array<double, 3>& a, const std:
   const double wvx1 = wv[0] + dt * a_[0], wvy1 = wv[1] + dt * a_[1], om1 = wv[2] + dt * a_[2];
   external_work_ += dt * (load_[0] * 0.5 * (wv[0] + wvx1) + (load_[1] + weight_) * 0.5 * (wv[1] + wvy1) +
                           torque_ * 0.5 * (wv[2] + om1));
-  kinetic_after_update_ = 0.5 * mass_ * (wvx1 * wvx1 + wvy1 * wvy1) + 0.5 * inertia_ * om1 * om1;
+  kinetic_after_update_ = 0.5 * (mass_x_ * wvx1 * wvx1 + mass_ * wvy1 * wvy1) + 0.5 * inertia_ * om1 * om1;
+  centred_vy_ = 0.5 * (wv[1] + wvy1);
   constraint_work_ += dt * (constraint[0] * 0.5 * (wv[0] + wvx1) + constraint[1] * 0.5 * (wv[1] + wvy1) +
                             constraint[2] * 0.5 * (wv[2] + om1));
 }
 
 double RigidWheel::kinetic_energy() const {
-  return 0.5 * mass_ * (v_[0] * v_[0] + v_[1] * v_[1]) + 0.5 * inertia_ * v_[2] * v_[2];
+  return 0.5 * (mass_x_ * v_[0] * v_[0] + mass_ * v_[1] * v_[1]) + 0.5 * inertia_ * v_[2] * v_[2];
 }
 
 double RigidWheel::slip() const {
@@ -114,6 +125,8 @@ void RigidWheel::visit(Archive& a) {
   a.value("wheel.external_work", external_work_);
   a.value("wheel.constraint_work", constraint_work_);
   a.value("wheel.kinetic_after_update", kinetic_after_update_);
+  a.value("wheel.axle_force", axle_force_);
+  a.value("wheel.centred_vy", centred_vy_);
 }
 
 }  // namespace wheelsoil

@@ -47,11 +47,24 @@ class RigidWheel final : public Body {
   double radius() const { return surface_.radius(); }
   double width() const { return width_; }
   double mass() const { return mass_; }  // per unit width, kg/m
+  // Mass of the horizontal motion per unit width: the wheel's, plus the sprung mass in gear mode.
+  double horizontal_mass() const { return mass_x_; }
   WheelMotion motion() const { return motion_; }
   // v_x is prescribed (towed, driven): along x the wheel behaves as infinitely heavy.
   bool x_prescribed() const { return motion_ == WheelMotion::towed || motion_ == WheelMotion::driven; }
   double load_x_per_width() const { return load_[0]; }
   double load_y_per_width() const { return load_[1]; }
+  // The load the contact force ratios refer to: P_y, or in gear mode the weight of the gear's
+  // share of the aircraft (sprung and wheel), per unit width.
+  double reference_load_per_width() const { return reference_load_; }
+
+  // Gear mode (docs/model.md 5.5): the sprung mass moves with the axle horizontally and the
+  // horizontal force acts on it, both per unit width; reference_load: see above.
+  void attach_gear(double sprung_mass, double horizontal_force, double reference_load);
+  // The strut's force on the axle, per unit width, + down (into the soil); set by the strut
+  // coupling at every evaluation. Not booked as external work: the strut books its energies.
+  void set_axle_force(double force) { axle_force_ = force; }
+  double axle_force() const { return axle_force_; }
   double slip() const;  // (r omega - v_x) / (r omega); NaN when omega = 0
 
   // The equations of motion for the coming velocity update v' = v_before + kick_dt a, with the
@@ -66,18 +79,25 @@ class RigidWheel final : public Body {
   double constraint_work() const { return constraint_work_; }
   // J/m, with the velocities of the update that follows the last accepted accelerations.
   double kinetic_energy_after_update() const { return kinetic_after_update_; }
+  // The velocity at the centre of the update that follows the last accepted accelerations,
+  // v_before + (kick/2) a: the one every force's work over that update is booked with.
+  double centred_vy() const { return centred_vy_; }
 
  private:
   WheelMotion motion_;
   double width_, mass_, inertia_;
   std::array<double, 2> load_;  // P per unit width
   double torque_, weight_;      // T and m_w g per unit width
+  double mass_x_;               // horizontal mass per unit width
+  double reference_load_;
+  double axle_force_ = 0.0;     // strut force on the axle (gear mode)
   double target_omega_ = 0.0;   // driven mode
   std::array<double, 3> d_{}, v_{}, a_{};
   CircleSurface surface_;
   double external_work_ = 0.0;    // axle load, weight and torque, J/m
   double constraint_work_ = 0.0;  // reactions of prescribed motion, J/m
   double kinetic_after_update_ = 0.0;
+  double centred_vy_ = 0.0;
 };
 
 }  // namespace wheelsoil

@@ -228,7 +228,7 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
   const double* wv = v.wheel;
   const double r = wheel_.radius();
   const double wvx1 = wv[0] + dt * wheel_.ax(), wvy1 = wv[1] + dt * wheel_.ay(), om1 = wv[2] + dt * wheel_.alpha();
-  obs_.drag = obs_.thrust = obs_.rolling_resistance = 0.0;
+  obs_.drag = obs_.thrust = obs_.rolling_resistance = obs_.vertical_force = 0.0;
   obs_.n_contact = int(equations_.size());
   obs_.n_stick = obs_.n_slip = 0;
   report_.clear();
@@ -255,6 +255,7 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
     s.fx[n] += px;
     s.fy[n] += py;
     obs_.drag += px;
+    obs_.vertical_force += py;
     if (px > 0.0) obs_.rolling_resistance += px;
     else obs_.thrust -= px;
     if (e.state == ContactState::stick) ++obs_.n_stick;
@@ -290,8 +291,8 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
   double* vx = v[soil_x_];
   double* vy = v[soil_y_];
   double* wv = v[wheel_block_];
-  const double mass = wheel_.mass();
-  double s11 = mass, s12 = 0.0, s22 = mass, b1 = 0.0, b2 = 0.0, ke_before = 0.0;
+  const double mass = wheel_.mass(), mass_x = wheel_.horizontal_mass();
+  double s11 = mass_x, s12 = 0.0, s22 = mass, b1 = 0.0, b2 = 0.0, ke_before = 0.0;
   for (std::size_t k = 0; k < contact_list_.size(); ++k) {
     const ContactNodeEquation& e = equations_[k];
     const std::size_t n = mesh.node(contact_list_[k], 0);
@@ -300,7 +301,7 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
     b1 += e.mass * u * e.nx, b2 += e.mass * u * e.ny;
     ke_before += 0.5 * s.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
   }
-  ke_before += 0.5 * mass * (wv[0] * wv[0] + wv[1] * wv[1]);
+  ke_before += 0.5 * (mass_x * wv[0] * wv[0] + mass * wv[1] * wv[1]);
   // Towed and driven motion prescribe v_x: along x the wheel then behaves as infinitely heavy
   // (the towing reaction takes the x-part of the impulses), so S^{-1} loses its x row and column
   // and v_x is left alone; otherwise the impulses would slow a towed wheel down. The reaction's
@@ -321,9 +322,9 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
     ke_after += 0.5 * s.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
   }
   const double reaction_work = x_prescribed ? jx * wv[0] : 0.0;
-  if (!x_prescribed) wv[0] -= jx / mass;
+  if (!x_prescribed) wv[0] -= jx / mass_x;
   wv[1] -= jy / mass;
-  ke_after += 0.5 * mass * (wv[0] * wv[0] + wv[1] * wv[1]);
+  ke_after += 0.5 * (mass_x * wv[0] * wv[0] + mass * wv[1] * wv[1]);
   energies_.impact += ke_before - ke_after + reaction_work;
   wheel_.book_constraint_work(reaction_work);
 }
@@ -335,10 +336,13 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
     return;
   }
   if (section != HistorySection::state) return;
-  const double load = wheel_.load_y_per_width();
+  // drag / P_y; in gear mode drag / the soil's vertical force on the wheel, empty in flight.
+  const bool gear = wheel_.motion() == WheelMotion::gear;
+  const double load = gear ? (obs_.n_contact > 0 ? obs_.vertical_force : 0.0) : wheel_.load_y_per_width();
   r.add("drag", obs_.drag);
   r.add("drag_total", obs_.drag * wheel_.width());
   r.add("drag_ratio", load != 0.0 ? obs_.drag / load : HistoryRecord::nan);
+  if (gear) r.add("vertical_force", obs_.vertical_force);
   r.add("sinkage", obs_.sinkage);
   r.add("sinkage_ratio", obs_.sinkage / wheel_.radius());
   r.add("thrust", obs_.thrust);

@@ -40,6 +40,7 @@ struct ContactNodeReport {
 // What the history and the summary report about the contact at the evaluation time.
 struct ContactObservables {
   double drag = 0.0;                // D = x-resultant of the soil on the wheel, + opposite to travel, N/m
+  double vertical_force = 0.0;      // y-resultant of the soil on the wheel, + up (carrying it), N/m
   double thrust = 0.0;              // H, N/m
   double rolling_resistance = 0.0;  // R, N/m
   double sinkage = 0.0;             // depth of the lowest point below the undisturbed surface, m

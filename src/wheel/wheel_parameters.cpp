@@ -9,7 +9,8 @@ WheelMotion parse_wheel_motion(const std::string& word) {
   if (word == "towed") return WheelMotion::towed;
   if (word == "driven") return WheelMotion::driven;
   if (word == "torque") return WheelMotion::torque;
-  throw std::invalid_argument("expected one of free, towed, driven, torque; found \"" + word + "\"");
+  if (word == "gear") return WheelMotion::gear;
+  throw std::invalid_argument("expected one of free, towed, driven, torque, gear; found \"" + word + "\"");
 }
 
 const char* to_string(WheelMotion motion) {
@@ -18,6 +19,7 @@ const char* to_string(WheelMotion motion) {
     case WheelMotion::towed: return "towed";
     case WheelMotion::driven: return "driven";
     case WheelMotion::torque: return "torque";
+    case WheelMotion::gear: return "gear";
   }
   return "?";
 }

@@ -14,6 +14,8 @@ enum class WheelMotion {
   towed,   // v_x prescribed constant; vertical motion and rotation free (towed soil-bin test)
   driven,  // v_x prescribed and omega prescribed to impose a slip ratio
   torque,  // torque prescribed, v_x free
+  gear,    // the unsprung mass of a landing gear: strut force and the sprung mass's horizontal
+           // inertia (docs/model.md 5.5)
 };
 WheelMotion parse_wheel_motion(const std::string& word);  // throws std::invalid_argument
 const char* to_string(WheelMotion motion);
