@@ -33,7 +33,20 @@ struct DocumentedKey {
   // The --set that chooses the model or law whose table holds the key ("" for other keys):
   // a generated table follows a line "`model = "sls"`: ...".
   std::string prerequisite;
+  bool required = false;  // "required (e.g. `value`)": no default; every key of its block needs it
 };
+
+// The --set assignments that a key of `keys` needs: its chooser and the examples of the required
+// keys of the same block.
+std::vector<std::string> prerequisites(const DocumentedKey& k, const std::vector<DocumentedKey>& keys) {
+  std::vector<std::string> pre;
+  if (k.prerequisite.empty()) return pre;
+  pre.push_back(k.prerequisite);
+  for (const DocumentedKey& other : keys)
+    if (other.required && other.prerequisite == k.prerequisite && other.key != k.key)
+      pre.push_back(other.key + "=" + other.value);
+  return pre;
+}
 
 std::string docs_text() {
   std::ifstream in(std::string(WHEELSOIL_SOURCE_DIR) + "/docs/scenario.md");
@@ -61,7 +74,9 @@ std::vector<DocumentedKey> documented_keys() {
   std::istringstream in(docs_text());
   // A key row: "| `a.b` | ... |" with exactly five cells.
   const std::regex row(R"(^\|\s*`([A-Za-z0-9_]+(\.[A-Za-z0-9_]+)+)`\s*\|(.*)\|\s*$)");
-  const std::regex chooser(R"re(^`([A-Za-z0-9_]+) = "([^"]+)"`:.*)re");
+  // "`model = "sls"`: ..." chooses for the keys of its section; "`wheel.motion = "gear"`: ..."
+  // names the key in full.
+  const std::regex chooser(R"re(^`([A-Za-z0-9_.]+) = "([^"]+)"`:.*)re");
   std::vector<DocumentedKey> keys;
   std::string selector, chosen;
   int n = 0;
@@ -84,8 +99,11 @@ std::vector<DocumentedKey> documented_keys() {
     const std::string key = m[1].str();
     const std::string prerequisite =
         selector.empty() ? ""
-                         : key.substr(0, key.find('.')) + "." + selector + "=\"" + chosen + "\"";
-    keys.push_back({key, def.substr(open + 1, close - open - 1), open == 0, n, prerequisite});
+        : selector.find('.') != std::string::npos
+            ? selector + "=\"" + chosen + "\""
+            : key.substr(0, key.find('.')) + "." + selector + "=\"" + chosen + "\"";
+    keys.push_back({key, def.substr(open + 1, close - open - 1), open == 0, n, prerequisite,
+                    def.rfind("required", 0) == 0});
   }
   return keys;
 }
@@ -131,12 +149,11 @@ TEST(ScenarioDocs, EveryDocumentedKeyIsReadAndEchoed) {
   for (const DocumentedKey& k : keys) {
     SCOPED_TRACE("docs/scenario.md:" + std::to_string(k.line) + ": " + k.key + " = " + k.value);
     EXPECT_TRUE(seen.insert(k.key + " " + k.prerequisite).second) << "documented twice";
-    std::vector<std::string> pre;
-    if (!k.prerequisite.empty()) pre.push_back(k.prerequisite);
+    const std::vector<std::string> pre = prerequisites(k, keys);
     Scenario with, without;
     try {
       with = parse_scenario(toml_for(k.key, k.value), "docs.toml", pre);
-      without = parse_scenario("", "docs.toml", pre);
+      if (!k.required) without = parse_scenario("", "docs.toml", pre);  // a required key has no default
     } catch (const InputError& e) {
       ADD_FAILURE() << "refused: " << e.what();
       continue;
@@ -177,6 +194,12 @@ TEST(ScenarioDocs, EveryEchoedKeyIsDocumented) {
     collect_keys(parse_scenario("", "docs.toml", {"contact.law=\"" + law + "\""}).inputs, "",
                  echoed);
   collect_keys(parse_scenario("[boundaries.surface_load]\npressure = 1e3\n", "docs.toml").inputs,
+               "", echoed);
+  collect_keys(parse_scenario("", "docs.toml",
+                              {"wheel.motion=gear", "gear.sprung_mass=1e4", "gear.strut.stroke=0.4",
+                               "gear.strut.piston_area=0.01", "gear.strut.air_pressure=4e6",
+                               "gear.strut.air_volume=0.008", "gear.strut.orifice_area=2e-4"})
+                   .inputs,
                "", echoed);
   EXPECT_GE(echoed.size(), 60u);
   for (const std::string& key : echoed)
