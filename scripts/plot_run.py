@@ -642,6 +642,56 @@ class Run:
                 "element's stress (solid s_yy, dashed s_xx, dotted s_xy; tension positive).")
 
 
+    # -- landing gear (wheel.motion = "gear", model.md 5.5) --------------------------------------
+    def require_gear(self):
+        if "strut_stroke" not in self.hist:
+            raise Skip("not a landing-gear run (wheel.motion = \"gear\")")
+
+    def gear_weights(self):
+        """Weight of the tire's share (sprung + wheel), of the sprung mass, N; and the tire width, m."""
+        inputs = self.summary.get("inputs", {})
+        g = inputs.get("solver", {}).get("gravity", 9.81)
+        sprung = inputs.get("gear", {}).get("sprung_mass", float("nan"))
+        wheel = inputs.get("wheel", {})
+        return (sprung + wheel.get("mass", 0.0)) * g, sprung * g, wheel.get("width", float("nan"))
+
+    def fig_strut(self):
+        self.require_gear()
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.0, 6.0), dpi=DPI, sharex=True)
+        stroke, force = self.hist["strut_stroke"], self.hist["strut_force"]
+        a1.plot(self.t, 1000.0 * stroke, lw=1.2)
+        a1.set_ylabel("stroke (mm)")
+        a1.set_title("Strut stroke (compression positive) and strut force")
+        a2.plot(self.t, force / 1000.0, lw=1.2, color="tab:red")
+        a2.set_ylabel("strut force (kN)")
+        a2.set_xlabel("time (s)")
+        for a in (a1, a2):
+            a.grid(alpha=0.3)
+        self.save(fig, "strut.png")
+        k, j = int(np.nanargmax(stroke)), int(np.nanargmax(force))
+        return (f"Strut stroke and force of the tire's share (model.md 5.5): peak stroke {1000 * stroke[k]:.4g} mm at "
+                f"t = {self.t[k]:.4g} s, peak force {force[j] / 1000:.4g} kN at t = {self.t[j]:.4g} s. The strut "
+                "is locked (stroke at or below 0) until its force exceeds the preload A_a p_0.")
+
+    def fig_load_factor(self):
+        self.require_gear()
+        share, sprung, width = self.gear_weights()
+        ground = self.hist["vertical_force"] * width / share
+        strut = self.hist["strut_force"] / sprung
+        fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
+        ax.plot(self.t, ground, lw=1.2, label="ground reaction / weight of the share")
+        ax.plot(self.t, strut, "--", lw=1.2, label="strut force / sprung weight")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("load factor (-)")
+        ax.set_title("Load factor")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        self.save(fig, "load_factor.png")
+        return (f"Load factors: the soil's vertical force on the tire over the weight of its share "
+                f"((m_s + m_w) g = {share / 1000:.4g} kN), peak {np.nanmax(ground):.3g}, and the strut force over "
+                f"the sprung weight, peak {np.nanmax(strut):.3g}.")
+
+
 FIGURES = [
     ("drag_ratio.png", "Drag ratio", Run.fig_drag_ratio),
     ("sinkage_ratio.png", "Sinkage ratio", Run.fig_sinkage_ratio),
@@ -655,6 +705,8 @@ FIGURES = [
     ("velocity_contours.png", "Velocity contour maps", Run.fig_velocity_contours),
     ("velocity_surfaces.png", "Velocity surfaces", Run.fig_velocity_surfaces),
     ("energy.png", "Energies", Run.fig_energy),
+    ("strut.png", "Strut stroke and force", Run.fig_strut),
+    ("load_factor.png", "Load factor", Run.fig_load_factor),
     ("probes.png", "Probes", Run.fig_probes),
 ]
 
@@ -692,7 +744,8 @@ UNITS = {
     "soil.E2": "Pa", "soil.E": "Pa", "soil.density": "kg/m³", "soil.shear_modulus": "Pa",
     "soil.E2_over_eta1": "1/s", "wheel.radius": "m", "wheel.width": "m", "wheel.mass": "kg",
     "wheel.inertia": "kg m²", "wheel.speed": "m/s", "wheel.angle": "rad", "wheel.load": "N",
-    "wheel.omega": "rad/s", "wheel.torque": "N m", "contact.adhesion": "Pa", "domain.length": "m",
+    "wheel.omega": "rad/s", "wheel.torque": "N m", "peak_strut_force": "N", "peak_stroke": "m",
+    "t_peak_strut_force": "s", "t_peak_stroke": "s", "spin_up_time": "s", "gear.sprung_mass": "kg", "contact.adhesion": "Pa", "domain.length": "m",
     "domain.depth": "m", "solver.end_time": "s", "solver.dt": "s", "solver.gravity": "m/s²", "wall_seconds": "s",
 }
 
@@ -703,7 +756,7 @@ KEY_INPUTS = [
     "contact.friction", "contact.adhesion", "contact.law", "contact.centripetal", "domain.length", "domain.depth",
     "domain.nodes_x", "domain.nodes_y", "domain.packing_y", "boundaries.surface", "boundaries.bottom",
     "boundaries.rear", "boundaries.front", "boundaries.transmitting", "solver.integrator", "solver.safety",
-    "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass",
+    "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass", "gear.sprung_mass", "gear.lift_factor",
 ]
 
 

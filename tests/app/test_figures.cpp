@@ -59,6 +59,7 @@ TEST(Figures, ShortLandingMakesEveryFigureAndTheReport) {
     EXPECT_NE(report.find(std::string("src=\"figures/") + name + "\""), std::string::npos) << name;
   }
   EXPECT_FALSE(fs::exists(dir / "figures" / "probes.png"));  // no probes in this run
+  EXPECT_FALSE(fs::exists(dir / "figures" / "strut.png"));   // no landing gear
 
   // `wheelsoil plot` redraws them at a chosen time (the 0.005 s snapshot).
   fs::remove_all(dir / "figures");
@@ -93,6 +94,19 @@ TEST(Figures, SoilOnlyRunGetsTheFiguresThatMakeSense) {
   EXPECT_FALSE(fs::exists(dir / "figures" / "drag_ratio.png"));
   EXPECT_FALSE(fs::exists(dir / "figures" / "contact_forces.png"));
   EXPECT_NE(read_text(dir / "report.html").find("soil-only run"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A landing-gear run (docs/landing-gear.md) adds the strut and load-factor figures; other wheel runs
+// skip them (the first test: they are not drawn there).
+TEST(Figures, LandingGearRunGetsTheStrutFigures) {
+  const fs::path dir = fresh_directory("wheelsoil_test_figures_gear");
+  ASSERT_EQ(run_wheelsoil("run -q " + std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-gear-367-80.toml -o " +
+                          dir.string() + " --set solver.end_time=0.02 --set 'output.snapshot_times=[0.01]'"),
+            0);
+  for (const char* name : {"strut.png", "load_factor.png", "drag_ratio.png"})
+    EXPECT_TRUE(is_png(dir / "figures" / name)) << name;
+  EXPECT_NE(read_text(dir / "report.html").find("peak_strut_force"), std::string::npos);
   fs::remove_all(dir);
 }
 
