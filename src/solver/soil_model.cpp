@@ -154,6 +154,9 @@ struct SoilModel::ElementBlock {
   std::size_t begin = 0, end = 0;
   double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];  // strain and rotation increments
   double bx[4][kBlock], by[4][kBlock];  // current node coordinates of the block's elements
+  // Nodal displacements (small strain) or displacement increments (updated Lagrangian) of the
+  // block's elements, for the hour-glass stiffness.
+  double du[4][kBlock], dv[4][kBlock];
   double min_dt2 = std::numeric_limits<double>::infinity();  // smallest squared stable step
   std::size_t critical = 0;                                  // element that has it
   std::int64_t inverted = -1;                                // first element with A <= 0
@@ -209,6 +212,9 @@ ElementFields SoilModel::fields_view() {
 
 void SoilModel::compute_initial_state() {
   initialize_elements();
+  if (hourglass_forces_active() && settings_.hourglass == HourglassControl::flanagan_belytschko &&
+      settings_.kinematics == Kinematics::small_strain)
+    initial_hourglass_shapes();
   prescribe_fixed_and_roller_sides();
   collect_boundary_edges();
   for (std::size_t n = 0; n < node_count(); ++n) inv_mass_[n] = 1.0 / nodes_.mass[n];
@@ -400,12 +406,14 @@ void SoilModel::element_kinematics(ElementBlock& block, const ElementFields& f) 
     StrainStep step;
     if (!updated_lagrangian) {
       step = small_strain_step(ux, uy, MeanGradient{gx13_[e], gx24_[e], gy13_[e], gy24_[e]}, f, e);
+      for (int q = 0; q < 4; ++q) block.du[q][k] = ux[q], block.dv[q][k] = uy[q];
     } else {
       double dx[4], dy[4];
       ElementGeometry mid;
       for (int q = 0; q < 4; ++q) {
         dx[q] = ux[q] - PX[nd[q]], dy[q] = uy[q] - PY[nd[q]];
         mid.x[q] = g.x[q] - 0.5 * dx[q], mid.y[q] = g.y[q] - 0.5 * dy[q];
+        block.du[q][k] = dx[q], block.dv[q][k] = dy[q];
       }
       step = updated_lagrangian_step(mid, dx, dy, f, e);
       block.spin[k] = step.spin;
@@ -434,45 +442,66 @@ bool SoilModel::hourglass_forces_active() const {
 void SoilModel::element_hourglass_forces(const ElementBlock& block) {
   // Generalised hour-glass forces Q of the Flanagan-Belytschko forms (model.md 2.7.2):
   //  - stiffness form, small strain: a linear spring on the initial geometry, Q = k_hg,0 q with
-  //    q = sum gamma_0,k u_k, like the small-strain stress (an exactly conservative force);
+  //    q = sum gamma_0,k u_k, like the small-strain stress (an exactly conservative force); gamma_0
+  //    and k_hg,0 are constant (initial_hourglass_shapes);
   //  - stiffness form, updated Lagrangian: Q accumulated from the displacement increments on the
   //    current geometry and turned with the element (dQ = W Q dt, the Jaumann rotation of the
   //    stress): a Q left in place while the element turns would push along the wrong axis;
   //  - viscous form: Q from the velocities of this evaluation, on the current geometry.
-  const bool viscous = settings_.hourglass == HourglassControl::flanagan_belytschko_viscous;
-  const bool initial_geometry = !viscous && settings_.kinematics == Kinematics::small_strain;
+  // The displacements and their increments come from the kinematics of the block.
   const double s = settings_.hourglass_strength, c11 = model_->constrained_modulus();
-  const int imax = mesh_.imax;
-  const std::size_t row = std::size_t(imax + 1);
-  for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-    const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
-    const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-    ElementGeometry g;
-    double px[4], py[4];  // displacements, displacement increments or velocities
-    for (int q = 0; q < 4; ++q) {
-      const std::size_t n = nd[q];
-      g.x[q] = initial_geometry ? mesh_.x[n] : block.bx[q][k];
-      g.y[q] = initial_geometry ? mesh_.y[n] : block.by[q][k];
-      px[q] = viscous ? nodes_.vx[n] : nodes_.ux[n] - (initial_geometry ? 0.0 : ux_prev_[n]);
-      py[q] = viscous ? nodes_.vy[n] : nodes_.uy[n] - (initial_geometry ? 0.0 : uy_prev_[n]);
+  if (settings_.hourglass == HourglassControl::flanagan_belytschko_viscous) {
+    const int imax = mesh_.imax;
+    const std::size_t row = std::size_t(imax + 1);
+    for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
+      const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
+      const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
+      const ElementGeometry g{{block.bx[0][k], block.bx[1][k], block.bx[2][k], block.bx[3][k]},
+                              {block.by[0][k], block.by[1][k], block.by[2][k], block.by[3][k]}};
+      const double vx[4] = {nodes_.vx[nd[0]], nodes_.vx[nd[1]], nodes_.vx[nd[2]], nodes_.vx[nd[3]]};
+      const double vy[4] = {nodes_.vy[nd[0]], nodes_.vy[nd[1]], nodes_.vy[nd[2]], nodes_.vy[nd[3]]};
+      const HourglassShape shape = hourglass_shape(g, g.mean_gradient(), area_[e]);
+      for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
+      const double c = s * std::sqrt(density_[e] * c11 * area_[e] * shape.beta);
+      hg_qx_[e] = c * hourglass_amplitude(shape, vx), hg_qy_[e] = c * hourglass_amplitude(shape, vy);
     }
-    const double a = initial_geometry ? area0_[e] : area_[e];
-    const MeanGradient grad = g.mean_gradient();
-    const HourglassShape shape = hourglass_shape(g, grad, a);
-    for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
-    const double qx = hourglass_amplitude(shape, px), qy = hourglass_amplitude(shape, py);
-    if (viscous) {
-      const double c = s * std::sqrt(density_[e] * c11 * a * shape.beta);
-      hg_qx_[e] = c * qx, hg_qy_[e] = c * qy;
-    } else if (initial_geometry) {
-      const double stiffness = s * c11 * shape.beta;
-      hg_qx_[e] = stiffness * qx, hg_qy_[e] = stiffness * qy;
-    } else {
-      const double w = 0.5 * (grad.d_dy(px) - grad.d_dx(py));  // rotation increment
+  } else if (settings_.kinematics == Kinematics::small_strain) {
+    for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
+      const HourglassShape shape{{hg_gamma_[0][e], hg_gamma_[1][e], hg_gamma_[2][e], hg_gamma_[3][e]}, 0.0};
+      const double ux[4] = {block.du[0][k], block.du[1][k], block.du[2][k], block.du[3][k]};
+      const double uy[4] = {block.dv[0][k], block.dv[1][k], block.dv[2][k], block.dv[3][k]};
+      hg_qx_[e] = hg_stiffness_[e] * hourglass_amplitude(shape, ux);
+      hg_qy_[e] = hg_stiffness_[e] * hourglass_amplitude(shape, uy);
+    }
+  } else {
+    for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
+      const ElementGeometry g{{block.bx[0][k], block.bx[1][k], block.bx[2][k], block.bx[3][k]},
+                              {block.by[0][k], block.by[1][k], block.by[2][k], block.by[3][k]}};
+      const double dx[4] = {block.du[0][k], block.du[1][k], block.du[2][k], block.du[3][k]};
+      const double dy[4] = {block.dv[0][k], block.dv[1][k], block.dv[2][k], block.dv[3][k]};
+      const MeanGradient grad = g.mean_gradient();
+      const HourglassShape shape = hourglass_shape(g, grad, area_[e]);
+      for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
+      const double w = 0.5 * (grad.d_dy(dx) - grad.d_dx(dy));  // rotation increment
       const double rx = hg_qx_[e] + w * hg_qy_[e], ry = hg_qy_[e] - w * hg_qx_[e];
       const double stiffness = s * c11 * shape.beta;
-      hg_qx_[e] = rx + stiffness * qx, hg_qy_[e] = ry + stiffness * qy;
+      hg_qx_[e] = rx + stiffness * hourglass_amplitude(shape, dx);
+      hg_qy_[e] = ry + stiffness * hourglass_amplitude(shape, dy);
     }
+  }
+}
+
+void SoilModel::initial_hourglass_shapes() {
+  // The constant shape and stiffness of the small-strain stiffness form (model.md 2.7.2).
+  const double s = settings_.hourglass_strength, c11 = model_->constrained_modulus();
+  hg_stiffness_.assign(element_count(), 0.0);
+  for (std::size_t e = 0; e < element_count(); ++e) {
+    const auto nd = mesh_.element_nodes(e);
+    ElementGeometry g;
+    for (int q = 0; q < 4; ++q) g.x[q] = mesh_.x[nd[q]], g.y[q] = mesh_.y[nd[q]];
+    const HourglassShape shape = hourglass_shape(g, g.mean_gradient(), area0_[e]);
+    for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
+    hg_stiffness_[e] = s * c11 * shape.beta;
   }
 }
 

@@ -179,6 +179,7 @@ class SoilModel {
   void element_kinematics(ElementBlock& block, const ElementFields& f);
   void element_forces(const ElementBlock& block, const ElementFields& f);
   void element_hourglass_forces(const ElementBlock& block);
+  void initial_hourglass_shapes();
   // Hour-glass force of the Flanagan-Belytschko forms on node (i, j), gathered from its elements.
   void gather_hourglass_force(int i, int j, std::size_t n);
   bool hourglass_forces_active() const;
@@ -201,6 +202,7 @@ class SoilModel {
   std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of model.md 2.7.1
   std::array<std::vector<double>, 4> hg_gamma_;    // hour-glass shape gamma_k (model.md 2.7.2)
   std::vector<double> hg_qx_, hg_qy_;              // generalised hour-glass forces Q (2.7.2)
+  std::vector<double> hg_stiffness_;               // k_hg,0 of the small-strain stiffness form
 
   // Nodal arrays beyond NodalState.
   std::vector<double> fres_x_, fres_y_;    // residual force -r (3.18)
