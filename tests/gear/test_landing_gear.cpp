@@ -224,6 +224,32 @@ TEST(LandingGear, DropTestOnStiffSoilFollowsTheStrutEquation) {
   EXPECT_NEAR(force_after / later.force, 1.0, 0.02);
 }
 
+// The thrust on the sprung mass (horizontal_force) and a braking torque on the wheel are external
+// work like the lift and the weights: the balance still closes, and the thrust carries the whole
+// gear forward (a larger v_x at the end than without it).
+TEST(LandingGear, ThrustAndBrakeKeepTheBalanceAndMoveTheGear) {
+  const std::string file = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-gear-367-80.toml";
+  auto final_vx = [&](const std::vector<std::string>& overrides, double& worst) {
+    Simulation sim(load_scenario(file, overrides));
+    const double ke0 = sim.kinetic_energy();
+    worst = 0.0;
+    while (!sim.stop_reason()) {
+      sim.step();
+      const HistoryRecord& h = sim.history_record();
+      worst = std::max(worst, std::abs(h.energy_residual(ke0)) / (h.total(ColumnRole::external_work) + ke0));
+    }
+    return sim.wheel()->vx();
+  };
+  double e0 = 0.0, e1 = 0.0;
+  const double plain = final_vx({"solver.end_time=0.04"}, e0);
+  const double pushed = final_vx({"solver.end_time=0.04", "gear.horizontal_force=1e5", "wheel.torque=-2000"}, e1);
+  EXPECT_LT(e0, 1e-12);
+  EXPECT_LT(e1, 1e-12);
+  // 100 kN on 13.7 t for 0.04 s is 0.29 m/s; the brake's drag takes a little of it back.
+  EXPECT_GT(pushed - plain, 0.1);
+  EXPECT_LT(pushed - plain, 0.3);
+}
+
 TEST(LandingGear, EnergyBalanceClosesWithTheStrutTerms) {
   Simulation sim(load_scenario(std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-gear-367-80.toml"));
   const double ke0 = sim.kinetic_energy();
