@@ -239,8 +239,8 @@ class Run:
 
     def time_plot(self, name, caption, series, ylabel, title, legend=True):
         fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
-        for column, label, style in series:
-            y = self.hist[column]
+        for column, label, style in series:  # a history column's name, or the values themselves
+            y = self.hist[column] if isinstance(column, str) else column
             if not np.isfinite(y).any():
                 continue
             ax.plot(self.t, y, style, lw=1.2, label=label)
@@ -678,18 +678,12 @@ class Run:
         share, sprung, width = self.gear_weights()
         ground = self.hist["vertical_force"] * width / share
         strut = self.hist["strut_force"] / sprung
-        fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
-        ax.plot(self.t, ground, lw=1.2, label="ground reaction / weight of the share")
-        ax.plot(self.t, strut, "--", lw=1.2, label="strut force / sprung weight")
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("load factor (-)")
-        ax.set_title("Load factor")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        self.save(fig, "load_factor.png")
-        return (f"Load factors: the soil's vertical force on the tire over the weight of its share "
+        return self.time_plot("load_factor.png", (
+                f"Load factors: the soil's vertical force on the tire over the weight of its share "
                 f"((m_s + m_w) g = {share / 1000:.4g} kN), peak {np.nanmax(ground):.3g}, and the strut force over "
-                f"the sprung weight, peak {np.nanmax(strut):.3g}.")
+                f"the sprung weight, peak {np.nanmax(strut):.3g}."),
+            [(ground, "ground reaction / weight of the share", "-"), (strut, "strut force / sprung weight", "--")],
+            "load factor (-)", "Load factor")
 
 
 FIGURES = [

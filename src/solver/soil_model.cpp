@@ -160,6 +160,11 @@ struct SoilModel::ElementBlock {
   double min_dt2 = std::numeric_limits<double>::infinity();  // smallest squared stable step
   std::size_t critical = 0;                                  // element that has it
   std::int64_t inverted = -1;                                // first element with A <= 0
+
+  // The current geometry of the block's element k.
+  ElementGeometry geometry(std::size_t k) const {
+    return {{bx[0][k], bx[1][k], bx[2][k], bx[3][k]}, {by[0][k], by[1][k], by[2][k], by[3][k]}};
+  }
 };
 
 SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model,
@@ -426,8 +431,7 @@ void SoilModel::element_kinematics(ElementBlock& block, const ElementFields& f) 
 void SoilModel::element_forces(const ElementBlock& block, const ElementFields& f) {
   // Element nodal forces (3.80)-(3.87) on the current geometry.
   for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-    const ElementGeometry g{{block.bx[0][k], block.bx[1][k], block.bx[2][k], block.bx[3][k]},
-                            {block.by[0][k], block.by[1][k], block.by[2][k], block.by[3][k]}};
+    const ElementGeometry g = block.geometry(k);
     const ElementNodalForces force = g.nodal_forces(f.sxx[e], f.syy[e], f.sxy[e]);
     f1x_[e] = force.f1x, f1y_[e] = force.f1y, f2x_[e] = force.f2x, f2y_[e] = force.f2y;
   }
@@ -456,8 +460,7 @@ void SoilModel::element_hourglass_forces(const ElementBlock& block) {
     for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
       const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
       const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-      const ElementGeometry g{{block.bx[0][k], block.bx[1][k], block.bx[2][k], block.bx[3][k]},
-                              {block.by[0][k], block.by[1][k], block.by[2][k], block.by[3][k]}};
+      const ElementGeometry g = block.geometry(k);
       const double vx[4] = {nodes_.vx[nd[0]], nodes_.vx[nd[1]], nodes_.vx[nd[2]], nodes_.vx[nd[3]]};
       const double vy[4] = {nodes_.vy[nd[0]], nodes_.vy[nd[1]], nodes_.vy[nd[2]], nodes_.vy[nd[3]]};
       const HourglassShape shape = hourglass_shape(g, g.mean_gradient(), area_[e]);
@@ -475,8 +478,7 @@ void SoilModel::element_hourglass_forces(const ElementBlock& block) {
     }
   } else {
     for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-      const ElementGeometry g{{block.bx[0][k], block.bx[1][k], block.bx[2][k], block.bx[3][k]},
-                              {block.by[0][k], block.by[1][k], block.by[2][k], block.by[3][k]}};
+      const ElementGeometry g = block.geometry(k);
       const double dx[4] = {block.du[0][k], block.du[1][k], block.du[2][k], block.du[3][k]};
       const double dy[4] = {block.dv[0][k], block.dv[1][k], block.dv[2][k], block.dv[3][k]};
       const MeanGradient grad = g.mean_gradient();
@@ -503,22 +505,6 @@ void SoilModel::initial_hourglass_shapes() {
     for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
     hg_stiffness_[e] = s * c11 * shape.beta;
   }
-}
-
-void SoilModel::gather_hourglass_force(int i, int j, std::size_t n) {
-  // f_k = -Q gamma_k from each element of the node, in the fixed order of node_pass.
-  const int imax = mesh_.imax, jmax = mesh_.jmax;
-  double fx = 0.0, fy = 0.0;
-  auto add = [&](int ei, int ej, int local) {
-    const std::size_t e = mesh_.element(ei, ej);
-    const double gk = hg_gamma_[std::size_t(local)][e];
-    fx -= hg_qx_[e] * gk, fy -= hg_qy_[e] * gk;
-  };
-  if (i < imax && j < jmax) add(i, j, 0);
-  if (i > 0 && j < jmax) add(i - 1, j, 1);
-  if (i > 0 && j > 0) add(i - 1, j - 1, 2);
-  if (i < imax && j > 0) add(i, j - 1, 3);
-  fhg_x_[n] = fx, fhg_y_[n] = fy;
 }
 
 void SoilModel::boundary_pass(double t) {
@@ -583,28 +569,36 @@ void SoilModel::node_pass() {
     for (int i = 0; i <= imax; ++i) {
       const std::size_t n = mesh_.node(i, j);
       // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
-      // (i,j-1) as 4 (f3 = -f1, f4 = -f2).
-      double fx = 0.0, fy = 0.0;
+      // (i,j-1) as 4 (f3 = -f1, f4 = -f2), with the hour-glass forces f_k = -Q gamma_k of the
+      // Flanagan-Belytschko forms (model.md 2.7.2).
+      double fx = 0.0, fy = 0.0, hx = 0.0, hy = 0.0;
+      auto add_hourglass = [&](std::size_t e, std::size_t local) {
+        if (hourglass) hx -= hg_qx_[e] * hg_gamma_[local][e], hy -= hg_qy_[e] * hg_gamma_[local][e];
+      };
       if (i < imax && j < jmax) {
         const std::size_t e = mesh_.element(i, j);
         fx += f1x_[e], fy += f1y_[e];
+        add_hourglass(e, 0);
       }
       if (i > 0 && j < jmax) {
         const std::size_t e = mesh_.element(i - 1, j);
         fx += f2x_[e], fy += f2y_[e];
+        add_hourglass(e, 1);
       }
       if (i > 0 && j > 0) {
         const std::size_t e = mesh_.element(i - 1, j - 1);
         fx -= f1x_[e], fy -= f1y_[e];
+        add_hourglass(e, 2);
       }
       if (i < imax && j > 0) {
         const std::size_t e = mesh_.element(i, j - 1);
         fx -= f2x_[e], fy -= f2y_[e];
+        add_hourglass(e, 3);
       }
       fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
       if (hourglass) {
-        gather_hourglass_force(i, j, n);
-        fx += fhg_x_[n], fy += fhg_y_[n];
+        fhg_x_[n] = hx, fhg_y_[n] = hy;  // apart, for the hour-glass work
+        fx += hx, fy += hy;
       }
       const double m = nodes_.mass[n];
       const double vx = nodes_.vx[n], vy = nodes_.vy[n];

@@ -180,8 +180,6 @@ class SoilModel {
   void element_forces(const ElementBlock& block, const ElementFields& f);
   void element_hourglass_forces(const ElementBlock& block);
   void initial_hourglass_shapes();
-  // Hour-glass force of the Flanagan-Belytschko forms on node (i, j), gathered from its elements.
-  void gather_hourglass_force(int i, int j, std::size_t n);
   bool hourglass_forces_active() const;
   void boundary_pass(double t);
   void node_pass();
