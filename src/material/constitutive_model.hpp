@@ -38,8 +38,13 @@ struct StrainIncrementBlock {
   // Jaumann rate in the updated-Lagrangian kinematics, or nullptr for small strain. Models rotate
   // their tensor-valued history with it; the stress itself is rotated by the caller.
   const double* spin_dt = nullptr;
+  // Current element areas, m^2 per unit width, indexed by element (as ElementFields): the
+  // plastic dissipation of an element is its dissipation density times its area.
+  const double* area = nullptr;
   double dt = 0.0;  // s
 };
+
+class PlasticState;
 
 class ConstitutiveModel {
  public:
@@ -57,6 +62,13 @@ class ConstitutiveModel {
   virtual double poisson_ratio() const = 0;
   // Quantities of the model worth reporting in the summary's `derived` (name, SI value).
   virtual std::vector<std::pair<std::string, double>> derived_quantities() const { return {}; }
+  // The plastic state of an elasto-plastic model (material/plastic_state.hpp), nullptr for a
+  // model that does not yield.
+  virtual const PlasticState* plastic_state() const { return nullptr; }
+  // Returns an initial stress (elements [0, count) of f) that violates the yield condition to the
+  // yield surface, before the residual force is formed (model.md 2.4, 3.3); returns the number
+  // of elements it moved. Nothing to do for a model that does not yield.
+  virtual std::size_t admit_initial_stress(ElementFields& /*f*/, std::size_t /*count*/) { return 0; }
   // History variables, for checkpoints: size and raw access.
   virtual std::size_t history_size() const = 0;
   virtual double* history_data() = 0;

@@ -83,16 +83,22 @@ namespace {
 
 constexpr double kPsi = 6894.757293168361;  // Pa
 
-// `shear_modulus` holds G in Pa, or the word "isotropic" for G = E2 / (2 (1 + nu)).
 std::unique_ptr<ConstitutiveModel> make_standard_linear_solid(const ParameterValues& v) {
+  return std::make_unique<StandardLinearSolid>(read_standard_linear_solid(v));
+}
+
+}  // namespace
+
+// `shear_modulus` holds G in Pa, or the word "isotropic" for G = E2 / (2 (1 + nu)).
+StandardLinearSolidParameters read_standard_linear_solid(const ParameterValues& v) {
   const bool isotropic = v.is_word("shear_modulus", "isotropic");
-  return std::make_unique<StandardLinearSolid>(StandardLinearSolidParameters{
+  return StandardLinearSolidParameters{
       .e2 = v.number("E2"),
       .poisson_ratio = v.number("poisson"),
       .shear_modulus = isotropic ? std::nullopt : std::optional<double>(v.number("shear_modulus")),
       .e2_over_e1 = v.number("E2_over_E1"),
       .e2_over_eta1 = v.number("E2_over_eta1"),
-      .unloading_ratio = v.number("unloading_ratio")});
+      .unloading_ratio = v.number("unloading_ratio")};
 }
 
 std::vector<ParameterKey> standard_linear_solid_keys() {
@@ -129,6 +135,8 @@ std::vector<ParameterKey> standard_linear_solid_keys() {
        .doc = "unloading modulus / loading modulus"},
   };
 }
+
+namespace {
 
 // soil.model = "sls" and its [soil] keys; the defaults are soil A of Table 6.2.
 const ConstitutiveModelRegistrar registrar{

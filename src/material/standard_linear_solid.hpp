@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "material/constitutive_model.hpp"
+#include "scenario/parameter_key.hpp"
+#include "scenario/parameter_values.hpp"
 
 namespace wheelsoil {
 
@@ -32,6 +34,10 @@ struct StandardLinearSolidParameters {
   double e2_over_eta1 = 0.7;                      // E2/eta1, 1/s
   double unloading_ratio = 1.0;                   // E2_unload/E2, in (0, 1]
 };
+
+// The [soil] keys of the model (defaults: soil A of the thesis's Table 6.2) and their reading.
+std::vector<ParameterKey> standard_linear_solid_keys();
+StandardLinearSolidParameters read_standard_linear_solid(const ParameterValues& v);
 
 class StandardLinearSolid final : public ConstitutiveModel {
  public:

@@ -12,10 +12,15 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
   switch (section) {
     case HistorySection::state: break;
     case HistorySection::kinetic: r.add("ke_soil", soil.kinetic_energy_after_update(), ColumnRole::kinetic); break;
-    case HistorySection::internal: r.add("strain_energy", e.internal_work, ColumnRole::internal); break;
+    case HistorySection::internal:
+      // The stress work less what plastic flow dissipated (model.md 12): stored and viscous.
+      r.add("strain_energy", e.internal_work - soil.plastic_dissipation(), ColumnRole::internal);
+      break;
     case HistorySection::losses:
       r.add("energy_boundary", e.boundary, ColumnRole::dissipated);
       r.add("energy_damping", e.damping, ColumnRole::dissipated);
+      if (soil.constitutive_model().plastic_state())
+        r.add("energy_plastic", soil.plastic_dissipation(), ColumnRole::dissipated);
       break;
     case HistorySection::late_losses: r.add("energy_hourglass", e.hourglass, ColumnRole::dissipated); break;
   }

@@ -31,6 +31,10 @@ bool is_quantity(const std::string& text) {
 
 // One key: a word of the key's list (taken as written), or a quantity.
 void read_key(TableReader& reader, const ParameterKey& key, ParameterValues& out) {
+  if (key.words_only) {
+    out.set_word(key.name, reader.word(key.name, key.default_word, key.words));
+    return;
+  }
   if (!key.words.empty() && reader.has(key.name)) {
     const std::string word = reader.optional_string_if(key.name);
     if (std::find(key.words.begin(), key.words.end(), word) != key.words.end()) {
@@ -41,7 +45,13 @@ void read_key(TableReader& reader, const ParameterKey& key, ParameterValues& out
     }
     if (!word.empty() && !is_quantity(word)) fail_word(reader, key, word);
   }
-  out.set_number(key.name, reader.quantity(key.name, key.dimension, key.fallback, key.range));
+  if (!key.default_word.empty() && !reader.has(key.name)) {
+    reader.echo_value(key.name, key.default_word);
+    out.set_word(key.name, key.default_word);
+    return;
+  }
+  out.set_number(key.name, reader.quantity(key.name, key.dimension, key.fallback, key.range,
+                                           key.plain_unit, key.plain_factor));
 }
 
 // `key = "x" or "y"` for the components of `all` that read `key`.

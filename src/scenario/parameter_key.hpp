@@ -19,6 +19,15 @@ struct ParameterKey {
   // Words accepted instead of a quantity (e.g. "isotropic" for a shear modulus that follows
   // from the other moduli); empty: a quantity only.
   std::vector<std::string> words{};
+  // The default is this word of `words` (e.g. "apex" for a value that follows from other keys),
+  // not `fallback`; empty: `fallback`.
+  std::string default_word{};
+  // Only a word of `words` is accepted (a choice such as a cone's match), no quantity.
+  bool words_only = false;
+  // The unit of a plain number (e.g. "deg" with plain_factor pi/180 for an angle in degrees);
+  // nullptr: SI. Defaults are documented in this unit.
+  const char* plain_unit = nullptr;
+  double plain_factor = 1.0;
 };
 
 }  // namespace wheelsoil

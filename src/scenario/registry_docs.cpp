@@ -84,12 +84,33 @@ void word_row(std::ostream& out, const std::string& key, const std::string& mean
       << quoted_words(words, "`", "`") << " |\n";
 }
 
+// The unit a key's plain numbers and default are in: SI, or the key's plain unit.
+std::string key_unit_text(const ParameterKey& k) {
+  if (!k.plain_unit) return unit_text(k.dimension);
+  const std::string si = unit_text(k.dimension);
+  return si.substr(0, si.find(',')) + ", " + k.plain_unit;
+}
+
+// The default as a scenario would write it: the default word, or the number in the key's unit.
+std::string default_text(const ParameterKey& k) {
+  if (!k.default_word.empty()) return "\"" + k.default_word + "\"";
+  return number_text(k.fallback / k.plain_factor);
+}
+
+// The range in the key's unit.
+std::string range_text(const ParameterKey& k) {
+  Range r = k.range;
+  if (r.min > -1e299) r.min /= k.plain_factor;
+  if (r.max < 1e299) r.max /= k.plain_factor;
+  return r.describe();
+}
+
 void key_row(std::ostream& out, const std::string& section, const ParameterKey& k) {
+  if (k.words_only) return word_row(out, section + "." + k.name, k.doc, k.default_word, k.words);
   const std::string words = quoted_words(k.words, "`\"", "\"`");
-  out << "| `" << section << "." << k.name << "` | " << cell(k.doc) << " | "
-      << unit_text(k.dimension) << (words.empty() ? "" : ", or " + words) << " | `"
-      << number_text(k.fallback) << "` | " << k.range.describe()
-      << (words.empty() ? "" : " or " + words) << " |\n";
+  out << "| `" << section << "." << k.name << "` | " << cell(k.doc) << " | " << key_unit_text(k)
+      << (words.empty() ? "" : ", or " + words) << " | `" << default_text(k) << "` | "
+      << range_text(k) << (words.empty() ? "" : " or " + words) << " |\n";
 }
 
 std::string begin_marker(const std::string& block) {
@@ -169,8 +190,8 @@ void list_family(std::ostream& out, const ComponentFamily& f) {
     out << "  " << c->name << ": " << c->doc << "\n";
     for (const ParameterKey& k : c->keys) {
       const std::string words = quoted_words(k.words, "\"", "\"");
-      out << "    " << f.section << "." << k.name << " [" << unit_text(k.dimension) << "] default "
-          << number_text(k.fallback) << ", " << k.range.describe()
+      out << "    " << f.section << "." << k.name << " [" << key_unit_text(k) << "] default "
+          << default_text(k) << ", " << range_text(k)
           << (words.empty() ? "" : " or " + words) << ": " << k.doc << "\n";
     }
   }

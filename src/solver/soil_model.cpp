@@ -7,6 +7,7 @@
 #include <string>
 
 #include "boundary/transmitting_boundary.hpp"
+#include "material/plastic_state.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/flanagan_belytschko.hpp"
 
@@ -217,6 +218,15 @@ ElementFields SoilModel::fields_view() {
 
 void SoilModel::compute_initial_state() {
   initialize_elements();
+  // An elasto-plastic soil takes an initial stress beyond its yield surface back to it (model.md
+  // 2.4, 3.3); the residual force then holds the admissible stress at rest.
+  ElementFields f = fields_view();
+  if (model_->admit_initial_stress(f, element_count()) > 0) {
+    std::copy(sxx_.begin(), sxx_.end(), sxx0_.begin());
+    std::copy(syy_.begin(), syy_.end(), syy0_.begin());
+    std::copy(sxy_.begin(), sxy_.end(), sxy0_.begin());
+    std::copy(szz_.begin(), szz_.end(), szz0_.begin());
+  }
   if (hourglass_forces_active() && settings_.hourglass == HourglassControl::flanagan_belytschko &&
       settings_.kinematics == Kinematics::small_strain)
     initial_hourglass_shapes();
@@ -360,9 +370,14 @@ void SoilModel::element_pass(double dt_since_last) {
     block.critical = block.begin;
     element_kinematics(block, f);
     // Constitutive update of the block (model.md 3).
-    StrainIncrementBlock inc{block.begin,  block.end,  block.dexx,
-                             block.deyy,   block.dexy, updated_lagrangian ? block.spin : nullptr,
-                             dt_since_last};
+    const StrainIncrementBlock inc{.begin = block.begin,
+                                   .end = block.end,
+                                   .dexx = block.dexx,
+                                   .deyy = block.deyy,
+                                   .dexy = block.dexy,
+                                   .spin_dt = updated_lagrangian ? block.spin : nullptr,
+                                   .area = area_.data(),
+                                   .dt = dt_since_last};
     model_->update_stress(inc, f);
     element_forces(block, f);
     if (hourglass_forces_active()) element_hourglass_forces(block);
@@ -786,6 +801,11 @@ double SoilModel::kinetic_energy() const {
   for (std::size_t n = 0; n < node_count(); ++n)
     ke += 0.5 * nodes_.mass[n] * (nodes_.vx[n] * nodes_.vx[n] + nodes_.vy[n] * nodes_.vy[n]);
   return ke;
+}
+
+double SoilModel::plastic_dissipation() const {
+  const PlasticState* plastic = model_->plastic_state();
+  return plastic ? plastic->total_dissipation() : 0.0;
 }
 
 double SoilModel::constant_force_work() const {

@@ -137,6 +137,9 @@ class SoilModel {
   // (v_before + kick a; before the hour-glass correction): the one whose change the booked
   // energies account for exactly.
   double kinetic_energy_after_update() const { return kinetic_after_update_; }
+  // Plastic dissipation since t = 0 (model.md 3.3), J per unit width; 0 for a soil that does not
+  // yield. Part of the stress work (energies().internal_work).
+  double plastic_dissipation() const;
   // Work of the constant forces (gravity and residual force), booked with the velocity updates.
   double constant_force_work() const;
   // Current nodal position.

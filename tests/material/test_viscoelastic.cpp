@@ -63,7 +63,7 @@ class OneElement {
     std::array<double, 1> dexx{exx - exx_}, deyy{eyy - eyy_}, dexy{exy - exy_};
     exx_ = exx, eyy_ = eyy, exy_ = exy;
     ElementFields f{&exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_};
-    StrainIncrementBlock b{0, 1, dexx.data(), deyy.data(), dexy.data(), nullptr, dt};
+    StrainIncrementBlock b{0, 1, dexx.data(), deyy.data(), dexy.data(), nullptr, nullptr, dt};
     model_.update_stress(b, f);
   }
   double sxx() const { return sxx_; }

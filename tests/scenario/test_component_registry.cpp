@@ -140,7 +140,8 @@ void expect_foreign_keys_refused(const std::string& section, const std::string& 
 TEST(ComponentRegistry, KeysOfAnotherModelOrLawAreRefused) {
   expect_foreign_keys_refused("soil", "model", constitutive_models().infos());
   expect_foreign_keys_refused("contact", "law", friction_laws().infos());
-  EXPECT_NE(error_of("[soil]\nE = 1e7\n").find("only with model = \"elastic\""), std::string::npos);
+  EXPECT_NE(error_of("[soil]\nE = 1e7\n").find("only with model = \"drucker-prager\" or \"elastic\" or \"mohr-coulomb\""),
+            std::string::npos);
   EXPECT_NE(error_of("[contact]\nrate_A = 2000\n").find("only with law = \"rate-dependent\""),
             std::string::npos);
 }

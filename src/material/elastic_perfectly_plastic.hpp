@@ -1,0 +1,74 @@
+#pragma once
+// Linear elastic, perfectly plastic plane-strain soil (model.md 3.3.1), for any return mapping in
+// principal stresses (Mohr-Coulomb: material/mohr_coulomb.cpp, Drucker-Prager:
+// material/drucker_prager.cpp). Each step: the elastic trial of model.md 3.1 (with the stress
+// already turned by the caller under updated-Lagrangian kinematics, and the plastic strain turned
+// here with the same spin), then the return of the trial to the yield surface.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "material/constitutive_model.hpp"
+#include "material/plastic_state.hpp"
+#include "material/principal_return.hpp"
+
+namespace wheelsoil {
+
+template <class Return>
+class ElasticPerfectlyPlastic final : public ConstitutiveModel {
+ public:
+  ElasticPerfectlyPlastic(std::string name, double youngs_modulus, double poisson_ratio,
+                          const IsotropicModuli& moduli, Return surface)
+      : name_(std::move(name)), nu_(poisson_ratio), surface_(std::move(surface)) {
+    const double e = youngs_modulus;
+    c11_ = e * (1.0 - nu_) / ((1.0 + nu_) * (1.0 - 2.0 * nu_));
+    c12_ = e * nu_ / ((1.0 + nu_) * (1.0 - 2.0 * nu_));
+    g_ = moduli.shear;
+  }
+  std::string name() const override { return name_; }
+  void allocate_history(std::size_t element_count) override {
+    history_.assign(PlasticState::kArrays * element_count, 0.0);
+    plastic_.bind(history_.data(), element_count);
+  }
+  void update_stress(const StrainIncrementBlock& b, ElementFields& f) override {
+    for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) {
+      const double dsxx = c11_ * b.dexx[k] + c12_ * b.deyy[k];
+      const double dsyy = c12_ * b.dexx[k] + c11_ * b.deyy[k];
+      f.sxx[e] += dsxx;
+      f.syy[e] += dsyy;
+      f.sxy[e] += 2.0 * g_ * b.dexy[k];
+      f.szz[e] += nu_ * (dsxx + dsyy);
+      if (b.spin_dt) plastic_.rotate(e, b.spin_dt[k]);
+      plastic_.return_stress(surface_, f, e, b.area[e]);
+    }
+  }
+  double constrained_modulus() const override { return c11_; }
+  double shear_modulus() const override { return g_; }
+  double poisson_ratio() const override { return nu_; }
+  std::size_t history_size() const override { return history_.size(); }
+  double* history_data() override { return history_.data(); }
+  const PlasticState* plastic_state() const override { return &plastic_; }
+  std::size_t admit_initial_stress(ElementFields& f, std::size_t count) override {
+    initially_yielded_ = 0;
+    for (std::size_t e = 0; e < count; ++e)
+      initially_yielded_ += PlasticState::admit(surface_, f, e) ? 1 : 0;
+    return initially_yielded_;
+  }
+  std::vector<std::pair<std::string, double>> derived_quantities() const override {
+    std::vector<std::pair<std::string, double>> q;
+    if (surface_.has_apex()) q.emplace_back("apex_stress", surface_.apex_stress());
+    q.emplace_back("initially_yielded_elements", double(initially_yielded_));
+    return q;
+  }
+  const Return& surface() const { return surface_; }
+
+ private:
+  std::string name_;
+  double nu_, c11_ = 0.0, c12_ = 0.0, g_ = 0.0;
+  Return surface_;
+  std::vector<double> history_;
+  PlasticState plastic_;
+  std::size_t initially_yielded_ = 0;
+};
+
+}  // namespace wheelsoil
