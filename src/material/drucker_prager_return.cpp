@@ -58,8 +58,9 @@ DruckerPragerReturn::DruckerPragerReturn(const MohrCoulombSurface& s, DruckerPra
   cone_ = match_cone(match, s.friction_angle, s.dilation_angle);
   const double apex = cone_.eta > 0.0 ? cone_.xi * s.cohesion / cone_.eta
                                       : std::numeric_limits<double>::infinity();
-  if (s.tension_cutoff < apex) cutoff_ = s.tension_cutoff;
-  apex_ = !(s.tension_cutoff < apex) && cone_.eta > 0.0;
+  const bool cutoff = s.tension_cutoff < apex && s.tension_cutoff < 1e299;
+  if (cutoff) cutoff_ = s.tension_cutoff;
+  apex_ = !cutoff && cone_.eta > 0.0;
   apex_stress_ = apex_ ? apex : 0.0;
 }
 

@@ -72,7 +72,7 @@ MohrCoulombReturn::MohrCoulombReturn(const MohrCoulombSurface& s, const Isotropi
   const double k = 2.0 * s.cohesion * std::cos(s.friction_angle);
   const double apex = sf > 0.0 ? s.cohesion * std::cos(s.friction_angle) / sf
                                : std::numeric_limits<double>::infinity();
-  const bool cutoff = s.tension_cutoff < apex;
+  const bool cutoff = s.tension_cutoff < apex && s.tension_cutoff < 1e299;
   apex_ = !cutoff && sf > 0.0;
   apex_stress_ = apex_ ? apex : 0.0;
   const double lambda = m.bulk - 2.0 * m.shear / 3.0;
