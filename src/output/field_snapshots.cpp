@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "material/plastic_state.hpp"
 #include "output/output_files.hpp"
 #include "output/vtu_writer.hpp"
 
@@ -36,10 +37,26 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil, const SoilCo
     strain.values.insert(strain.values.end(), {soil.exx()[e], soil.eyy()[e], 0.0, soil.exy()[e], 0.0, 0.0});
     pressure.values.push_back(-(soil.sxx()[e] + soil.syy()[e] + soil.szz()[e]) / 3.0);
   }
+  std::vector<VtuArray> cells{stress, strain, density, pressure};
+  if (const PlasticState* plastic = soil.constitutive_model().plastic_state()) {
+    // model.md 3.3: the plastic strain tensor (xx, yy, zz, xy), the equivalent plastic strain and
+    // the yield flag of the last update.
+    VtuArray plastic_strain{"plastic_strain", 6, {}};
+    for (std::size_t e = 0; e < ne; ++e)
+      plastic_strain.values.insert(plastic_strain.values.end(),
+                                   {plastic->plastic_strain(0)[e], plastic->plastic_strain(1)[e],
+                                    plastic->plastic_strain(3)[e], plastic->plastic_strain(2)[e],
+                                    0.0, 0.0});
+    const double* eq = plastic->equivalent_plastic_strain();
+    const double* yielding = plastic->yielding();
+    cells.push_back(std::move(plastic_strain));
+    cells.push_back({"equivalent_plastic_strain", 1, std::vector<double>(eq, eq + ne)});
+    cells.push_back({"yielding", 1, std::vector<double>(yielding, yielding + ne)});
+  }
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
-  write_vtu(directory_ / name, mesh, x, y, {disp, vel, acc, initial, state},
-            {stress, strain, density, pressure}, vtu_digits::display);
+  write_vtu(directory_ / name, mesh, x, y, {disp, vel, acc, initial, state}, cells,
+            vtu_digits::display);
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
 }

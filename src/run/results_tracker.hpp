@@ -23,6 +23,10 @@ struct ResultsTracker {
   bool any_gear = false;
   double peak_strut_force = -1e300, t_peak_strut_force = 0.0, peak_stroke = -1e300, t_peak_stroke = 0.0;
   double t_first_contact = -1.0, t_spin_up = -1.0;
+  // The wheel centre's x at the first row with contact (the touch-down point of the rut,
+  // output/surface_rut.hpp); touched_down is false until then.
+  bool touched_down = false;
+  double x_touchdown = 0.0;
 
   void add_gear(const HistoryRecord& h) {
     const double force = h.value("strut_force");
@@ -45,6 +49,7 @@ struct ResultsTracker {
     if (drag_ratio > peak_drag_ratio) peak_drag_ratio = drag_ratio, t_peak_drag = h.time();
     if (sinkage_ratio > peak_sinkage_ratio) peak_sinkage_ratio = sinkage_ratio, t_peak_sinkage = h.time();
     max_contact_nodes = std::max(max_contact_nodes, int(h.value("n_contact")));
+    if (!touched_down && h.value("n_contact") > 0) touched_down = true, x_touchdown = h.value("x_w");
   }
   nlohmann::json to_json() const {
     nlohmann::json j = nlohmann::json::object();
@@ -73,6 +78,8 @@ struct ResultsTracker {
     a.value("results.any_gear", any_gear);
     for (double* v : {&peak_strut_force, &t_peak_strut_force, &peak_stroke, &t_peak_stroke, &t_first_contact, &t_spin_up})
       a.value("results.gear", *v);
+    a.value("results.touched_down", touched_down);
+    a.value("results.x_touchdown", x_touchdown);
   }
 };
 

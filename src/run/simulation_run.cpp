@@ -8,6 +8,7 @@
 #include "output/output_files.hpp"
 #include "output/run_outputs.hpp"
 #include "output/summary.hpp"
+#include "output/surface_rut.hpp"
 #include "run/interrupt.hpp"
 #include "run/progress_line.hpp"
 #include "run/results_tracker.hpp"
@@ -181,6 +182,21 @@ struct Simulation::Run {
     progress.finish();
   }
 
+  // surface.csv, and results.rut_depth of a wheel that touched down (output/surface_rut.hpp).
+  void add_surface_and_rut(nlohmann::json& peaks) {
+    const std::vector<SurfaceNodeState> surface = surface_state(*sim.soil_);
+    write_surface_csv(out.directory / "surface.csv", surface);
+    const SoilContactInterface* c = sim.contact_.get();
+    if (!c || !results.touched_down) return;
+    double rear = outputs->last_record().value("x_w"), front = rear;
+    const std::vector<ContactNodeReport>& nodes = c->contact_nodes();
+    if (!nodes.empty()) rear = front = nodes.front().x;
+    for (const ContactNodeReport& n : nodes) rear = std::min(rear, n.x), front = std::max(front, n.x);
+    const std::optional<RutMeasure> rut = measure_rut(surface, results.x_touchdown, rear, front - rear);
+    peaks["rut_depth"] = rut ? nlohmann::json(rut->depth) : nlohmann::json(nullptr);
+    if (rut) peaks["rut_stretch"] = {rut->x_from, rut->x_to};
+  }
+
   void finish() {
     if (const HistoryRecord* row = outputs->finish(sim.time())) results.add(*row);
     out.steps = sim.steps_;
@@ -191,6 +207,7 @@ struct Simulation::Run {
     parts.inputs = sim.scenario_.inputs;
     parts.derived = sim.derived();
     parts.peaks = results.to_json();
+    add_surface_and_rut(parts.peaks);
     if (const SoilContactInterface* c = sim.contact_.get())
       // projection_work: work of keeping contact nodes on the rim against the soil forces
       // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.
