@@ -15,6 +15,7 @@
 #include <cstddef>
 
 #include "material/constitutive_model.hpp"
+#include "material/incremental_rotation.hpp"
 #include "material/principal_return.hpp"
 #include "material/principal_stress.hpp"
 
@@ -39,14 +40,10 @@ class PlasticState {
     return sum;
   }
 
-  // Jaumann rotation of the plastic strain of element e by the rotation increment w (as the
-  // stress: dA = (W A - A W) dt).
+  // Objective rotation of the plastic strain of element e by the rotation increment w, as the
+  // stress (material/incremental_rotation.hpp).
   void rotate(std::size_t e, double w) {
-    double* xx = data_ + e;
-    double* yy = xx + n_;
-    double* xy = yy + n_;
-    const double r = 2.0 * w * *xy, rxy = w * (*yy - *xx);
-    *xx += r, *yy -= r, *xy += rxy;
+    IncrementalRotation(w).tensor(data_[e], data_[n_ + e], data_[2 * n_ + e]);
   }
 
   // Returns the trial stress of element e (in f) to the surface of `surface` (a return with

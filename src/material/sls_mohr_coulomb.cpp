@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "material/hereditary_integral.hpp"
+#include "material/incremental_rotation.hpp"
 #include "material/model_registry.hpp"
 #include "material/yield_surface_keys.hpp"
 
@@ -46,10 +47,9 @@ void SlsMohrCoulomb::update_stress(const StrainIncrementBlock& b, ElementFields&
                          history_.data() + 3 * n_};
   for (std::size_t q = 0, e = b.begin; e < b.end; ++q, ++e) {
     double hist[4] = {integral[0][e], integral[1][e], integral[2][e], integral[3][e]};
-    if (b.spin_dt) {  // Jaumann rotation of the tensor-valued history (as in `sls`)
-      const double w = b.spin_dt[q], rxx = 2.0 * w * hist[2], rxy = w * (hist[1] - hist[0]);
-      hist[0] += rxx, hist[1] -= rxx, hist[2] += rxy;
-      plastic_.rotate(e, w);
+    if (b.spin_dt) {  // objective rotation of the tensor-valued history (as in `sls`)
+      IncrementalRotation(b.spin_dt[q]).tensor(hist[0], hist[1], hist[2]);
+      plastic_.rotate(e, b.spin_dt[q]);
     }
     const double de[4] = {b.dexx[q], b.deyy[q], b.dexy[q], 0.0};
     const double total_new[4] = {f.exx[e], f.eyy[e], f.exy[e], 0.0};

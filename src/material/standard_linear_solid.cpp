@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "material/hereditary_integral.hpp"
+#include "material/incremental_rotation.hpp"
 #include "material/model_registry.hpp"
 
 namespace wheelsoil {
@@ -43,13 +44,8 @@ void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFi
   double* ixy = iyy + n_;
   for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) {
     double hxx = ixx[e], hyy = iyy[e], hxy = ixy[e];
-    if (b.spin_dt) {  // Jaumann rotation of the history tensor: dI = (W I - I W) dt
-      const double w = b.spin_dt[k];
-      const double rxx = 2.0 * w * hxy, rxy = w * (hyy - hxx);
-      hxx += rxx;
-      hyy -= rxx;
-      hxy += rxy;
-    }
+    if (b.spin_dt)  // objective rotation of the history tensor (incremental_rotation.hpp)
+      IncrementalRotation(b.spin_dt[k]).tensor(hxx, hyy, hxy);
     const double nxx = step.advance(hxx, f.exx[e] - b.dexx[k], f.exx[e]);
     const double nyy = step.advance(hyy, f.eyy[e] - b.deyy[k], f.eyy[e]);
     const double nxy = step.advance(hxy, f.exy[e] - b.dexy[k], f.exy[e]);

@@ -20,13 +20,15 @@ std::string hourglass_warning(double ratio, const nlohmann::json& inputs) {
   std::string method = "?";
   if (inputs.contains("solver") && inputs["solver"].contains("hourglass"))
     method = inputs["solver"]["hourglass"].get<std::string>();
+  const char* remedy = method == "flanagan-belytschko"
+                           ? "use a finer mesh"
+                           : "use solver.hourglass = \"flanagan-belytschko\" or a finer mesh";
   char text[400];
   std::snprintf(text, sizeof text,
                 "hour-glass energy is %.3g of the largest strain energy (solver.hourglass = \"%s\"), "
                 "above the %.2g that explicit FE practice accepts: the results carry a spurious "
-                "deformation mode; use solver.hourglass = \"flanagan-belytschko\" or a finer mesh "
-                "(docs/reference-landing.md)",
-                ratio, method.c_str(), kHourglassEnergyLimit);
+                "deformation mode; %s (docs/reference-landing.md)",
+                ratio, method.c_str(), kHourglassEnergyLimit, remedy);
   return text;
 }
 

@@ -40,7 +40,10 @@ struct ResultsTracker {
   }
 
   void add(const HistoryRecord& h) {
-    max_strain_energy = std::max(max_strain_energy, h.value("strain_energy"));
+    // The internal energy of the hour-glass ratio: the stress work, stored and dissipated
+    // plastically (strain_energy is the part that plastic flow did not dissipate).
+    const double plastic = h.has("energy_plastic") ? h.value("energy_plastic") : 0.0;
+    max_strain_energy = std::max(max_strain_energy, h.value("strain_energy") + plastic);
     add_gear(h);
     const double drag_ratio = h.value("drag_ratio");
     if (!std::isfinite(drag_ratio)) return;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "boundary/transmitting_boundary.hpp"
+#include "material/incremental_rotation.hpp"
 #include "material/plastic_state.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/flanagan_belytschko.hpp"
@@ -140,11 +141,11 @@ inline StrainStep updated_lagrangian_step(const ElementGeometry& mid, const doub
   const double dydy = g.d_dy(dy);
   const double w = 0.5 * (dxdy - dydx);
   const StrainStep step{dxdx, dydy, 0.5 * (dxdy + dydx), w};
-  // Jaumann rotation of stress and strain: dA = (W A - A W) dt.
-  const double rs = 2.0 * w * f.sxy[e], rsxy = w * (f.syy[e] - f.sxx[e]);
-  f.sxx[e] += rs, f.syy[e] -= rs, f.sxy[e] += rsxy;
-  const double re = 2.0 * w * f.exy[e], rexy = w * (f.eyy[e] - f.exx[e]);
-  f.exx[e] += re + step.dexx, f.eyy[e] += -re + step.deyy, f.exy[e] += rexy + step.dexy;
+  // Objective rotation of stress and strain (Hughes-Winget, the Jaumann rate to first order).
+  const IncrementalRotation rotation(w);
+  rotation.tensor(f.sxx[e], f.syy[e], f.sxy[e]);
+  rotation.tensor(f.exx[e], f.eyy[e], f.exy[e]);
+  f.exx[e] += step.dexx, f.eyy[e] += step.deyy, f.exy[e] += step.dexy;
   return step;
 }
 
@@ -500,7 +501,8 @@ void SoilModel::element_hourglass_forces(const ElementBlock& block) {
       const HourglassShape shape = hourglass_shape(g, grad, area_[e]);
       for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
       const double w = 0.5 * (grad.d_dy(dx) - grad.d_dx(dy));  // rotation increment
-      const double rx = hg_qx_[e] + w * hg_qy_[e], ry = hg_qy_[e] - w * hg_qx_[e];
+      double rx = hg_qx_[e], ry = hg_qy_[e];
+      IncrementalRotation(w).vector(rx, ry);
       const double stiffness = s * c11 * shape.beta;
       hg_qx_[e] = rx + stiffness * hourglass_amplitude(shape, dx);
       hg_qy_[e] = ry + stiffness * hourglass_amplitude(shape, dy);

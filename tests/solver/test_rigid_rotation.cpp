@@ -91,12 +91,13 @@ TEST(RigidBodyMotion, NinetyDegreeRotationGivesZeroStressOnlyWithUpdatedLagrangi
   }
 }
 
-// With an initial (geostatic) stress the updated-lagrangian stress turns with the body (Jaumann
-// rate): after a rotation by theta the stress is R sigma0 R^T. The Jaumann update
-// sigma += (W sigma - sigma W) dt is an explicit (forward-Euler) integration of the rotation, so
-// its error is first order in the increment dtheta: 1 % at 900 increments of 0.1 degree and half
-// of that with twice the increments. Checked at 45 degrees (where the sign of the rotation shows
-// in sxy) and 90 degrees (where sxx and syy have swapped).
+// With an initial (geostatic) stress the updated-lagrangian stress turns with the body: after a
+// rotation by theta the stress is R sigma0 R^T. The objective update of Hughes and Winget
+// (material/incremental_rotation.hpp) turns by alpha with tan(alpha/2) = w/2, and the mid-step
+// spin of a rigid rotation by dtheta is w = 2 tan(dtheta/2): each increment is exact, so the
+// error is round-off (1e-10 of the stress over 900 and 1800 increments; the first-order Jaumann
+// update it replaced was 1 % off at 900). Checked at every increment up to 90 degrees (45 degrees
+// shows the sign of the rotation in sxy, 90 degrees the swap of sxx and syy).
 TEST(RigidBodyMotion, UpdatedLagrangianStressRotatesWithTheBody) {
   auto run = [](int increments) {
     SoilSettings settings;  // geostatic initial stress, K0 = nu/(1-nu)
@@ -118,9 +119,9 @@ TEST(RigidBodyMotion, UpdatedLagrangianStressRotatesWithTheBody) {
     return err / scale;
   };
   const double e1 = run(900), e2 = run(1800);
-  std::printf("  Jaumann rotation error: %.3g (900 increments) %.3g (1800)\n", e1, e2);
-  EXPECT_LT(e1, 1e-2);
-  EXPECT_NEAR(e1 / e2, 2.0, 0.2);  // first order in dtheta
+  std::printf("  objective rotation error: %.3g (900 increments) %.3g (1800)\n", e1, e2);
+  EXPECT_LT(e1, 1e-10);
+  EXPECT_LT(e2, 1e-10);
 }
 
 // Small deformation: for a homogeneous deformation u = s H X, s: 0 -> 1 (a general gradient H of
