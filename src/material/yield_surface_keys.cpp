@@ -1,12 +1,19 @@
 #include "material/yield_surface_keys.hpp"
 
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 namespace wheelsoil {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
+std::string degrees(double rad) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g deg", rad / kDeg);
+  return text;
 }
+}  // namespace
 
 std::vector<ParameterKey> isotropic_elastic_keys() {
   return {{.name = "E",
@@ -62,6 +69,14 @@ MohrCoulombSurface read_yield_surface(const ParameterValues& v) {
   s.friction_angle = v.number("friction_angle");
   s.dilation_angle = v.number("dilation_angle");
   s.tension_cutoff = v.is_word("tension_cutoff", "apex") ? 1e300 : v.number("tension_cutoff");
+  if (s.dilation_angle > s.friction_angle)
+    throw ParameterError("dilation_angle",
+                         "at most friction_angle (" + degrees(s.friction_angle) +
+                             "; a larger one would let plastic flow create energy)",
+                         degrees(s.dilation_angle));
+  if (s.friction_angle == 0.0 && !(s.cohesion > 0.0))
+    throw ParameterError("cohesion", "> 0 when friction_angle = 0 (a soil with no strength)",
+                         "0 Pa");
   return s;
 }
 

@@ -2,11 +2,24 @@
 // The values of a component's keys as read from a scenario: a number in SI, or one of the words
 // the key accepts instead (ParameterKey::words). A component's factory builds it from these.
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <variant>
 
 namespace wheelsoil {
+
+// A value that the key's own range admits but that does not fit the component's other keys
+// (e.g. a dilation angle above the friction angle): thrown by a component's factory, reported by
+// the scenario reader with the file, the line and the key.
+struct ParameterError : std::invalid_argument {
+  ParameterError(std::string key_, std::string expected_, std::string found_)
+      : std::invalid_argument(key_ + ": expected " + expected_ + ", found " + found_),
+        key(std::move(key_)),
+        expected(std::move(expected_)),
+        found(std::move(found_)) {}
+  std::string key, expected, found;
+};
 
 class ParameterValues {
  public:

@@ -106,6 +106,11 @@ void read_soil(TableReader& r, Scenario& s) {
   m.model = r.word("model", m.model, models.names());
   st.density = r.quantity("density", D::density, st.density, Range::positive());
   m.values = read_component_keys(r, "model", models.at(m.model, "soil model").info, models.infos());
+  try {  // the keys' agreement with each other (their ranges are checked as they are read)
+    make_constitutive_model(m);
+  } catch (const ParameterError& e) {
+    r.fail(e.key, e.expected, e.found);
+  }
   st.damping = r.quantity("damping", D::rate, st.damping, Range::non_negative());
   const std::string init = r.word("initial_stress", "geostatic", {"geostatic", "none"});
   st.initial_stress = init == "geostatic" ? InitialStress::geostatic : InitialStress::none;
