@@ -1,5 +1,7 @@
 #include "boundary/boundary_conditions.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace wheelsoil {
@@ -38,6 +40,22 @@ const TransmittingFormRegistrar linear_form{
      .form = TransmittingForm::linear}};
 
 }  // namespace
+
+double SurfaceLoad::pressure_at(double t) const {
+  if (!enabled) return 0.0;
+  if (history.empty()) return t >= t_start && t < t_end ? pressure : 0.0;
+  // `!(t > ...)`: a NaN time takes the first value rather than a segment that does not exist.
+  if (!(t > history.front()[0])) return history.front()[1];
+  if (t >= history.back()[0]) return history.back()[1];
+  // The segment [t_k, t_k+1) that holds t: t_k+1 is the first point after t.
+  const auto next =
+      std::upper_bound(history.begin(), history.end(), t,
+                       [](double time, const auto& point) { return time < point[0]; });
+  const auto& [t0, p0] = *(next - 1);
+  const auto& [t1, p1] = *next;
+  // std::lerp is exact at both ends of the segment (p0 at t0).
+  return std::lerp(p0, p1, (t - t0) / (t1 - t0));
+}
 
 const char* boundary_side_name(BoundarySide side) {
   switch (side) {

@@ -32,6 +32,8 @@ enum class BoundaryType {
 // and the same with c_s and the tangential velocity vt for sigma_t.
 enum class TransmittingForm { linear, second_order, exact };
 
+// A uniform pressure on a strip of the surface (model.md 4.2), in time either a step (pressure
+// from t_start to t_end) or, when `history` is not empty, piecewise linear through its points.
 struct SurfaceLoad {
   bool enabled = false;
   double pressure = 0.0;  // Pa, positive pushes into the soil
@@ -39,7 +41,21 @@ struct SurfaceLoad {
   double x_max = 1e300;
   double t_start = 0.0;  // s, step on
   double t_end = 1e300;  // s, step off
-  bool active(double t) const { return enabled && t >= t_start && t < t_end; }
+  // Points (t in s, p in Pa) with strictly increasing t; when not empty they replace pressure,
+  // t_start and t_end.
+  std::vector<std::array<double, 2>> history;
+
+  // The pressure of the load at time t, Pa; 0 when the load is not enabled.
+  // With a history: linear between neighbouring points, exactly p_k at t_k; before the first
+  // point the first pressure and after the last point the last pressure. Holding the end values
+  // keeps the load continuous in time (no step that the points do not show) and a load that has
+  // been applied stays applied, as a user who ends a ramp at p expects; a history that takes the
+  // load off ends with a point [t, 0]. (The scenario reader refuses a history whose first point
+  // is after t = 0 at a nonzero pressure, which the hold would apply from t = 0.)
+  // Without a history: `pressure` for t_start <= t < t_end, 0 outside (a step).
+  double pressure_at(double t) const;
+  // Whether the load pushes at time t (enabled, and a nonzero pressure at t).
+  bool active(double t) const { return pressure_at(t) != 0.0; }
 };
 
 struct BoundaryConditions {

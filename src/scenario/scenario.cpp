@@ -118,6 +118,46 @@ void read_soil(TableReader& r, Scenario& s) {
   r.finish();
 }
 
+std::string point_text(std::size_t k, const std::array<double, 2>& point) {
+  std::ostringstream out;
+  out << std::setprecision(9) << "point " << k + 1 << ", [" << point[0] << ", " << point[1]
+      << "] (SI)";
+  return out.str();
+}
+
+// boundaries.surface_load.history (model.md 4.2): points [t, p], seconds and pascals or strings
+// with units, that replace pressure, t_start and t_end. At least two points, so that it is a
+// history (a constant is `pressure`); times >= 0 and strictly increasing (a step is t_start and
+// t_end, or two close points); pressures finite. A history that starts after t = 0 starts at zero
+// pressure: before its first point the load holds that point's pressure (SurfaceLoad::pressure_at),
+// which from t = 0 would be a load the user did not write.
+std::vector<std::array<double, 2>> read_load_history(TableReader& r) {
+  for (const char* key : {"pressure", "t_start", "t_end"})
+    if (r.has(key))
+      r.fail("history",
+             "either history or pressure, t_start and t_end (history replaces pressure, t_start "
+             "and t_end; give one or the other)",
+             std::string("both history and ") + key);
+  const std::vector<std::array<double, 2>> h = r.pairs("history", D::time, D::pressure, "[t, p]");
+  if (h.size() < 2)
+    r.fail("history", "at least two points [[t, p], ...] (a constant load is `pressure`)",
+           std::to_string(h.size()) + (h.size() == 1 ? " point" : " points"));
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    if (!(std::isfinite(h[k][0]) && h[k][0] >= 0.0))
+      r.fail("history", "times t >= 0 s (time from the start of the run)", point_text(k, h[k]));
+    if (!std::isfinite(h[k][1])) r.fail("history", "finite pressures p", point_text(k, h[k]));
+    if (k > 0 && !(h[k][0] > h[k - 1][0]))
+      r.fail("history", "strictly increasing times t",
+             point_text(k, h[k]) + " after " + point_text(k - 1, h[k - 1]));
+  }
+  if (h[0][0] > 0.0 && h[0][1] != 0.0)
+    r.fail("history",
+           "a first point at t = 0, or at zero pressure (the load holds the first point's pressure "
+           "before it: write [0, p] to load from the start, [t, 0] to start later)",
+           point_text(0, h[0]));
+  return h;
+}
+
 BoundaryType read_side(TableReader& r, const char* key, BoundaryType fallback) {
   return parse_boundary_type(r.word(key, to_string(fallback), boundary_types().names()));
 }
@@ -131,15 +171,20 @@ void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
     TableReader lr(t, "boundaries.surface_load", r.file(), echo["surface_load"]);
     SurfaceLoad& l = b.surface_load;
     l.enabled = true;
-    l.pressure = lr.quantity("pressure", D::pressure, 0.0);
+    if (lr.has("history")) {
+      l.history = read_load_history(lr);
+    } else {
+      l.pressure = lr.quantity("pressure", D::pressure, 0.0);
+      l.t_start = lr.quantity("t_start", D::time, 0.0, Range::non_negative());
+      l.t_end = lr.quantity("t_end", D::time, 1e30, Range::non_negative());
+      if (l.t_end <= l.t_start) lr.fail("t_end", "t_end > t_start", std::to_string(l.t_end));
+    }
     l.x_min = lr.quantity("x_min", D::length, -1e30);
     l.x_max = lr.quantity("x_max", D::length, 1e30);
-    l.t_start = lr.quantity("t_start", D::time, 0.0, Range::non_negative());
-    l.t_end = lr.quantity("t_end", D::time, 1e30, Range::non_negative());
     if (l.x_max <= l.x_min) lr.fail("x_max", "x_max > x_min", std::to_string(l.x_max));
-    if (l.t_end <= l.t_start) lr.fail("t_end", "t_end > t_start", std::to_string(l.t_end));
     if (b[BoundarySide::surface] != BoundaryType::free)
-      lr.fail("pressure", "a free surface (boundaries.surface = \"free\") to carry the load",
+      lr.fail(l.history.empty() ? "pressure" : "history",
+              "a free surface (boundaries.surface = \"free\") to carry the load",
               std::string("boundaries.surface = \"") + to_string(b[BoundarySide::surface]) + "\"");
     lr.finish();
   }

@@ -190,16 +190,21 @@ std::array<double, 2> TableReader::pair(const std::string& key, Dimension dim, s
 }
 
 std::vector<std::array<double, 2>> TableReader::points(const std::string& key) {
+  return pairs(key, dimensions::length, dimensions::length, "[x, y]");
+}
+
+std::vector<std::array<double, 2>> TableReader::pairs(const std::string& key, Dimension first,
+                                                      Dimension second, const std::string& shape) {
   const toml::node* n = node(key);
   std::vector<std::array<double, 2>> out;
   if (n) {
     const toml::array* a = n->as_array();
-    if (!a) fail(key, "an array of points [[x, y], ...]", describe_node(*n));
+    if (!a) fail(key, "an array of points [" + shape + ", ...]", describe_node(*n));
     for (const toml::node& p : *a) {
-      const toml::array* xy = p.as_array();
-      if (!xy || xy->size() != 2) fail(key, "points [x, y] of two numbers", describe_node(p));
-      out.push_back({to_si(key, *xy->get(0), dimensions::length, nullptr, 1.0),
-                     to_si(key, *xy->get(1), dimensions::length, nullptr, 1.0)});
+      const toml::array* ab = p.as_array();
+      if (!ab || ab->size() != 2) fail(key, "points " + shape + " of two values", describe_node(p));
+      out.push_back({to_si(key, *ab->get(0), first, nullptr, 1.0),
+                     to_si(key, *ab->get(1), second, nullptr, 1.0)});
     }
   }
   nlohmann::json j = nlohmann::json::array();

@@ -43,6 +43,10 @@ class TableReader {
   std::array<double, 2> pair(const std::string& key, Dimension dim, std::array<double, 2> fallback);
   // List of [x, y] points of lengths.
   std::vector<std::array<double, 2>> points(const std::string& key);
+  // List of [a, b] pairs of quantities, a of dimension `first` and b of `second` (the [t, p]
+  // points of a load history); `shape` names a pair in messages ("[t, p]"). Echoed in SI.
+  std::vector<std::array<double, 2>> pairs(const std::string& key, Dimension first,
+                                           Dimension second, const std::string& shape);
   // List of quantities.
   std::vector<double> quantities(const std::string& key, Dimension dim, Range range = {});
   long long integer(const std::string& key, long long fallback, long long min, long long max);

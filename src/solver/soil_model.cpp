@@ -560,7 +560,8 @@ void SoilModel::boundary_pass(double t) {
   // segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the inward
   // normal of the current surface.
   const SurfaceLoad& load = boundaries_.surface_load;
-  if (load.active(t)) {
+  const double pressure = load.pressure_at(t);
+  if (pressure != 0.0) {
     for (const BoundaryEdge& edge : surface_edges_) {
       const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
       // Surface edges run in +x; the inward normal (into the soil, +y for a flat surface).
@@ -571,8 +572,8 @@ void SoilModel::boundary_pass(double t) {
         return hi > lo ? overlap / (xb - xa) : 0.0;  // fraction of the whole edge
       };
       const double w1 = covered(xa, xm), w2 = covered(xm, xb);
-      fload_x_[edge.n1] += load.pressure * w1 * inx, fload_y_[edge.n1] += load.pressure * w1 * iny;
-      fload_x_[edge.n2] += load.pressure * w2 * inx, fload_y_[edge.n2] += load.pressure * w2 * iny;
+      fload_x_[edge.n1] += pressure * w1 * inx, fload_y_[edge.n1] += pressure * w1 * iny;
+      fload_x_[edge.n2] += pressure * w2 * inx, fload_y_[edge.n2] += pressure * w2 * iny;
     }
   }
 }
