@@ -3,12 +3,11 @@
 // model.md 10.
 //
 // surface.csv, at the end of a run: for every surface node (j = 0) its initial x, its x now, and
-// its displacement ux, uy (y down: uy > 0 is settlement). For an elasto-plastic soil also
-// uy_plastic, the settlement that the plastic strain alone gives: the column integral
-//   uy_plastic(i) = - sum_j eps_p,yy h_j
-// down the elements under the node (the mean of its two columns; h_j the initial height of the
-// element). It is the permanent settlement once the elastic strain has recovered, exact when the
-// plastic strain is compatible and no residual stress is locked in; an estimate otherwise.
+// its displacement ux, uy (y down: uy > 0 is settlement). Behind the wheel of a plastic soil at
+// rest this is the permanent surface: the displacement has no elastic part to be taken out node
+// by node (what elastic strain remains is held by residual stress). A column integral of the
+// plastic strain was tried and dropped: under the wheel the plastic flow is a large horizontal
+// shear, and the integral of eps_p,yy alone gave even the wrong sign.
 //
 // rut_depth: the mean uy of the surface nodes the wheel has left, those whose initial x lies in
 // [x_touchdown + L, x_rear - L], with x_touchdown the wheel centre's x at the first contact,
@@ -25,7 +24,6 @@ namespace wheelsoil {
 
 struct SurfaceNodeState {
   double x0, x, ux, uy;
-  double uy_plastic;  // NaN for a soil that does not yield
 };
 
 std::vector<SurfaceNodeState> surface_state(const SoilModel& soil);
