@@ -61,6 +61,17 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRecord&
       << "), which is collapsing; likely cause: a mesh too coarse for the deformation under the wheel";
     return s.str();
   }
+  // A wheel deeper than its own diameter below the original surface has passed through the soil
+  // between contact nodes (the contact is node to rim, model.md 5.2): what follows is no longer
+  // wheel-soil interaction. No wheel: the column is absent (NaN) and the test is false.
+  if (const double sinkage = row.value("sinkage_ratio"); sinkage > limits_.sinkage_ratio_through) {
+    std::ostringstream s;
+    s << "the wheel went through the soil surface at " << at(step, t) << ": sinkage "
+      << sinkage << " radii, deeper than its diameter; likely cause: a mesh too coarse for the "
+         "flow of the soil under the wheel (domain.refine), or a time step too large for the "
+         "contact (reduce solver.safety)";
+    return s.str();
+  }
   if (contact) {
     unsettled_run_ = contact->observables().stick_slip_settled ? 0 : unsettled_run_ + 1;
     if (unsettled_run_ >= limits_.unsettled_contact_steps) {

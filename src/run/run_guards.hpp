@@ -22,6 +22,8 @@ struct GuardLimits {
   double time_step_collapse = 1e-3;
   // Consecutive steps whose stick-slip iteration did not settle.
   int unsettled_contact_steps = 5;
+  // A wheel whose sinkage exceeds this many radii (its diameter) has gone through the surface.
+  double sinkage_ratio_through = 2.0;
 };
 
 class RunGuards {

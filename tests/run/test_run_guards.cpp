@@ -283,5 +283,20 @@ TEST(RunGuards, EnergyGrowthFromACraftedHistoryRow) {
   EXPECT_FALSE(guards.check(6, row, b.soil, *b.integrator, nullptr).has_value());
 }
 
+// A wheel sunk deeper than its diameter (sinkage ratio 2) has gone through the surface between
+// contact nodes: the run stops and says so; at 1.9 radii it goes on.
+TEST(RunGuards, AWheelBelowItsDiameterHasGoneThroughTheSurface) {
+  Block b;
+  RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
+  HistoryRecord row = b.row();
+  row.add("sinkage_ratio", 1.9);
+  EXPECT_FALSE(guards.check(4, row, b.soil, *b.integrator, nullptr).has_value());
+  row.set("sinkage_ratio", 2.1);
+  const auto reason = guards.check(5, row, b.soil, *b.integrator, nullptr);
+  ASSERT_TRUE(reason.has_value());
+  EXPECT_EQ(reason->rfind("the wheel went through the soil surface at step 5", 0), 0u) << *reason;
+  EXPECT_NE(reason->find("likely cause"), std::string::npos) << *reason;
+}
+
 }  // namespace
 }  // namespace wheelsoil
