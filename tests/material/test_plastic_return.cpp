@@ -13,6 +13,8 @@
 #include "material/drucker_prager_return.hpp"
 #include "material/elastic_perfectly_plastic.hpp"
 #include "material/mohr_coulomb_return.hpp"
+#include "material/sls_mohr_coulomb.hpp"
+#include "material/standard_linear_solid.hpp"
 #include "material/yield_surface_keys.hpp"
 
 namespace wheelsoil {
@@ -361,6 +363,30 @@ TEST(ElementPaths, PlasticDissipationIsNeverNegative) {
       EXPECT_GT(last, 0.0);
     }
   }
+}
+
+// Limit of the viscoelastic-plastic soil: with E1 = 1e9 E2 the spring E1 locks the dashpot, the
+// soil is elastic with E2 (relaxed and instantaneous moduli equal), and sls-mohr-coulomb is
+// mohr-coulomb with E = E2 (isotropic shear modulus). The same strain path through yield (shear on
+// compression, 400 steps of dt = 1e-5 s) gives the same stress to 1e-6 of its magnitude: what is
+// left is the hereditary integral of a relaxation time 1e-9 of the step's, of order
+// (E2/eta1) dt / 2 = 3.5e-6 of the strain, taken out again by the return up to
+// E2/E1 = 1e-9.
+TEST(ElementPaths, ViscoelasticPlasticSoilWithAStiffSpringE1IsMohrCoulomb) {
+  StandardLinearSolidParameters p;
+  p.e2 = kE, p.poisson_ratio = kNu, p.shear_modulus.reset(), p.e2_over_e1 = 1e-9;
+  Element sls(std::make_unique<SlsMohrCoulomb>(p, surface(30, 10)));
+  Element mc(mohr_coulomb(surface(30, 10)));
+  for (int n = 0; n < 400; ++n)
+    for (Element* el : {&sls, &mc}) el->strain(-2e-6, -5e-6, 1e-5);
+  const double norm = std::hypot(mc.sxx(), mc.syy(), mc.sxy());
+  std::printf("  sls-mohr-coulomb (E1 = 1e9 E2) vs mohr-coulomb: |d sxy| / |sigma| = %.2e\n",
+              std::abs(sls.sxy() - mc.sxy()) / norm);
+  EXPECT_EQ(mc.plastic().yielding()[0], 1.0);
+  EXPECT_NEAR(sls.sxx(), mc.sxx(), 1e-6 * norm);
+  EXPECT_NEAR(sls.syy(), mc.syy(), 1e-6 * norm);
+  EXPECT_NEAR(sls.sxy(), mc.sxy(), 1e-6 * norm);
+  EXPECT_NEAR(sls.szz(), mc.szz(), 1e-6 * norm);
 }
 
 }  // namespace

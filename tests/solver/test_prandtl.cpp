@@ -22,6 +22,7 @@
 #include <limits>
 #include <numbers>
 
+#include "material/drucker_prager_return.hpp"
 #include "material/elastic_perfectly_plastic.hpp"
 #include "material/mohr_coulomb_return.hpp"
 #include "material/yield_surface_keys.hpp"
@@ -50,7 +51,8 @@ double bearing_factor(double phi_deg) {
 // damped rate, excess load / (c M), for 60/omega, several elastic settlements (a ratio of 2 and
 // more at 10 % above collapse). The domain grows with the mechanism (width 5B, 9B, 13B; depth 3B,
 // 4B, 5B at phi = 0, 20, 30 deg), with about `per_b` elements per B under the strip.
-double hold_growth(double phi_deg, double psi_deg, double fraction, int per_b) {
+double hold_growth(double phi_deg, double psi_deg, double fraction, int per_b,
+                   bool drucker_prager = false) {
   const double q = fraction * kC * bearing_factor(phi_deg);
   const double length = phi_deg == 0.0 ? 5.0 * kB : (phi_deg <= 20.0 ? 9.0 * kB : 13.0 * kB);
   const double depth = phi_deg == 0.0 ? 3.0 * kB : (phi_deg <= 20.0 ? 4.0 * kB : 5.0 * kB);
@@ -72,11 +74,15 @@ double hold_growth(double phi_deg, double psi_deg, double fraction, int per_b) {
   bc.surface_load.x_min = -1.0, bc.surface_load.x_max = kB;
   const double ramp = 20.0 / omega, hold = 60.0 / omega;
   bc.surface_load.history = {{0.0, 0.0}, {ramp, q}};
-  SoilModel soil(std::move(mesh),
-                 std::make_unique<ElasticPerfectlyPlastic<MohrCoulombReturn>>(
-                     "mohr-coulomb", kE, kNu, m,
-                     MohrCoulombReturn({kC, phi_deg * kDeg, psi_deg * kDeg, 1e300}, m)),
-                 settings, bc);
+  const MohrCoulombSurface surface{kC, phi_deg * kDeg, psi_deg * kDeg, 1e300};
+  std::unique_ptr<ConstitutiveModel> model;
+  if (drucker_prager)
+    model = std::make_unique<ElasticPerfectlyPlastic<DruckerPragerReturn>>(
+        "drucker-prager", kE, kNu, m, DruckerPragerReturn(surface, DruckerPragerMatch::plane_strain, m));
+  else
+    model = std::make_unique<ElasticPerfectlyPlastic<MohrCoulombReturn>>(
+        "mohr-coulomb", kE, kNu, m, MohrCoulombReturn(surface, m));
+  SoilModel soil(std::move(mesh), std::move(model), settings, bc);
   SoilSystem system(soil);
   auto integrator = make_integrator(IntegratorKind::central_difference, TimeStepControl{});
   integrator->initialize(system, 0.0);
@@ -98,12 +104,12 @@ double hold_growth(double phi_deg, double psi_deg, double fraction, int per_b) {
 // At rest: the hold adds less than half the settlement of the ramp.
 constexpr double kRestGrowth = 1.5;
 
-void expect_bracket(double phi_deg, double tolerance, int per_b) {
-  const double below = hold_growth(phi_deg, phi_deg, 1.0 - tolerance, per_b);
-  const double above = hold_growth(phi_deg, phi_deg, 1.0 + tolerance, per_b);
-  std::printf("  phi %4.1f deg, N_c %.2f, B/%d: settlement growth over the hold %.3f at %.2f c N_c, "
-              "%.3f at %.2f c N_c\n", phi_deg, bearing_factor(phi_deg), per_b, below,
-              1.0 - tolerance, above, 1.0 + tolerance);
+void expect_bracket(double phi_deg, double tolerance, int per_b, bool drucker_prager = false) {
+  const double below = hold_growth(phi_deg, phi_deg, 1.0 - tolerance, per_b, drucker_prager);
+  const double above = hold_growth(phi_deg, phi_deg, 1.0 + tolerance, per_b, drucker_prager);
+  std::printf("  %s phi %4.1f deg, N_c %.2f, B/%d: settlement growth over the hold %.3f at %.2f "
+              "c N_c, %.3f at %.2f c N_c\n", drucker_prager ? "drucker-prager" : "mohr-coulomb",
+              phi_deg, bearing_factor(phi_deg), per_b, below, 1.0 - tolerance, above, 1.0 + tolerance);
   EXPECT_LT(below, kRestGrowth) << "no rest below the Prandtl load";
   EXPECT_GT(above, kRestGrowth) << "at rest above the Prandtl load";
 }
@@ -127,6 +133,13 @@ TEST(Prandtl, FrictionalStripCollapsesWithinFifteenPercentOfCNc) {
   EXPECT_NEAR(bearing_factor(30.0), 30.14, 0.01);
   expect_bracket(20.0, 0.15, 8);
   expect_bracket(30.0, 0.15, 8);
+}
+
+// Drucker-Prager with the plane-strain match and associated flow has the plane-strain collapse
+// load of Mohr-Coulomb (the match is built for it: de Souza Neto et al. 2008, 8.3): the same
+// bracket at 20 deg.
+TEST(Prandtl, PlaneStrainDruckerPragerCollapsesAtTheMohrCoulombLoad) {
+  expect_bracket(20.0, 0.15, 8, true);
 }
 
 // The study of docs/plastic-soil.md (slow, about 2 minutes: run with
