@@ -150,13 +150,21 @@ double TableReader::to_si(const std::string& key, const toml::node& n, Dimension
   return q.value_si;
 }
 
-void TableReader::check_range(const std::string& key, double v, Range range, const toml::node* n) const {
+void TableReader::check_range(const std::string& key, double v, Range range, const toml::node* n,
+                              const char* plain_unit, double plain_factor) const {
   if (range.contains(v)) return;
   std::ostringstream found;
   found.precision(8);
-  found << v << " (SI)";
+  if (plain_unit) {  // range and value in the unit of the key's plain numbers (e.g. degrees)
+    if (range.min > -1e299) range.min /= plain_factor;
+    if (range.max < 1e299) range.max /= plain_factor;
+    found << v / plain_factor << " " << plain_unit;
+  } else {
+    found << v << " (SI)";
+  }
   if (n) found << ", written " << describe_node(*n);
-  fail(key, "a value " + range.describe(), found.str());
+  fail(key, "a value " + range.describe() + (plain_unit ? std::string(" ") + plain_unit : ""),
+       found.str());
 }
 
 double TableReader::quantity(const std::string& key, Dimension dim, double fallback, Range range,
@@ -172,7 +180,7 @@ std::optional<double> TableReader::optional_quantity(const std::string& key, Dim
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   const double v = to_si(key, *n, dim, plain_unit, plain_factor);
-  check_range(key, v, range, n);
+  check_range(key, v, range, n, plain_unit, plain_factor);
   echo_[key] = v;
   return v;
 }

@@ -73,7 +73,8 @@ class TableReader {
  private:
   const toml::node* node(const std::string& key);
   double to_si(const std::string& key, const toml::node& n, Dimension dim, const char* plain_unit, double plain_factor);
-  void check_range(const std::string& key, double v, Range range, const toml::node* n) const;
+  void check_range(const std::string& key, double v, Range range, const toml::node* n,
+                   const char* plain_unit = nullptr, double plain_factor = 1.0) const;
   std::string display_key(const std::string& key) const;
 
   const toml::table* table_;

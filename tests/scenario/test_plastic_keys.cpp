@@ -56,7 +56,8 @@ TEST(PlasticKeys, InconsistentOrMistypedValuesAreRefusedWithTheKey) {
             std::string::npos) << match;
   EXPECT_NE(match.find("did you mean \"outer\""), std::string::npos) << match;
   const std::string angle = error_of("[soil]\nmodel = \"mohr-coulomb\"\nfriction_angle = 95\n");
-  EXPECT_NE(angle.find("key 'soil.friction_angle'"), std::string::npos) << angle;
+  EXPECT_NE(angle.find("key 'soil.friction_angle': expected a value in [0, 90) deg; found 95 deg"),
+            std::string::npos) << angle;
   const std::string cutoff = error_of("[soil]\nmodel = \"mohr-coulomb\"\ntension_cutoff = \"top\"\n");
   EXPECT_NE(cutoff.find("\"apex\""), std::string::npos) << cutoff;
 }
