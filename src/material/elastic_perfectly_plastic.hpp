@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "material/constitutive_model.hpp"
+#include "material/linear_elastic.hpp"
 #include "material/plastic_state.hpp"
 #include "material/principal_return.hpp"
 
@@ -19,11 +20,8 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
  public:
   ElasticPerfectlyPlastic(std::string name, double youngs_modulus, double poisson_ratio,
                           const IsotropicModuli& moduli, Return surface)
-      : name_(std::move(name)), nu_(poisson_ratio), surface_(std::move(surface)) {
-    const double e = youngs_modulus;
-    c11_ = e * (1.0 - nu_) / ((1.0 + nu_) * (1.0 - 2.0 * nu_));
-    c12_ = e * nu_ / ((1.0 + nu_) * (1.0 - 2.0 * nu_));
-    g_ = moduli.shear;
+      : name_(std::move(name)), law_(youngs_modulus, poisson_ratio), surface_(std::move(surface)) {
+    law_.g = moduli.shear;
   }
   std::string name() const override { return name_; }
   void allocate_history(std::size_t element_count) override {
@@ -32,19 +30,14 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
   }
   void update_stress(const StrainIncrementBlock& b, ElementFields& f) override {
     for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) {
-      const double dsxx = c11_ * b.dexx[k] + c12_ * b.deyy[k];
-      const double dsyy = c12_ * b.dexx[k] + c11_ * b.deyy[k];
-      f.sxx[e] += dsxx;
-      f.syy[e] += dsyy;
-      f.sxy[e] += 2.0 * g_ * b.dexy[k];
-      f.szz[e] += nu_ * (dsxx + dsyy);
+      law_.add_increment(f, e, b.dexx[k], b.deyy[k], b.dexy[k]);
       if (b.spin_dt) plastic_.rotate(e, b.spin_dt[k]);
       plastic_.return_stress(surface_, f, e, b.area[e]);
     }
   }
-  double constrained_modulus() const override { return c11_; }
-  double shear_modulus() const override { return g_; }
-  double poisson_ratio() const override { return nu_; }
+  double constrained_modulus() const override { return law_.c11; }
+  double shear_modulus() const override { return law_.g; }
+  double poisson_ratio() const override { return law_.nu; }
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
   const PlasticState* plastic_state() const override { return &plastic_; }
@@ -64,7 +57,7 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
 
  private:
   std::string name_;
-  double nu_, c11_ = 0.0, c12_ = 0.0, g_ = 0.0;
+  PlaneStrainElasticity law_;
   Return surface_;
   std::vector<double> history_;
   PlasticState plastic_;

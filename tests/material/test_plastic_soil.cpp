@@ -37,16 +37,6 @@ SoilModel block(Kinematics kinematics, std::unique_ptr<ConstitutiveModel> model)
                    testing::all_sides(BoundaryType::free));
 }
 
-// Imposes the rigid rotation by theta about (1, 0.5) (as test_rigid_rotation.cpp).
-void rotate(SoilModel& soil, double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  for (std::size_t n = 0; n < soil.node_count(); ++n) {
-    const double X = soil.mesh().x[n] - 1.0, Y = soil.mesh().y[n] - 0.5;
-    soil.nodes().ux[n] = c * X - s * Y - X;
-    soil.nodes().uy[n] = s * X + c * Y - Y;
-  }
-}
-
 double largest(const double* v, std::size_t n) {
   double m = 0.0;
   for (std::size_t k = 0; k < n; ++k) m = std::max(m, std::abs(v[k]));
@@ -62,36 +52,34 @@ double largest(const double* v, std::size_t n) {
 // c/(2G) = 6.5e-4), and the stress at 90 degrees is the initial one turned (sxx and syy swapped,
 // sxy reversed; 1e-9 of the stress).
 TEST(PlasticSoil, RigidRotationOfAYieldedStateYieldsNoFurtherWithUpdatedLagrangian) {
-  {
-    SoilModel soil = block(Kinematics::updated_lagrangian, mohr_coulomb(30.0));
-    ElementFields f = soil.fields();
-    // s3 = -60 kPa, s1 on F13 = 0, s2 = s_zz midway; principal axes at 30 degrees.
-    const double sf = std::sin(30 * kDeg), s3 = -60e3;
-    const double s1 = ((1 - sf) * s3 + 2 * kC * std::cos(30 * kDeg)) / (1 + sf);
-    const double mean = 0.5 * (s1 + s3), radius = 0.5 * (s1 - s3), angle = 30 * kDeg;
-    for (std::size_t e = 0; e < soil.element_count(); ++e) {
-      f.sxx[e] = mean + radius * std::cos(2 * angle);
-      f.syy[e] = mean - radius * std::cos(2 * angle);
-      f.sxy[e] = radius * std::sin(2 * angle);
-      f.szz[e] = mean;
-    }
-    const std::vector<double> sxx0(soil.sxx()), syy0(soil.syy()), sxy0(soil.sxy());
-    const double dt = 1e-4;
-    soil.evaluate_forces(0.0, 0.0);
-    const PlasticState& plastic = *soil.constitutive_model().plastic_state();
-    EXPECT_EQ(largest(plastic.equivalent_plastic_strain(), soil.element_count()), 0.0);
-    for (int s = 1; s <= 900; ++s) {
-      rotate(soil, 0.5 * std::numbers::pi * s / 900);
-      soil.evaluate_forces(s * dt, dt);
-    }
-    const double eq = largest(plastic.equivalent_plastic_strain(), soil.element_count());
-    std::printf("  largest equivalent plastic strain after the rotation: %.3g\n", eq);
-    EXPECT_LT(eq, 1e-13);
-    for (std::size_t e = 0; e < soil.element_count(); ++e) {
-      EXPECT_NEAR(soil.sxx()[e], syy0[e], 1e-9 * 60e3);
-      EXPECT_NEAR(soil.syy()[e], sxx0[e], 1e-9 * 60e3);
-      EXPECT_NEAR(soil.sxy()[e], -sxy0[e], 1e-9 * 60e3);
-    }
+  SoilModel soil = block(Kinematics::updated_lagrangian, mohr_coulomb(30.0));
+  ElementFields f = soil.fields();
+  // s3 = -60 kPa, s1 on F13 = 0, s2 = s_zz midway; principal axes at 30 degrees.
+  const double sf = std::sin(30 * kDeg), s3 = -60e3;
+  const double s1 = ((1 - sf) * s3 + 2 * kC * std::cos(30 * kDeg)) / (1 + sf);
+  const double mean = 0.5 * (s1 + s3), radius = 0.5 * (s1 - s3), angle = 30 * kDeg;
+  for (std::size_t e = 0; e < soil.element_count(); ++e) {
+    f.sxx[e] = mean + radius * std::cos(2 * angle);
+    f.syy[e] = mean - radius * std::cos(2 * angle);
+    f.sxy[e] = radius * std::sin(2 * angle);
+    f.szz[e] = mean;
+  }
+  const std::vector<double> sxx0(soil.sxx()), syy0(soil.syy()), sxy0(soil.sxy());
+  const double dt = 1e-4;
+  soil.evaluate_forces(0.0, 0.0);
+  const PlasticState& plastic = *soil.constitutive_model().plastic_state();
+  EXPECT_EQ(largest(plastic.equivalent_plastic_strain(), soil.element_count()), 0.0);
+  for (int s = 1; s <= 900; ++s) {
+    testing::rotate_rigidly(soil, 0.5 * std::numbers::pi * s / 900, 1.0, 0.5);
+    soil.evaluate_forces(s * dt, dt);
+  }
+  const double eq = largest(plastic.equivalent_plastic_strain(), soil.element_count());
+  std::printf("  largest equivalent plastic strain after the rotation: %.3g\n", eq);
+  EXPECT_LT(eq, 1e-13);
+  for (std::size_t e = 0; e < soil.element_count(); ++e) {
+    EXPECT_NEAR(soil.sxx()[e], syy0[e], 1e-9 * 60e3);
+    EXPECT_NEAR(soil.syy()[e], sxx0[e], 1e-9 * 60e3);
+    EXPECT_NEAR(soil.sxy()[e], -sxy0[e], 1e-9 * 60e3);
   }
 }
 

@@ -35,16 +35,7 @@ SoilModel block(Kinematics kinematics, SoilSettings settings = weightless()) {
   return SoilModel(std::move(mesh), elastic(kE, kNu), settings, all_sides(BoundaryType::free));
 }
 
-// Imposes the rotation by theta about (1, 0.5) (positive theta turns +x toward +y: clockwise on
-// the screen with y down, the model.md 1 sign of rotations).
-void rotate(SoilModel& soil, double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  for (std::size_t n = 0; n < soil.node_count(); ++n) {
-    const double X = soil.mesh().x[n] - 1.0, Y = soil.mesh().y[n] - 0.5;
-    soil.nodes().ux[n] = c * X - s * Y - X;
-    soil.nodes().uy[n] = s * X + c * Y - Y;
-  }
-}
+void rotate(SoilModel& soil, double theta) { testing::rotate_rigidly(soil, theta, 1.0, 0.5); }
 
 // Rotates to `angle` in `increments` equal steps; calls `check(theta)` after each evaluation.
 template <class Check>

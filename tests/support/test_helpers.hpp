@@ -47,4 +47,15 @@ inline BoundaryConditions all_sides(BoundaryType type) {
   return b;
 }
 
+// Imposes the rigid rotation by theta about (xc, yc), u = (R(theta) - 1)(X - Xc) (positive theta
+// turns +x toward +y: clockwise on the screen with y down, the model.md 1 sign of rotations).
+inline void rotate_rigidly(SoilModel& soil, double theta, double xc, double yc) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (std::size_t n = 0; n < soil.node_count(); ++n) {
+    const double X = soil.mesh().x[n] - xc, Y = soil.mesh().y[n] - yc;
+    soil.nodes().ux[n] = c * X - s * Y - X;
+    soil.nodes().uy[n] = s * X + c * Y - Y;
+  }
+}
+
 }  // namespace wheelsoil::testing
