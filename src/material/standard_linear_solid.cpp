@@ -5,6 +5,7 @@
 #include "material/hereditary_integral.hpp"
 #include "material/incremental_rotation.hpp"
 #include "material/model_registry.hpp"
+#include "solver/multiversion.hpp"
 
 namespace wheelsoil {
 
@@ -34,45 +35,71 @@ void StandardLinearSolid::allocate_history(std::size_t element_count) {
   history_.assign(3 * n_, 0.0);
 }
 
-void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFields& f) {
-  const HereditaryStep step(b.dt, relaxation_time_, e2_over_eta1_);
-  const double a = nu_ / (1.0 - nu_);
-  const double deviatoric =
-      c11_ * (1.0 - 2.0 * nu_) / (1.0 - nu_);  // = E2/(1+nu), "2 G" of normals
-  double* ixx = history_.data();
-  double* iyy = ixx + n_;
-  double* ixy = iyy + n_;
-  for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) {
-    double hxx = ixx[e], hyy = iyy[e], hxy = ixy[e];
-    if (b.spin_dt)  // objective rotation of the history tensor (incremental_rotation.hpp)
-      IncrementalRotation(b.spin_dt[k]).tensor(hxx, hyy, hxy);
-    const double nxx = step.advance(hxx, f.exx[e] - b.dexx[k], f.exx[e]);
-    const double nyy = step.advance(hyy, f.eyy[e] - b.deyy[k], f.eyy[e]);
-    const double nxy = step.advance(hxy, f.exy[e] - b.dexy[k], f.exy[e]);
-    const double dixx = nxx - hxx, diyy = nyy - hyy, dixy = nxy - hxy;
-    ixx[e] = nxx;
-    iyy[e] = nyy;
-    ixy[e] = nxy;
+namespace {
 
-    double dsxx = c11_ * (b.dexx[k] + a * b.deyy[k] -
-                          (1.0 - 2.0 * nu_) / (1.0 - nu_) * (2.0 * dixx - diyy) / 3.0);
-    double dsyy = c11_ * (b.deyy[k] + a * b.dexx[k] -
-                          (1.0 - 2.0 * nu_) / (1.0 - nu_) * (2.0 * diyy - dixx) / 3.0);
-    double dsxy = 2.0 * g_ * (b.dexy[k] - dixy);
-    double dszz = c12_ * (b.dexx[k] + b.deyy[k]) + deviatoric * (dixx + diyy) / 3.0;
-    const double ev_new = f.exx[e] + f.eyy[e];
+// The three-element update of one block (model.md 3.2); kRotate: the updated-Lagrangian rotation
+// of the history tensor. The loop body is one element's update; `GCC ivdep` states that the
+// elements are independent. The unloading factor is applied as a product with 1 or
+// unloading_ratio (x * 1 is x exactly).
+template <bool kRotate>
+[[gnu::always_inline]] inline void advance_block(const StrainIncrementBlock& b, ElementFields& f, double* ixx, double* iyy,
+                          double* ixy, const HereditaryStep step, double c11, double c12, double g,
+                          double nu, double unloading_ratio) {
+  const double a = nu / (1.0 - nu);
+  const double deviatoric = c11 * (1.0 - 2.0 * nu) / (1.0 - nu);  // = E2/(1+nu), "2 G" of normals
+  const double shear_part = (1.0 - 2.0 * nu) / (1.0 - nu);
+  const std::size_t e0 = b.begin, n = b.end - b.begin;
+  double* exx = f.exx + e0;
+  double* eyy = f.eyy + e0;
+  double* exy = f.exy + e0;
+  double* sxx = f.sxx + e0;
+  double* syy = f.syy + e0;
+  double* sxy = f.sxy + e0;
+  double* szz = f.szz + e0;
+  ixx += e0, iyy += e0, ixy += e0;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    double hxx = ixx[k], hyy = iyy[k], hxy = ixy[k];
+    if constexpr (kRotate)  // objective rotation of the history tensor (incremental_rotation.hpp)
+      IncrementalRotation(b.spin_dt[k]).tensor(hxx, hyy, hxy);
+    const double nxx = step.advance(hxx, exx[k] - b.dexx[k], exx[k]);
+    const double nyy = step.advance(hyy, eyy[k] - b.deyy[k], eyy[k]);
+    const double nxy = step.advance(hxy, exy[k] - b.dexy[k], exy[k]);
+    const double dixx = nxx - hxx, diyy = nyy - hyy, dixy = nxy - hxy;
+    ixx[k] = nxx;
+    iyy[k] = nyy;
+    ixy[k] = nxy;
+    const double dsxx = c11 * (b.dexx[k] + a * b.deyy[k] - shear_part * (2.0 * dixx - diyy) / 3.0);
+    const double dsyy = c11 * (b.deyy[k] + a * b.dexx[k] - shear_part * (2.0 * diyy - dixx) / 3.0);
+    const double dsxy = 2.0 * g * (b.dexy[k] - dixy);
+    const double dszz = c12 * (b.dexx[k] + b.deyy[k]) + deviatoric * (dixx + diyy) / 3.0;
+    const double ev_new = exx[k] + eyy[k];
     const double dev = b.dexx[k] + b.deyy[k];
-    if (ev_new < 0.0 && dev > 0.0) {  // compressive and decreasing in magnitude: unloading
-      dsxx *= unloading_ratio_;
-      dsyy *= unloading_ratio_;
-      dsxy *= unloading_ratio_;
-      dszz *= unloading_ratio_;
-    }
-    f.sxx[e] += dsxx;
-    f.syy[e] += dsyy;
-    f.sxy[e] += dsxy;
-    f.szz[e] += dszz;
+    // Compressive and decreasing in magnitude: unloading.
+    const double r = (ev_new < 0.0 && dev > 0.0) ? unloading_ratio : 1.0;
+    sxx[k] += dsxx * r;
+    syy[k] += dsyy * r;
+    sxy[k] += dsxy * r;
+    szz[k] += dszz * r;
   }
+}
+
+WHEELSOIL_MULTIVERSION
+void advance_standard_linear_solid(const StrainIncrementBlock& b, ElementFields& f, double* history,
+                                   std::size_t elements, const HereditaryStep step, double c11,
+                                   double c12, double g, double nu, double unloading_ratio) {
+  double* ixx = history;
+  double* iyy = ixx + elements;
+  double* ixy = iyy + elements;
+  if (b.spin_dt) advance_block<true>(b, f, ixx, iyy, ixy, step, c11, c12, g, nu, unloading_ratio);
+  else advance_block<false>(b, f, ixx, iyy, ixy, step, c11, c12, g, nu, unloading_ratio);
+}
+
+}  // namespace
+
+void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFields& f) {
+  advance_standard_linear_solid(b, f, history_.data(), n_, HereditaryStep(b.dt, relaxation_time_, e2_over_eta1_),
+                                c11_, c12_, g_, nu_, unloading_ratio_);
 }
 
 namespace {

@@ -14,7 +14,6 @@
 // Everything is inline and works on values, so that the structure-of-arrays loops of the passes
 // keep the corners in registers and stay vectorisable. The floating-point expressions are the
 // ones of the passes, operation for operation: results do not depend on which pass asks.
-#include <algorithm>
 
 namespace wheelsoil {
 
@@ -69,16 +68,18 @@ struct ElementGeometry {
   // smallest inter-nodal distance, over the 4 sides and the 2 diagonals.
   double shortest_distance2() const {
     double d = sq(x[1] - x[0]) + sq(y[1] - y[0]);
-    d = std::min(d, sq(x[2] - x[1]) + sq(y[2] - y[1]));
-    d = std::min(d, sq(x[3] - x[2]) + sq(y[3] - y[2]));
-    d = std::min(d, sq(x[0] - x[3]) + sq(y[0] - y[3]));
-    d = std::min(d, sq(x[2] - x[0]) + sq(y[2] - y[0]));
-    d = std::min(d, sq(x[3] - x[1]) + sq(y[3] - y[1]));
+    d = smaller(d, sq(x[2] - x[1]) + sq(y[2] - y[1]));
+    d = smaller(d, sq(x[3] - x[2]) + sq(y[3] - y[2]));
+    d = smaller(d, sq(x[0] - x[3]) + sq(y[0] - y[3]));
+    d = smaller(d, sq(x[2] - x[0]) + sq(y[2] - y[0]));
+    d = smaller(d, sq(x[3] - x[1]) + sq(y[3] - y[1]));
     return d;
   }
 
  private:
   static double sq(double v) { return v * v; }
+  // std::min on values (a select, which vectorises; std::min returns a reference).
+  static double smaller(double a, double b) { return b < a ? b : a; }
 };
 
 }  // namespace wheelsoil

@@ -4,6 +4,33 @@
 
 namespace wheelsoil {
 
+namespace {
+
+// Systems with fewer degrees of freedom update on one thread (a parallel region costs more than
+// the work there; the soil's element threshold, solver/soil_model.hpp, is of the same size).
+constexpr std::size_t kParallelDofs = 8192;
+
+std::size_t dof_count(const std::vector<DofBlock>& blocks) {
+  std::size_t n = 0;
+  for (const DofBlock& b : blocks) n += b.size;
+  return n;
+}
+
+// Calls update(block, i) for every degree of freedom i of every block, the threads sharing each
+// block's range (no barrier between blocks). Each update touches its own degree of freedom
+// only, so the result is the same for any number of threads.
+template <class Update>
+void for_each_dof(const std::vector<DofBlock>& blocks, Update update) {
+#pragma omp parallel if (dof_count(blocks) >= kParallelDofs)
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const std::size_t size = blocks[b].size;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < size; ++i) update(b, i);
+  }
+}
+
+}  // namespace
+
 IntegratorKind parse_integrator_kind(const std::string& word) {
   if (word == "central-difference") return IntegratorKind::central_difference;
   if (word == "newmark-explicit") return IntegratorKind::newmark_explicit;
@@ -58,21 +85,15 @@ void CentralDifference::initialize(ExplicitSystem& system, double t0) {
 }
 
 void CentralDifference::step(ExplicitSystem& system) {
-  const double dt = next_dt_;
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
-    const DofBlock& blk = blocks_[b];
-    double* vh = v_half_[b].data();
-    for (std::size_t i = 0; i < blk.size; ++i) vh[i] += kick_dt_ * blk.a[i];
-  }
+  const double dt = next_dt_, kick = kick_dt_;
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) { v_half_ptr_[b][i] += kick * blocks_[b].a[i]; });
   system.correct_velocities(v_half_ptr_);
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) {
     const DofBlock& blk = blocks_[b];
-    const double* vh = v_half_[b].data();
-    for (std::size_t i = 0; i < blk.size; ++i) {
-      blk.d[i] += dt * vh[i];
-      blk.v[i] = vh[i] + 0.5 * dt * blk.a[i];  // extrapolation (3.25)
-    }
-  }
+    const double vh = v_half_ptr_[b][i];
+    blk.d[i] += dt * vh;
+    blk.v[i] = vh + 0.5 * dt * blk.a[i];  // extrapolation (3.25)
+  });
   time_ += dt;
   last_dt_ = dt;
   stable_dt_ = system.compute_forces(time_, dt);
@@ -104,26 +125,21 @@ void PredictorCorrector::initialize(ExplicitSystem& system, double t0) {
 
 void PredictorCorrector::step(ExplicitSystem& system) {
   const double dt = next_dt_;
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) {
     const DofBlock& blk = blocks_[b];
-    double* vp = v_pred_[b].data();
-    for (std::size_t i = 0; i < blk.size; ++i) {
-      blk.d[i] += dt * blk.v[i] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * blk.a[i];  // d~
-      vp[i] = blk.v[i] + dt * (1.0 - gamma_) * blk.a[i];                           // v~
-      blk.v[i] = vp[i];
-    }
-  }
+    blk.d[i] += dt * blk.v[i] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * blk.a[i];  // d~
+    v_pred_[b][i] = blk.v[i] + dt * (1.0 - gamma_) * blk.a[i];                   // v~
+    blk.v[i] = v_pred_[b][i];
+  });
   time_ += dt;
   last_dt_ = dt;
   stable_dt_ = system.compute_forces(time_, dt);
   system.compute_accelerations(time_, gamma_ * dt, v_pred_cptr_);
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) {
     const DofBlock& blk = blocks_[b];
-    for (std::size_t i = 0; i < blk.size; ++i) {
-      blk.d[i] += beta_ * dt * dt * blk.a[i];
-      blk.v[i] = v_pred_[b][i] + gamma_ * dt * blk.a[i];
-    }
-  }
+    blk.d[i] += beta_ * dt * dt * blk.a[i];
+    blk.v[i] = v_pred_[b][i] + gamma_ * dt * blk.a[i];
+  });
   system.correct_velocities(v_ptr_);
   next_dt_ = choose_dt(stable_dt_);
 }

@@ -11,6 +11,7 @@
 #include "material/plastic_state.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/flanagan_belytschko.hpp"
+#include "solver/node_kernels.hpp"
 
 namespace wheelsoil {
 
@@ -109,65 +110,7 @@ class InitialSurface {
   int imax_;
 };
 
-// Strain increment and rotation increment of one element in one evaluation.
-struct StrainStep {
-  double dexx, deyy, dexy, spin;
-};
-
-// Small strain: gradient of the displacement (ux, uy at local nodes 1..4) w.r.t. the initial
-// coordinates (2.64)-(2.66), with the initial mean gradient g0. Stores the total strain of
-// element e and returns its increment (no rotation).
-inline StrainStep small_strain_step(const double* ux, const double* uy, const MeanGradient& g0,
-                                    const ElementFields& f, std::size_t e) {
-  const double dux13 = ux[0] - ux[2], dux24 = ux[1] - ux[3];
-  const double duy13 = uy[0] - uy[2], duy24 = uy[1] - uy[3];
-  const double exx = g0.d_dx(ux);
-  const double eyy = g0.d_dy(uy);
-  const double exy = 0.5 * (dux13 * g0.y13 + dux24 * g0.y24 + duy13 * g0.x13 + duy24 * g0.x24);
-  const StrainStep step{exx - f.exx[e], eyy - f.eyy[e], exy - f.exy[e], 0.0};
-  f.exx[e] = exx, f.eyy[e] = eyy, f.exy[e] = exy;
-  return step;
-}
-
-// Updated Lagrangian: increment D dt = sym grad(du) and rotation W dt = skw grad(du) of the
-// displacement increment (dx, dy) since the previous evaluation, on the mid-step configuration
-// `mid`. Rotates the stress and strain of element e (Jaumann) and adds the strain increment.
-inline StrainStep updated_lagrangian_step(const ElementGeometry& mid, const double* dx,
-                                          const double* dy, const ElementFields& f, std::size_t e) {
-  const MeanGradient g = mid.mean_gradient();
-  const double dxdx = g.d_dx(dx);
-  const double dxdy = g.d_dy(dx);
-  const double dydx = g.d_dx(dy);
-  const double dydy = g.d_dy(dy);
-  const double w = 0.5 * (dxdy - dydx);
-  const StrainStep step{dxdx, dydy, 0.5 * (dxdy + dydx), w};
-  // Objective rotation of stress and strain (Hughes-Winget, the Jaumann rate to first order).
-  const IncrementalRotation rotation(w);
-  rotation.tensor(f.sxx[e], f.syy[e], f.sxy[e]);
-  rotation.tensor(f.exx[e], f.eyy[e], f.exy[e]);
-  f.exx[e] += step.dexx, f.eyy[e] += step.deyy, f.exy[e] += step.dexy;
-  return step;
-}
-
 }  // namespace
-
-// Scratch of one block of the element pass, on the stack of the thread that runs the block.
-struct SoilModel::ElementBlock {
-  std::size_t begin = 0, end = 0;
-  double dexx[kBlock], deyy[kBlock], dexy[kBlock], spin[kBlock];  // strain and rotation increments
-  double bx[4][kBlock], by[4][kBlock];  // current node coordinates of the block's elements
-  // Nodal displacements (small strain) or displacement increments (updated Lagrangian) of the
-  // block's elements, for the hour-glass stiffness.
-  double du[4][kBlock], dv[4][kBlock];
-  double min_dt2 = std::numeric_limits<double>::infinity();  // smallest squared stable step
-  std::size_t critical = 0;                                  // element that has it
-  std::int64_t inverted = -1;                                // first element with A <= 0
-
-  // The current geometry of the block's element k.
-  ElementGeometry geometry(std::size_t k) const {
-    return {{bx[0][k], bx[1][k], bx[2][k], bx[3][k]}, {by[0][k], by[1][k], by[2][k], by[3][k]}};
-  }
-};
 
 SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> model,
                      SoilSettings settings, BoundaryConditions boundaries)
@@ -199,7 +142,8 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (auto& m : mk_) m.assign(ne, 0.0);
   if (hourglass_forces_active())
     for (auto& g : hg_gamma_) g.assign(ne, 0.0);
-  const std::size_t blocks = (ne + kBlock - 1) / kBlock;
+  make_element_chunks();
+  const std::size_t blocks = chunks_.size();
   block_min_dt2_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
   block_critical_.assign(blocks, 0);
@@ -358,156 +302,115 @@ double SoilModel::evaluate_forces(double t, double dt_since_last) {
   return std::sqrt(min_dt2);
 }
 
+void SoilModel::make_element_chunks() {
+  // Each grid row is cut into ceil(imax / kElementChunk) chunks of nearly equal length (a row of
+  // 400 elements gives 4 chunks of 100, not 3 of 128 and one of 16).
+  const std::size_t imax = std::size_t(mesh_.imax), row = imax + 1;
+  const std::size_t per_row = (imax + kElementChunk - 1) / kElementChunk;
+  for (std::size_t j = 0; j < std::size_t(mesh_.jmax); ++j) {
+    for (std::size_t c = 0; c < per_row; ++c) {
+      const std::size_t i0 = c * imax / per_row, i1 = (c + 1) * imax / per_row;
+      chunks_.push_back({.e0 = j * imax + i0, .node0 = j * row + i0, .nodes_per_row = row, .count = i1 - i0});
+    }
+  }
+}
+
+ElementPassArrays SoilModel::element_pass_arrays() {
+  const bool shapes = hourglass_forces_active();
+  return {.x = mesh_.x.data(),
+          .y = mesh_.y.data(),
+          .ux = nodes_.ux.data(),
+          .uy = nodes_.uy.data(),
+          .ux_prev = ux_prev_.data(),
+          .uy_prev = uy_prev_.data(),
+          .vx = nodes_.vx.data(),
+          .vy = nodes_.vy.data(),
+          .area0 = area0_.data(),
+          .gx13 = gx13_.data(),
+          .gx24 = gx24_.data(),
+          .gy13 = gy13_.data(),
+          .gy24 = gy24_.data(),
+          .hg_stiffness0 = hg_stiffness_.data(),
+          .area = area_.data(),
+          .density = density_.data(),
+          .hg_gamma = {shapes ? hg_gamma_[0].data() : nullptr, shapes ? hg_gamma_[1].data() : nullptr,
+                       shapes ? hg_gamma_[2].data() : nullptr, shapes ? hg_gamma_[3].data() : nullptr},
+          .hg_qx = hg_qx_.data(),
+          .hg_qy = hg_qy_.data(),
+          .rho0 = settings_.density,
+          .c11 = model_->constrained_modulus(),
+          .hourglass_strength = settings_.hourglass_strength};
+}
+
+ElementHourglass SoilModel::element_hourglass() const {
+  if (!hourglass_forces_active()) return ElementHourglass::none;
+  return settings_.hourglass == HourglassControl::flanagan_belytschko_viscous ? ElementHourglass::viscous
+                                                                              : ElementHourglass::stiffness;
+}
+
 void SoilModel::element_pass(double dt_since_last) {
-  const std::size_t ne = element_count();
-  const std::size_t blocks = block_min_dt2_.size();
+  // Generalised hour-glass forces Q of the Flanagan-Belytschko forms (model.md 2.7.2), in the
+  // kinematics of each chunk:
+  //  - stiffness form, small strain: a linear spring on the initial geometry, Q = k_hg,0 q with
+  //    q = sum gamma_0,k u_k, like the small-strain stress (an exactly conservative force); gamma_0
+  //    and k_hg,0 are constant (initial_hourglass_shapes);
+  //  - stiffness form, updated Lagrangian: Q accumulated from the displacement increments on the
+  //    current geometry and turned with the element (Hughes-Winget, as the stress): a Q left in
+  //    place while the element turns would push along the wrong axis;
+  //  - viscous form: Q from the velocities of this evaluation, on the current geometry.
   const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
+  const ElementHourglass hourglass = element_hourglass();
+  const ElementPassArrays arrays = element_pass_arrays();
   ElementFields f = fields_view();
 
-#pragma omp parallel for schedule(static) if (parallel_)
-  for (std::size_t b = 0; b < blocks; ++b) {
-    ElementBlock block;
-    block.begin = b * kBlock, block.end = std::min(ne, block.begin + kBlock);
-    block.critical = block.begin;
-    element_kinematics(block, f);
-    // Constitutive update of the block (model.md 3).
-    const StrainIncrementBlock inc{.begin = block.begin,
-                                   .end = block.end,
-                                   .dexx = block.dexx,
-                                   .deyy = block.deyy,
-                                   .dexy = block.dexy,
-                                   .spin_dt = updated_lagrangian ? block.spin : nullptr,
-                                   .area = area_.data(),
-                                   .dt = dt_since_last};
-    model_->update_stress(inc, f);
-    element_forces(block, f);
-    if (hourglass_forces_active()) element_hourglass_forces(block);
-    block_min_dt2_[b] = block.min_dt2;
-    block_critical_[b] = block.critical;
-    block_inverted_[b] = block.inverted;
-  }
-  if (updated_lagrangian) {  // the displacement increments of the next evaluation
-    std::copy(nodes_.ux.begin(), nodes_.ux.end(), ux_prev_.begin());
-    std::copy(nodes_.uy.begin(), nodes_.uy.end(), uy_prev_.begin());
+  const std::size_t nodes = node_count();
+#pragma omp parallel if (parallel_)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < chunks_.size(); ++b)
+      element_chunk_pass(b, updated_lagrangian, hourglass, arrays, f, dt_since_last);
+    // The displacement increments of the next evaluation, once every chunk has read ux_prev
+    // (after the barrier of the loop above).
+    if (updated_lagrangian) {
+#pragma omp for schedule(static)
+      for (std::size_t n = 0; n < nodes; ++n) ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
+    }
   }
 }
 
-void SoilModel::element_kinematics(ElementBlock& block, const ElementFields& f) {
-  // Kinematics: geometry, density, stable time step and strain increment of each element.
-  const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
-  const double c11 = model_->constrained_modulus();
-  const double* X = mesh_.x.data();
-  const double* Y = mesh_.y.data();
-  const double* UX = nodes_.ux.data();
-  const double* UY = nodes_.uy.data();
-  const double* PX = ux_prev_.data();
-  const double* PY = uy_prev_.data();
-  const int imax = mesh_.imax;
-  const std::size_t row = std::size_t(imax + 1);
-  double min_dt2 = block.min_dt2;
-  std::size_t critical = block.critical;
-  std::int64_t inverted = block.inverted;
-  for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-    const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
-    const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-    ElementGeometry g;
-    double ux[4], uy[4];
-    for (int q = 0; q < 4; ++q) {
-      ux[q] = UX[nd[q]], uy[q] = UY[nd[q]];
-      g.x[q] = X[nd[q]] + ux[q], g.y[q] = Y[nd[q]] + uy[q];
-      block.bx[q][k] = g.x[q], block.by[q][k] = g.y[q];
-    }
-    const double a = g.area();
-    area_[e] = a;
-    if (!(a > 0.0) && inverted < 0) inverted = std::int64_t(e);
-    const double rho = settings_.density * area0_[e] / a;  // mass conservation (2.24)
-    density_[e] = rho;
-    const double dt2 = g.shortest_distance2() * rho / c11;
-    if (dt2 < min_dt2) min_dt2 = dt2, critical = e;
-    StrainStep step;
-    if (!updated_lagrangian) {
-      step = small_strain_step(ux, uy, MeanGradient{gx13_[e], gx24_[e], gy13_[e], gy24_[e]}, f, e);
-      for (int q = 0; q < 4; ++q) block.du[q][k] = ux[q], block.dv[q][k] = uy[q];
-    } else {
-      double dx[4], dy[4];
-      ElementGeometry mid;
-      for (int q = 0; q < 4; ++q) {
-        dx[q] = ux[q] - PX[nd[q]], dy[q] = uy[q] - PY[nd[q]];
-        mid.x[q] = g.x[q] - 0.5 * dx[q], mid.y[q] = g.y[q] - 0.5 * dy[q];
-        block.du[q][k] = dx[q], block.dv[q][k] = dy[q];
-      }
-      step = updated_lagrangian_step(mid, dx, dy, f, e);
-      block.spin[k] = step.spin;
-    }
-    block.dexx[k] = step.dexx, block.deyy[k] = step.deyy, block.dexy[k] = step.dexy;
+void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian, ElementHourglass hourglass,
+                                   const ElementPassArrays& arrays, ElementFields& f, double dt) {
+  const ElementChunk& chunk = chunks_[b];
+  ElementChunkScratch scratch;
+  element_kinematics_chunk(updated_lagrangian, hourglass, arrays, f, chunk, scratch);
+  // Constitutive update of the chunk (model.md 3).
+  const StrainIncrementBlock inc{.begin = chunk.e0,
+                                 .end = chunk.e0 + chunk.count,
+                                 .dexx = scratch.dexx,
+                                 .deyy = scratch.deyy,
+                                 .dexy = scratch.dexy,
+                                 .spin_dt = updated_lagrangian ? scratch.spin : nullptr,
+                                 .area = area_.data(),
+                                 .dt = dt};
+  model_->update_stress(inc, f);
+  element_forces_chunk(f, chunk, scratch, f1x_.data(), f1y_.data(), f2x_.data(), f2y_.data());
+  // The chunk's smallest stable step (the first element that has it) and first inverted one.
+  double min_dt2 = std::numeric_limits<double>::infinity();
+  std::size_t critical = chunk.e0;
+  std::int64_t inverted = -1;
+  for (std::size_t k = 0; k < chunk.count; ++k) {
+    if (scratch.dt2[k] < min_dt2) min_dt2 = scratch.dt2[k], critical = chunk.e0 + k;
+    if (!(area_[chunk.e0 + k] > 0.0) && inverted < 0) inverted = std::int64_t(chunk.e0 + k);
   }
-  block.min_dt2 = min_dt2, block.critical = critical, block.inverted = inverted;
-}
-
-void SoilModel::element_forces(const ElementBlock& block, const ElementFields& f) {
-  // Element nodal forces (3.80)-(3.87) on the current geometry.
-  for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-    const ElementGeometry g = block.geometry(k);
-    const ElementNodalForces force = g.nodal_forces(f.sxx[e], f.syy[e], f.sxy[e]);
-    f1x_[e] = force.f1x, f1y_[e] = force.f1y, f2x_[e] = force.f2x, f2y_[e] = force.f2y;
-  }
+  block_min_dt2_[b] = min_dt2;
+  block_critical_[b] = critical;
+  block_inverted_[b] = inverted;
 }
 
 bool SoilModel::hourglass_forces_active() const {
   return (settings_.hourglass == HourglassControl::flanagan_belytschko ||
           settings_.hourglass == HourglassControl::flanagan_belytschko_viscous) &&
          settings_.hourglass_strength > 0.0;
-}
-
-void SoilModel::element_hourglass_forces(const ElementBlock& block) {
-  // Generalised hour-glass forces Q of the Flanagan-Belytschko forms (model.md 2.7.2):
-  //  - stiffness form, small strain: a linear spring on the initial geometry, Q = k_hg,0 q with
-  //    q = sum gamma_0,k u_k, like the small-strain stress (an exactly conservative force); gamma_0
-  //    and k_hg,0 are constant (initial_hourglass_shapes);
-  //  - stiffness form, updated Lagrangian: Q accumulated from the displacement increments on the
-  //    current geometry and turned with the element (dQ = W Q dt, the Jaumann rotation of the
-  //    stress): a Q left in place while the element turns would push along the wrong axis;
-  //  - viscous form: Q from the velocities of this evaluation, on the current geometry.
-  // The displacements and their increments come from the kinematics of the block.
-  const double s = settings_.hourglass_strength, c11 = model_->constrained_modulus();
-  if (settings_.hourglass == HourglassControl::flanagan_belytschko_viscous) {
-    const int imax = mesh_.imax;
-    const std::size_t row = std::size_t(imax + 1);
-    for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-      const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
-      const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-      const ElementGeometry g = block.geometry(k);
-      const double vx[4] = {nodes_.vx[nd[0]], nodes_.vx[nd[1]], nodes_.vx[nd[2]], nodes_.vx[nd[3]]};
-      const double vy[4] = {nodes_.vy[nd[0]], nodes_.vy[nd[1]], nodes_.vy[nd[2]], nodes_.vy[nd[3]]};
-      const HourglassShape shape = hourglass_shape(g, g.mean_gradient(), area_[e]);
-      for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
-      const double c = s * std::sqrt(density_[e] * c11 * area_[e] * shape.beta);
-      hg_qx_[e] = c * hourglass_amplitude(shape, vx), hg_qy_[e] = c * hourglass_amplitude(shape, vy);
-    }
-  } else if (settings_.kinematics == Kinematics::small_strain) {
-    for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-      const HourglassShape shape{{hg_gamma_[0][e], hg_gamma_[1][e], hg_gamma_[2][e], hg_gamma_[3][e]}, 0.0};
-      const double ux[4] = {block.du[0][k], block.du[1][k], block.du[2][k], block.du[3][k]};
-      const double uy[4] = {block.dv[0][k], block.dv[1][k], block.dv[2][k], block.dv[3][k]};
-      hg_qx_[e] = hg_stiffness_[e] * hourglass_amplitude(shape, ux);
-      hg_qy_[e] = hg_stiffness_[e] * hourglass_amplitude(shape, uy);
-    }
-  } else {
-    for (std::size_t k = 0, e = block.begin; e < block.end; ++k, ++e) {
-      const ElementGeometry g = block.geometry(k);
-      const double dx[4] = {block.du[0][k], block.du[1][k], block.du[2][k], block.du[3][k]};
-      const double dy[4] = {block.dv[0][k], block.dv[1][k], block.dv[2][k], block.dv[3][k]};
-      const MeanGradient grad = g.mean_gradient();
-      const HourglassShape shape = hourglass_shape(g, grad, area_[e]);
-      for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
-      const double w = 0.5 * (grad.d_dy(dx) - grad.d_dx(dy));  // rotation increment
-      double rx = hg_qx_[e], ry = hg_qy_[e];
-      IncrementalRotation(w).vector(rx, ry);
-      const double stiffness = s * c11 * shape.beta;
-      hg_qx_[e] = rx + stiffness * hourglass_amplitude(shape, dx);
-      hg_qy_[e] = ry + stiffness * hourglass_amplitude(shape, dy);
-    }
-  }
 }
 
 void SoilModel::initial_hourglass_shapes() {
@@ -582,49 +485,83 @@ void SoilModel::node_pass() {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping, g = settings_.gravity;
   const bool hourglass = hourglass_forces_active();
+  const NodeForceArrays arrays{
+      .f1x = f1x_.data(),
+      .f1y = f1y_.data(),
+      .f2x = f2x_.data(),
+      .f2y = f2y_.data(),
+      .hg_qx = hourglass ? hg_qx_.data() : nullptr,
+      .hg_qy = hourglass ? hg_qy_.data() : nullptr,
+      .hg_gamma = {hourglass ? hg_gamma_[0].data() : nullptr, hourglass ? hg_gamma_[1].data() : nullptr,
+                   hourglass ? hg_gamma_[2].data() : nullptr, hourglass ? hg_gamma_[3].data() : nullptr},
+      .mass = nodes_.mass.data(),
+      .vx = nodes_.vx.data(),
+      .vy = nodes_.vy.data(),
+      .fres_x = fres_x_.data(),
+      .fres_y = fres_y_.data(),
+      .fint_x = fint_x_.data(),
+      .fint_y = fint_y_.data(),
+      .fhg_x = fhg_x_.data(),
+      .fhg_y = fhg_y_.data(),
+      .fx = nodes_.fx.data(),
+      .fy = nodes_.fy.data(),
+      .damping = c,
+      .gravity = g};
+  // A node on a side of the grid: the scalar form of the gather, for any set of elements, with
+  // the boundary forces.
+  auto side_node = [&](int i, int j) {
+    const std::size_t n = mesh_.node(i, j);
+    // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
+    // (i,j-1) as 4 (f3 = -f1, f4 = -f2), with the hour-glass forces f_k = -Q gamma_k of the
+    // Flanagan-Belytschko forms (model.md 2.7.2).
+    double fx = 0.0, fy = 0.0, hx = 0.0, hy = 0.0;
+    auto add_hourglass = [&](std::size_t e, std::size_t local) {
+      if (hourglass) hx -= hg_qx_[e] * hg_gamma_[local][e], hy -= hg_qy_[e] * hg_gamma_[local][e];
+    };
+    if (i < imax && j < jmax) {
+      const std::size_t e = mesh_.element(i, j);
+      fx += f1x_[e], fy += f1y_[e];
+      add_hourglass(e, 0);
+    }
+    if (i > 0 && j < jmax) {
+      const std::size_t e = mesh_.element(i - 1, j);
+      fx += f2x_[e], fy += f2y_[e];
+      add_hourglass(e, 1);
+    }
+    if (i > 0 && j > 0) {
+      const std::size_t e = mesh_.element(i - 1, j - 1);
+      fx -= f1x_[e], fy -= f1y_[e];
+      add_hourglass(e, 2);
+    }
+    if (i < imax && j > 0) {
+      const std::size_t e = mesh_.element(i, j - 1);
+      fx -= f2x_[e], fy -= f2y_[e];
+      add_hourglass(e, 3);
+    }
+    fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
+    if (hourglass) {
+      fhg_x_[n] = hx, fhg_y_[n] = hy;  // apart, for the hour-glass work
+      fx += hx, fy += hy;
+    }
+    const double m = nodes_.mass[n];
+    const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+    fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
+    fy += m * g + fres_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
+    nodes_.fx[n] = fx;
+    nodes_.fy[n] = fy;
+  };
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
-    for (int i = 0; i <= imax; ++i) {
-      const std::size_t n = mesh_.node(i, j);
-      // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
-      // (i,j-1) as 4 (f3 = -f1, f4 = -f2), with the hour-glass forces f_k = -Q gamma_k of the
-      // Flanagan-Belytschko forms (model.md 2.7.2).
-      double fx = 0.0, fy = 0.0, hx = 0.0, hy = 0.0;
-      auto add_hourglass = [&](std::size_t e, std::size_t local) {
-        if (hourglass) hx -= hg_qx_[e] * hg_gamma_[local][e], hy -= hg_qy_[e] * hg_gamma_[local][e];
-      };
-      if (i < imax && j < jmax) {
-        const std::size_t e = mesh_.element(i, j);
-        fx += f1x_[e], fy += f1y_[e];
-        add_hourglass(e, 0);
-      }
-      if (i > 0 && j < jmax) {
-        const std::size_t e = mesh_.element(i - 1, j);
-        fx += f2x_[e], fy += f2y_[e];
-        add_hourglass(e, 1);
-      }
-      if (i > 0 && j > 0) {
-        const std::size_t e = mesh_.element(i - 1, j - 1);
-        fx -= f1x_[e], fy -= f1y_[e];
-        add_hourglass(e, 2);
-      }
-      if (i < imax && j > 0) {
-        const std::size_t e = mesh_.element(i, j - 1);
-        fx -= f2x_[e], fy -= f2y_[e];
-        add_hourglass(e, 3);
-      }
-      fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
-      if (hourglass) {
-        fhg_x_[n] = hx, fhg_y_[n] = hy;  // apart, for the hour-glass work
-        fx += hx, fy += hy;
-      }
-      const double m = nodes_.mass[n];
-      const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-      fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
-      fy += m * g + fres_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
-      nodes_.fx[n] = fx;
-      nodes_.fy[n] = fy;
+    if (j == 0 || j == jmax || imax < 2) {
+      for (int i = 0; i <= imax; ++i) side_node(i, j);
+      continue;
     }
+    side_node(0, j);
+    interior_node_forces(arrays, {.n0 = mesh_.node(1, j),
+                                  .e0 = mesh_.element(1, j),
+                                  .imax = std::size_t(imax),
+                                  .count = std::size_t(imax - 1)});
+    side_node(imax, j);
   }
 }
 
@@ -644,51 +581,92 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   const double c = settings_.damping;
   const double g = settings_.gravity;
   const bool hourglass_forces = hourglass_forces_active();
-#pragma omp parallel for schedule(static) if (parallel_)
-  for (int j = 0; j <= jmax; ++j) {
+  struct RowEnergy {
     double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
     double hourglass = 0.0;
-    for (int i = 0; i <= imax; ++i) {
-      const std::size_t n = mesh_.node(i, j);
-      const double m = nodes_.mass[n];
-      const bool on_boundary = on_boundary_[n] != 0;  // the boundary arrays are read only there
-      const double dash_x = on_boundary ? dash_x_[n] : 0.0, dash_y = on_boundary ? dash_y_[n] : 0.0;
-      const double dx = dash_x + c * m, dy = dash_y + c * m;
-      const bool implicit = !coupled_[n] && (dx > 0.0 || dy > 0.0);
-      double ax = 0.0, ay = 0.0, ex = 0.0, ey = 0.0;  // e: the velocity the forces used
-      if (implicit) {
-        const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-        if (!nodes_.fixed_x[n]) ax = (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx);
-        if (!nodes_.fixed_y[n]) ay = (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy);
-        ex = vbx[n] + 0.5 * kick_dt * ax, ey = vby[n] + 0.5 * kick_dt * ay;
-        if (on_boundary) {
-          const double bx = fbnd_x_[n] + dash_x * (vx - ex), by = fbnd_y_[n] + dash_y * (vy - ey);
-          boundary -= (bx * ex + by * ey) * kick_dt;
-        }
-      } else {
-        const double inv_m = inv_mass_[n];
-        if (!nodes_.fixed_x[n]) ax = nodes_.fx[n] * inv_m;
-        if (!nodes_.fixed_y[n]) ay = nodes_.fy[n] * inv_m;
-        if (c > 0.0 || on_boundary) ex = nodes_.vx[n], ey = nodes_.vy[n];
-        if (on_boundary)
-          boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) +
+  };
+  // Any node: the scalar form, with the dashpots of the boundary and the damping.
+  auto any_node = [&](int i, int j, RowEnergy& r) {
+    const std::size_t n = mesh_.node(i, j);
+    const double m = nodes_.mass[n];
+    const bool on_boundary = on_boundary_[n] != 0;  // the boundary arrays are read only there
+    const double dash_x = on_boundary ? dash_x_[n] : 0.0, dash_y = on_boundary ? dash_y_[n] : 0.0;
+    const double dx = dash_x + c * m, dy = dash_y + c * m;
+    const bool implicit = !coupled_[n] && (dx > 0.0 || dy > 0.0);
+    double ax = 0.0, ay = 0.0, ex = 0.0, ey = 0.0;  // e: the velocity the forces used
+    if (implicit) {
+      const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+      if (!nodes_.fixed_x[n]) ax = (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx);
+      if (!nodes_.fixed_y[n]) ay = (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy);
+      ex = vbx[n] + 0.5 * kick_dt * ax, ey = vby[n] + 0.5 * kick_dt * ay;
+      if (on_boundary) {
+        const double bx = fbnd_x_[n] + dash_x * (vx - ex), by = fbnd_y_[n] + dash_y * (vy - ey);
+        r.boundary -= (bx * ex + by * ey) * kick_dt;
+      }
+    } else {
+      const double inv_m = inv_mass_[n];
+      if (!nodes_.fixed_x[n]) ax = nodes_.fx[n] * inv_m;
+      if (!nodes_.fixed_y[n]) ay = nodes_.fy[n] * inv_m;
+      if (c > 0.0 || on_boundary) ex = nodes_.vx[n], ey = nodes_.vy[n];
+      if (on_boundary)
+        r.boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) +
                        fbnd_y_[n] * (vby[n] + 0.5 * kick_dt * ay)) *
                       kick_dt;
-      }
-      nodes_.ax[n] = ax;
-      nodes_.ay[n] = ay;
-      const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
-      if (c > 0.0) damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
-      if (on_boundary) load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
-      internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
-      if (hourglass_forces) hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
-      constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
-      const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
-      kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
+    }
+    nodes_.ax[n] = ax;
+    nodes_.ay[n] = ay;
+    const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
+    if (c > 0.0) r.damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
+    if (on_boundary) r.load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+    r.internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
+    if (hourglass_forces) r.hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
+    r.constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
+    const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
+    r.kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
+  };
+  // Interior nodes of an undamped soil (no dashpot there): the vector kernel, whose terms are
+  // summed here in node order, as any_node would.
+  const AccelerationArrays arrays{.fx = nodes_.fx.data(),
+                                  .fy = nodes_.fy.data(),
+                                  .mass = nodes_.mass.data(),
+                                  .inv_mass = inv_mass_.data(),
+                                  .fixed_x = nodes_.fixed_x.data(),
+                                  .fixed_y = nodes_.fixed_y.data(),
+                                  .v_before_x = vbx,
+                                  .v_before_y = vby,
+                                  .fint_x = fint_x_.data(),
+                                  .fint_y = fint_y_.data(),
+                                  .fhg_x = fhg_x_.data(),
+                                  .fhg_y = fhg_y_.data(),
+                                  .fres_x = fres_x_.data(),
+                                  .fres_y = fres_y_.data(),
+                                  .ax = nodes_.ax.data(),
+                                  .ay = nodes_.ay.data(),
+                                  .gravity = g};
+  auto interior_run = [&](std::size_t n0, std::size_t count, RowEnergy& r) {
+    NodeEnergyTerms terms;
+    interior_accelerations(arrays, n0, count, kick_dt, hourglass_forces, terms);
+    for (std::size_t k = 0; k < count; ++k) {
+      r.internal -= terms.internal[k];
+      if (hourglass_forces) r.hourglass -= terms.hourglass[k];
+      r.constant += terms.constant[k];
+      r.kinetic += terms.kinetic[k];
+    }
+  };
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (int j = 0; j <= jmax; ++j) {
+    RowEnergy r;
+    if (j == 0 || j == jmax || imax < 2 || c != 0.0) {
+      for (int i = 0; i <= imax; ++i) any_node(i, j, r);
+    } else {
+      any_node(0, j, r);
+      for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
+        interior_run(mesh_.node(int(i), j), std::min(kNodeRun, std::size_t(imax) - i), r);
+      any_node(imax, j, r);
     }
     double* row = &row_energy_[kEnergyTerms * std::size_t(j)];
-    row[0] = boundary, row[1] = damping, row[2] = load, row[3] = internal, row[4] = constant,
-    row[5] = kinetic, row[6] = hourglass;
+    row[0] = r.boundary, row[1] = r.damping, row[2] = r.load, row[3] = r.internal, row[4] = r.constant,
+    row[5] = r.kinetic, row[6] = r.hourglass;
   }
   double total[kEnergyTerms] = {0, 0, 0, 0, 0, 0, 0};
   for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
@@ -714,66 +692,73 @@ void SoilModel::enforce_prescribed(double* vx, double* vy) const {
 void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   if (settings_.hourglass != HourglassControl::last_harkness || settings_.hourglass_strength == 0.0)
     return;
-  const std::size_t ne = element_count();
   const int imax = mesh_.imax, jmax = mesh_.jmax;
-  const std::size_t row = std::size_t(imax + 1);
-  const double* X = mesh_.x.data();
-  const double* Y = mesh_.y.data();
-  const double* UX = nodes_.ux.data();
-  const double* UY = nodes_.uy.data();
-  // Element hour-glass amplitudes (model.md 2.7.1): h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy,
-  // G = (+1, -1, +1, -1), the mean gradient on the current geometry.
-#pragma omp parallel for schedule(static) if (parallel_)
-  for (std::size_t e = 0; e < ne; ++e) {
-    const std::size_t n1 = (e / std::size_t(imax)) * row + e % std::size_t(imax);
-    const std::size_t nd[4] = {n1, n1 + 1, n1 + row + 1, n1 + row};
-    ElementGeometry g;
-    double u[4], v[4];
-    for (int q = 0; q < 4; ++q) {
-      g.x[q] = X[nd[q]] + UX[nd[q]], g.y[q] = Y[nd[q]] + UY[nd[q]];
-      u[q] = vx[nd[q]], v[q] = vy[nd[q]];
-    }
-    const MeanGradient grad = g.mean_gradient();
-    const double gam_x = g.x[0] - g.x[1] + g.x[2] - g.x[3],
-                 gam_y = g.y[0] - g.y[1] + g.y[2] - g.y[3];
-    const double dudx = grad.d_dx(u), dudy = grad.d_dy(u);
-    const double dvdx = grad.d_dx(v), dvdy = grad.d_dy(v);
-    hgx_[e] = (u[0] - u[1] + u[2] - u[3]) - gam_x * dudx - gam_y * dudy;
-    hgy_[e] = (v[0] - v[1] + v[2] - v[3]) - gam_x * dvdx - gam_y * dvdy;
-  }
-  // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k.
   const double kappa = settings_.hourglass_strength;
-  double* row_removed = row_sums_.data();
-#pragma omp parallel for schedule(static) if (parallel_)
-  for (int j = 0; j <= jmax; ++j) {
-    double removed = 0.0;
-    for (int i = 0; i <= imax; ++i) {
-      const std::size_t n = mesh_.node(i, j);
-      double sx = 0.0, sy = 0.0;
-      if (i < imax && j < jmax) {
-        const std::size_t e = mesh_.element(i, j);
-        sx += mk_[0][e] * hgx_[e], sy += mk_[0][e] * hgy_[e];
-      }
-      if (i > 0 && j < jmax) {
-        const std::size_t e = mesh_.element(i - 1, j);
-        sx -= mk_[1][e] * hgx_[e], sy -= mk_[1][e] * hgy_[e];
-      }
-      if (i > 0 && j > 0) {
-        const std::size_t e = mesh_.element(i - 1, j - 1);
-        sx += mk_[2][e] * hgx_[e], sy += mk_[2][e] * hgy_[e];
-      }
-      if (i < imax && j > 0) {
-        const std::size_t e = mesh_.element(i, j - 1);
-        sx -= mk_[3][e] * hgx_[e], sy -= mk_[3][e] * hgy_[e];
-      }
-      const double m = nodes_.mass[n];
-      const double scale = -0.25 * kappa / m;
-      const double ox = vx[n], oy = vy[n];
-      if (!nodes_.fixed_x[n]) vx[n] += scale * sx;
-      if (!nodes_.fixed_y[n]) vy[n] += scale * sy;
-      removed += 0.5 * m * (ox * ox + oy * oy - vx[n] * vx[n] - vy[n] * vy[n]);
+  const LastHarknessArrays arrays{.mk = {mk_[0].data(), mk_[1].data(), mk_[2].data(), mk_[3].data()},
+                                  .hgx = hgx_.data(),
+                                  .hgy = hgy_.data(),
+                                  .mass = nodes_.mass.data(),
+                                  .fixed_x = nodes_.fixed_x.data(),
+                                  .fixed_y = nodes_.fixed_y.data(),
+                                  .vx = vx,
+                                  .vy = vy,
+                                  .kappa = kappa};
+  // A node on a side of the grid: the scalar form, for any set of elements.
+  auto side_node = [&](int i, int j) {
+    const std::size_t n = mesh_.node(i, j);
+    double sx = 0.0, sy = 0.0;
+    if (i < imax && j < jmax) {
+      const std::size_t e = mesh_.element(i, j);
+      sx += mk_[0][e] * hgx_[e], sy += mk_[0][e] * hgy_[e];
     }
-    row_removed[j] = removed;
+    if (i > 0 && j < jmax) {
+      const std::size_t e = mesh_.element(i - 1, j);
+      sx -= mk_[1][e] * hgx_[e], sy -= mk_[1][e] * hgy_[e];
+    }
+    if (i > 0 && j > 0) {
+      const std::size_t e = mesh_.element(i - 1, j - 1);
+      sx += mk_[2][e] * hgx_[e], sy += mk_[2][e] * hgy_[e];
+    }
+    if (i < imax && j > 0) {
+      const std::size_t e = mesh_.element(i, j - 1);
+      sx -= mk_[3][e] * hgx_[e], sy -= mk_[3][e] * hgy_[e];
+    }
+    const double m = nodes_.mass[n];
+    const double scale = -0.25 * kappa / m;
+    const double ox = vx[n], oy = vy[n];
+    if (!nodes_.fixed_x[n]) vx[n] += scale * sx;
+    if (!nodes_.fixed_y[n]) vy[n] += scale * sy;
+    return 0.5 * m * (ox * ox + oy * oy - vx[n] * vx[n] - vy[n] * vy[n]);
+  };
+  double* row_removed = row_sums_.data();
+#pragma omp parallel if (parallel_)
+  {
+    // Element hour-glass amplitudes (model.md 2.7.1), chunk by chunk.
+#pragma omp for schedule(static)
+    for (std::size_t b = 0; b < chunks_.size(); ++b)
+      last_harkness_amplitudes_chunk(mesh_.x.data(), mesh_.y.data(), nodes_.ux.data(), nodes_.uy.data(),
+                                     vx, vy, chunks_[b], hgx_.data(), hgy_.data());
+    // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
+    // kinetic energy removed, summed in node order.
+#pragma omp for schedule(static)
+    for (int j = 0; j <= jmax; ++j) {
+      double removed = 0.0;
+      if (j == 0 || j == jmax || imax < 2) {
+        for (int i = 0; i <= imax; ++i) removed += side_node(i, j);
+      } else {
+        removed += side_node(0, j);
+        for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun) {
+          const std::size_t count = std::min(kNodeRun, std::size_t(imax) - i);
+          double terms[kNodeRun];
+          interior_last_harkness_correction(
+              arrays, {.n0 = mesh_.node(int(i), j), .e0 = mesh_.element(int(i), j), .imax = std::size_t(imax), .count = count},
+              terms);
+          for (std::size_t k = 0; k < count; ++k) removed += terms[k];
+        }
+        removed += side_node(imax, j);
+      }
+      row_removed[j] = removed;
+    }
   }
   energies_.hourglass += sum_rows(row_sums_);
 }

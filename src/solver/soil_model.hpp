@@ -25,6 +25,7 @@
 #include "boundary/boundary_conditions.hpp"
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "solver/element_kernels.hpp"
 #include "solver/state_archive.hpp"
 
 namespace wheelsoil {
@@ -161,7 +162,6 @@ class SoilModel {
     std::size_t n1, n2, element;
     BoundarySide side;
   };
-  static constexpr std::size_t kBlock = 128;
   // Meshes below this many elements run the kernels on one thread: a parallel region costs more
   // than the work, and on a loaded machine OpenMP's barriers cost far more.
   static constexpr std::size_t kParallelThreshold = 4096;
@@ -176,12 +176,15 @@ class SoilModel {
   void prescribe_fixed_and_roller_sides();
   void collect_boundary_edges();
   void compute_residual_force();
-  // Step 1 above, block by block: kinematics, constitutive update, element nodal forces.
-  struct ElementBlock;
+  // Step 1 above, chunk by chunk (element_kernels.hpp): kinematics, constitutive update, element
+  // nodal forces.
+  void make_element_chunks();
+  ElementPassArrays element_pass_arrays();
+  ElementHourglass element_hourglass() const;
   void element_pass(double dt_since_last);
-  void element_kinematics(ElementBlock& block, const ElementFields& f);
-  void element_forces(const ElementBlock& block, const ElementFields& f);
-  void element_hourglass_forces(const ElementBlock& block);
+  // Kinematics, constitutive update and forces of chunk b, and its smallest stable step.
+  void element_chunk_pass(std::size_t b, bool updated_lagrangian, ElementHourglass hourglass,
+                          const ElementPassArrays& arrays, ElementFields& f, double dt);
   void initial_hourglass_shapes();
   bool hourglass_forces_active() const;
   void boundary_pass(double t);
@@ -218,7 +221,9 @@ class SoilModel {
   std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
   std::vector<std::size_t> boundary_nodes_;
 
-  // Per-block results of the element pass (reduced in block order: deterministic).
+  // The chunks of the element pass, in element order, and their results (reduced in chunk order:
+  // deterministic).
+  std::vector<ElementChunk> chunks_;
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
   static constexpr std::size_t kEnergyTerms = 7;  // booked per row by accelerations_from_forces

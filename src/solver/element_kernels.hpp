@@ -1,0 +1,81 @@
+#pragma once
+// The vectorised kernels of the element pass (model.md 2.2-2.7): one chunk of consecutive
+// elements of one grid row at a time. In a row, the nodes of element k of the chunk are
+// consecutive too (node 1 = top[k], 2 = top[k + 1], 3 = bottom[k + 1], 4 = bottom[k]), so every
+// load is a plain vector load and the loops run over the elements of the chunk in SIMD lanes
+// (AVX2 where the processor has it: solver/multiversion.hpp).
+//
+// A chunk is processed in three steps by SoilModel::element_pass:
+//   1. element_kinematics_chunk: current geometry, area, density (2.24), squared stable step
+//      length (2.6), strain increment and rotation (small strain or updated Lagrangian, with the
+//      objective rotation of stress and strain), and the generalised hour-glass forces Q of the
+//      Flanagan-Belytschko forms (2.7.2), which do not depend on the stress;
+//   2. the constitutive model's update of the chunk (material/constitutive_model.hpp);
+//   3. element_forces_chunk: element nodal forces of the new stress (3.80)-(3.87).
+// Every element's floating-point operations are those of the scalar formulas of
+// element_geometry.hpp, flanagan_belytschko.hpp and incremental_rotation.hpp, in the same order.
+#include <cstddef>
+
+#include "material/constitutive_model.hpp"
+
+namespace wheelsoil {
+
+inline constexpr std::size_t kElementChunk = 128;
+
+// `count` consecutive elements of one grid row, the first e0, whose local node 1 is node0; the
+// nodes of the row below start nodes_per_row further on.
+struct ElementChunk {
+  std::size_t e0 = 0, node0 = 0, nodes_per_row = 0, count = 0;
+};
+
+// Hour-glass forces computed in the element pass (model.md 2.7.2); Last and Harkness's velocity
+// correction (2.7.1) has none.
+enum class ElementHourglass { none, stiffness, viscous };
+
+// Whole-mesh arrays the kinematics read and write.
+struct ElementPassArrays {
+  // Nodal: initial coordinates, displacement, displacement of the previous evaluation (updated
+  // Lagrangian), velocity (viscous hour-glass form).
+  const double *x = nullptr, *y = nullptr, *ux = nullptr, *uy = nullptr;
+  const double *ux_prev = nullptr, *uy_prev = nullptr, *vx = nullptr, *vy = nullptr;
+  // Element constants: initial area; initial mean gradient (small strain); the small-strain
+  // hour-glass stiffness k_hg,0 and shape gamma_0 (initial_hourglass_shapes).
+  const double *area0 = nullptr, *gx13 = nullptr, *gx24 = nullptr, *gy13 = nullptr, *gy24 = nullptr;
+  const double* hg_stiffness0 = nullptr;
+  // Element state: current area and density; hour-glass shape gamma_k and forces Q.
+  double *area = nullptr, *density = nullptr;
+  double* hg_gamma[4] = {nullptr, nullptr, nullptr, nullptr};
+  double *hg_qx = nullptr, *hg_qy = nullptr;
+  double rho0 = 0.0;                // initial density
+  double c11 = 0.0;                 // constrained modulus of the stable step and the hour-glass form
+  double hourglass_strength = 0.0;  // s of the Flanagan-Belytschko forms
+};
+
+// Per-chunk results of step 1 for steps 2 and 3, indexed by the element's place in the chunk.
+struct ElementChunkScratch {
+  double dexx[kElementChunk], deyy[kElementChunk], dexy[kElementChunk];  // strain increments
+  double spin[kElementChunk];  // rotation increments (updated Lagrangian)
+  double dt2[kElementChunk];   // squared stable step of each element, s^2
+  // Diagonals of the current geometry for the nodal forces: y4 - y2, x4 - x2, y1 - y3, x1 - x3.
+  double dy42[kElementChunk], dx42[kElementChunk], dy13[kElementChunk], dx13[kElementChunk];
+};
+
+// Step 1 for the chunk; `f` holds the whole-mesh strain and stress (rotated and incremented in
+// place).
+void element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglass,
+                              const ElementPassArrays& a, const ElementFields& f,
+                              const ElementChunk& c, ElementChunkScratch& s);
+
+// Step 3: the nodal forces of local nodes 1 and 2 (those of 3 and 4 are their negatives).
+void element_forces_chunk(const ElementFields& f, const ElementChunk& c,
+                          const ElementChunkScratch& s, double* f1x, double* f1y, double* f2x,
+                          double* f2y);
+
+// The hour-glass amplitudes h of Last and Harkness's velocity correction (model.md 2.7.1) of the
+// chunk's elements: h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy, G = (+1, -1, +1, -1), with
+// the mean gradient of the current geometry; (vx, vy) the velocities being corrected.
+void last_harkness_amplitudes_chunk(const double* x, const double* y, const double* ux,
+                                    const double* uy, const double* vx, const double* vy,
+                                    const ElementChunk& c, double* hgx, double* hgy);
+
+}  // namespace wheelsoil

@@ -1,0 +1,101 @@
+#include "solver/node_kernels.hpp"
+
+#include "solver/multiversion.hpp"
+
+namespace wheelsoil {
+
+namespace {
+
+template <bool kHourglass>
+[[gnu::always_inline]] inline void node_forces(const NodeForceArrays& a, const InteriorNodeRun& run) {
+  const std::size_t n0 = run.n0, ea = run.e0, eb = run.e0 - 1, ec = run.e0 - run.imax - 1,
+                    ed = run.e0 - run.imax;
+  const double c = a.damping, g = a.gravity;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < run.count; ++k) {
+    const std::size_t n = n0 + k;
+    double fx = 0.0, fy = 0.0;
+    fx += a.f1x[ea + k], fy += a.f1y[ea + k];  // local node 1 of element (i, j)
+    fx += a.f2x[eb + k], fy += a.f2y[eb + k];  // 2 of (i - 1, j)
+    fx -= a.f1x[ec + k], fy -= a.f1y[ec + k];  // 3 of (i - 1, j - 1): f3 = -f1
+    fx -= a.f2x[ed + k], fy -= a.f2y[ed + k];  // 4 of (i, j - 1): f4 = -f2
+    a.fint_x[n] = fx, a.fint_y[n] = fy;
+    if constexpr (kHourglass) {  // f_k = -Q gamma_k (model.md 2.7.2)
+      double hx = 0.0, hy = 0.0;
+      hx -= a.hg_qx[ea + k] * a.hg_gamma[0][ea + k], hy -= a.hg_qy[ea + k] * a.hg_gamma[0][ea + k];
+      hx -= a.hg_qx[eb + k] * a.hg_gamma[1][eb + k], hy -= a.hg_qy[eb + k] * a.hg_gamma[1][eb + k];
+      hx -= a.hg_qx[ec + k] * a.hg_gamma[2][ec + k], hy -= a.hg_qy[ec + k] * a.hg_gamma[2][ec + k];
+      hx -= a.hg_qx[ed + k] * a.hg_gamma[3][ed + k], hy -= a.hg_qy[ed + k] * a.hg_gamma[3][ed + k];
+      a.fhg_x[n] = hx, a.fhg_y[n] = hy;
+      fx += hx, fy += hy;
+    }
+    const double m = a.mass[n];
+    fx += a.fres_x[n] - c * m * a.vx[n];
+    fy += m * g + a.fres_y[n] - c * m * a.vy[n];
+    a.fx[n] = fx;
+    a.fy[n] = fy;
+  }
+}
+
+template <bool kHourglass>
+[[gnu::always_inline]] inline void accelerations(const AccelerationArrays& a, std::size_t n0,
+                                                 std::size_t count, double kick_dt,
+                                                 NodeEnergyTerms& t) {
+  const double g = a.gravity;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t n = n0 + k;
+    const double inv_m = a.inv_mass[n];
+    const double ax = a.fixed_x[n] ? 0.0 : a.fx[n] * inv_m;
+    const double ay = a.fixed_y[n] ? 0.0 : a.fy[n] * inv_m;
+    a.ax[n] = ax;
+    a.ay[n] = ay;
+    const double vcx = a.v_before_x[n] + 0.5 * kick_dt * ax, vcy = a.v_before_y[n] + 0.5 * kick_dt * ay;
+    t.internal[k] = (a.fint_x[n] * vcx + a.fint_y[n] * vcy) * kick_dt;
+    if constexpr (kHourglass) t.hourglass[k] = (a.fhg_x[n] * vcx + a.fhg_y[n] * vcy) * kick_dt;
+    const double m = a.mass[n];
+    t.constant[k] = (a.fres_x[n] * vcx + (m * g + a.fres_y[n]) * vcy) * kick_dt;
+    const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
+    t.kinetic[k] = 0.5 * m * (v1x * v1x + v1y * v1y);
+  }
+}
+
+}  // namespace
+
+WHEELSOIL_MULTIVERSION
+void interior_node_forces(const NodeForceArrays& a, const InteriorNodeRun& run) {
+  if (a.hg_qx) node_forces<true>(a, run);
+  else node_forces<false>(a, run);
+}
+
+WHEELSOIL_MULTIVERSION
+void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
+                            double kick_dt, bool hourglass_forces, NodeEnergyTerms& terms) {
+  if (hourglass_forces) accelerations<true>(a, n0, count, kick_dt, terms);
+  else accelerations<false>(a, n0, count, kick_dt, terms);
+}
+
+WHEELSOIL_MULTIVERSION
+void interior_last_harkness_correction(const LastHarknessArrays& a, const InteriorNodeRun& run,
+                                       double* removed) {
+  const std::size_t n0 = run.n0, ea = run.e0, eb = run.e0 - 1, ec = run.e0 - run.imax - 1,
+                    ed = run.e0 - run.imax;
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < run.count; ++k) {
+    const std::size_t n = n0 + k;
+    double sx = 0.0, sy = 0.0;
+    sx += a.mk[0][ea + k] * a.hgx[ea + k], sy += a.mk[0][ea + k] * a.hgy[ea + k];
+    sx -= a.mk[1][eb + k] * a.hgx[eb + k], sy -= a.mk[1][eb + k] * a.hgy[eb + k];
+    sx += a.mk[2][ec + k] * a.hgx[ec + k], sy += a.mk[2][ec + k] * a.hgy[ec + k];
+    sx -= a.mk[3][ed + k] * a.hgx[ed + k], sy -= a.mk[3][ed + k] * a.hgy[ed + k];
+    const double m = a.mass[n];
+    const double scale = -0.25 * a.kappa / m;
+    const double ox = a.vx[n], oy = a.vy[n];
+    const double nx = a.fixed_x[n] ? ox : ox + scale * sx;
+    const double ny = a.fixed_y[n] ? oy : oy + scale * sy;
+    a.vx[n] = nx, a.vy[n] = ny;
+    removed[k] = 0.5 * m * (ox * ox + oy * oy - nx * nx - ny * ny);
+  }
+}
+
+}  // namespace wheelsoil

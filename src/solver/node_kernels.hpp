@@ -1,0 +1,78 @@
+#pragma once
+// The vectorised kernels of the node passes (model.md 2.3, 2.7.2, 12) for the interior nodes of a
+// grid row: a node (i, j) with 0 < i < imax and 0 < j < jmax has all four elements, lies on no
+// transmitting or loaded edge (their forces and dashpots are zero there), and its elements are
+// consecutive along the row, so the loops over a run of such nodes are plain vector loops (AVX2
+// where the processor has it: solver/multiversion.hpp). The nodes on the sides of the grid go
+// through the scalar code of SoilModel, which handles every case; both compute the same
+// floating-point operations in the same order.
+#include <cstddef>
+#include <cstdint>
+
+namespace wheelsoil {
+
+// A run of `count` interior nodes of one row: the first is node n0, and the element of which it
+// is local node 1 is e0 (elements along a row: e0 - 1 is its element as local node 2, e0 - imax
+// - 1 as 3, e0 - imax as 4).
+struct InteriorNodeRun {
+  std::size_t n0 = 0, e0 = 0, imax = 0, count = 0;
+};
+
+struct NodeForceArrays {
+  // Element nodal forces of local nodes 1 and 2; hour-glass forces Q and shapes gamma_k
+  // (nullptr without Flanagan-Belytschko forces).
+  const double *f1x = nullptr, *f1y = nullptr, *f2x = nullptr, *f2y = nullptr;
+  const double *hg_qx = nullptr, *hg_qy = nullptr;
+  const double* hg_gamma[4] = {nullptr, nullptr, nullptr, nullptr};
+  // Nodal: mass, velocity, residual force.
+  const double *mass = nullptr, *vx = nullptr, *vy = nullptr, *fres_x = nullptr, *fres_y = nullptr;
+  // Out: gathered element forces (internal work), hour-glass forces, total force.
+  double *fint_x = nullptr, *fint_y = nullptr, *fhg_x = nullptr, *fhg_y = nullptr;
+  double *fx = nullptr, *fy = nullptr;
+  double damping = 0.0;  // mass-proportional damping c, 1/s
+  double gravity = 0.0;  // m/s^2, +y
+};
+
+// Total force of the run's nodes: gather (fixed order: the node as local node 1, 2, 3, 4),
+// hour-glass forces, gravity, damping, residual force.
+void interior_node_forces(const NodeForceArrays& a, const InteriorNodeRun& run);
+
+inline constexpr std::size_t kNodeRun = 256;  // longest run of interior_accelerations
+
+struct AccelerationArrays {
+  const double *fx = nullptr, *fy = nullptr, *mass = nullptr, *inv_mass = nullptr;
+  const std::uint8_t *fixed_x = nullptr, *fixed_y = nullptr;
+  const double *v_before_x = nullptr, *v_before_y = nullptr;  // before the coming update
+  const double *fint_x = nullptr, *fint_y = nullptr, *fhg_x = nullptr, *fhg_y = nullptr;
+  const double *fres_x = nullptr, *fres_y = nullptr;
+  double *ax = nullptr, *ay = nullptr;
+  double gravity = 0.0;
+};
+
+// Each node's share of the energy terms of SoilModel::accelerations_from_forces; the caller sums
+// them in node order.
+struct NodeEnergyTerms {
+  double internal[kNodeRun], hourglass[kNodeRun], constant[kNodeRun], kinetic[kNodeRun];
+};
+
+// a = F/m (zero on prescribed components) of the run's nodes (count <= kNodeRun), for a soil
+// without mass-proportional damping (no implicit dashpot term off the boundary), and the work
+// terms over the coming update v_new = v_before + kick a.
+void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
+                            double kick_dt, bool hourglass_forces, NodeEnergyTerms& terms);
+
+// Last and Harkness's nodal velocity correction (model.md 2.7.1) of a run of interior nodes
+// (count <= kNodeRun): the mass-weighted average of the elements' corrections -(h/4) G_k,
+// applied to (vx, vy) in place, and each node's kinetic energy removed, in `removed`.
+struct LastHarknessArrays {
+  const double* mk[4] = {nullptr, nullptr, nullptr, nullptr};  // CV mass parts m_k,e
+  const double *hgx = nullptr, *hgy = nullptr;                 // element amplitudes h
+  const double* mass = nullptr;
+  const std::uint8_t *fixed_x = nullptr, *fixed_y = nullptr;
+  double *vx = nullptr, *vy = nullptr;
+  double kappa = 1.0;
+};
+void interior_last_harkness_correction(const LastHarknessArrays& a, const InteriorNodeRun& run,
+                                       double* removed);
+
+}  // namespace wheelsoil
