@@ -1,5 +1,7 @@
 #include "solver/integrator.hpp"
 
+#include <omp.h>
+
 #include <stdexcept>
 
 namespace wheelsoil {
@@ -16,16 +18,19 @@ std::size_t dof_count(const std::vector<DofBlock>& blocks) {
   return n;
 }
 
-// Calls update(block, i) for every degree of freedom i of every block, the threads sharing each
-// block's range (no barrier between blocks). Each update touches its own degree of freedom
-// only, so the result is the same for any number of threads.
+// Calls update(block, begin, end) over the degrees of freedom of every block, the threads
+// sharing each block's range in static slices (no barrier between blocks); `update` loops over
+// [begin, end) itself, so that the loop over raw arrays vectorises. Each degree of freedom is
+// updated by itself, so the result is the same for any number of threads.
 template <class Update>
 void for_each_dof(const std::vector<DofBlock>& blocks, Update update) {
 #pragma omp parallel if (dof_count(blocks) >= kParallelDofs)
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const std::size_t size = blocks[b].size;
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < size; ++i) update(b, i);
+  {
+    const std::size_t threads = std::size_t(omp_get_num_threads()), t = std::size_t(omp_get_thread_num());
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const std::size_t size = blocks[b].size;
+      update(b, size * t / threads, size * (t + 1) / threads);
+    }
   }
 }
 
@@ -86,13 +91,22 @@ void CentralDifference::initialize(ExplicitSystem& system, double t0) {
 
 void CentralDifference::step(ExplicitSystem& system) {
   const double dt = next_dt_, kick = kick_dt_;
-  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) { v_half_ptr_[b][i] += kick * blocks_[b].a[i]; });
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    double* vh = v_half_ptr_[b];
+    const double* a = blocks_[b].a;
+    for (std::size_t i = begin; i < end; ++i) vh[i] += kick * a[i];
+  });
   system.correct_velocities(v_half_ptr_);
-  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) {
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
-    const double vh = v_half_ptr_[b][i];
-    blk.d[i] += dt * vh;
-    blk.v[i] = vh + 0.5 * dt * blk.a[i];  // extrapolation (3.25)
+    const double* vh = v_half_ptr_[b];
+    double* d = blk.d;
+    double* v = blk.v;
+    const double* a = blk.a;
+    for (std::size_t i = begin; i < end; ++i) {
+      d[i] += dt * vh[i];
+      v[i] = vh[i] + 0.5 * dt * a[i];  // extrapolation (3.25)
+    }
   });
   time_ += dt;
   last_dt_ = dt;
@@ -125,20 +139,26 @@ void PredictorCorrector::initialize(ExplicitSystem& system, double t0) {
 
 void PredictorCorrector::step(ExplicitSystem& system) {
   const double dt = next_dt_;
-  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) {
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
-    blk.d[i] += dt * blk.v[i] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * blk.a[i];  // d~
-    v_pred_[b][i] = blk.v[i] + dt * (1.0 - gamma_) * blk.a[i];                   // v~
-    blk.v[i] = v_pred_[b][i];
+    double* vp = v_pred_[b].data();
+    for (std::size_t i = begin; i < end; ++i) {
+      blk.d[i] += dt * blk.v[i] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * blk.a[i];  // d~
+      vp[i] = blk.v[i] + dt * (1.0 - gamma_) * blk.a[i];                           // v~
+      blk.v[i] = vp[i];
+    }
   });
   time_ += dt;
   last_dt_ = dt;
   stable_dt_ = system.compute_forces(time_, dt);
   system.compute_accelerations(time_, gamma_ * dt, v_pred_cptr_);
-  for_each_dof(blocks_, [&](std::size_t b, std::size_t i) {
+  for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
-    blk.d[i] += beta_ * dt * dt * blk.a[i];
-    blk.v[i] = v_pred_[b][i] + gamma_ * dt * blk.a[i];
+    const double* vp = v_pred_[b].data();
+    for (std::size_t i = begin; i < end; ++i) {
+      blk.d[i] += beta_ * dt * dt * blk.a[i];
+      blk.v[i] = vp[i] + gamma_ * dt * blk.a[i];
+    }
   });
   system.correct_velocities(v_ptr_);
   next_dt_ = choose_dt(stable_dt_);

@@ -46,8 +46,9 @@ template <bool kHourglass>
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t n = n0 + k;
     const double inv_m = a.inv_mass[n];
-    const double ax = a.fixed_x[n] ? 0.0 : a.fx[n] * inv_m;
-    const double ay = a.fixed_y[n] ? 0.0 : a.fy[n] * inv_m;
+    const double free_ax = a.fx[n] * inv_m, free_ay = a.fy[n] * inv_m;  // loaded unconditionally,
+    const double ax = a.fixed_x[n] ? 0.0 : free_ax;                     // then selected
+    const double ay = a.fixed_y[n] ? 0.0 : free_ay;
     a.ax[n] = ax;
     a.ay[n] = ay;
     const double vcx = a.v_before_x[n] + 0.5 * kick_dt * ax, vcy = a.v_before_y[n] + 0.5 * kick_dt * ay;

@@ -1,5 +1,7 @@
 #include "solver/soil_model.hpp"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -89,6 +91,18 @@ void require_axis_aligned_roller(const StructuredMesh& mesh, BoundarySide side) 
   throw std::invalid_argument(message.str());
 }
 
+// The allocator's placement of the field arrays. glibc maps every allocation above 128 KiB on
+// pages of its own, so that the arrays of a large mesh (one double per node or element) all
+// start at the same offset in a 4 KiB page; the processor then takes the loads of one array for
+// loads of the data just stored to another at the same page offset (4K aliasing) and waits for
+// them: at 400 x 100 elements this cost 30 % of a step (docs/performance.md). Allocations up to
+// 32 MiB (4 million nodes) are taken from the heap instead, one after the other, at offsets that
+// differ. Set once per process, before the first model allocates its arrays.
+void place_field_arrays_on_the_heap() {
+  static const bool placed = [] { return mallopt(M_MMAP_THRESHOLD, 32 << 20) == 1; }();
+  (void)placed;
+}
+
 // Initial surface profile (j = 0), ascending in x: the geostatic stress uses the depth below it.
 class InitialSurface {
  public:
@@ -118,6 +132,9 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
       model_(std::move(model)),
       settings_(settings),
       boundaries_(boundaries) {
+  place_field_arrays_on_the_heap();
+  std::vector<double>(mesh_.x).swap(mesh_.x);  // the mesh's copies, placed as the rest
+  std::vector<double>(mesh_.y).swap(mesh_.y);
   if (mesh_.imax < 1 || mesh_.jmax < 1) throw std::invalid_argument("mesh has no elements");
   parallel_ = mesh_.element_count() >= kParallelThreshold;
   if (!(settings_.density > 0.0)) throw std::invalid_argument("soil density must be positive");
@@ -146,7 +163,6 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   const std::size_t blocks = chunks_.size();
   block_min_dt2_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
-  block_critical_.assign(blocks, 0);
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
   row_energy_.assign(kEnergyTerms * std::size_t(mesh_.jmax + 1), 0.0);
   coupled_.assign(nn, 0);
@@ -292,8 +308,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last) {
   }
   double min_dt2 = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < block_min_dt2_.size(); ++b) {
-    if (block_min_dt2_[b] < min_dt2)
-      min_dt2 = block_min_dt2_[b], critical_element_ = block_critical_[b];
+    if (block_min_dt2_[b] < min_dt2) min_dt2 = block_min_dt2_[b], critical_chunk_ = b;
   }
   boundary_pass(t);
   node_pass();
@@ -394,16 +409,27 @@ void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian, Eleme
                                  .dt = dt};
   model_->update_stress(inc, f);
   element_forces_chunk(f, chunk, scratch, f1x_.data(), f1y_.data(), f2x_.data(), f2y_.data());
-  // The chunk's smallest stable step (the first element that has it) and first inverted one.
+  // The chunk's smallest stable step and its first inverted element: the smallest value and the
+  // count of inverted elements do not depend on the order in which the vector lanes take the
+  // elements; the scan that follows finds the first inverted one. The element that has the
+  // smallest step is found when asked (critical_element).
+  const double* dt2 = scratch.dt2;
+  const double* area = area_.data() + chunk.e0;
   double min_dt2 = std::numeric_limits<double>::infinity();
-  std::size_t critical = chunk.e0;
-  std::int64_t inverted = -1;
+  std::size_t not_positive = 0;
+#pragma omp simd reduction(min : min_dt2) reduction(+ : not_positive)
   for (std::size_t k = 0; k < chunk.count; ++k) {
-    if (scratch.dt2[k] < min_dt2) min_dt2 = scratch.dt2[k], critical = chunk.e0 + k;
-    if (!(area_[chunk.e0 + k] > 0.0) && inverted < 0) inverted = std::int64_t(chunk.e0 + k);
+    min_dt2 = std::min(min_dt2, dt2[k]);
+    not_positive += area[k] > 0.0 ? 0 : 1;
+  }
+  std::int64_t inverted = -1;
+  for (std::size_t k = 0; not_positive > 0 && k < chunk.count; ++k) {
+    if (!(area[k] > 0.0)) {
+      inverted = std::int64_t(chunk.e0 + k);
+      break;
+    }
   }
   block_min_dt2_[b] = min_dt2;
-  block_critical_[b] = critical;
   block_inverted_[b] = inverted;
 }
 
@@ -776,6 +802,20 @@ void SoilModel::visit(Archive& a) {
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
   a.value("soil.kinetic_after_update", kinetic_after_update_);
+}
+
+std::size_t SoilModel::critical_element() const {
+  // The first element of the critical chunk whose squared stable step, evaluated as the element
+  // pass does (element_kernels.cpp), equals the chunk's smallest.
+  const ElementChunk& chunk = chunks_[critical_chunk_];
+  const double c11 = model_->constrained_modulus();
+  for (std::size_t e = chunk.e0; e < chunk.e0 + chunk.count; ++e) {
+    const auto nd = mesh_.element_nodes(e);
+    ElementGeometry g;
+    for (int q = 0; q < 4; ++q) g.x[q] = x(nd[std::size_t(q)]), g.y[q] = y(nd[std::size_t(q)]);
+    if (g.shortest_distance2() * density_[e] / c11 == block_min_dt2_[critical_chunk_]) return e;
+  }
+  return chunk.e0;
 }
 
 double SoilModel::sum_rows(const std::vector<double>& rows) {

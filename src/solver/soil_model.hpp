@@ -152,7 +152,7 @@ class SoilModel {
   // Number of element updates done so far (for the speed report).
   std::uint64_t element_updates() const { return element_updates_; }
   // Element with the smallest stable time step at the last evaluation (the critical element).
-  std::size_t critical_element() const { return critical_element_; }
+  std::size_t critical_element() const;
 
   // Checkpoints: every state variable that influences later steps.
   void visit(Archive& a);
@@ -235,8 +235,7 @@ class SoilModel {
   SoilEnergies energies_;
   bool first_evaluation_ = true;
   bool parallel_ = false;
-  std::size_t critical_element_ = 0;
-  std::vector<std::size_t> block_critical_;
+  std::size_t critical_chunk_ = 0;  // the first chunk with the smallest stable step
   std::uint64_t element_updates_ = 0;
 };
 
