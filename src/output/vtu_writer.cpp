@@ -1,5 +1,6 @@
 #include "output/vtu_writer.hpp"
 
+#include <charconv>
 #include <sstream>
 
 #include "output/output_files.hpp"
@@ -12,17 +13,34 @@ const char* vtk_type_name(VtuType type) {
   return type == VtuType::int32 ? "Int32" : "Float64";
 }
 
-void write_array(std::ostringstream& out, const VtuArray& a) {
-  out << "        <DataArray type=\"" << vtk_type_name(a.type) << "\" Name=\"" << a.name
-      << "\" NumberOfComponents=\"" << a.components << "\" format=\"ascii\">\n";
+// Appends v as printf's %.*g with `digits` significant digits (std::to_chars with a precision is
+// specified as that conversion), the text an ostream with precision(digits) writes, some ten
+// times faster: the snapshots of a fine mesh are millions of numbers.
+void append(std::string& out, double v, int digits) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits);
+  out.append(buffer, r.ptr);
+}
+
+void append(std::string& out, long long v) {
+  char buffer[24];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  out.append(buffer, r.ptr);
+}
+
+void write_array(std::string& out, const VtuArray& a, int digits) {
+  out += "        <DataArray type=\"";
+  out += vtk_type_name(a.type);
+  out += "\" Name=\"" + a.name + "\" NumberOfComponents=\"" + std::to_string(a.components) +
+         "\" format=\"ascii\">\n";
   for (std::size_t k = 0; k < a.values.size(); ++k) {
     if (a.type == VtuType::int32)
-      out << static_cast<long long>(a.values[k]);
+      append(out, static_cast<long long>(a.values[k]));
     else
-      out << a.values[k];
-    out << ((k + 1) % std::size_t(a.components) == 0 ? "\n" : " ");
+      append(out, a.values[k], digits);
+    out += (k + 1) % std::size_t(a.components) == 0 ? '\n' : ' ';
   }
-  out << "        </DataArray>\n";
+  out += "        </DataArray>\n";
 }
 
 }  // namespace
@@ -30,34 +48,45 @@ void write_array(std::ostringstream& out, const VtuArray& a) {
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, int digits) {
-  std::ostringstream out;
-  out.precision(digits);
-  out << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+  std::string out;
+  out.reserve((point_data.size() + 3) * mesh.node_count() * 16 + (cell_data.size() + 6) * mesh.element_count() * 16);
+  out += "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\">\n"
-      << "  <UnstructuredGrid>\n"
-      << "    <Piece NumberOfPoints=\"" << mesh.node_count() << "\" NumberOfCells=\""
-      << mesh.element_count() << "\">\n      <PointData>\n";
-  for (const auto& a : point_data) write_array(out, a);
-  out << "      </PointData>\n      <CellData>\n";
-  for (const auto& a : cell_data) write_array(out, a);
-  out << "      </CellData>\n      <Points>\n"
-      << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t n = 0; n < mesh.node_count(); ++n) out << x[n] << " " << y[n] << " 0\n";
-  out << "        </DataArray>\n      </Points>\n      <Cells>\n"
-      << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+         "  <UnstructuredGrid>\n";
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
+         std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+  for (const auto& a : point_data) write_array(out, a, digits);
+  out += "      </PointData>\n      <CellData>\n";
+  for (const auto& a : cell_data) write_array(out, a, digits);
+  out += "      </CellData>\n      <Points>\n"
+         "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+    append(out, x[n], digits);
+    out += ' ';
+    append(out, y[n], digits);
+    out += " 0\n";
+  }
+  out += "        </DataArray>\n      </Points>\n      <Cells>\n"
+         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t e = 0; e < mesh.element_count(); ++e) {
     const auto nd = mesh.element_nodes(e);
-    out << nd[0] << " " << nd[1] << " " << nd[2] << " " << nd[3] << "\n";
+    for (int q = 0; q < 4; ++q) {
+      append(out, static_cast<long long>(nd[std::size_t(q)]));
+      out += q < 3 ? ' ' : '\n';
+    }
   }
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
          "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) out << 4 * (e + 1) << "\n";
-  out << "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
+    append(out, static_cast<long long>(4 * (e + 1)));
+    out += '\n';
+  }
+  out += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
          "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) out << "9\n";  // VTK_QUAD
-  out << "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  return out.str();
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) out += "9\n";  // VTK_QUAD
+  out += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  return out;
 }
 
 void write_vtu(const std::filesystem::path& file, const StructuredMesh& mesh,
