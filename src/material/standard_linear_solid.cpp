@@ -38,13 +38,14 @@ void StandardLinearSolid::allocate_history(std::size_t element_count) {
 namespace {
 
 // The three-element update of one block (model.md 3.2); kRotate: the updated-Lagrangian rotation
-// of the history tensor. The loop body is one element's update; `GCC ivdep` states that the
-// elements are independent. The unloading factor is applied as a product with 1 or
+// of the history tensor. The loop body is one element's update; WHEELSOIL_INDEPENDENT_ITERATIONS
+// states that the elements are independent. The unloading factor is applied as a product with 1 or
 // unloading_ratio (x * 1 is x exactly).
 template <bool kRotate>
-[[gnu::always_inline]] inline void advance_block(const StrainIncrementBlock& b, ElementFields& f, double* ixx, double* iyy,
-                          double* ixy, const HereditaryStep step, double c11, double c12, double g,
-                          double nu, double unloading_ratio) {
+[[gnu::always_inline]] inline void advance_block(const StrainIncrementBlock& b, ElementFields& f,
+                                                 double* ixx, double* iyy, double* ixy,
+                                                 const HereditaryStep step, double c11, double c12,
+                                                 double g, double nu, double unloading_ratio) {
   const double a = nu / (1.0 - nu);
   const double deviatoric = c11 * (1.0 - 2.0 * nu) / (1.0 - nu);  // = E2/(1+nu), "2 G" of normals
   const double shear_part = (1.0 - 2.0 * nu) / (1.0 - nu);
@@ -57,7 +58,7 @@ template <bool kRotate>
   double* sxy = f.sxy + e0;
   double* szz = f.szz + e0;
   ixx += e0, iyy += e0, ixy += e0;
-#pragma GCC ivdep
+  WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < n; ++k) {
     double hxx = ixx[k], hyy = iyy[k], hxy = ixy[k];
     if constexpr (kRotate)  // objective rotation of the history tensor (incremental_rotation.hpp)
@@ -91,15 +92,18 @@ void advance_standard_linear_solid(const StrainIncrementBlock& b, ElementFields&
   double* ixx = history;
   double* iyy = ixx + elements;
   double* ixy = iyy + elements;
-  if (b.spin_dt) advance_block<true>(b, f, ixx, iyy, ixy, step, c11, c12, g, nu, unloading_ratio);
-  else advance_block<false>(b, f, ixx, iyy, ixy, step, c11, c12, g, nu, unloading_ratio);
+  if (b.spin_dt)
+    advance_block<true>(b, f, ixx, iyy, ixy, step, c11, c12, g, nu, unloading_ratio);
+  else
+    advance_block<false>(b, f, ixx, iyy, ixy, step, c11, c12, g, nu, unloading_ratio);
 }
 
 }  // namespace
 
 void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFields& f) {
-  advance_standard_linear_solid(b, f, history_.data(), n_, HereditaryStep(b.dt, relaxation_time_, e2_over_eta1_),
-                                c11_, c12_, g_, nu_, unloading_ratio_);
+  advance_standard_linear_solid(b, f, history_.data(), n_,
+                                HereditaryStep(b.dt, relaxation_time_, e2_over_eta1_), c11_, c12_,
+                                g_, nu_, unloading_ratio_);
 }
 
 namespace {

@@ -18,7 +18,8 @@ const char* vtk_type_name(VtuType type) {
 // times faster: the snapshots of a fine mesh are millions of numbers.
 void append(std::string& out, double v, int digits) {
   char buffer[64];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits);
+  const auto r =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits);
   out.append(buffer, r.ptr);
 }
 
@@ -49,26 +50,30 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, int digits) {
   std::string out;
-  out.reserve((point_data.size() + 3) * mesh.node_count() * 16 + (cell_data.size() + 6) * mesh.element_count() * 16);
-  out += "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n"
-         "  <UnstructuredGrid>\n";
-  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
-         std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+  out.reserve((point_data.size() + 3) * mesh.node_count() * 16 +
+              (cell_data.size() + 6) * mesh.element_count() * 16);
+  out +=
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n"
+      "  <UnstructuredGrid>\n";
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) +
+         "\" NumberOfCells=\"" + std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
   for (const auto& a : point_data) write_array(out, a, digits);
   out += "      </PointData>\n      <CellData>\n";
   for (const auto& a : cell_data) write_array(out, a, digits);
-  out += "      </CellData>\n      <Points>\n"
-         "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out +=
+      "      </CellData>\n      <Points>\n"
+      "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t n = 0; n < mesh.node_count(); ++n) {
     append(out, x[n], digits);
     out += ' ';
     append(out, y[n], digits);
     out += " 0\n";
   }
-  out += "        </DataArray>\n      </Points>\n      <Cells>\n"
-         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  out +=
+      "        </DataArray>\n      </Points>\n      <Cells>\n"
+      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t e = 0; e < mesh.element_count(); ++e) {
     const auto nd = mesh.element_nodes(e);
     for (int q = 0; q < 4; ++q) {
@@ -76,14 +81,16 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
       out += q < 3 ? ' ' : '\n';
     }
   }
-  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
-         "format=\"ascii\">\n";
+  out +=
+      "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+      "format=\"ascii\">\n";
   for (std::size_t e = 0; e < mesh.element_count(); ++e) {
     append(out, static_cast<long long>(4 * (e + 1)));
     out += '\n';
   }
-  out += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
-         "format=\"ascii\">\n";
+  out +=
+      "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
+      "format=\"ascii\">\n";
   for (std::size_t e = 0; e < mesh.element_count(); ++e) out += "9\n";  // VTK_QUAD
   out += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   return out;

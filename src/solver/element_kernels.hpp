@@ -46,8 +46,8 @@ struct ElementPassArrays {
   double *area = nullptr, *density = nullptr;
   double* hg_gamma[4] = {nullptr, nullptr, nullptr, nullptr};
   double *hg_qx = nullptr, *hg_qy = nullptr;
-  double rho0 = 0.0;                // initial density
-  double c11 = 0.0;                 // constrained modulus of the stable step and the hour-glass form
+  double rho0 = 0.0;  // initial density
+  double c11 = 0.0;   // constrained modulus of the stable step and the hour-glass form
   double hourglass_strength = 0.0;  // s of the Flanagan-Belytschko forms
 };
 

@@ -26,7 +26,8 @@ template <class Update>
 void for_each_dof(const std::vector<DofBlock>& blocks, Update update) {
 #pragma omp parallel if (dof_count(blocks) >= kParallelDofs)
   {
-    const std::size_t threads = std::size_t(omp_get_num_threads()), t = std::size_t(omp_get_thread_num());
+    const std::size_t threads = std::size_t(omp_get_num_threads()),
+                      t = std::size_t(omp_get_thread_num());
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       const std::size_t size = blocks[b].size;
       update(b, size * t / threads, size * (t + 1) / threads);
@@ -41,14 +42,18 @@ IntegratorKind parse_integrator_kind(const std::string& word) {
   if (word == "newmark-explicit") return IntegratorKind::newmark_explicit;
   if (word == "predictor-corrector") return IntegratorKind::predictor_corrector;
   throw std::invalid_argument(
-      "expected one of central-difference, newmark-explicit, predictor-corrector; found \"" + word + "\"");
+      "expected one of central-difference, newmark-explicit, predictor-corrector; found \"" + word +
+      "\"");
 }
 
 const char* to_string(IntegratorKind kind) {
   switch (kind) {
-    case IntegratorKind::central_difference: return "central-difference";
-    case IntegratorKind::newmark_explicit: return "newmark-explicit";
-    case IntegratorKind::predictor_corrector: return "predictor-corrector";
+    case IntegratorKind::central_difference:
+      return "central-difference";
+    case IntegratorKind::newmark_explicit:
+      return "newmark-explicit";
+    case IntegratorKind::predictor_corrector:
+      return "predictor-corrector";
   }
   return "?";
 }
@@ -167,8 +172,10 @@ void PredictorCorrector::step(ExplicitSystem& system) {
 std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, TimeStepControl control,
                                             double beta, double gamma) {
   switch (kind) {
-    case IntegratorKind::central_difference: return std::make_unique<CentralDifference>(control);
-    case IntegratorKind::newmark_explicit: return std::make_unique<PredictorCorrector>(control, 0.0, 0.5);
+    case IntegratorKind::central_difference:
+      return std::make_unique<CentralDifference>(control);
+    case IntegratorKind::newmark_explicit:
+      return std::make_unique<PredictorCorrector>(control, 0.0, 0.5);
     case IntegratorKind::predictor_corrector:
       return std::make_unique<PredictorCorrector>(control, beta, gamma);
   }

@@ -10,8 +10,20 @@
 // every element the same way, so a run gives the same bits on either kind of processor.
 //
 // Other compilers and targets get the portable function alone.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(WHEELSOIL_NO_MULTIVERSION)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    !defined(WHEELSOIL_NO_MULTIVERSION)
 #define WHEELSOIL_MULTIVERSION __attribute__((target_clones("avx2", "default")))
 #else
 #define WHEELSOIL_MULTIVERSION
+#endif
+
+// Before a loop whose iterations touch disjoint data (the elements of a chunk, the nodes of a
+// run): tells the compiler so, since it cannot prove that the whole-mesh arrays do not overlap,
+// and the loop is vectorised without run-time overlap checks.
+#if defined(__clang__)
+#define WHEELSOIL_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define WHEELSOIL_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define WHEELSOIL_INDEPENDENT_ITERATIONS
 #endif

@@ -7,11 +7,12 @@ namespace wheelsoil {
 namespace {
 
 template <bool kHourglass>
-[[gnu::always_inline]] inline void node_forces(const NodeForceArrays& a, const InteriorNodeRun& run) {
+[[gnu::always_inline]] inline void node_forces(const NodeForceArrays& a,
+                                               const InteriorNodeRun& run) {
   const std::size_t n0 = run.n0, ea = run.e0, eb = run.e0 - 1, ec = run.e0 - run.imax - 1,
                     ed = run.e0 - run.imax;
   const double c = a.damping, g = a.gravity;
-#pragma GCC ivdep
+  WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < run.count; ++k) {
     const std::size_t n = n0 + k;
     double fx = 0.0, fy = 0.0;
@@ -42,7 +43,7 @@ template <bool kHourglass>
                                                  std::size_t count, double kick_dt,
                                                  NodeEnergyTerms& t) {
   const double g = a.gravity;
-#pragma GCC ivdep
+  WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t n = n0 + k;
     const double inv_m = a.inv_mass[n];
@@ -51,7 +52,8 @@ template <bool kHourglass>
     const double ay = a.fixed_y[n] ? 0.0 : free_ay;
     a.ax[n] = ax;
     a.ay[n] = ay;
-    const double vcx = a.v_before_x[n] + 0.5 * kick_dt * ax, vcy = a.v_before_y[n] + 0.5 * kick_dt * ay;
+    const double vcx = a.v_before_x[n] + 0.5 * kick_dt * ax,
+                 vcy = a.v_before_y[n] + 0.5 * kick_dt * ay;
     t.internal[k] = (a.fint_x[n] * vcx + a.fint_y[n] * vcy) * kick_dt;
     if constexpr (kHourglass) t.hourglass[k] = (a.fhg_x[n] * vcx + a.fhg_y[n] * vcy) * kick_dt;
     const double m = a.mass[n];
@@ -65,15 +67,19 @@ template <bool kHourglass>
 
 WHEELSOIL_MULTIVERSION
 void interior_node_forces(const NodeForceArrays& a, const InteriorNodeRun& run) {
-  if (a.hg_qx) node_forces<true>(a, run);
-  else node_forces<false>(a, run);
+  if (a.hg_qx)
+    node_forces<true>(a, run);
+  else
+    node_forces<false>(a, run);
 }
 
 WHEELSOIL_MULTIVERSION
 void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
                             double kick_dt, bool hourglass_forces, NodeEnergyTerms& terms) {
-  if (hourglass_forces) accelerations<true>(a, n0, count, kick_dt, terms);
-  else accelerations<false>(a, n0, count, kick_dt, terms);
+  if (hourglass_forces)
+    accelerations<true>(a, n0, count, kick_dt, terms);
+  else
+    accelerations<false>(a, n0, count, kick_dt, terms);
 }
 
 WHEELSOIL_MULTIVERSION
@@ -81,7 +87,7 @@ void interior_last_harkness_correction(const LastHarknessArrays& a, const Interi
                                        double* removed) {
   const std::size_t n0 = run.n0, ea = run.e0, eb = run.e0 - 1, ec = run.e0 - run.imax - 1,
                     ed = run.e0 - run.imax;
-#pragma GCC ivdep
+  WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < run.count; ++k) {
     const std::size_t n = n0 + k;
     double sx = 0.0, sy = 0.0;

@@ -143,18 +143,16 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (BoundarySide s : kAllSides)
     if (boundaries_[s] == BoundaryType::roller) require_axis_aligned_roller(mesh_, s);
   const std::size_t nn = mesh_.node_count(), ne = mesh_.element_count();
-  for (auto* v :
-       {&nodes_.ux, &nodes_.uy,   &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx,
-        &nodes_.fy, &nodes_.mass, &fres_x_,   &fres_y_,   &fbnd_x_,   &fbnd_y_,   &ux_prev_,
-        &uy_prev_,  &fint_x_,     &fint_y_,   &fload_x_,  &fload_y_,  &dash_x_,   &dash_y_,
-        &fhg_x_,    &fhg_y_})
+  for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx,   &nodes_.vy, &nodes_.ax, &nodes_.ay,
+                  &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_,   &fres_y_,   &fbnd_x_,
+                  &fbnd_y_,   &ux_prev_,  &uy_prev_,    &fint_x_,   &fint_y_,   &fload_x_,
+                  &fload_y_,  &dash_x_,   &dash_y_,     &fhg_x_,    &fhg_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
   nodes_.fixed_y.assign(nn, 0);
-  for (auto* v : {&area0_, &area_, &density_, &gx13_, &gx24_, &gy13_, &gy24_, &exx_,
-                  &eyy_,   &exy_,  &sxx_,     &syy_,  &sxy_,  &szz_,  &sxx0_, &syy0_,
-                  &sxy0_,  &szz0_, &f1x_,     &f1y_,  &f2x_,  &f2y_,  &hgx_,  &hgy_,
-                  &hg_qx_, &hg_qy_})
+  for (auto* v : {&area0_, &area_, &density_, &gx13_, &gx24_, &gy13_, &gy24_,  &exx_,  &eyy_,
+                  &exy_,   &sxx_,  &syy_,     &sxy_,  &szz_,  &sxx0_, &syy0_,  &sxy0_, &szz0_,
+                  &f1x_,   &f1y_,  &f2x_,     &f2y_,  &hgx_,  &hgy_,  &hg_qx_, &hg_qy_})
     v->assign(ne, 0.0);
   for (auto& m : mk_) m.assign(ne, 0.0);
   if (hourglass_forces_active())
@@ -325,42 +323,45 @@ void SoilModel::make_element_chunks() {
   for (std::size_t j = 0; j < std::size_t(mesh_.jmax); ++j) {
     for (std::size_t c = 0; c < per_row; ++c) {
       const std::size_t i0 = c * imax / per_row, i1 = (c + 1) * imax / per_row;
-      chunks_.push_back({.e0 = j * imax + i0, .node0 = j * row + i0, .nodes_per_row = row, .count = i1 - i0});
+      chunks_.push_back(
+          {.e0 = j * imax + i0, .node0 = j * row + i0, .nodes_per_row = row, .count = i1 - i0});
     }
   }
 }
 
 ElementPassArrays SoilModel::element_pass_arrays() {
   const bool shapes = hourglass_forces_active();
-  return {.x = mesh_.x.data(),
-          .y = mesh_.y.data(),
-          .ux = nodes_.ux.data(),
-          .uy = nodes_.uy.data(),
-          .ux_prev = ux_prev_.data(),
-          .uy_prev = uy_prev_.data(),
-          .vx = nodes_.vx.data(),
-          .vy = nodes_.vy.data(),
-          .area0 = area0_.data(),
-          .gx13 = gx13_.data(),
-          .gx24 = gx24_.data(),
-          .gy13 = gy13_.data(),
-          .gy24 = gy24_.data(),
-          .hg_stiffness0 = hg_stiffness_.data(),
-          .area = area_.data(),
-          .density = density_.data(),
-          .hg_gamma = {shapes ? hg_gamma_[0].data() : nullptr, shapes ? hg_gamma_[1].data() : nullptr,
-                       shapes ? hg_gamma_[2].data() : nullptr, shapes ? hg_gamma_[3].data() : nullptr},
-          .hg_qx = hg_qx_.data(),
-          .hg_qy = hg_qy_.data(),
-          .rho0 = settings_.density,
-          .c11 = model_->constrained_modulus(),
-          .hourglass_strength = settings_.hourglass_strength};
+  return {
+      .x = mesh_.x.data(),
+      .y = mesh_.y.data(),
+      .ux = nodes_.ux.data(),
+      .uy = nodes_.uy.data(),
+      .ux_prev = ux_prev_.data(),
+      .uy_prev = uy_prev_.data(),
+      .vx = nodes_.vx.data(),
+      .vy = nodes_.vy.data(),
+      .area0 = area0_.data(),
+      .gx13 = gx13_.data(),
+      .gx24 = gx24_.data(),
+      .gy13 = gy13_.data(),
+      .gy24 = gy24_.data(),
+      .hg_stiffness0 = hg_stiffness_.data(),
+      .area = area_.data(),
+      .density = density_.data(),
+      .hg_gamma = {shapes ? hg_gamma_[0].data() : nullptr, shapes ? hg_gamma_[1].data() : nullptr,
+                   shapes ? hg_gamma_[2].data() : nullptr, shapes ? hg_gamma_[3].data() : nullptr},
+      .hg_qx = hg_qx_.data(),
+      .hg_qy = hg_qy_.data(),
+      .rho0 = settings_.density,
+      .c11 = model_->constrained_modulus(),
+      .hourglass_strength = settings_.hourglass_strength};
 }
 
 ElementHourglass SoilModel::element_hourglass() const {
   if (!hourglass_forces_active()) return ElementHourglass::none;
-  return settings_.hourglass == HourglassControl::flanagan_belytschko_viscous ? ElementHourglass::viscous
-                                                                              : ElementHourglass::stiffness;
+  return settings_.hourglass == HourglassControl::flanagan_belytschko_viscous
+             ? ElementHourglass::viscous
+             : ElementHourglass::stiffness;
 }
 
 void SoilModel::element_pass(double dt_since_last) {
@@ -388,13 +389,15 @@ void SoilModel::element_pass(double dt_since_last) {
     // (after the barrier of the loop above).
     if (updated_lagrangian) {
 #pragma omp for schedule(static)
-      for (std::size_t n = 0; n < nodes; ++n) ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
+      for (std::size_t n = 0; n < nodes; ++n)
+        ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
     }
   }
 }
 
-void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian, ElementHourglass hourglass,
-                                   const ElementPassArrays& arrays, ElementFields& f, double dt) {
+void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
+                                   ElementHourglass hourglass, const ElementPassArrays& arrays,
+                                   ElementFields& f, double dt) {
   const ElementChunk& chunk = chunks_[b];
   ElementChunkScratch scratch;
   element_kinematics_chunk(updated_lagrangian, hourglass, arrays, f, chunk, scratch);
@@ -485,9 +488,9 @@ void SoilModel::boundary_pass(double t) {
     dash_x_[edge.n1] += kx, dash_y_[edge.n1] += ky;
     dash_x_[edge.n2] += kx, dash_y_[edge.n2] += ky;
   }
-  // Surface load (4.2, model.md 12): uniform pressure on the part of each half edge (the CV boundary
-  // segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the inward
-  // normal of the current surface.
+  // Surface load (4.2, model.md 12): uniform pressure on the part of each half edge (the CV
+  // boundary segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the
+  // inward normal of the current surface.
   const SurfaceLoad& load = boundaries_.surface_load;
   const double pressure = load.pressure_at(t);
   if (pressure != 0.0) {
@@ -507,88 +510,160 @@ void SoilModel::boundary_pass(double t) {
   }
 }
 
-void SoilModel::node_pass() {
+// A node on a side of the grid: the scalar form of the gather, for any set of elements, with the
+// boundary forces.
+void SoilModel::side_node_force(int i, int j) {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping, g = settings_.gravity;
   const bool hourglass = hourglass_forces_active();
-  const NodeForceArrays arrays{
-      .f1x = f1x_.data(),
-      .f1y = f1y_.data(),
-      .f2x = f2x_.data(),
-      .f2y = f2y_.data(),
-      .hg_qx = hourglass ? hg_qx_.data() : nullptr,
-      .hg_qy = hourglass ? hg_qy_.data() : nullptr,
-      .hg_gamma = {hourglass ? hg_gamma_[0].data() : nullptr, hourglass ? hg_gamma_[1].data() : nullptr,
-                   hourglass ? hg_gamma_[2].data() : nullptr, hourglass ? hg_gamma_[3].data() : nullptr},
-      .mass = nodes_.mass.data(),
-      .vx = nodes_.vx.data(),
-      .vy = nodes_.vy.data(),
-      .fres_x = fres_x_.data(),
-      .fres_y = fres_y_.data(),
-      .fint_x = fint_x_.data(),
-      .fint_y = fint_y_.data(),
-      .fhg_x = fhg_x_.data(),
-      .fhg_y = fhg_y_.data(),
-      .fx = nodes_.fx.data(),
-      .fy = nodes_.fy.data(),
-      .damping = c,
-      .gravity = g};
-  // A node on a side of the grid: the scalar form of the gather, for any set of elements, with
-  // the boundary forces.
-  auto side_node = [&](int i, int j) {
-    const std::size_t n = mesh_.node(i, j);
-    // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
-    // (i,j-1) as 4 (f3 = -f1, f4 = -f2), with the hour-glass forces f_k = -Q gamma_k of the
-    // Flanagan-Belytschko forms (model.md 2.7.2).
-    double fx = 0.0, fy = 0.0, hx = 0.0, hy = 0.0;
-    auto add_hourglass = [&](std::size_t e, std::size_t local) {
-      if (hourglass) hx -= hg_qx_[e] * hg_gamma_[local][e], hy -= hg_qy_[e] * hg_gamma_[local][e];
-    };
-    if (i < imax && j < jmax) {
-      const std::size_t e = mesh_.element(i, j);
-      fx += f1x_[e], fy += f1y_[e];
-      add_hourglass(e, 0);
-    }
-    if (i > 0 && j < jmax) {
-      const std::size_t e = mesh_.element(i - 1, j);
-      fx += f2x_[e], fy += f2y_[e];
-      add_hourglass(e, 1);
-    }
-    if (i > 0 && j > 0) {
-      const std::size_t e = mesh_.element(i - 1, j - 1);
-      fx -= f1x_[e], fy -= f1y_[e];
-      add_hourglass(e, 2);
-    }
-    if (i < imax && j > 0) {
-      const std::size_t e = mesh_.element(i, j - 1);
-      fx -= f2x_[e], fy -= f2y_[e];
-      add_hourglass(e, 3);
-    }
-    fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
-    if (hourglass) {
-      fhg_x_[n] = hx, fhg_y_[n] = hy;  // apart, for the hour-glass work
-      fx += hx, fy += hy;
-    }
-    const double m = nodes_.mass[n];
-    const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-    fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
-    fy += m * g + fres_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
-    nodes_.fx[n] = fx;
-    nodes_.fy[n] = fy;
+  const std::size_t n = mesh_.node(i, j);
+  // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
+  // (i,j-1) as 4 (f3 = -f1, f4 = -f2), with the hour-glass forces f_k = -Q gamma_k of the
+  // Flanagan-Belytschko forms (model.md 2.7.2).
+  double fx = 0.0, fy = 0.0, hx = 0.0, hy = 0.0;
+  auto add_hourglass = [&](std::size_t e, std::size_t local) {
+    if (hourglass) hx -= hg_qx_[e] * hg_gamma_[local][e], hy -= hg_qy_[e] * hg_gamma_[local][e];
   };
+  if (i < imax && j < jmax) {
+    const std::size_t e = mesh_.element(i, j);
+    fx += f1x_[e], fy += f1y_[e];
+    add_hourglass(e, 0);
+  }
+  if (i > 0 && j < jmax) {
+    const std::size_t e = mesh_.element(i - 1, j);
+    fx += f2x_[e], fy += f2y_[e];
+    add_hourglass(e, 1);
+  }
+  if (i > 0 && j > 0) {
+    const std::size_t e = mesh_.element(i - 1, j - 1);
+    fx -= f1x_[e], fy -= f1y_[e];
+    add_hourglass(e, 2);
+  }
+  if (i < imax && j > 0) {
+    const std::size_t e = mesh_.element(i, j - 1);
+    fx -= f2x_[e], fy -= f2y_[e];
+    add_hourglass(e, 3);
+  }
+  fint_x_[n] = fx, fint_y_[n] = fy;  // element forces alone, for the internal work
+  if (hourglass) {
+    fhg_x_[n] = hx, fhg_y_[n] = hy;  // apart, for the hour-glass work
+    fx += hx, fy += hy;
+  }
+  const double m = nodes_.mass[n];
+  const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+  fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
+  fy += m * g + fres_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
+  nodes_.fx[n] = fx;
+  nodes_.fy[n] = fy;
+}
+
+NodeForceArrays SoilModel::node_force_arrays() {
+  const bool hourglass = hourglass_forces_active();
+  return {.f1x = f1x_.data(),
+          .f1y = f1y_.data(),
+          .f2x = f2x_.data(),
+          .f2y = f2y_.data(),
+          .hg_qx = hourglass ? hg_qx_.data() : nullptr,
+          .hg_qy = hourglass ? hg_qy_.data() : nullptr,
+          .hg_gamma = {hourglass ? hg_gamma_[0].data() : nullptr,
+                       hourglass ? hg_gamma_[1].data() : nullptr,
+                       hourglass ? hg_gamma_[2].data() : nullptr,
+                       hourglass ? hg_gamma_[3].data() : nullptr},
+          .mass = nodes_.mass.data(),
+          .vx = nodes_.vx.data(),
+          .vy = nodes_.vy.data(),
+          .fres_x = fres_x_.data(),
+          .fres_y = fres_y_.data(),
+          .fint_x = fint_x_.data(),
+          .fint_y = fint_y_.data(),
+          .fhg_x = fhg_x_.data(),
+          .fhg_y = fhg_y_.data(),
+          .fx = nodes_.fx.data(),
+          .fy = nodes_.fy.data(),
+          .damping = settings_.damping,
+          .gravity = settings_.gravity};
+}
+
+void SoilModel::node_pass() {
+  const int imax = mesh_.imax, jmax = mesh_.jmax;
+  const NodeForceArrays arrays = node_force_arrays();
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     if (j == 0 || j == jmax || imax < 2) {
-      for (int i = 0; i <= imax; ++i) side_node(i, j);
+      for (int i = 0; i <= imax; ++i) side_node_force(i, j);
       continue;
     }
-    side_node(0, j);
+    side_node_force(0, j);
     interior_node_forces(arrays, {.n0 = mesh_.node(1, j),
                                   .e0 = mesh_.element(1, j),
                                   .imax = std::size_t(imax),
                                   .count = std::size_t(imax - 1)});
-    side_node(imax, j);
+    side_node_force(imax, j);
   }
+}
+
+// Any node: the scalar form of accelerations_from_forces, with the dashpots of the boundary and
+// the damping; adds the node's energy terms to r.
+void SoilModel::any_node_acceleration(int i, int j, double kick_dt, const double* vbx,
+                                      const double* vby, RowEnergy& r) {
+  const double c = settings_.damping, g = settings_.gravity;
+  const bool hourglass_forces = hourglass_forces_active();
+  const std::size_t n = mesh_.node(i, j);
+  const double m = nodes_.mass[n];
+  const bool on_boundary = on_boundary_[n] != 0;  // the boundary arrays are read only there
+  const double dash_x = on_boundary ? dash_x_[n] : 0.0, dash_y = on_boundary ? dash_y_[n] : 0.0;
+  const double dx = dash_x + c * m, dy = dash_y + c * m;
+  const bool implicit = !coupled_[n] && (dx > 0.0 || dy > 0.0);
+  double ax = 0.0, ay = 0.0, ex = 0.0, ey = 0.0;  // e: the velocity the forces used
+  if (implicit) {
+    const double vx = nodes_.vx[n], vy = nodes_.vy[n];
+    if (!nodes_.fixed_x[n]) ax = (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx);
+    if (!nodes_.fixed_y[n]) ay = (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy);
+    ex = vbx[n] + 0.5 * kick_dt * ax, ey = vby[n] + 0.5 * kick_dt * ay;
+    if (on_boundary) {
+      const double bx = fbnd_x_[n] + dash_x * (vx - ex), by = fbnd_y_[n] + dash_y * (vy - ey);
+      r.boundary -= (bx * ex + by * ey) * kick_dt;
+    }
+  } else {
+    const double inv_m = inv_mass_[n];
+    if (!nodes_.fixed_x[n]) ax = nodes_.fx[n] * inv_m;
+    if (!nodes_.fixed_y[n]) ay = nodes_.fy[n] * inv_m;
+    if (c > 0.0 || on_boundary) ex = nodes_.vx[n], ey = nodes_.vy[n];
+    if (on_boundary)
+      r.boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) +
+                     fbnd_y_[n] * (vby[n] + 0.5 * kick_dt * ay)) *
+                    kick_dt;
+  }
+  nodes_.ax[n] = ax;
+  nodes_.ay[n] = ay;
+  const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
+  if (c > 0.0) r.damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
+  if (on_boundary) r.load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+  r.internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
+  if (hourglass_forces) r.hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
+  r.constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
+  const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
+  r.kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
+}
+
+AccelerationArrays SoilModel::acceleration_arrays(const double* vbx, const double* vby) {
+  return {.fx = nodes_.fx.data(),
+          .fy = nodes_.fy.data(),
+          .mass = nodes_.mass.data(),
+          .inv_mass = inv_mass_.data(),
+          .fixed_x = nodes_.fixed_x.data(),
+          .fixed_y = nodes_.fixed_y.data(),
+          .v_before_x = vbx,
+          .v_before_y = vby,
+          .fint_x = fint_x_.data(),
+          .fint_y = fint_y_.data(),
+          .fhg_x = fhg_x_.data(),
+          .fhg_y = fhg_y_.data(),
+          .fres_x = fres_x_.data(),
+          .fres_y = fres_y_.data(),
+          .ax = nodes_.ax.data(),
+          .ay = nodes_.ay.data(),
+          .gravity = settings_.gravity};
 }
 
 void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, const double* vby) {
@@ -605,70 +680,10 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   // Nodes coupled to the wheel keep a = F/m (its equations used F).
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double c = settings_.damping;
-  const double g = settings_.gravity;
   const bool hourglass_forces = hourglass_forces_active();
-  struct RowEnergy {
-    double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
-    double hourglass = 0.0;
-  };
-  // Any node: the scalar form, with the dashpots of the boundary and the damping.
-  auto any_node = [&](int i, int j, RowEnergy& r) {
-    const std::size_t n = mesh_.node(i, j);
-    const double m = nodes_.mass[n];
-    const bool on_boundary = on_boundary_[n] != 0;  // the boundary arrays are read only there
-    const double dash_x = on_boundary ? dash_x_[n] : 0.0, dash_y = on_boundary ? dash_y_[n] : 0.0;
-    const double dx = dash_x + c * m, dy = dash_y + c * m;
-    const bool implicit = !coupled_[n] && (dx > 0.0 || dy > 0.0);
-    double ax = 0.0, ay = 0.0, ex = 0.0, ey = 0.0;  // e: the velocity the forces used
-    if (implicit) {
-      const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-      if (!nodes_.fixed_x[n]) ax = (nodes_.fx[n] + dx * (vx - vbx[n])) / (m + 0.5 * kick_dt * dx);
-      if (!nodes_.fixed_y[n]) ay = (nodes_.fy[n] + dy * (vy - vby[n])) / (m + 0.5 * kick_dt * dy);
-      ex = vbx[n] + 0.5 * kick_dt * ax, ey = vby[n] + 0.5 * kick_dt * ay;
-      if (on_boundary) {
-        const double bx = fbnd_x_[n] + dash_x * (vx - ex), by = fbnd_y_[n] + dash_y * (vy - ey);
-        r.boundary -= (bx * ex + by * ey) * kick_dt;
-      }
-    } else {
-      const double inv_m = inv_mass_[n];
-      if (!nodes_.fixed_x[n]) ax = nodes_.fx[n] * inv_m;
-      if (!nodes_.fixed_y[n]) ay = nodes_.fy[n] * inv_m;
-      if (c > 0.0 || on_boundary) ex = nodes_.vx[n], ey = nodes_.vy[n];
-      if (on_boundary)
-        r.boundary -= (fbnd_x_[n] * (vbx[n] + 0.5 * kick_dt * ax) +
-                       fbnd_y_[n] * (vby[n] + 0.5 * kick_dt * ay)) *
-                      kick_dt;
-    }
-    nodes_.ax[n] = ax;
-    nodes_.ay[n] = ay;
-    const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
-    if (c > 0.0) r.damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
-    if (on_boundary) r.load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
-    r.internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
-    if (hourglass_forces) r.hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
-    r.constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
-    const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
-    r.kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
-  };
   // Interior nodes of an undamped soil (no dashpot there): the vector kernel, whose terms are
-  // summed here in node order, as any_node would.
-  const AccelerationArrays arrays{.fx = nodes_.fx.data(),
-                                  .fy = nodes_.fy.data(),
-                                  .mass = nodes_.mass.data(),
-                                  .inv_mass = inv_mass_.data(),
-                                  .fixed_x = nodes_.fixed_x.data(),
-                                  .fixed_y = nodes_.fixed_y.data(),
-                                  .v_before_x = vbx,
-                                  .v_before_y = vby,
-                                  .fint_x = fint_x_.data(),
-                                  .fint_y = fint_y_.data(),
-                                  .fhg_x = fhg_x_.data(),
-                                  .fhg_y = fhg_y_.data(),
-                                  .fres_x = fres_x_.data(),
-                                  .fres_y = fres_y_.data(),
-                                  .ax = nodes_.ax.data(),
-                                  .ay = nodes_.ay.data(),
-                                  .gravity = g};
+  // summed here in node order, as any_node_acceleration would.
+  const AccelerationArrays arrays = acceleration_arrays(vbx, vby);
   auto interior_run = [&](std::size_t n0, std::size_t count, RowEnergy& r) {
     NodeEnergyTerms terms;
     interior_accelerations(arrays, n0, count, kick_dt, hourglass_forces, terms);
@@ -683,16 +698,16 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   for (int j = 0; j <= jmax; ++j) {
     RowEnergy r;
     if (j == 0 || j == jmax || imax < 2 || c != 0.0) {
-      for (int i = 0; i <= imax; ++i) any_node(i, j, r);
+      for (int i = 0; i <= imax; ++i) any_node_acceleration(i, j, kick_dt, vbx, vby, r);
     } else {
-      any_node(0, j, r);
+      any_node_acceleration(0, j, kick_dt, vbx, vby, r);
       for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
         interior_run(mesh_.node(int(i), j), std::min(kNodeRun, std::size_t(imax) - i), r);
-      any_node(imax, j, r);
+      any_node_acceleration(imax, j, kick_dt, vbx, vby, r);
     }
     double* row = &row_energy_[kEnergyTerms * std::size_t(j)];
-    row[0] = r.boundary, row[1] = r.damping, row[2] = r.load, row[3] = r.internal, row[4] = r.constant,
-    row[5] = r.kinetic, row[6] = r.hourglass;
+    row[0] = r.boundary, row[1] = r.damping, row[2] = r.load, row[3] = r.internal,
+    row[4] = r.constant, row[5] = r.kinetic, row[6] = r.hourglass;
   }
   double total[kEnergyTerms] = {0, 0, 0, 0, 0, 0, 0};
   for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
@@ -720,15 +735,16 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
     return;
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const double kappa = settings_.hourglass_strength;
-  const LastHarknessArrays arrays{.mk = {mk_[0].data(), mk_[1].data(), mk_[2].data(), mk_[3].data()},
-                                  .hgx = hgx_.data(),
-                                  .hgy = hgy_.data(),
-                                  .mass = nodes_.mass.data(),
-                                  .fixed_x = nodes_.fixed_x.data(),
-                                  .fixed_y = nodes_.fixed_y.data(),
-                                  .vx = vx,
-                                  .vy = vy,
-                                  .kappa = kappa};
+  const LastHarknessArrays arrays{
+      .mk = {mk_[0].data(), mk_[1].data(), mk_[2].data(), mk_[3].data()},
+      .hgx = hgx_.data(),
+      .hgy = hgy_.data(),
+      .mass = nodes_.mass.data(),
+      .fixed_x = nodes_.fixed_x.data(),
+      .fixed_y = nodes_.fixed_y.data(),
+      .vx = vx,
+      .vy = vy,
+      .kappa = kappa};
   // A node on a side of the grid: the scalar form, for any set of elements.
   auto side_node = [&](int i, int j) {
     const std::size_t n = mesh_.node(i, j);
@@ -762,10 +778,11 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
     // Element hour-glass amplitudes (model.md 2.7.1), chunk by chunk.
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < chunks_.size(); ++b)
-      last_harkness_amplitudes_chunk(mesh_.x.data(), mesh_.y.data(), nodes_.ux.data(), nodes_.uy.data(),
-                                     vx, vy, chunks_[b], hgx_.data(), hgy_.data());
-    // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
-    // kinetic energy removed, summed in node order.
+      last_harkness_amplitudes_chunk(mesh_.x.data(), mesh_.y.data(), nodes_.ux.data(),
+                                     nodes_.uy.data(), vx, vy, chunks_[b], hgx_.data(),
+                                     hgy_.data());
+      // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
+      // kinetic energy removed, summed in node order.
 #pragma omp for schedule(static)
     for (int j = 0; j <= jmax; ++j) {
       double removed = 0.0;
@@ -776,9 +793,12 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
         for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun) {
           const std::size_t count = std::min(kNodeRun, std::size_t(imax) - i);
           double terms[kNodeRun];
-          interior_last_harkness_correction(
-              arrays, {.n0 = mesh_.node(int(i), j), .e0 = mesh_.element(int(i), j), .imax = std::size_t(imax), .count = count},
-              terms);
+          interior_last_harkness_correction(arrays,
+                                            {.n0 = mesh_.node(int(i), j),
+                                             .e0 = mesh_.element(int(i), j),
+                                             .imax = std::size_t(imax),
+                                             .count = count},
+                                            terms);
           for (std::size_t k = 0; k < count; ++k) removed += terms[k];
         }
         removed += side_node(imax, j);
@@ -790,9 +810,10 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
 }
 
 std::vector<std::vector<double>*> SoilModel::state_arrays() {
-  return {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay, &nodes_.fx, &nodes_.fy,
-          &ux_prev_, &uy_prev_, &exx_, &eyy_, &exy_, &sxx_, &syy_, &sxy_, &szz_, &area_, &density_,
-          &hg_qx_, &hg_qy_, &fhg_x_, &fhg_y_};
+  return {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay,
+          &nodes_.fx, &nodes_.fy, &ux_prev_,  &uy_prev_,  &exx_,      &eyy_,
+          &exy_,      &sxx_,      &syy_,      &sxy_,      &szz_,      &area_,
+          &density_,  &hg_qx_,    &hg_qy_,    &fhg_x_,    &fhg_y_};
 }
 
 void SoilModel::visit(Archive& a) {

@@ -1,8 +1,8 @@
 #pragma once
 // The soil as a discrete dynamical system: nodal state, element state, and the evaluation of
-// nodal forces and accelerations (model.md 2-4). Time integration is separate (solver/integrator.hpp):
-// the integrators move displacements and velocities; this class turns them into accelerations
-// and a stable time step.
+// nodal forces and accelerations (model.md 2-4). Time integration is separate
+// (solver/integrator.hpp): the integrators move displacements and velocities; this class turns them
+// into accelerations and a stable time step.
 //
 // One evaluation (evaluate_forces, then accelerations_from_forces):
 //   1. element pass over blocks of elements (threads): current geometry, density (2.24), strain
@@ -26,6 +26,7 @@
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
 #include "solver/element_kernels.hpp"
+#include "solver/node_kernels.hpp"
 #include "solver/state_archive.hpp"
 
 namespace wheelsoil {
@@ -33,7 +34,12 @@ namespace wheelsoil {
 enum class Kinematics { small_strain, updated_lagrangian };
 // Hour-glass control (model.md 2.7): the source's velocity correction (Last and Harkness), the
 // stiffness and the viscous forms of Flanagan and Belytschko (1981), or none.
-enum class HourglassControl { last_harkness, flanagan_belytschko, flanagan_belytschko_viscous, none };
+enum class HourglassControl {
+  last_harkness,
+  flanagan_belytschko,
+  flanagan_belytschko_viscous,
+  none
+};
 // Default solver.hourglass_strength of each control: the source's full correction, kappa = 1, and
 // s = 0.1 for the Flanagan-Belytschko forms (their typical range is 0.03-0.15).
 inline double default_hourglass_strength(HourglassControl c) {
@@ -189,6 +195,17 @@ class SoilModel {
   bool hourglass_forces_active() const;
   void boundary_pass(double t);
   void node_pass();
+  NodeForceArrays node_force_arrays();
+  // A node on a side of the grid in the node pass: the scalar form, for any set of elements.
+  void side_node_force(int i, int j);
+  // Energy terms of one grid row, booked by accelerations_from_forces.
+  struct RowEnergy {
+    double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
+    double hourglass = 0.0;
+  };
+  AccelerationArrays acceleration_arrays(const double* vbx, const double* vby);
+  void any_node_acceleration(int i, int j, double kick_dt, const double* vbx, const double* vby,
+                             RowEnergy& r);
 
   StructuredMesh mesh_;
   std::unique_ptr<ConstitutiveModel> model_;
@@ -227,7 +244,7 @@ class SoilModel {
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
   static constexpr std::size_t kEnergyTerms = 7;  // booked per row by accelerations_from_forces
-  std::vector<double> row_sums_, row_energy_;  // per grid row j partial sums of the node passes
+  std::vector<double> row_sums_, row_energy_;     // per grid row j partial sums of the node passes
   static double sum_rows(const std::vector<double>& rows);
   std::vector<double> fint_x_, fint_y_;  // element forces gathered at the nodes (internal work)
   double kinetic_after_update_ = 0.0;
@@ -239,7 +256,8 @@ class SoilModel {
   std::uint64_t element_updates_ = 0;
 };
 
-// Thrown by SoilModel::evaluate_forces for an element whose area is not positive (model.md 2.2, 11).
+// Thrown by SoilModel::evaluate_forces for an element whose area is not positive (model.md 2.2,
+// 11).
 struct InvertedElementError : std::runtime_error {
   InvertedElementError(std::size_t e, int i, int j, double a);
   std::size_t element;
