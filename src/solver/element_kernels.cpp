@@ -25,7 +25,7 @@ struct ChunkView {
   const double *px_top, *px_bottom, *py_top, *py_bottom, *vx_top, *vx_bottom, *vy_top, *vy_bottom;
   double *exx, *eyy, *exy, *sxx, *syy, *sxy, *area, *density, *qx, *qy;
   const double *area0, *gx13, *gx24, *gy13, *gy24, *hg_stiffness0;
-  double* gamma[4];
+  double *c13, *c24;
   double rho0, c11, strength;
 
   ChunkView(const ElementPassArrays& a, const ElementFields& f, const ElementChunk& c,
@@ -42,7 +42,7 @@ struct ChunkView {
     area0 = a.area0 + e0;
     gx13 = a.gx13 + e0, gx24 = a.gx24 + e0, gy13 = a.gy13 + e0, gy24 = a.gy24 + e0;
     hg_stiffness0 = a.hg_stiffness0 + e0;
-    for (int q = 0; q < 4; ++q) gamma[q] = shapes ? a.hg_gamma[q] + e0 : nullptr;
+    c13 = shapes ? a.hg_c13 + e0 : nullptr, c24 = shapes ? a.hg_c24 + e0 : nullptr;
     rho0 = a.rho0, c11 = a.c11, strength = a.hourglass_strength;
   }
 };
@@ -60,7 +60,7 @@ template <ElementHourglass kHourglass>
   s.spin[k] = 0.0;
   v.exx[k] = nxx, v.eyy[k] = nyy, v.exy[k] = nxy;
   if constexpr (kHourglass == ElementHourglass::stiffness) {
-    const HourglassShape shape{{v.gamma[0][k], v.gamma[1][k], v.gamma[2][k], v.gamma[3][k]}, 0.0};
+    const HourglassShape shape = hourglass_shape(HourglassCoefficients{v.c13[k], v.c24[k]});
     v.qx[k] = v.hg_stiffness0[k] * hourglass_amplitude(shape, ux);
     v.qy[k] = v.hg_stiffness0[k] * hourglass_amplitude(shape, uy);
   }
@@ -96,7 +96,8 @@ template <ElementHourglass kHourglass>
   if constexpr (kHourglass == ElementHourglass::stiffness) {
     const MeanGradient grad = g.mean_gradient();
     const HourglassShape shape = hourglass_shape(g, grad, ar);
-    for (int q = 0; q < 4; ++q) v.gamma[q][k] = shape.gamma[q];
+    const HourglassCoefficients hc = hourglass_coefficients(g, grad);
+    v.c13[k] = hc.c13, v.c24[k] = hc.c24;
     const double wq = 0.5 * (grad.d_dy(dx) - grad.d_dx(dy));
     double rx = v.qx[k], ry = v.qy[k];
     IncrementalRotation(wq).vector(rx, ry);
@@ -112,8 +113,10 @@ template <ElementHourglass kHourglass>
                                                      double rho) {
   double vx[4], vy[4];
   load_corners(v.vx_top, v.vx_bottom, k, vx), load_corners(v.vy_top, v.vy_bottom, k, vy);
-  const HourglassShape shape = hourglass_shape(g, g.mean_gradient(), ar);
-  for (int q = 0; q < 4; ++q) v.gamma[q][k] = shape.gamma[q];
+  const MeanGradient grad = g.mean_gradient();
+  const HourglassShape shape = hourglass_shape(g, grad, ar);
+  const HourglassCoefficients hc = hourglass_coefficients(g, grad);
+  v.c13[k] = hc.c13, v.c24[k] = hc.c24;
   const double damping = v.strength * std::sqrt(rho * v.c11 * ar * shape.beta);
   v.qx[k] = damping * hourglass_amplitude(shape, vx),
   v.qy[k] = damping * hourglass_amplitude(shape, vy);

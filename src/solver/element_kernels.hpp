@@ -39,12 +39,13 @@ struct ElementPassArrays {
   const double *x = nullptr, *y = nullptr, *ux = nullptr, *uy = nullptr;
   const double *ux_prev = nullptr, *uy_prev = nullptr, *vx = nullptr, *vy = nullptr;
   // Element constants: initial area; initial mean gradient (small strain); the small-strain
-  // hour-glass stiffness k_hg,0 and shape gamma_0 (initial_hourglass_shapes).
+  // hour-glass stiffness k_hg,0 (initial_hourglass_shapes; its shape is in hg_c13, hg_c24).
   const double *area0 = nullptr, *gx13 = nullptr, *gx24 = nullptr, *gy13 = nullptr, *gy24 = nullptr;
   const double* hg_stiffness0 = nullptr;
-  // Element state: current area and density; hour-glass shape gamma_k and forces Q.
+  // Element state: current area and density; hour-glass shape (the coefficients c13, c24 of
+  // flanagan_belytschko.hpp) and forces Q.
   double *area = nullptr, *density = nullptr;
-  double* hg_gamma[4] = {nullptr, nullptr, nullptr, nullptr};
+  double *hg_c13 = nullptr, *hg_c24 = nullptr;
   double *hg_qx = nullptr, *hg_qy = nullptr;
   double rho0 = 0.0;  // initial density
   double c11 = 0.0;   // constrained modulus of the stable step and the hour-glass form

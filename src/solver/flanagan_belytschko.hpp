@@ -23,15 +23,47 @@ struct HourglassShape {
   double beta;      // A (b . b) / 2, dimensionless
 };
 
-inline HourglassShape hourglass_shape(const ElementGeometry& g, const MeanGradient& grad,
-                                      double area) {
+// gamma is fixed by two numbers, c13 = h.x dN_1/dx + h.y dN_1/dy and c24 (the same with dN_2):
+// gamma = ((1 - c13)/2, (-1 - c24)/2, (1 + c13)/2, (-1 + c24)/2). The element pass stores these
+// two instead of the four gamma_k (half the memory traffic); gamma_k of local node k (0..3):
+inline double hourglass_gamma(int k, double c13, double c24) {
+  switch (k) {
+    case 0:
+      return 0.5 * (1.0 - c13);
+    case 1:
+      return 0.5 * (-1.0 - c24);
+    case 2:
+      return 0.5 * (1.0 + c13);
+    default:
+      return 0.5 * (-1.0 + c24);
+  }
+}
+
+// The shape coefficients (c13, c24) of the current geometry.
+struct HourglassCoefficients {
+  double c13, c24;
+};
+inline HourglassCoefficients hourglass_coefficients(const ElementGeometry& g,
+                                                    const MeanGradient& grad) {
   const double hx = g.x[0] - g.x[1] + g.x[2] - g.x[3];
   const double hy = g.y[0] - g.y[1] + g.y[2] - g.y[3];
+  return {hx * grad.x13 + hy * grad.y13, hx * grad.x24 + hy * grad.y24};
+}
+
+// The shape of coefficients (c13, c24) (gamma alone; beta = 0).
+inline HourglassShape hourglass_shape(HourglassCoefficients c) {
+  return {{hourglass_gamma(0, c.c13, c.c24), hourglass_gamma(1, c.c13, c.c24),
+           hourglass_gamma(2, c.c13, c.c24), hourglass_gamma(3, c.c13, c.c24)},
+          0.0};
+}
+
+inline HourglassShape hourglass_shape(const ElementGeometry& g, const MeanGradient& grad,
+                                      double area) {
   // dN_3 = -dN_1 and dN_4 = -dN_2, so gamma_3 = 1 - gamma_1 and gamma_4 = -1 - gamma_2.
-  const double c13 = hx * grad.x13 + hy * grad.y13, c24 = hx * grad.x24 + hy * grad.y24;
-  const double beta =
-      area * (grad.x13 * grad.x13 + grad.x24 * grad.x24 + grad.y13 * grad.y13 + grad.y24 * grad.y24);
-  return {{0.5 * (1.0 - c13), 0.5 * (-1.0 - c24), 0.5 * (1.0 + c13), 0.5 * (-1.0 + c24)}, beta};
+  HourglassShape shape = hourglass_shape(hourglass_coefficients(g, grad));
+  shape.beta = area * (grad.x13 * grad.x13 + grad.x24 * grad.x24 + grad.y13 * grad.y13 +
+                       grad.y24 * grad.y24);
+  return shape;
 }
 
 // sum_k gamma_k u_k.

@@ -1,5 +1,6 @@
 #include "solver/node_kernels.hpp"
 
+#include "solver/flanagan_belytschko.hpp"
 #include "solver/multiversion.hpp"
 
 namespace wheelsoil {
@@ -23,10 +24,14 @@ template <bool kHourglass>
     a.fint_x[n] = fx, a.fint_y[n] = fy;
     if constexpr (kHourglass) {  // f_k = -Q gamma_k (model.md 2.7.2)
       double hx = 0.0, hy = 0.0;
-      hx -= a.hg_qx[ea + k] * a.hg_gamma[0][ea + k], hy -= a.hg_qy[ea + k] * a.hg_gamma[0][ea + k];
-      hx -= a.hg_qx[eb + k] * a.hg_gamma[1][eb + k], hy -= a.hg_qy[eb + k] * a.hg_gamma[1][eb + k];
-      hx -= a.hg_qx[ec + k] * a.hg_gamma[2][ec + k], hy -= a.hg_qy[ec + k] * a.hg_gamma[2][ec + k];
-      hx -= a.hg_qx[ed + k] * a.hg_gamma[3][ed + k], hy -= a.hg_qy[ed + k] * a.hg_gamma[3][ed + k];
+      const double g1 = hourglass_gamma(0, a.hg_c13[ea + k], a.hg_c24[ea + k]);
+      const double g2 = hourglass_gamma(1, a.hg_c13[eb + k], a.hg_c24[eb + k]);
+      const double g3 = hourglass_gamma(2, a.hg_c13[ec + k], a.hg_c24[ec + k]);
+      const double g4 = hourglass_gamma(3, a.hg_c13[ed + k], a.hg_c24[ed + k]);
+      hx -= a.hg_qx[ea + k] * g1, hy -= a.hg_qy[ea + k] * g1;
+      hx -= a.hg_qx[eb + k] * g2, hy -= a.hg_qy[eb + k] * g2;
+      hx -= a.hg_qx[ec + k] * g3, hy -= a.hg_qy[ec + k] * g3;
+      hx -= a.hg_qx[ed + k] * g4, hy -= a.hg_qy[ed + k] * g4;
       a.fhg_x[n] = hx, a.fhg_y[n] = hy;
       fx += hx, fy += hy;
     }

@@ -19,11 +19,10 @@ struct InteriorNodeRun {
 };
 
 struct NodeForceArrays {
-  // Element nodal forces of local nodes 1 and 2; hour-glass forces Q and shapes gamma_k
-  // (nullptr without Flanagan-Belytschko forces).
+  // Element nodal forces of local nodes 1 and 2; hour-glass forces Q and shape coefficients
+  // (flanagan_belytschko.hpp; nullptr without Flanagan-Belytschko forces).
   const double *f1x = nullptr, *f1y = nullptr, *f2x = nullptr, *f2y = nullptr;
-  const double *hg_qx = nullptr, *hg_qy = nullptr;
-  const double* hg_gamma[4] = {nullptr, nullptr, nullptr, nullptr};
+  const double *hg_qx = nullptr, *hg_qy = nullptr, *hg_c13 = nullptr, *hg_c24 = nullptr;
   // Nodal: mass, velocity, residual force.
   const double *mass = nullptr, *vx = nullptr, *vy = nullptr, *fres_x = nullptr, *fres_y = nullptr;
   // Out: gathered element forces (internal work), hour-glass forces, total force.

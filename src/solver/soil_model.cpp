@@ -155,8 +155,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
                   &f1x_,   &f1y_,  &f2x_,     &f2y_,  &hgx_,  &hgy_,  &hg_qx_, &hg_qy_})
     v->assign(ne, 0.0);
   for (auto& m : mk_) m.assign(ne, 0.0);
-  if (hourglass_forces_active())
-    for (auto& g : hg_gamma_) g.assign(ne, 0.0);
+  if (hourglass_forces_active()) hg_c13_.assign(ne, 0.0), hg_c24_.assign(ne, 0.0);
   make_element_chunks();
   const std::size_t blocks = chunks_.size();
   block_min_dt2_.assign(blocks, 0.0);
@@ -331,30 +330,29 @@ void SoilModel::make_element_chunks() {
 
 ElementPassArrays SoilModel::element_pass_arrays() {
   const bool shapes = hourglass_forces_active();
-  return {
-      .x = mesh_.x.data(),
-      .y = mesh_.y.data(),
-      .ux = nodes_.ux.data(),
-      .uy = nodes_.uy.data(),
-      .ux_prev = ux_prev_.data(),
-      .uy_prev = uy_prev_.data(),
-      .vx = nodes_.vx.data(),
-      .vy = nodes_.vy.data(),
-      .area0 = area0_.data(),
-      .gx13 = gx13_.data(),
-      .gx24 = gx24_.data(),
-      .gy13 = gy13_.data(),
-      .gy24 = gy24_.data(),
-      .hg_stiffness0 = hg_stiffness_.data(),
-      .area = area_.data(),
-      .density = density_.data(),
-      .hg_gamma = {shapes ? hg_gamma_[0].data() : nullptr, shapes ? hg_gamma_[1].data() : nullptr,
-                   shapes ? hg_gamma_[2].data() : nullptr, shapes ? hg_gamma_[3].data() : nullptr},
-      .hg_qx = hg_qx_.data(),
-      .hg_qy = hg_qy_.data(),
-      .rho0 = settings_.density,
-      .c11 = model_->constrained_modulus(),
-      .hourglass_strength = settings_.hourglass_strength};
+  return {.x = mesh_.x.data(),
+          .y = mesh_.y.data(),
+          .ux = nodes_.ux.data(),
+          .uy = nodes_.uy.data(),
+          .ux_prev = ux_prev_.data(),
+          .uy_prev = uy_prev_.data(),
+          .vx = nodes_.vx.data(),
+          .vy = nodes_.vy.data(),
+          .area0 = area0_.data(),
+          .gx13 = gx13_.data(),
+          .gx24 = gx24_.data(),
+          .gy13 = gy13_.data(),
+          .gy24 = gy24_.data(),
+          .hg_stiffness0 = hg_stiffness_.data(),
+          .area = area_.data(),
+          .density = density_.data(),
+          .hg_c13 = shapes ? hg_c13_.data() : nullptr,
+          .hg_c24 = shapes ? hg_c24_.data() : nullptr,
+          .hg_qx = hg_qx_.data(),
+          .hg_qy = hg_qy_.data(),
+          .rho0 = settings_.density,
+          .c11 = model_->constrained_modulus(),
+          .hourglass_strength = settings_.hourglass_strength};
 }
 
 ElementHourglass SoilModel::element_hourglass() const {
@@ -450,8 +448,10 @@ void SoilModel::initial_hourglass_shapes() {
     const auto nd = mesh_.element_nodes(e);
     ElementGeometry g;
     for (int q = 0; q < 4; ++q) g.x[q] = mesh_.x[nd[q]], g.y[q] = mesh_.y[nd[q]];
-    const HourglassShape shape = hourglass_shape(g, g.mean_gradient(), area0_[e]);
-    for (int q = 0; q < 4; ++q) hg_gamma_[std::size_t(q)][e] = shape.gamma[q];
+    const MeanGradient grad = g.mean_gradient();
+    const HourglassShape shape = hourglass_shape(g, grad, area0_[e]);
+    const HourglassCoefficients c = hourglass_coefficients(g, grad);
+    hg_c13_[e] = c.c13, hg_c24_[e] = c.c24;
     hg_stiffness_[e] = s * c11 * shape.beta;
   }
 }
@@ -522,7 +522,9 @@ void SoilModel::side_node_force(int i, int j) {
   // Flanagan-Belytschko forms (model.md 2.7.2).
   double fx = 0.0, fy = 0.0, hx = 0.0, hy = 0.0;
   auto add_hourglass = [&](std::size_t e, std::size_t local) {
-    if (hourglass) hx -= hg_qx_[e] * hg_gamma_[local][e], hy -= hg_qy_[e] * hg_gamma_[local][e];
+    if (!hourglass) return;
+    const double gamma = hourglass_gamma(int(local), hg_c13_[e], hg_c24_[e]);
+    hx -= hg_qx_[e] * gamma, hy -= hg_qy_[e] * gamma;
   };
   if (i < imax && j < jmax) {
     const std::size_t e = mesh_.element(i, j);
@@ -565,10 +567,8 @@ NodeForceArrays SoilModel::node_force_arrays() {
           .f2y = f2y_.data(),
           .hg_qx = hourglass ? hg_qx_.data() : nullptr,
           .hg_qy = hourglass ? hg_qy_.data() : nullptr,
-          .hg_gamma = {hourglass ? hg_gamma_[0].data() : nullptr,
-                       hourglass ? hg_gamma_[1].data() : nullptr,
-                       hourglass ? hg_gamma_[2].data() : nullptr,
-                       hourglass ? hg_gamma_[3].data() : nullptr},
+          .hg_c13 = hourglass ? hg_c13_.data() : nullptr,
+          .hg_c24 = hourglass ? hg_c24_.data() : nullptr,
           .mass = nodes_.mass.data(),
           .vx = nodes_.vx.data(),
           .vy = nodes_.vy.data(),

@@ -221,7 +221,8 @@ class SoilModel {
   std::vector<double> sxx0_, syy0_, sxy0_, szz0_;  // initial stress
   std::vector<double> f1x_, f1y_, f2x_, f2y_;      // element nodal forces of local nodes 1, 2
   std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of model.md 2.7.1
-  std::array<std::vector<double>, 4> hg_gamma_;    // hour-glass shape gamma_k (model.md 2.7.2)
+  std::vector<double> hg_c13_, hg_c24_;            // hour-glass shape gamma_k (model.md 2.7.2), as
+                                                   // its coefficients (flanagan_belytschko.hpp)
   std::vector<double> hg_qx_, hg_qy_;              // generalised hour-glass forces Q (2.7.2)
   std::vector<double> hg_stiffness_;               // k_hg,0 of the small-strain stiffness form
 
