@@ -44,24 +44,9 @@ void write_array(std::string& out, const VtuArray& a, int digits) {
   out += "        </DataArray>\n";
 }
 
-}  // namespace
-
-std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
-                     const std::vector<double>& y, const std::vector<VtuArray>& point_data,
-                     const std::vector<VtuArray>& cell_data, int digits) {
-  std::string out;
-  out.reserve((point_data.size() + 3) * mesh.node_count() * 16 +
-              (cell_data.size() + 6) * mesh.element_count() * 16);
-  out +=
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n"
-      "  <UnstructuredGrid>\n";
-  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) +
-         "\" NumberOfCells=\"" + std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
-  for (const auto& a : point_data) write_array(out, a, digits);
-  out += "      </PointData>\n      <CellData>\n";
-  for (const auto& a : cell_data) write_array(out, a, digits);
+// Points and cells (VTK_QUAD), closing the file.
+void append_geometry(std::string& out, const StructuredMesh& mesh, const std::vector<double>& x,
+                     const std::vector<double>& y, int digits) {
   out +=
       "      </CellData>\n      <Points>\n"
       "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
@@ -93,6 +78,37 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
       "format=\"ascii\">\n";
   for (std::size_t e = 0; e < mesh.element_count(); ++e) out += "9\n";  // VTK_QUAD
   out += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+}
+
+}  // namespace
+
+std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+                     const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+                     const std::vector<VtuArray>& cell_data, int digits) {
+  // The data arrays are formatted apart, on the threads of the run (the text of a fine mesh's
+  // snapshot is millions of numbers), then joined in their order: the same file for any number
+  // of threads.
+  const std::size_t arrays = point_data.size() + cell_data.size();
+  std::vector<std::string> text(arrays);
+#pragma omp parallel for schedule(dynamic) if (arrays > 1 && mesh.element_count() >= 4096)
+  for (std::size_t k = 0; k < arrays; ++k)
+    write_array(text[k], k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()],
+                digits);
+  std::string out;
+  std::size_t size = std::size_t(64) * (mesh.node_count() + mesh.element_count());
+  for (const std::string& t : text) size += t.size();
+  out.reserve(size);
+  out +=
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n"
+      "  <UnstructuredGrid>\n";
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) +
+         "\" NumberOfCells=\"" + std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+  for (std::size_t k = 0; k < point_data.size(); ++k) out += text[k];
+  out += "      </PointData>\n      <CellData>\n";
+  for (std::size_t k = point_data.size(); k < arrays; ++k) out += text[k];
+  append_geometry(out, mesh, x, y, digits);
   return out;
 }
 
