@@ -1,0 +1,104 @@
+// The vector kernels of the soil step (solver/element_kernels.*, solver/node_kernels.*) compute
+// the scalar formulas of model.md 2.3 operation for operation: the nodal force of every interior
+// node equals, bit for bit, the gather of the element nodal forces (3.80)-(3.87) of its four
+// elements in the fixed order, evaluated here with ElementGeometry from the model's current
+// stress and geometry, plus gravity and the residual force; its acceleration is F (1/m). The
+// tolerance is zero: the kernels promise the same operations, not merely close results (that is
+// what keeps runs bit-identical across the AVX2 and portable clones and across thread counts).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "material/standard_linear_solid.hpp"
+#include "solver/element_geometry.hpp"
+#include "solver/soil_model.hpp"
+#include "test_helpers.hpp"
+
+namespace wheelsoil {
+namespace {
+
+// A 70 x 30 distorted grid of soil A with a smooth displacement and velocity field, its forces
+// evaluated once after a first evaluation of the undeformed state (so that the updated-Lagrangian
+// increments are the field itself).
+SoilModel deformed_soil(Kinematics kinematics) {
+  SoilSettings settings;
+  settings.kinematics = kinematics;
+  settings.hourglass = HourglassControl::none;
+  StructuredMesh mesh = testing::distort(make_rectangular_mesh(3.5, 1.5, 71, 31, 0.0, 0.0), 0.2);
+  SoilModel soil(std::move(mesh),
+                 std::make_unique<StandardLinearSolid>(StandardLinearSolidParameters{}), settings,
+                 BoundaryConditions{});
+  soil.evaluate_forces(0.0, 0.0);
+  NodalState& s = soil.nodes();
+  for (std::size_t n = 0; n < soil.node_count(); ++n) {
+    const double x = soil.mesh().x[n], y = soil.mesh().y[n];
+    s.ux[n] = 1e-4 * std::sin(2.0 * x + y), s.uy[n] = 2e-4 * std::cos(x - 3.0 * y);
+    s.vx[n] = 0.1 * std::cos(x), s.vy[n] = 0.1 * std::sin(y);
+  }
+  soil.evaluate_forces(1e-5, 1e-5);
+  return soil;
+}
+
+// The element nodal forces of element e on its current geometry, from the model's stress.
+ElementNodalForces element_forces(const SoilModel& soil, std::size_t e) {
+  const auto nd = soil.mesh().element_nodes(e);
+  ElementGeometry g;
+  for (int q = 0; q < 4; ++q)
+    g.x[q] = soil.x(nd[std::size_t(q)]), g.y[q] = soil.y(nd[std::size_t(q)]);
+  return g.nodal_forces(soil.sxx()[e], soil.syy()[e], soil.sxy()[e]);
+}
+
+void expect_interior_forces_are_the_scalar_gather(const SoilModel& soil) {
+  const StructuredMesh& mesh = soil.mesh();
+  const double g = soil.settings().gravity;
+  int checked = 0;
+  for (int j = 1; j < mesh.jmax; ++j) {
+    for (int i = 1; i < mesh.imax; ++i) {
+      const std::size_t n = mesh.node(i, j);
+      const ElementNodalForces a = element_forces(soil, mesh.element(i, j));
+      const ElementNodalForces b = element_forces(soil, mesh.element(i - 1, j));
+      const ElementNodalForces c = element_forces(soil, mesh.element(i - 1, j - 1));
+      const ElementNodalForces d = element_forces(soil, mesh.element(i, j - 1));
+      double fx = 0.0, fy = 0.0;
+      fx += a.f1x, fy += a.f1y;
+      fx += b.f2x, fy += b.f2y;
+      fx -= c.f1x, fy -= c.f1y;
+      fx -= d.f2x, fy -= d.f2y;
+      const double m = soil.nodes().mass[n];
+      fx += soil.residual_force_x()[n] - 0.0 * m * soil.nodes().vx[n];
+      fy += m * g + soil.residual_force_y()[n] - 0.0 * m * soil.nodes().vy[n];
+      ASSERT_EQ(soil.nodes().fx[n], fx) << "node (" << i << ", " << j << ")";
+      ASSERT_EQ(soil.nodes().fy[n], fy) << "node (" << i << ", " << j << ")";
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, (mesh.imax - 1) * (mesh.jmax - 1));
+}
+
+TEST(VectorKernels, InteriorNodalForcesAreTheScalarGatherSmallStrain) {
+  expect_interior_forces_are_the_scalar_gather(deformed_soil(Kinematics::small_strain));
+}
+
+TEST(VectorKernels, InteriorNodalForcesAreTheScalarGatherUpdatedLagrangian) {
+  expect_interior_forces_are_the_scalar_gather(deformed_soil(Kinematics::updated_lagrangian));
+}
+
+TEST(VectorKernels, InteriorAccelerationsAreForceOverMass) {
+  SoilModel soil = deformed_soil(Kinematics::updated_lagrangian);
+  const std::vector<double> v_before(soil.node_count(), 0.01);
+  soil.accelerations_from_forces(2e-5, v_before.data(), v_before.data());
+  const StructuredMesh& mesh = soil.mesh();
+  for (int j = 1; j < mesh.jmax; ++j) {
+    for (int i = 1; i < mesh.imax; ++i) {
+      const std::size_t n = mesh.node(i, j);
+      const double inv_m = 1.0 / soil.nodes().mass[n];
+      ASSERT_EQ(soil.nodes().ax[n], soil.nodes().fx[n] * inv_m)
+          << "node (" << i << ", " << j << ")";
+      ASSERT_EQ(soil.nodes().ay[n], soil.nodes().fy[n] * inv_m)
+          << "node (" << i << ", " << j << ")";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wheelsoil
