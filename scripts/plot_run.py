@@ -21,11 +21,14 @@ y points down (model.md 1): every x-y plot is drawn with down as down.
 Exit status: 0 every figure drawn (those whose files are missing are skipped and listed in the
 report), 2 RUN_DIR lacks a readable summary.json or history.csv, 1 a figure failed.
 """
+
 import argparse
+import base64
 import html
 import json
 import math
 import pathlib
+import struct
 import sys
 import traceback
 import warnings
@@ -118,7 +121,14 @@ def read_vtu(path):
     piece = ET.parse(path).getroot().find("./UnstructuredGrid/Piece")
 
     def array(node):
-        values = np.array(node.text.split(), dtype=float)
+        if node.get("format") == "binary":
+            # base64 of the UInt64 byte count and the little-endian values (VTK XML 1.0)
+            raw = base64.b64decode("".join(node.text.split()))
+            count = struct.unpack("<Q", raw[:8])[0]
+            dtype = {"Float64": "<f8", "Int32": "<i4", "Int64": "<i8", "UInt8": "u1"}[node.get("type")]
+            values = np.frombuffer(raw[8:8 + count], dtype=dtype).astype(float)
+        else:
+            values = np.array(node.text.split(), dtype=float)
         ncomp = int(node.get("NumberOfComponents", "1"))
         return values.reshape(-1, ncomp) if ncomp > 1 else values
 

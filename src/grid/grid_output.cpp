@@ -15,7 +15,7 @@ void write_grid_vtu(const StructuredMesh& mesh, const std::filesystem::path& fil
   VtuArray area{"area", 1, {}, VtuType::float64};
   for (int jj = 0; jj < mesh.jmax; ++jj)
     for (int ii = 0; ii < mesh.imax; ++ii) area.values.push_back(element_area(mesh, ii, jj));
-  write_vtu(file, mesh, mesh.x, mesh.y, {i, j}, {area}, vtu_digits::round_trip);
+  write_vtu(file, mesh, mesh.x, mesh.y, {i, j}, {area}, VtuEncoding::text, vtu_digits::round_trip);
 }
 
 nlohmann::json grid_report(const GridSpec& spec, const GridResult& result) {

@@ -13,13 +13,15 @@ FieldSnapshotWriter::FieldSnapshotWriter(std::filesystem::path run_directory)
   std::filesystem::create_directories(directory_ / "fields");
 }
 
-void FieldSnapshotWriter::write(double time, const SoilModel& soil, const SoilContactInterface* contact) {
+void FieldSnapshotWriter::write(double time, const SoilModel& soil,
+                                const SoilContactInterface* contact) {
   const StructuredMesh& mesh = soil.mesh();
   const NodalState& s = soil.nodes();
   const std::size_t nn = soil.node_count(), ne = soil.element_count();
   std::vector<double> x(nn), y(nn);
   VtuArray disp{"displacement", 3, {}}, vel{"velocity", 3, {}}, acc{"acceleration", 3, {}};
-  VtuArray initial{"initial_position", 3, {}}, state{"contact_state", 1, std::vector<double>(nn, 0.0)};
+  VtuArray initial{"initial_position", 3, {}},
+      state{"contact_state", 1, std::vector<double>(nn, 0.0)};
   for (std::size_t n = 0; n < nn; ++n) {
     x[n] = soil.x(n), y[n] = soil.y(n);
     disp.values.insert(disp.values.end(), {s.ux[n], s.uy[n], 0.0});
@@ -33,8 +35,10 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil, const SoilCo
   VtuArray stress{"stress", 6, {}}, strain{"strain", 6, {}}, density{"density", 1, soil.density()};
   VtuArray pressure{"pressure", 1, {}};
   for (std::size_t e = 0; e < ne; ++e) {
-    stress.values.insert(stress.values.end(), {soil.sxx()[e], soil.syy()[e], soil.szz()[e], soil.sxy()[e], 0.0, 0.0});
-    strain.values.insert(strain.values.end(), {soil.exx()[e], soil.eyy()[e], 0.0, soil.exy()[e], 0.0, 0.0});
+    stress.values.insert(stress.values.end(),
+                         {soil.sxx()[e], soil.syy()[e], soil.szz()[e], soil.sxy()[e], 0.0, 0.0});
+    strain.values.insert(strain.values.end(),
+                         {soil.exx()[e], soil.eyy()[e], 0.0, soil.exy()[e], 0.0, 0.0});
     pressure.values.push_back(-(soil.sxx()[e] + soil.syy()[e] + soil.szz()[e]) / 3.0);
   }
   std::vector<VtuArray> cells{stress, strain, density, pressure};
@@ -43,10 +47,10 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil, const SoilCo
     // the yield flag of the last update.
     VtuArray plastic_strain{"plastic_strain", 6, {}};
     for (std::size_t e = 0; e < ne; ++e)
-      plastic_strain.values.insert(plastic_strain.values.end(),
-                                   {plastic->plastic_strain(0)[e], plastic->plastic_strain(1)[e],
-                                    plastic->plastic_strain(3)[e], plastic->plastic_strain(2)[e],
-                                    0.0, 0.0});
+      plastic_strain.values.insert(
+          plastic_strain.values.end(),
+          {plastic->plastic_strain(0)[e], plastic->plastic_strain(1)[e],
+           plastic->plastic_strain(3)[e], plastic->plastic_strain(2)[e], 0.0, 0.0});
     const double* eq = plastic->equivalent_plastic_strain();
     const double* yielding = plastic->yielding();
     cells.push_back(std::move(plastic_strain));
@@ -56,7 +60,7 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil, const SoilCo
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
   write_vtu(directory_ / name, mesh, x, y, {disp, vel, acc, initial, state}, cells,
-            vtu_digits::display);
+            VtuEncoding::binary);
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
 }

@@ -1,7 +1,7 @@
 #pragma once
-// VTK XML unstructured grids (.vtu, ASCII) of a structured quadrilateral mesh and ParaView
-// time collections (.pvd). The one writer of .vtu files: the field snapshots of a run and the
-// grid of `wheelsoil grid`.
+// VTK XML unstructured grids (.vtu) of a structured quadrilateral mesh and ParaView time
+// collections (.pvd). The one writer of .vtu files: the field snapshots of a run (binary) and the
+// grid of `wheelsoil grid` (text).
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -21,22 +21,23 @@ struct VtuArray {
   VtuType type = VtuType::float64;
 };
 
-// Significant digits of the floating-point numbers of a .vtu file. The precision is a parameter
-// of the writer because its two uses need different ones.
+// How a .vtu file holds its numbers.
+//  - text (format="ascii") with `digits` significant digits. A grid written by `wheelsoil grid`
+//    is an input of later runs: 17 significant digits read back bit for bit (vtu_digits).
+//  - binary (format="binary"): each array is base64 of its UInt64 byte count and its
+//    little-endian values (VTK XML 1.0, header_type UInt64). It is exact and about a third
+//    smaller than 10-digit text, and some twenty times faster to write: the field snapshots of a
+//    fine mesh are millions of numbers.
+enum class VtuEncoding { text, binary };
 namespace vtu_digits {
-// A grid written by `wheelsoil grid` is an input of later runs: 17 significant digits are what
-// any double needs to be read back bit for bit.
 inline constexpr int round_trip = 17;
-// Field snapshots are for looking at in ParaView: 10 digits are far finer than any plot and keep
-// the (many, large) snapshot files about a third smaller.
-inline constexpr int display = 10;
 }  // namespace vtu_digits
 
-// The .vtu text: points (x, y, 0), VTK_QUAD cells of `mesh`, the given point and cell arrays, with
-// `digits` significant digits.
+// The .vtu file: points (x, y, 0), VTK_QUAD cells of `mesh`, the given point and cell arrays;
+// `digits` significant digits for text (unused for binary).
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
-                     const std::vector<VtuArray>& cell_data, int digits);
+                     const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits = 0);
 
 // Writes make_vtu(...) to `file` atomically (write_file_atomically: a reader, or a crash, never
 // sees half a file; a previous file stays whole when writing fails). Throws std::runtime_error or
@@ -44,7 +45,7 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
 void write_vtu(const std::filesystem::path& file, const StructuredMesh& mesh,
                const std::vector<double>& x, const std::vector<double>& y,
                const std::vector<VtuArray>& point_data, const std::vector<VtuArray>& cell_data,
-               int digits);
+               VtuEncoding encoding, int digits = 0);
 
 // The .pvd text listing (time, file relative to the .pvd) pairs.
 std::string make_pvd(const std::vector<std::pair<double, std::string>>& entries);

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "test_program.hpp"
+#include "vtu_reading.hpp"
 
 namespace {
 
@@ -82,15 +83,16 @@ TEST(FigureTruth, EnergyResidualAndFigureTimeOfALanding) {
   fs::remove_all(dir);
 }
 
-// The largest |v| of the point array "velocity" of a VTU snapshot (ASCII), m/s.
+// The largest |v| of the point array "velocity" (binary, 3 components) of a VTU snapshot, m/s.
 double largest_speed(const fs::path& vtu) {
   const std::string text = read_file(vtu);
   const std::size_t start = text.find("Name=\"velocity\"");
   if (start == std::string::npos) return -1.0;
   const std::size_t begin = text.find('>', start) + 1, end = text.find("</DataArray>", begin);
-  std::istringstream values(text.substr(begin, end - begin));
-  double vx = 0.0, vy = 0.0, vz = 0.0, largest = 0.0;
-  while (values >> vx >> vy >> vz) largest = std::max(largest, std::hypot(vx, vy));
+  const std::vector<double> v = wheelsoil::testing::binary_float64_values(text.substr(begin, end - begin));
+  double largest = 0.0;
+  for (std::size_t k = 0; k + 2 < v.size(); k += 3)
+    largest = std::max(largest, std::hypot(v[k], v[k + 1]));
   return largest;
 }
 

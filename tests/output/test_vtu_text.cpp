@@ -1,17 +1,22 @@
-// The text of a .vtu snapshot (output/vtu_writer.hpp): numbers formatted with std::to_chars are the
-// text an ostream with the same precision writes (the format the files have always had, and the
-// one the plotting scripts read), and the arrays formatted on several threads join into the same
-// file as on one.
+// The encodings of a .vtu file (output/vtu_writer.hpp):
+//  - text: numbers formatted with std::to_chars are the text an ostream with the same precision
+//    writes (the format of the grid files, read back by later runs);
+//  - binary (the field snapshots): base64 of the UInt64 byte count and the raw values, decoded
+//    here back to the same doubles bit for bit;
+//  - arrays formatted on several threads join into the same file as on one.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
 
 #include "mesh/structured_mesh.hpp"
 #include "output/vtu_writer.hpp"
+#include "vtu_reading.hpp"
 
 namespace wheelsoil {
 namespace {
@@ -35,13 +40,54 @@ TEST(VtuText, NumbersAreTheTextOfAnOstreamWithTheSamePrecision) {
                            std::numeric_limits<double>::denorm_min(),
                            std::numeric_limits<double>::max(),
                            0.1 + 0.2};
-  for (int digits : {vtu_digits::display, vtu_digits::round_trip}) {
+  for (int digits : {10, vtu_digits::round_trip}) {
     VtuArray a{.name = "values", .components = 1, .values = {}, .type = VtuType::float64};
     std::ostringstream expected;
     expected.precision(digits);
     for (double v : values) a.values.push_back(v), expected << v << "\n";
-    const std::string vtu = make_vtu(mesh, mesh.x, mesh.y, {}, {a}, digits);
+    const std::string vtu = make_vtu(mesh, mesh.x, mesh.y, {}, {a}, VtuEncoding::text, digits);
     EXPECT_EQ(cell_array_text(vtu), expected.str()) << digits << " digits";
+  }
+}
+
+TEST(VtuText, BinaryArraysHoldTheValuesBitForBit) {
+  // The values include the extremes of the double range. A block of n doubles is 8 n + 8 bytes:
+  // grids of 9, 10 and 11 cells leave 2, 1 and 0 bytes over a multiple of 3, the three cases of
+  // base64's padding.
+  const std::vector<double> values = {0.0,
+                                      -0.0,
+                                      1.0 / 3.0,
+                                      -2.5e-7,
+                                      1e300,
+                                      std::numeric_limits<double>::denorm_min(),
+                                      std::numeric_limits<double>::max(),
+                                      -std::numeric_limits<double>::infinity(),
+                                      0.1 + 0.2,
+                                      -1.0,
+                                      6.02214076e23};
+  for (const auto& [nodes_x, nodes_y] : {std::pair{4, 4}, std::pair{6, 3}, std::pair{12, 2}}) {
+    const StructuredMesh mesh = make_rectangular_mesh(1.0, 1.0, nodes_x, nodes_y, 0.0, 0.0);
+    VtuArray a{.name = "values", .components = 1, .values = {}, .type = VtuType::float64};
+    a.values.assign(values.begin(), values.begin() + std::ptrdiff_t(mesh.element_count()));
+    const std::string vtu = make_vtu(mesh, mesh.x, mesh.y, {}, {a}, VtuEncoding::binary);
+    const std::string open = "Name=\"values\" NumberOfComponents=\"1\" format=\"binary\">\n";
+    const std::size_t begin = vtu.find(open) + open.size();
+    const std::vector<double> back =
+        testing::binary_float64_values(vtu.substr(begin, vtu.find("</DataArray>", begin) - begin));
+    ASSERT_EQ(back.size(), a.values.size());
+    for (std::size_t k = 0; k < back.size(); ++k)
+      EXPECT_EQ(std::memcmp(&back[k], &a.values[k], sizeof(double)), 0) << k;
+    // The points: x, y, 0 of every node.
+    const std::string points = "NumberOfComponents=\"3\" format=\"binary\">\n";
+    const std::size_t p = vtu.find(points) + points.size();
+    const std::vector<double> xyz =
+        testing::binary_float64_values(vtu.substr(p, vtu.find("</DataArray>", p) - p));
+    ASSERT_EQ(xyz.size(), 3 * mesh.node_count());
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      EXPECT_EQ(xyz[3 * n], mesh.x[n]);
+      EXPECT_EQ(xyz[3 * n + 1], mesh.y[n]);
+      EXPECT_EQ(xyz[3 * n + 2], 0.0);
+    }
   }
 }
 
@@ -61,11 +107,14 @@ TEST(VtuText, TheSameFileOnOneAndOnTwoThreads) {
   }
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  const std::string one = make_vtu(mesh, mesh.x, mesh.y, points, cells, vtu_digits::display);
+  const std::string one = make_vtu(mesh, mesh.x, mesh.y, points, cells, VtuEncoding::text, 10);
+  const std::string one_binary = make_vtu(mesh, mesh.x, mesh.y, points, cells, VtuEncoding::binary);
   omp_set_num_threads(2);
-  const std::string two = make_vtu(mesh, mesh.x, mesh.y, points, cells, vtu_digits::display);
+  const std::string two = make_vtu(mesh, mesh.x, mesh.y, points, cells, VtuEncoding::text, 10);
+  const std::string two_binary = make_vtu(mesh, mesh.x, mesh.y, points, cells, VtuEncoding::binary);
   omp_set_num_threads(threads);
   EXPECT_EQ(one, two);
+  EXPECT_EQ(one_binary, two_binary);
   EXPECT_NE(one.find("Name=\"c2\""), std::string::npos);
 }
 
