@@ -22,6 +22,7 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil,
   VtuArray disp{"displacement", 3, {}}, vel{"velocity", 3, {}}, acc{"acceleration", 3, {}};
   VtuArray initial{"initial_position", 3, {}},
       state{"contact_state", 1, std::vector<double>(nn, 0.0)};
+  for (VtuArray* a : {&disp, &vel, &acc, &initial}) a->values.reserve(3 * nn);
   for (std::size_t n = 0; n < nn; ++n) {
     x[n] = soil.x(n), y[n] = soil.y(n);
     disp.values.insert(disp.values.end(), {s.ux[n], s.uy[n], 0.0});
@@ -34,6 +35,7 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil,
       state.values[mesh.node(c.i, 0)] = c.state == ContactState::stick ? 1.0 : 2.0;
   VtuArray stress{"stress", 6, {}}, strain{"strain", 6, {}}, density{"density", 1, soil.density()};
   VtuArray pressure{"pressure", 1, {}};
+  stress.values.reserve(6 * ne), strain.values.reserve(6 * ne), pressure.values.reserve(ne);
   for (std::size_t e = 0; e < ne; ++e) {
     stress.values.insert(stress.values.end(),
                          {soil.sxx()[e], soil.syy()[e], soil.szz()[e], soil.sxy()[e], 0.0, 0.0});
@@ -41,11 +43,13 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil,
                          {soil.exx()[e], soil.eyy()[e], 0.0, soil.exy()[e], 0.0, 0.0});
     pressure.values.push_back(-(soil.sxx()[e] + soil.syy()[e] + soil.szz()[e]) / 3.0);
   }
-  std::vector<VtuArray> cells{stress, strain, density, pressure};
+  std::vector<VtuArray> cells;
+  for (VtuArray* a : {&stress, &strain, &density, &pressure}) cells.push_back(std::move(*a));
   if (const PlasticState* plastic = soil.constitutive_model().plastic_state()) {
     // model.md 3.3: the plastic strain tensor (xx, yy, zz, xy), the equivalent plastic strain and
     // the yield flag of the last update.
     VtuArray plastic_strain{"plastic_strain", 6, {}};
+    plastic_strain.values.reserve(6 * ne);
     for (std::size_t e = 0; e < ne; ++e)
       plastic_strain.values.insert(
           plastic_strain.values.end(),
@@ -59,8 +63,9 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil,
   }
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
-  write_vtu(directory_ / name, mesh, x, y, {disp, vel, acc, initial, state}, cells,
-            VtuEncoding::binary);
+  std::vector<VtuArray> points;
+  for (VtuArray* a : {&disp, &vel, &acc, &initial, &state}) points.push_back(std::move(*a));
+  write_vtu(directory_ / name, mesh, x, y, points, cells, VtuEncoding::binary);
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
 }

@@ -25,9 +25,9 @@ struct VtuArray {
 //  - text (format="ascii") with `digits` significant digits. A grid written by `wheelsoil grid`
 //    is an input of later runs: 17 significant digits read back bit for bit (vtu_digits).
 //  - binary (format="binary"): each array is base64 of its UInt64 byte count and its
-//    little-endian values (VTK XML 1.0, header_type UInt64). It is exact and about a third
-//    smaller than 10-digit text, and some twenty times faster to write: the field snapshots of a
-//    fine mesh are millions of numbers.
+//    little-endian values (VTK XML 1.0, header_type UInt64). It is exact, 10.7 bytes per number,
+//    and about five times faster to write than 10-digit text: the field snapshots of a fine
+//    mesh are millions of numbers.
 enum class VtuEncoding { text, binary };
 namespace vtu_digits {
 inline constexpr int round_trip = 17;
