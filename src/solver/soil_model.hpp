@@ -5,9 +5,9 @@
 // into accelerations and a stable time step.
 //
 // One evaluation (evaluate_forces, then accelerations_from_forces):
-//   1. element pass over blocks of elements (threads): current geometry, density (2.24), strain
-//      (small-strain or updated-Lagrangian), stress through the constitutive model, element
-//      nodal forces (3.80)-(3.87), stable time step (3.32)-(3.44);
+//   1. element pass over chunks of a grid row (threads; element_kernels.hpp): current geometry,
+//      density (2.24), strain (small-strain or updated-Lagrangian), stress through the
+//      constitutive model, element nodal forces (3.80)-(3.87), stable time step (3.32)-(3.44);
 //   2. boundary edges: transmitting tractions (4.4) and the surface load (4.2);
 //   3. node pass (threads): gather of element forces (race-free: every node reads its <= 4
 //      elements in a fixed order, the same result for any thread count), gravity,
