@@ -20,9 +20,11 @@ find_package(CLI11 REQUIRED)
 
 add_library(wheelsoil_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329);
-# GCC only (clang, for the fuzz build, does not know it).
+# GCC only (clang, for the fuzz build, does not know it). -Wno-pass-failed: clang (the fuzz build,
+# with sanitizers) may decline to vectorise an `omp simd` loop and says so; the loop is right
+# either way.
 target_compile_options(wheelsoil_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>)
 if(WHEELSOIL_WERROR)
   target_compile_options(wheelsoil_warnings INTERFACE -Werror)
 endif()

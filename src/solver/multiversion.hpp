@@ -20,8 +20,10 @@
 // Before a loop whose iterations touch disjoint data (the elements of a chunk, the nodes of a
 // run): tells the compiler so, since it cannot prove that the whole-mesh arrays do not overlap,
 // and the loop is vectorised without run-time overlap checks.
+// Clang builds only the fuzz targets here, with sanitizers, where its vectoriser declines these
+// loops and would warn that the request failed: nothing for clang.
 #if defined(__clang__)
-#define WHEELSOIL_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(assume_safety)")
+#define WHEELSOIL_INDEPENDENT_ITERATIONS
 #elif defined(__GNUC__)
 #define WHEELSOIL_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
 #else
