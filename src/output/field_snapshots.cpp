@@ -65,7 +65,9 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil,
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
   std::vector<VtuArray> points;
   for (VtuArray* a : {&disp, &vel, &acc, &initial, &state}) points.push_back(std::move(*a));
-  write_vtu(directory_ / name, mesh, x, y, points, cells, VtuEncoding::binary);
+  if (cells_.empty()) cells_ = make_vtu_cells(mesh, VtuEncoding::binary);
+  write_file_atomically(directory_ / name,
+                        make_vtu(mesh, x, y, points, cells, VtuEncoding::binary, 0, cells_));
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
 }

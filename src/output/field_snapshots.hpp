@@ -24,6 +24,7 @@ class FieldSnapshotWriter {
  private:
   std::filesystem::path directory_;
   std::vector<std::pair<double, std::string>> entries_;
+  std::string cells_;  // the <Cells> section of the soil's mesh, made at the first snapshot
 };
 
 }  // namespace wheelsoil

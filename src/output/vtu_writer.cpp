@@ -4,8 +4,10 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <sstream>
 
+#include "output/base64.hpp"
 #include "output/output_files.hpp"
 
 namespace wheelsoil {
@@ -35,37 +37,19 @@ void append(std::string& out, long long v) {
   out.append(buffer, r.ptr);
 }
 
-// Base64 (RFC 4648, with padding) of n bytes, written in place after the string's end.
-void append_base64(std::string& out, const unsigned char* p, std::size_t n) {
-  static constexpr char kDigits[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  const std::size_t start = out.size();
-  out.resize(start + 4 * ((n + 2) / 3));
-  char* __restrict o = out.data() + start;
-  std::size_t k = 0;
-  for (; k + 3 <= n; k += 3, o += 4) {
-    const std::uint32_t v = std::uint32_t(p[k]) << 16 | std::uint32_t(p[k + 1]) << 8 | p[k + 2];
-    o[0] = kDigits[v >> 18], o[1] = kDigits[(v >> 12) & 63], o[2] = kDigits[(v >> 6) & 63],
-    o[3] = kDigits[v & 63];
-  }
-  if (k < n) {
-    const std::uint32_t v =
-        std::uint32_t(p[k]) << 16 | (k + 1 < n ? std::uint32_t(p[k + 1]) << 8 : 0);
-    o[0] = kDigits[v >> 18], o[1] = kDigits[(v >> 12) & 63];
-    o[2] = k + 1 < n ? kDigits[(v >> 6) & 63] : '=';
-    o[3] = '=';
-  }
-}
-
 // One binary data block: base64 of the UInt64 byte count followed by the values.
 template <class T>
-void append_binary(std::string& out, const std::vector<T>& values) {
+void append_binary(std::string& out, std::span<const T> values) {
   const std::uint64_t bytes = values.size() * sizeof(T);
-  std::vector<unsigned char> block(sizeof bytes + bytes);
-  std::memcpy(block.data(), &bytes, sizeof bytes);
-  if (bytes > 0) std::memcpy(block.data() + sizeof bytes, values.data(), bytes);
-  append_base64(out, block.data(), block.size());
+  unsigned char count[sizeof bytes];
+  std::memcpy(count, &bytes, sizeof bytes);
+  append_base64(out, count,
+                {reinterpret_cast<const unsigned char*>(values.data()), std::size_t(bytes)});
   out += '\n';
+}
+template <class T>
+void append_binary(std::string& out, const std::vector<T>& values) {
+  append_binary(out, std::span<const T>(values));
 }
 
 const char* format_name(VtuEncoding e) {
@@ -94,70 +78,91 @@ void write_array(std::string& out, const VtuArray& a, VtuEncoding encoding, int 
   out += "        </DataArray>\n";
 }
 
-// The points (x, y, 0) and the three cell arrays of VTK_QUAD cells, in binary.
-void append_binary_geometry(std::string& out, const StructuredMesh& mesh,
-                            const std::vector<double>& x, const std::vector<double>& y) {
-  std::vector<double> points(3 * mesh.node_count(), 0.0);
-  for (std::size_t n = 0; n < mesh.node_count(); ++n)
-    points[3 * n] = x[n], points[3 * n + 1] = y[n];
-  out += "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">\n";
-  append_binary(out, points);
-  std::vector<std::int64_t> connectivity, offsets;
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
-    for (std::size_t n : mesh.element_nodes(e)) connectivity.push_back(std::int64_t(n));
-    offsets.push_back(std::int64_t(4 * (e + 1)));
-  }
-  out +=
-      "        </DataArray>\n      </Points>\n      <Cells>\n"
-      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"binary\">\n";
-  append_binary(out, connectivity);
-  out +=
-      "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
-      "format=\"binary\">\n";
-  append_binary(out, offsets);
-  out +=
-      "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">\n";
-  append_binary(out, std::vector<std::uint8_t>(mesh.element_count(), 9));  // VTK_QUAD
-}
-
-// The same, as text.
-void append_text_geometry(std::string& out, const StructuredMesh& mesh,
-                          const std::vector<double>& x, const std::vector<double>& y, int digits) {
-  out += "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t n = 0; n < mesh.node_count(); ++n) {
-    append(out, x[n], digits);
-    out += ' ';
-    append(out, y[n], digits);
-    out += " 0\n";
-  }
-  out +=
-      "        </DataArray>\n      </Points>\n      <Cells>\n"
-      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
-    const auto nd = mesh.element_nodes(e);
-    for (int q = 0; q < 4; ++q) {
-      append(out, static_cast<long long>(nd[std::size_t(q)]));
-      out += q < 3 ? ' ' : '\n';
+// The points (x, y, 0).
+void append_points(std::string& out, const StructuredMesh& mesh, const std::vector<double>& x,
+                   const std::vector<double>& y, VtuEncoding encoding, int digits) {
+  out += "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"";
+  out += format_name(encoding);
+  out += "\">\n";
+  if (encoding == VtuEncoding::binary) {
+    std::vector<double> points(3 * mesh.node_count(), 0.0);
+    for (std::size_t n = 0; n < mesh.node_count(); ++n)
+      points[3 * n] = x[n], points[3 * n + 1] = y[n];
+    append_binary(out, points);
+  } else {
+    for (std::size_t n = 0; n < mesh.node_count(); ++n) {
+      append(out, x[n], digits);
+      out += ' ';
+      append(out, y[n], digits);
+      out += " 0\n";
     }
   }
-  out +=
-      "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
-      "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) {
-    append(out, static_cast<long long>(4 * (e + 1)));
-    out += '\n';
-  }
-  out +=
-      "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
-      "format=\"ascii\">\n";
-  for (std::size_t e = 0; e < mesh.element_count(); ++e) out += "9\n";  // VTK_QUAD
+  out += "        </DataArray>\n";
 }
 
 }  // namespace
 
+std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding) {
+  const std::size_t ne = mesh.element_count();
+  std::string out = "      <Cells>\n";
+  const char* format = format_name(encoding);
+  out += std::string("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"") + format +
+         "\">\n";
+  if (encoding == VtuEncoding::binary) {
+    std::vector<std::int64_t> connectivity, offsets;
+    connectivity.reserve(4 * ne), offsets.reserve(ne);
+    for (std::size_t e = 0; e < ne; ++e) {
+      for (std::size_t n : mesh.element_nodes(e)) connectivity.push_back(std::int64_t(n));
+      offsets.push_back(std::int64_t(4 * (e + 1)));
+    }
+    append_binary(out, connectivity);
+    out += std::string(
+               "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+               "format=\"") +
+           format + "\">\n";
+    append_binary(out, offsets);
+    out += std::string(
+               "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
+               "format=\"") +
+           format + "\">\n";
+    append_binary(out, std::vector<std::uint8_t>(ne, 9));  // VTK_QUAD
+  } else {
+    for (std::size_t e = 0; e < ne; ++e) {
+      const auto nd = mesh.element_nodes(e);
+      for (int q = 0; q < 4; ++q) {
+        append(out, static_cast<long long>(nd[std::size_t(q)]));
+        out += q < 3 ? ' ' : '\n';
+      }
+    }
+    out += std::string(
+               "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+               "format=\"") +
+           format + "\">\n";
+    for (std::size_t e = 0; e < ne; ++e) {
+      append(out, static_cast<long long>(4 * (e + 1)));
+      out += '\n';
+    }
+    out += std::string(
+               "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
+               "format=\"") +
+           format + "\">\n";
+    for (std::size_t e = 0; e < ne; ++e) out += "9\n";  // VTK_QUAD
+  }
+  out += "        </DataArray>\n      </Cells>\n";
+  return out;
+}
+
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits) {
+  return make_vtu(mesh, x, y, point_data, cell_data, encoding, digits,
+                  make_vtu_cells(mesh, encoding));
+}
+
+std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+                     const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+                     const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
+                     const std::string& cells) {
   // The data arrays are formatted apart, on the threads of the run (the text of a fine mesh's
   // snapshot is millions of numbers), then joined in their order: the same file for any number
   // of threads.
@@ -168,7 +173,7 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
     write_array(text[k], k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()],
                 encoding, digits);
   std::string out;
-  std::size_t size = std::size_t(64) * (mesh.node_count() + mesh.element_count());
+  std::size_t size = std::size_t(64) * mesh.node_count() + cells.size() + 1024;
   for (const std::string& t : text) size += t.size();
   out.reserve(size);
   out +=
@@ -182,11 +187,10 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
   out += "      </PointData>\n      <CellData>\n";
   for (std::size_t k = point_data.size(); k < arrays; ++k) out += text[k];
   out += "      </CellData>\n      <Points>\n";
-  if (encoding == VtuEncoding::binary)
-    append_binary_geometry(out, mesh, x, y);
-  else
-    append_text_geometry(out, mesh, x, y, digits);
-  out += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  append_points(out, mesh, x, y, encoding, digits);
+  out += "      </Points>\n";
+  out += cells;
+  out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   return out;
 }
 

@@ -39,6 +39,15 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits = 0);
 
+// The <Cells> section of a .vtu file of `mesh` (connectivity, offsets, VTK_QUAD types). It is the
+// same in every snapshot of a run: a writer of many files makes it once and passes it to the
+// overload below, which gives the same file as the one above.
+std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding);
+std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+                     const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+                     const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
+                     const std::string& cells);
+
 // Writes make_vtu(...) to `file` atomically (write_file_atomically: a reader, or a crash, never
 // sees half a file; a previous file stays whole when writing fails). Throws std::runtime_error or
 // std::filesystem::filesystem_error when the file cannot be written.
