@@ -2,8 +2,8 @@
 // Geometry of one quadrilateral element from its four corner coordinates (model.md 2.1-2.6): the
 // shoelace area (3.71), the coefficients of the one-point mean gradient (3.62)-(3.70), the
 // element nodal forces of a constant stress (3.80)-(3.87) and the shortest inter-nodal distance
-// of the stable time step (model.md 2.6). Every pass of the soil model (initial state, element pass,
-// hour-glass correction) evaluates its element geometry here.
+// of the stable time step (model.md 2.6). Every pass of the soil model (initial state, element
+// pass, hour-glass correction) evaluates its element geometry here.
 //
 // Local nodes 1..4 are the array positions 0..3 (mesh/structured_mesh.hpp). The mean gradient
 // of a nodal field u is grad u = sum_k u_k grad N_k with
@@ -31,6 +31,15 @@ struct ElementNodalForces {
   double f1x, f1y, f2x, f2y;
 };
 
+// Nodal forces of the constant stress (sxx, syy, sxy) (3.80)-(3.87), f_k = -A sigma grad N_k,
+// from the diagonals of the element: -2A dN_1/dx = y_4 - y_2 (dy42), 2A dN_1/dy = x_4 - x_2
+// (dx42), and for local node 2 y_1 - y_3 (dy13), x_1 - x_3 (dx13).
+inline ElementNodalForces element_nodal_forces(double dy42, double dx42, double dy13, double dx13,
+                                               double sxx, double syy, double sxy) {
+  return {0.5 * (sxx * dy42 - sxy * dx42), 0.5 * (sxy * dy42 - syy * dx42),
+          0.5 * (sxx * dy13 - sxy * dx13), 0.5 * (sxy * dy13 - syy * dx13)};
+}
+
 struct ElementGeometry {
   double x[4], y[4];  // corner coordinates of local nodes 1..4, m
 
@@ -54,14 +63,10 @@ struct ElementGeometry {
             -(x[2] - x[0]) * inv2a};
   }
 
-  // Nodal forces of the constant stress (sxx, syy, sxy) (3.80)-(3.87): f_k = -A sigma grad N_k,
-  // written with the diagonals, -2A dN_1/dx = y_4 - y_2 and 2A dN_1/dy = x_4 - x_2 (local node 1:
-  // k-1 = 4, k+1 = 2; local node 2: k-1 = 1, k+1 = 3).
+  // Nodal forces of the constant stress (sxx, syy, sxy) (3.80)-(3.87) on this geometry (local
+  // node 1: k-1 = 4, k+1 = 2; local node 2: k-1 = 1, k+1 = 3).
   ElementNodalForces nodal_forces(double sxx, double syy, double sxy) const {
-    return {0.5 * (sxx * (y[3] - y[1]) - sxy * (x[3] - x[1])),
-            0.5 * (sxy * (y[3] - y[1]) - syy * (x[3] - x[1])),
-            0.5 * (sxx * (y[0] - y[2]) - sxy * (x[0] - x[2])),
-            0.5 * (sxy * (y[0] - y[2]) - syy * (x[0] - x[2]))};
+    return element_nodal_forces(y[3] - y[1], x[3] - x[1], y[0] - y[2], x[0] - x[2], sxx, syy, sxy);
   }
 
   // Square of the characteristic length of the stable time step (model.md 2.6, (3.32)-(3.44)): the

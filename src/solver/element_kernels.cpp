@@ -25,11 +25,10 @@ struct ChunkView {
   const double *px_top, *px_bottom, *py_top, *py_bottom, *vx_top, *vx_bottom, *vy_top, *vy_bottom;
   double *exx, *eyy, *exy, *sxx, *syy, *sxy, *area, *density, *qx, *qy;
   const double *area0, *gx13, *gx24, *gy13, *gy24, *hg_stiffness0;
-  double *c13, *c24;
+  const double *c13, *c24;  // constant shapes (small-strain stiffness form)
   double rho0, c11, strength;
 
-  ChunkView(const ElementPassArrays& a, const ElementFields& f, const ElementChunk& c,
-            bool shapes) {
+  ChunkView(const ElementPassArrays& a, const ElementFields& f, const ElementChunk& c) {
     const std::size_t e0 = c.e0, top = c.node0, bottom = c.node0 + c.nodes_per_row;
     x_top = a.x + top, x_bottom = a.x + bottom, y_top = a.y + top, y_bottom = a.y + bottom;
     ux_top = a.ux + top, ux_bottom = a.ux + bottom, uy_top = a.uy + top, uy_bottom = a.uy + bottom;
@@ -42,7 +41,7 @@ struct ChunkView {
     area0 = a.area0 + e0;
     gx13 = a.gx13 + e0, gx24 = a.gx24 + e0, gy13 = a.gy13 + e0, gy24 = a.gy24 + e0;
     hg_stiffness0 = a.hg_stiffness0 + e0;
-    c13 = shapes ? a.hg_c13 + e0 : nullptr, c24 = shapes ? a.hg_c24 + e0 : nullptr;
+    c13 = a.hg_c13 ? a.hg_c13 + e0 : nullptr, c24 = a.hg_c24 ? a.hg_c24 + e0 : nullptr;
     rho0 = a.rho0, c11 = a.c11, strength = a.hourglass_strength;
   }
 };
@@ -95,9 +94,9 @@ template <ElementHourglass kHourglass>
   s.dexx[k] = dxdx, s.deyy[k] = dydy, s.dexy[k] = dexy, s.spin[k] = w;
   if constexpr (kHourglass == ElementHourglass::stiffness) {
     const MeanGradient grad = g.mean_gradient();
-    const HourglassShape shape = hourglass_shape(g, grad, ar);
     const HourglassCoefficients hc = hourglass_coefficients(g, grad);
-    v.c13[k] = hc.c13, v.c24[k] = hc.c24;
+    const HourglassShape shape = hourglass_shape(hc, grad, ar);
+    s.c13[k] = hc.c13, s.c24[k] = hc.c24;
     const double wq = 0.5 * (grad.d_dy(dx) - grad.d_dx(dy));
     double rx = v.qx[k], ry = v.qy[k];
     IncrementalRotation(wq).vector(rx, ry);
@@ -110,13 +109,13 @@ template <ElementHourglass kHourglass>
 // The viscous form's Q, from the velocities of this evaluation on the current geometry.
 [[gnu::always_inline]] inline void viscous_hourglass(const ChunkView& v, std::size_t k,
                                                      const ElementGeometry& g, double ar,
-                                                     double rho) {
+                                                     double rho, ElementChunkScratch& s) {
   double vx[4], vy[4];
   load_corners(v.vx_top, v.vx_bottom, k, vx), load_corners(v.vy_top, v.vy_bottom, k, vy);
   const MeanGradient grad = g.mean_gradient();
-  const HourglassShape shape = hourglass_shape(g, grad, ar);
   const HourglassCoefficients hc = hourglass_coefficients(g, grad);
-  v.c13[k] = hc.c13, v.c24[k] = hc.c24;
+  const HourglassShape shape = hourglass_shape(hc, grad, ar);
+  s.c13[k] = hc.c13, s.c24[k] = hc.c24;
   const double damping = v.strength * std::sqrt(rho * v.c11 * ar * shape.beta);
   v.qx[k] = damping * hourglass_amplitude(shape, vx),
   v.qy[k] = damping * hourglass_amplitude(shape, vy);
@@ -129,7 +128,7 @@ template <ElementHourglass kHourglass>
 template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
 [[gnu::always_inline]] inline void kinematics(const ElementPassArrays& a, const ElementFields& f,
                                               const ElementChunk& c, ElementChunkScratch& s) {
-  const ChunkView v(a, f, c, kHourglass != ElementHourglass::none);
+  const ChunkView v(a, f, c);
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < c.count; ++k) {
     double ux[4], uy[4], x0[4], y0[4];
@@ -148,7 +147,7 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
       updated_lagrangian<kHourglass>(v, k, g, ar, ux, uy, s);
     else
       small_strain<kHourglass>(v, k, ux, uy, s);
-    if constexpr (kHourglass == ElementHourglass::viscous) viscous_hourglass(v, k, g, ar, rho);
+    if constexpr (kHourglass == ElementHourglass::viscous) viscous_hourglass(v, k, g, ar, rho, s);
   }
 }
 
@@ -181,23 +180,21 @@ void element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglas
 
 WHEELSOIL_MULTIVERSION
 void element_forces_chunk(const ElementFields& f, const ElementChunk& c,
-                          const ElementChunkScratch& s, double* f1x, double* f1y, double* f2x,
-                          double* f2y) {
+                          const ElementChunkScratch& s, const ElementRowOutputs& out) {
   // f_k = -A sigma grad N_k (3.80)-(3.87), as ElementGeometry::nodal_forces.
   const std::size_t e0 = c.e0;
   const double* sxx = f.sxx + e0;
   const double* syy = f.syy + e0;
   const double* sxy = f.sxy + e0;
-  double* o1x = f1x + e0;
-  double* o1y = f1y + e0;
-  double* o2x = f2x + e0;
-  double* o2y = f2y + e0;
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < c.count; ++k) {
-    o1x[k] = 0.5 * (sxx[k] * s.dy42[k] - sxy[k] * s.dx42[k]);
-    o1y[k] = 0.5 * (sxy[k] * s.dy42[k] - syy[k] * s.dx42[k]);
-    o2x[k] = 0.5 * (sxx[k] * s.dy13[k] - sxy[k] * s.dx13[k]);
-    o2y[k] = 0.5 * (sxy[k] * s.dy13[k] - syy[k] * s.dx13[k]);
+    const ElementNodalForces r =
+        element_nodal_forces(s.dy42[k], s.dx42[k], s.dy13[k], s.dx13[k], sxx[k], syy[k], sxy[k]);
+    out.f1x[k] = r.f1x, out.f1y[k] = r.f1y, out.f2x[k] = r.f2x, out.f2y[k] = r.f2y;
+  }
+  if (out.c13) {
+    WHEELSOIL_INDEPENDENT_ITERATIONS
+    for (std::size_t k = 0; k < c.count; ++k) out.c13[k] = s.c13[k], out.c24[k] = s.c24[k];
   }
 }
 

@@ -11,7 +11,8 @@
 //      objective rotation of stress and strain), and the generalised hour-glass forces Q of the
 //      Flanagan-Belytschko forms (2.7.2), which do not depend on the stress;
 //   2. the constitutive model's update of the chunk (material/constitutive_model.hpp);
-//   3. element_forces_chunk: element nodal forces of the new stress (3.80)-(3.87).
+//   3. element_forces_chunk: element nodal forces of the new stress (3.80)-(3.87), written with
+//      the hour-glass shape of step 1 to where the caller wants them (a row buffer).
 // Every element's floating-point operations are those of the scalar formulas of
 // element_geometry.hpp, flanagan_belytschko.hpp and incremental_rotation.hpp, in the same order.
 #include <cstddef>
@@ -42,10 +43,11 @@ struct ElementPassArrays {
   // hour-glass stiffness k_hg,0 (initial_hourglass_shapes; its shape is in hg_c13, hg_c24).
   const double *area0 = nullptr, *gx13 = nullptr, *gx24 = nullptr, *gy13 = nullptr, *gy24 = nullptr;
   const double* hg_stiffness0 = nullptr;
-  // Element state: current area and density; hour-glass shape (the coefficients c13, c24 of
-  // flanagan_belytschko.hpp) and forces Q.
+  // The constant hour-glass shape of the small-strain stiffness form (the coefficients c13, c24 of
+  // flanagan_belytschko.hpp; nullptr otherwise).
+  const double *hg_c13 = nullptr, *hg_c24 = nullptr;
+  // Element state: current area and density; hour-glass forces Q.
   double *area = nullptr, *density = nullptr;
-  double *hg_c13 = nullptr, *hg_c24 = nullptr;
   double *hg_qx = nullptr, *hg_qy = nullptr;
   double rho0 = 0.0;  // initial density
   double c11 = 0.0;   // constrained modulus of the stable step and the hour-glass form
@@ -59,6 +61,16 @@ struct ElementChunkScratch {
   double dt2[kElementChunk];   // squared stable step of each element, s^2
   // Diagonals of the current geometry for the nodal forces: y4 - y2, x4 - x2, y1 - y3, x1 - x3.
   double dy42[kElementChunk], dx42[kElementChunk], dy13[kElementChunk], dx13[kElementChunk];
+  // Hour-glass shape of the current geometry (updated-Lagrangian stiffness and viscous forms).
+  double c13[kElementChunk], c24[kElementChunk];
+};
+
+// Where step 3 puts the chunk's results, each pointer at the chunk's first element: the nodal
+// forces of local nodes 1 and 2 (those of 3 and 4 are their negatives) and, for the forms whose
+// shape changes with the geometry, its coefficients (nullptr otherwise).
+struct ElementRowOutputs {
+  double *f1x = nullptr, *f1y = nullptr, *f2x = nullptr, *f2y = nullptr;
+  double *c13 = nullptr, *c24 = nullptr;
 };
 
 // Step 1 for the chunk; `f` holds the whole-mesh strain and stress (rotated and incremented in
@@ -67,10 +79,9 @@ void element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglas
                               const ElementPassArrays& a, const ElementFields& f,
                               const ElementChunk& c, ElementChunkScratch& s);
 
-// Step 3: the nodal forces of local nodes 1 and 2 (those of 3 and 4 are their negatives).
+// Step 3: the nodal forces of the new stress, and the shape of step 1 where it changes.
 void element_forces_chunk(const ElementFields& f, const ElementChunk& c,
-                          const ElementChunkScratch& s, double* f1x, double* f1y, double* f2x,
-                          double* f2y);
+                          const ElementChunkScratch& s, const ElementRowOutputs& out);
 
 // The hour-glass amplitudes h of Last and Harkness's velocity correction (model.md 2.7.1) of the
 // chunk's elements: h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy, G = (+1, -1, +1, -1), with

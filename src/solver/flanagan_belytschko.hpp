@@ -57,13 +57,24 @@ inline HourglassShape hourglass_shape(HourglassCoefficients c) {
           0.0};
 }
 
-inline HourglassShape hourglass_shape(const ElementGeometry& g, const MeanGradient& grad,
+// The shape's beta (above), from the mean gradient and the area.
+inline double hourglass_beta(const MeanGradient& grad, double area) {
+  return area *
+         (grad.x13 * grad.x13 + grad.x24 * grad.x24 + grad.y13 * grad.y13 + grad.y24 * grad.y24);
+}
+
+// The shape of coefficients c, with its beta.
+inline HourglassShape hourglass_shape(HourglassCoefficients c, const MeanGradient& grad,
                                       double area) {
   // dN_3 = -dN_1 and dN_4 = -dN_2, so gamma_3 = 1 - gamma_1 and gamma_4 = -1 - gamma_2.
-  HourglassShape shape = hourglass_shape(hourglass_coefficients(g, grad));
-  shape.beta = area * (grad.x13 * grad.x13 + grad.x24 * grad.x24 + grad.y13 * grad.y13 +
-                       grad.y24 * grad.y24);
+  HourglassShape shape = hourglass_shape(c);
+  shape.beta = hourglass_beta(grad, area);
   return shape;
+}
+
+inline HourglassShape hourglass_shape(const ElementGeometry& g, const MeanGradient& grad,
+                                      double area) {
+  return hourglass_shape(hourglass_coefficients(g, grad), grad, area);
 }
 
 // sum_k gamma_k u_k.

@@ -8,30 +8,30 @@ namespace wheelsoil {
 namespace {
 
 template <bool kHourglass>
-[[gnu::always_inline]] inline void node_forces(const NodeForceArrays& a,
-                                               const InteriorNodeRun& run) {
-  const std::size_t n0 = run.n0, ea = run.e0, eb = run.e0 - 1, ec = run.e0 - run.imax - 1,
-                    ed = run.e0 - run.imax;
+[[gnu::always_inline]] inline void node_forces(const NodeForceArrays& a, std::size_t n0,
+                                               std::size_t imax) {
+  const ElementRowForces& up = a.above;
+  const ElementRowForces& down = a.below;
   const double c = a.damping, g = a.gravity;
   WHEELSOIL_INDEPENDENT_ITERATIONS
-  for (std::size_t k = 0; k < run.count; ++k) {
-    const std::size_t n = n0 + k;
+  for (std::size_t k = 0; k + 1 < imax; ++k) {  // node i = k + 1
+    const std::size_t n = n0 + k, ea = k + 1, eb = k;
     double fx = 0.0, fy = 0.0;
-    fx += a.f1x[ea + k], fy += a.f1y[ea + k];  // local node 1 of element (i, j)
-    fx += a.f2x[eb + k], fy += a.f2y[eb + k];  // 2 of (i - 1, j)
-    fx -= a.f1x[ec + k], fy -= a.f1y[ec + k];  // 3 of (i - 1, j - 1): f3 = -f1
-    fx -= a.f2x[ed + k], fy -= a.f2y[ed + k];  // 4 of (i, j - 1): f4 = -f2
+    fx += up.f1x[ea], fy += up.f1y[ea];      // local node 1 of element (i, j)
+    fx += up.f2x[eb], fy += up.f2y[eb];      // 2 of (i - 1, j)
+    fx -= down.f1x[eb], fy -= down.f1y[eb];  // 3 of (i - 1, j - 1): f3 = -f1
+    fx -= down.f2x[ea], fy -= down.f2y[ea];  // 4 of (i, j - 1): f4 = -f2
     a.fint_x[n] = fx, a.fint_y[n] = fy;
     if constexpr (kHourglass) {  // f_k = -Q gamma_k (model.md 2.7.2)
       double hx = 0.0, hy = 0.0;
-      const double g1 = hourglass_gamma(0, a.hg_c13[ea + k], a.hg_c24[ea + k]);
-      const double g2 = hourglass_gamma(1, a.hg_c13[eb + k], a.hg_c24[eb + k]);
-      const double g3 = hourglass_gamma(2, a.hg_c13[ec + k], a.hg_c24[ec + k]);
-      const double g4 = hourglass_gamma(3, a.hg_c13[ed + k], a.hg_c24[ed + k]);
-      hx -= a.hg_qx[ea + k] * g1, hy -= a.hg_qy[ea + k] * g1;
-      hx -= a.hg_qx[eb + k] * g2, hy -= a.hg_qy[eb + k] * g2;
-      hx -= a.hg_qx[ec + k] * g3, hy -= a.hg_qy[ec + k] * g3;
-      hx -= a.hg_qx[ed + k] * g4, hy -= a.hg_qy[ed + k] * g4;
+      const double g1 = hourglass_gamma(0, up.c13[ea], up.c24[ea]);
+      const double g2 = hourglass_gamma(1, up.c13[eb], up.c24[eb]);
+      const double g3 = hourglass_gamma(2, down.c13[eb], down.c24[eb]);
+      const double g4 = hourglass_gamma(3, down.c13[ea], down.c24[ea]);
+      hx -= up.qx[ea] * g1, hy -= up.qy[ea] * g1;
+      hx -= up.qx[eb] * g2, hy -= up.qy[eb] * g2;
+      hx -= down.qx[eb] * g3, hy -= down.qy[eb] * g3;
+      hx -= down.qx[ea] * g4, hy -= down.qy[ea] * g4;
       a.fhg_x[n] = hx, a.fhg_y[n] = hy;
       fx += hx, fy += hy;
     }
@@ -71,11 +71,11 @@ template <bool kHourglass>
 }  // namespace
 
 WHEELSOIL_MULTIVERSION
-void interior_node_forces(const NodeForceArrays& a, const InteriorNodeRun& run) {
-  if (a.hg_qx)
-    node_forces<true>(a, run);
+void interior_node_forces(const NodeForceArrays& a, std::size_t n0, std::size_t imax) {
+  if (a.above.qx)
+    node_forces<true>(a, n0, imax);
   else
-    node_forces<false>(a, run);
+    node_forces<false>(a, n0, imax);
 }
 
 WHEELSOIL_MULTIVERSION

@@ -18,11 +18,19 @@ struct InteriorNodeRun {
   std::size_t n0 = 0, e0 = 0, imax = 0, count = 0;
 };
 
-struct NodeForceArrays {
-  // Element nodal forces of local nodes 1 and 2; hour-glass forces Q and shape coefficients
-  // (flanagan_belytschko.hpp; nullptr without Flanagan-Belytschko forces).
+// What the nodes of grid rows j and j + 1 gather from the elements of row j, each pointer at the
+// row's first element (i = 0): the element nodal forces of local nodes 1 and 2, the hour-glass
+// forces Q and shape coefficients (flanagan_belytschko.hpp; nullptr without Flanagan-Belytschko
+// forces).
+struct ElementRowForces {
   const double *f1x = nullptr, *f1y = nullptr, *f2x = nullptr, *f2y = nullptr;
-  const double *hg_qx = nullptr, *hg_qy = nullptr, *hg_c13 = nullptr, *hg_c24 = nullptr;
+  const double *qx = nullptr, *qy = nullptr, *c13 = nullptr, *c24 = nullptr;
+};
+
+struct NodeForceArrays {
+  // The elements of the nodes' row j (the node is their local node 1 or 2) and of row j - 1 (3
+  // or 4).
+  ElementRowForces above, below;
   // Nodal: mass, velocity, residual force.
   const double *mass = nullptr, *vx = nullptr, *vy = nullptr, *fres_x = nullptr, *fres_y = nullptr;
   // Out: gathered element forces (internal work), hour-glass forces, total force.
@@ -32,9 +40,10 @@ struct NodeForceArrays {
   double gravity = 0.0;  // m/s^2, +y
 };
 
-// Total force of the run's nodes: gather (fixed order: the node as local node 1, 2, 3, 4),
-// hour-glass forces, gravity, damping, residual force.
-void interior_node_forces(const NodeForceArrays& a, const InteriorNodeRun& run);
+// Total force of the interior nodes i = 1 .. imax - 1 of a row, the first of which is node n0:
+// gather (fixed order: the node as local node 1, 2, 3, 4), hour-glass forces, gravity, damping,
+// residual force.
+void interior_node_forces(const NodeForceArrays& a, std::size_t n0, std::size_t imax);
 
 inline constexpr std::size_t kNodeRun = 256;  // longest run of interior_accelerations
 

@@ -1,6 +1,7 @@
 #include "solver/soil_model.hpp"
 
 #include <malloc.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -157,6 +158,8 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (auto& m : mk_) m.assign(ne, 0.0);
   if (hourglass_forces_active()) hg_c13_.assign(ne, 0.0), hg_c24_.assign(ne, 0.0);
   make_element_chunks();
+  interior_row_done_.assign(std::size_t(mesh_.jmax + 1), 0);
+  reserve_row_buffers(std::size_t(omp_get_max_threads()));
   const std::size_t blocks = chunks_.size();
   block_min_dt2_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
@@ -278,13 +281,14 @@ void SoilModel::collect_boundary_edges() {
 }
 
 void SoilModel::compute_residual_force() {
-  // Residual force (3.18): the discrete right-hand side of the initial state at rest.
-  element_pass(0.0);
-  for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
+  // Residual force (3.18): the discrete right-hand side of the initial state at rest, without
+  // damping (the element pass gathers the forces of most nodes already).
   std::fill(fres_x_.begin(), fres_x_.end(), 0.0);
   std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
   const double damping = settings_.damping;
   settings_.damping = 0.0;
+  element_pass(0.0);
+  for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
   node_pass();
   settings_.damping = damping;
   for (std::size_t n = 0; n < node_count(); ++n) {
@@ -326,10 +330,81 @@ void SoilModel::make_element_chunks() {
           {.e0 = j * imax + i0, .node0 = j * row + i0, .nodes_per_row = row, .count = i1 - i0});
     }
   }
+  chunks_per_row_ = per_row;
+}
+
+bool SoilModel::hourglass_shapes_per_step() const {
+  return hourglass_forces_active() &&
+         !(settings_.hourglass == HourglassControl::flanagan_belytschko &&
+           settings_.kinematics == Kinematics::small_strain);
+}
+
+void SoilModel::reserve_row_buffers(std::size_t threads) {
+  const std::size_t size = threads * 2 * kRowBufferArrays * std::size_t(mesh_.imax);
+  if (row_buffers_.size() < size) row_buffers_.assign(size, 0.0);
+}
+
+ElementRowOutputs SoilModel::row_buffer(std::size_t thread, std::size_t j) {
+  const std::size_t imax = std::size_t(mesh_.imax);
+  double* base = row_buffers_.data() + (2 * thread + j % 2) * kRowBufferArrays * imax;
+  const bool shapes = hourglass_shapes_per_step();
+  return {.f1x = base,
+          .f1y = base + imax,
+          .f2x = base + 2 * imax,
+          .f2y = base + 3 * imax,
+          .c13 = shapes ? base + 4 * imax : nullptr,
+          .c24 = shapes ? base + 5 * imax : nullptr};
+}
+
+ElementRowForces SoilModel::row_forces(const ElementRowOutputs& buffer, std::size_t j) const {
+  const std::size_t e0 = j * std::size_t(mesh_.imax);
+  if (!hourglass_forces_active())
+    return {.f1x = buffer.f1x,
+            .f1y = buffer.f1y,
+            .f2x = buffer.f2x,
+            .f2y = buffer.f2y,
+            .qx = nullptr,
+            .qy = nullptr,
+            .c13 = nullptr,
+            .c24 = nullptr};
+  return {.f1x = buffer.f1x,
+          .f1y = buffer.f1y,
+          .f2x = buffer.f2x,
+          .f2y = buffer.f2y,
+          .qx = hg_qx_.data() + e0,
+          .qy = hg_qy_.data() + e0,
+          .c13 = buffer.c13 ? buffer.c13 : hg_c13_.data() + e0,
+          .c24 = buffer.c24 ? buffer.c24 : hg_c24_.data() + e0};
+}
+
+ElementRowOutputs SoilModel::stored_row(std::size_t j) {
+  const std::size_t e0 = j * std::size_t(mesh_.imax);
+  const bool shapes = hourglass_shapes_per_step();
+  return {.f1x = f1x_.data() + e0,
+          .f1y = f1y_.data() + e0,
+          .f2x = f2x_.data() + e0,
+          .f2y = f2y_.data() + e0,
+          .c13 = shapes ? hg_c13_.data() + e0 : nullptr,
+          .c24 = shapes ? hg_c24_.data() + e0 : nullptr};
+}
+
+void SoilModel::keep_for_side_nodes(std::size_t j, const ElementRowOutputs& row, bool whole_row) {
+  const ElementRowOutputs to = stored_row(j);
+  const std::size_t imax = std::size_t(mesh_.imax);
+  auto keep = [&](std::size_t i) {
+    to.f1x[i] = row.f1x[i], to.f1y[i] = row.f1y[i], to.f2x[i] = row.f2x[i], to.f2y[i] = row.f2y[i];
+    if (to.c13) to.c13[i] = row.c13[i], to.c24[i] = row.c24[i];
+  };
+  if (whole_row) {
+    for (std::size_t i = 0; i < imax; ++i) keep(i);
+  } else {
+    keep(0);
+    keep(imax - 1);
+  }
 }
 
 ElementPassArrays SoilModel::element_pass_arrays() {
-  const bool shapes = hourglass_forces_active();
+  const bool shapes = hourglass_forces_active() && !hourglass_shapes_per_step();
   return {.x = mesh_.x.data(),
           .y = mesh_.y.data(),
           .ux = nodes_.ux.data(),
@@ -344,10 +419,10 @@ ElementPassArrays SoilModel::element_pass_arrays() {
           .gy13 = gy13_.data(),
           .gy24 = gy24_.data(),
           .hg_stiffness0 = hg_stiffness_.data(),
-          .area = area_.data(),
-          .density = density_.data(),
           .hg_c13 = shapes ? hg_c13_.data() : nullptr,
           .hg_c24 = shapes ? hg_c24_.data() : nullptr,
+          .area = area_.data(),
+          .density = density_.data(),
           .hg_qx = hg_qx_.data(),
           .hg_qy = hg_qy_.data(),
           .rho0 = settings_.density,
@@ -372,20 +447,44 @@ void SoilModel::element_pass(double dt_since_last) {
   //    current geometry and turned with the element (Hughes-Winget, as the stress): a Q left in
   //    place while the element turns would push along the wrong axis;
   //  - viscous form: Q from the velocities of this evaluation, on the current geometry.
+  //
+  // The threads take bands of whole grid rows. Once a thread has a row of elements, it gathers
+  // the forces of the interior nodes between that row and the one before, if that one is its own
+  // too: the element forces go from the element pass to the nodes through a buffer of two rows
+  // in the cache, not through memory. The whole-mesh arrays keep what the nodes on the sides and
+  // between the bands need (node_pass): the first and last row of each band and the first and
+  // last element of every row.
   const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
   const ElementHourglass hourglass = element_hourglass();
   const ElementPassArrays arrays = element_pass_arrays();
   ElementFields f = fields_view();
-
-  const std::size_t nodes = node_count();
-#pragma omp parallel if (parallel_)
+  const std::size_t nodes = node_count(), rows = std::size_t(mesh_.jmax);
+  const std::size_t teams = parallel_ ? std::size_t(omp_get_max_threads()) : 1;
+  reserve_row_buffers(teams);
+  std::fill(interior_row_done_.begin(), interior_row_done_.end(), 0);
+  NodeForceArrays gather = node_force_arrays();
+#pragma omp parallel num_threads(int(teams)) if (parallel_)
   {
-#pragma omp for schedule(static)
-    for (std::size_t b = 0; b < chunks_.size(); ++b)
-      element_chunk_pass(b, updated_lagrangian, hourglass, arrays, f, dt_since_last);
-    // The displacement increments of the next evaluation, once every chunk has read ux_prev
-    // (after the barrier of the loop above).
+    const std::size_t threads = std::size_t(omp_get_num_threads()),
+                      t = std::size_t(omp_get_thread_num());
+    const std::size_t j0 = rows * t / threads, j1 = rows * (t + 1) / threads;
+    for (std::size_t j = j0; j < j1; ++j) {
+      const ElementRowOutputs row = row_buffer(t, j);
+      for (std::size_t b = j * chunks_per_row_; b < (j + 1) * chunks_per_row_; ++b)
+        element_chunk_pass(b, updated_lagrangian, hourglass, arrays, f, dt_since_last,
+                           offset(row, chunks_[b].e0 - j * std::size_t(mesh_.imax)));
+      keep_for_side_nodes(j, row, j == j0 || j + 1 == j1);
+      if (j > j0 && mesh_.imax >= 2) {
+        NodeForceArrays a = gather;
+        a.above = row_forces(row, j);
+        a.below = row_forces(row_buffer(t, j - 1), j - 1);
+        interior_node_forces(a, mesh_.node(1, int(j)), std::size_t(mesh_.imax));
+        interior_row_done_[j] = 1;
+      }
+    }
+    // The displacement increments of the next evaluation, once every row has read ux_prev.
     if (updated_lagrangian) {
+#pragma omp barrier
 #pragma omp for schedule(static)
       for (std::size_t n = 0; n < nodes; ++n)
         ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
@@ -395,7 +494,7 @@ void SoilModel::element_pass(double dt_since_last) {
 
 void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
                                    ElementHourglass hourglass, const ElementPassArrays& arrays,
-                                   ElementFields& f, double dt) {
+                                   ElementFields& f, double dt, const ElementRowOutputs& out) {
   const ElementChunk& chunk = chunks_[b];
   ElementChunkScratch scratch;
   element_kinematics_chunk(updated_lagrangian, hourglass, arrays, f, chunk, scratch);
@@ -409,7 +508,7 @@ void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
                                  .area = area_.data(),
                                  .dt = dt};
   model_->update_stress(inc, f);
-  element_forces_chunk(f, chunk, scratch, f1x_.data(), f1y_.data(), f2x_.data(), f2y_.data());
+  element_forces_chunk(f, chunk, scratch, out);
   // The chunk's smallest stable step and its first inverted element: the smallest value and the
   // count of inverted elements do not depend on the order in which the vector lanes take the
   // elements; the scan that follows finds the first inverted one. The element that has the
@@ -560,15 +659,8 @@ void SoilModel::side_node_force(int i, int j) {
 }
 
 NodeForceArrays SoilModel::node_force_arrays() {
-  const bool hourglass = hourglass_forces_active();
-  return {.f1x = f1x_.data(),
-          .f1y = f1y_.data(),
-          .f2x = f2x_.data(),
-          .f2y = f2y_.data(),
-          .hg_qx = hourglass ? hg_qx_.data() : nullptr,
-          .hg_qy = hourglass ? hg_qy_.data() : nullptr,
-          .hg_c13 = hourglass ? hg_c13_.data() : nullptr,
-          .hg_c24 = hourglass ? hg_c24_.data() : nullptr,
+  return {.above = {},
+          .below = {},
           .mass = nodes_.mass.data(),
           .vx = nodes_.vx.data(),
           .vy = nodes_.vy.data(),
@@ -585,8 +677,10 @@ NodeForceArrays SoilModel::node_force_arrays() {
 }
 
 void SoilModel::node_pass() {
+  // The nodes the element pass did not gather: the sides of the grid, and the rows between the
+  // threads' bands.
   const int imax = mesh_.imax, jmax = mesh_.jmax;
-  const NodeForceArrays arrays = node_force_arrays();
+  const NodeForceArrays gather = node_force_arrays();
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     if (j == 0 || j == jmax || imax < 2) {
@@ -594,10 +688,12 @@ void SoilModel::node_pass() {
       continue;
     }
     side_node_force(0, j);
-    interior_node_forces(arrays, {.n0 = mesh_.node(1, j),
-                                  .e0 = mesh_.element(1, j),
-                                  .imax = std::size_t(imax),
-                                  .count = std::size_t(imax - 1)});
+    if (!interior_row_done_[std::size_t(j)]) {
+      NodeForceArrays a = gather;
+      a.above = row_forces(stored_row(std::size_t(j)), std::size_t(j));
+      a.below = row_forces(stored_row(std::size_t(j - 1)), std::size_t(j - 1));
+      interior_node_forces(a, mesh_.node(1, j), std::size_t(imax));
+    }
     side_node_force(imax, j);
   }
 }

@@ -5,16 +5,20 @@
 // into accelerations and a stable time step.
 //
 // One evaluation (evaluate_forces, then accelerations_from_forces):
-//   1. element pass over chunks of a grid row (threads; element_kernels.hpp): current geometry,
-//      density (2.24), strain (small-strain or updated-Lagrangian), stress through the
-//      constitutive model, element nodal forces (3.80)-(3.87), stable time step (3.32)-(3.44);
+//   1. element pass over chunks of a grid row (threads, each a band of whole rows;
+//      element_kernels.hpp): current geometry, density (2.24), strain (small-strain or
+//      updated-Lagrangian), stress through the constitutive model, element nodal forces
+//      (3.80)-(3.87), stable time step (3.32)-(3.44); after each row of elements, the gather of
+//      the interior nodes above it (step 3) from a two-row buffer in the cache;
 //   2. boundary edges: transmitting tractions (4.4) and the surface load (4.2);
-//   3. node pass (threads): gather of element forces (race-free: every node reads its <= 4
+//   3. node pass (threads) for the nodes step 1 did not gather (the sides of the grid and the
+//      rows between the bands): gather of element forces (race-free: every node reads its <= 4
 //      elements in a fixed order, the same result for any thread count), gravity,
 //      mass-proportional damping, residual force (3.18), boundary forces, internal work;
 //   4. (a coupling such as the wheel may add forces to contact nodes here);
 //   5. accelerations a = F/m, zero for prescribed components.
-// No heap allocation happens after construction.
+// No heap allocation happens after construction (but once, should an evaluation run on more
+// threads than omp_get_max_threads() gave at construction: the row buffers grow).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -190,7 +194,25 @@ class SoilModel {
   void element_pass(double dt_since_last);
   // Kinematics, constitutive update and forces of chunk b, and its smallest stable step.
   void element_chunk_pass(std::size_t b, bool updated_lagrangian, ElementHourglass hourglass,
-                          const ElementPassArrays& arrays, ElementFields& f, double dt);
+                          const ElementPassArrays& arrays, ElementFields& f, double dt,
+                          const ElementRowOutputs& out);
+  // The row buffers of the element pass: per thread two rows of element forces and shapes
+  // (kRowBufferArrays arrays of imax), row j in slot j % 2.
+  static constexpr std::size_t kRowBufferArrays = 6;
+  void reserve_row_buffers(std::size_t threads);
+  ElementRowOutputs row_buffer(std::size_t thread, std::size_t j);
+  // Row j of the whole-mesh arrays f1x_ .. f2y_ and (shapes per step) hg_c13_, hg_c24_.
+  ElementRowOutputs stored_row(std::size_t j);
+  void keep_for_side_nodes(std::size_t j, const ElementRowOutputs& row, bool whole_row);
+  // What the nodes gather from element row j, whose forces (and shapes) are in `buffer`.
+  ElementRowForces row_forces(const ElementRowOutputs& buffer, std::size_t j) const;
+  static ElementRowOutputs offset(const ElementRowOutputs& r, std::size_t i) {
+    auto at = [i](double* p) { return p ? p + i : nullptr; };
+    return {at(r.f1x), at(r.f1y), at(r.f2x), at(r.f2y), at(r.c13), at(r.c24)};
+  }
+  // The shape of the Flanagan-Belytschko forces changes with the geometry (all but the
+  // small-strain stiffness form).
+  bool hourglass_shapes_per_step() const;
   void initial_hourglass_shapes();
   bool hourglass_forces_active() const;
   void boundary_pass(double t);
@@ -219,12 +241,14 @@ class SoilModel {
   std::vector<double> gx13_, gx24_, gy13_, gy24_;  // initial mean-gradient coefficients
   std::vector<double> exx_, eyy_, exy_, sxx_, syy_, sxy_, szz_;
   std::vector<double> sxx0_, syy0_, sxy0_, szz0_;  // initial stress
-  std::vector<double> f1x_, f1y_, f2x_, f2y_;      // element nodal forces of local nodes 1, 2
-  std::vector<double> hgx_, hgy_;                  // hour-glass amplitudes h of model.md 2.7.1
-  std::vector<double> hg_c13_, hg_c24_;            // hour-glass shape gamma_k (model.md 2.7.2), as
-                                                   // its coefficients (flanagan_belytschko.hpp)
-  std::vector<double> hg_qx_, hg_qy_;              // generalised hour-glass forces Q (2.7.2)
-  std::vector<double> hg_stiffness_;               // k_hg,0 of the small-strain stiffness form
+  // Element nodal forces of local nodes 1, 2 and, when it changes every step, the hour-glass
+  // shape: only those elements the nodes of node_pass need (SoilModel::element_pass).
+  std::vector<double> f1x_, f1y_, f2x_, f2y_;
+  std::vector<double> hgx_, hgy_;        // hour-glass amplitudes h of model.md 2.7.1
+  std::vector<double> hg_c13_, hg_c24_;  // hour-glass shape gamma_k (model.md 2.7.2), as
+                                         // its coefficients (flanagan_belytschko.hpp)
+  std::vector<double> hg_qx_, hg_qy_;    // generalised hour-glass forces Q (2.7.2)
+  std::vector<double> hg_stiffness_;     // k_hg,0 of the small-strain stiffness form
 
   // Nodal arrays beyond NodalState.
   std::vector<double> fres_x_, fres_y_;    // residual force -r (3.18)
@@ -242,6 +266,9 @@ class SoilModel {
   // The chunks of the element pass, in element order, and their results (reduced in chunk order:
   // deterministic).
   std::vector<ElementChunk> chunks_;
+  std::size_t chunks_per_row_ = 0;
+  std::vector<double> row_buffers_;
+  std::vector<std::uint8_t> interior_row_done_;  // node rows whose interior the element pass did
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
   static constexpr std::size_t kEnergyTerms = 7;  // booked per row by accelerations_from_forces

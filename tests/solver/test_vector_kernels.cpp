@@ -6,6 +6,7 @@
 // tolerance is zero: the kernels promise the same operations, not merely close results (that is
 // what keeps runs bit-identical across the AVX2 and portable clones and across thread counts).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 
@@ -17,14 +18,17 @@
 namespace wheelsoil {
 namespace {
 
-// A 70 x 30 distorted grid of soil A with a smooth displacement and velocity field, its forces
-// evaluated once after a first evaluation of the undeformed state (so that the updated-Lagrangian
-// increments are the field itself).
-SoilModel deformed_soil(Kinematics kinematics) {
+// A distorted grid of soil A (70 x 30 elements unless told) with a smooth displacement and
+// velocity field, its forces evaluated once after a first evaluation of the undeformed state (so
+// that the updated-Lagrangian increments are the field itself).
+SoilModel deformed_soil(Kinematics kinematics, int elements_x = 70, int elements_y = 30) {
   SoilSettings settings;
   settings.kinematics = kinematics;
   settings.hourglass = HourglassControl::none;
-  StructuredMesh mesh = testing::distort(make_rectangular_mesh(3.5, 1.5, 71, 31, 0.0, 0.0), 0.2);
+  StructuredMesh mesh =
+      testing::distort(make_rectangular_mesh(0.05 * elements_x, 0.05 * elements_y, elements_x + 1,
+                                             elements_y + 1, 0.0, 0.0),
+                       0.2);
   SoilModel soil(std::move(mesh),
                  std::make_unique<StandardLinearSolid>(StandardLinearSolidParameters{}), settings,
                  BoundaryConditions{});
@@ -81,6 +85,17 @@ TEST(VectorKernels, InteriorNodalForcesAreTheScalarGatherSmallStrain) {
 
 TEST(VectorKernels, InteriorNodalForcesAreTheScalarGatherUpdatedLagrangian) {
   expect_interior_forces_are_the_scalar_gather(deformed_soil(Kinematics::updated_lagrangian));
+}
+
+TEST(VectorKernels, InteriorNodalForcesAreTheScalarGatherOnTwoThreads) {
+  // 100 x 50 elements, above the soil's parallel threshold: each thread gathers the nodes inside
+  // its band of rows in the element pass, and the node pass those between the bands, from the
+  // whole-mesh arrays; both must be the scalar gather.
+  const int previous = omp_get_max_threads();
+  omp_set_num_threads(2);
+  const SoilModel soil = deformed_soil(Kinematics::updated_lagrangian, 100, 50);
+  omp_set_num_threads(previous);
+  expect_interior_forces_are_the_scalar_gather(soil);
 }
 
 TEST(VectorKernels, InteriorAccelerationsAreForceOverMass) {
