@@ -22,7 +22,8 @@ class Coupling : public HistorySource {
   // forces to soil.nodes().fx/fy and sets the accelerations of the bodies. v_before: the
   // velocities before the coming update v_new = v_before + kick_dt a, one array per DofBlock of
   // the system (positions from the layout given to bind).
-  virtual void couple(SoilModel& soil, double t, double kick_dt, const std::vector<const double*>& v_before) = 0;
+  virtual void couple(SoilModel& soil, double t, double kick_dt,
+                      const std::vector<const double*>& v_before) = 0;
   // Called after the velocity update (hour-glass correction done) with the updated velocities.
   virtual void after_velocity_update(SoilModel&, const std::vector<double*>&) {}
   // Stable time step of the coupling (a stiff spring), without safety factor, s.

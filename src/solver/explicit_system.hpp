@@ -31,7 +31,8 @@ class DofLayout {
   std::size_t index(std::string_view name) const {
     for (std::size_t k = 0; k < names_.size(); ++k)
       if (names_[k] == name) return k;
-    throw std::logic_error("the system has no degree-of-freedom block named '" + std::string(name) + "'");
+    throw std::logic_error("the system has no degree-of-freedom block named '" + std::string(name) +
+                           "'");
   }
   bool has(std::string_view name) const {
     for (const std::string& n : names_)
@@ -56,7 +57,8 @@ class ExplicitSystem {
   // v_new = v_before[b][i] + kick_dt * a, with v_before the integrator's velocities before that
   // update, one array per DofBlock in the order of dof_blocks(); constraints imposed at velocity
   // level (contact) use them.
-  virtual void compute_accelerations(double t, double kick_dt, const std::vector<const double*>& v_before) = 0;
+  virtual void compute_accelerations(double t, double kick_dt,
+                                     const std::vector<const double*>& v_before) = 0;
   // Correction of freshly updated velocities (hour-glass control, contact impulses), one array per
   // DofBlock.
   virtual void correct_velocities(const std::vector<double*>& v) = 0;

@@ -15,7 +15,7 @@ IntegratorKind parse_integrator_kind(const std::string& word);  // throws std::i
 const char* to_string(IntegratorKind kind);
 
 struct TimeStepControl {
-  double safety = 0.5;           // s of model.md 2.6: dt = s * min_e(l_min,e / c_e)
+  double safety = 0.5;             // s of model.md 2.6: dt = s * min_e(l_min,e / c_e)
   std::optional<double> fixed_dt;  // s; constant step instead of the stability-based one
 };
 

@@ -7,7 +7,7 @@ namespace wheelsoil {
 
 namespace {
 
-template <bool kHourglass>
+template <bool kHourglass, bool kDamping>
 [[gnu::always_inline]] inline void node_forces(const NodeForceArrays& a, std::size_t n0,
                                                std::size_t imax) {
   const ElementRowForces& up = a.above;
@@ -35,9 +35,14 @@ template <bool kHourglass>
       a.fhg_x[n] = hx, a.fhg_y[n] = hy;
       fx += hx, fy += hy;
     }
-    const double m = a.mass[n];
-    fx += a.fres_x[n] - c * m * a.vx[n];
-    fy += m * g + a.fres_y[n] - c * m * a.vy[n];
+    if constexpr (kDamping) {
+      const double m = a.mass[n];
+      fx += a.fres_x[n] - c * m * a.vx[n];
+      fy += m * g + a.fres_y[n] - c * m * a.vy[n];
+    } else {  // c = 0: the terms c m v above are zeros, which change no sum
+      fx += a.fres_x[n];
+      fy += a.fconst_y[n];
+    }
     a.fx[n] = fx;
     a.fy[n] = fy;
   }
@@ -72,10 +77,11 @@ template <bool kHourglass>
 
 WHEELSOIL_MULTIVERSION
 void interior_node_forces(const NodeForceArrays& a, std::size_t n0, std::size_t imax) {
+  const bool damping = a.damping != 0.0;
   if (a.above.qx)
-    node_forces<true>(a, n0, imax);
+    damping ? node_forces<true, true>(a, n0, imax) : node_forces<true, false>(a, n0, imax);
   else
-    node_forces<false>(a, n0, imax);
+    damping ? node_forces<false, true>(a, n0, imax) : node_forces<false, false>(a, n0, imax);
 }
 
 WHEELSOIL_MULTIVERSION

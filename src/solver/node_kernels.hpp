@@ -31,8 +31,10 @@ struct NodeForceArrays {
   // The elements of the nodes' row j (the node is their local node 1 or 2) and of row j - 1 (3
   // or 4).
   ElementRowForces above, below;
-  // Nodal: mass, velocity, residual force.
+  // Nodal: mass, velocity, residual force; the constant vertical force m g + residual force, which
+  // is all a soil without mass-proportional damping reads of them besides fres_x.
   const double *mass = nullptr, *vx = nullptr, *vy = nullptr, *fres_x = nullptr, *fres_y = nullptr;
+  const double* fconst_y = nullptr;
   // Out: gathered element forces (internal work), hour-glass forces, total force.
   double *fint_x = nullptr, *fint_y = nullptr, *fhg_x = nullptr, *fhg_y = nullptr;
   double *fx = nullptr, *fy = nullptr;

@@ -147,7 +147,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx,   &nodes_.vy, &nodes_.ax, &nodes_.ay,
                   &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_,   &fres_y_,   &fbnd_x_,
                   &fbnd_y_,   &ux_prev_,  &uy_prev_,    &fint_x_,   &fint_y_,   &fload_x_,
-                  &fload_y_,  &dash_x_,   &dash_y_,     &fhg_x_,    &fhg_y_})
+                  &fload_y_,  &dash_x_,   &dash_y_,     &fhg_x_,    &fhg_y_,    &fconst_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
   nodes_.fixed_y.assign(nn, 0);
@@ -194,7 +194,14 @@ void SoilModel::compute_initial_state() {
   prescribe_fixed_and_roller_sides();
   collect_boundary_edges();
   for (std::size_t n = 0; n < node_count(); ++n) inv_mass_[n] = 1.0 / nodes_.mass[n];
+  const_force_y_from_gravity_and_residual();  // without the residual force, for its evaluation
   if (settings_.residual_force) compute_residual_force();
+  const_force_y_from_gravity_and_residual();
+}
+
+void SoilModel::const_force_y_from_gravity_and_residual() {
+  const double g = settings_.gravity;
+  for (std::size_t n = 0; n < node_count(); ++n) fconst_y_[n] = nodes_.mass[n] * g + fres_y_[n];
 }
 
 void SoilModel::initialize_elements() {
@@ -458,7 +465,7 @@ void SoilModel::element_pass(double dt_since_last) {
   const ElementHourglass hourglass = element_hourglass();
   const ElementPassArrays arrays = element_pass_arrays();
   ElementFields f = fields_view();
-  const std::size_t nodes = node_count(), rows = std::size_t(mesh_.jmax);
+  const std::size_t rows = std::size_t(mesh_.jmax);
   const std::size_t teams = parallel_ ? std::size_t(omp_get_max_threads()) : 1;
   reserve_row_buffers(teams);
   std::fill(interior_row_done_.begin(), interior_row_done_.end(), 0);
@@ -481,15 +488,22 @@ void SoilModel::element_pass(double dt_since_last) {
         interior_node_forces(a, mesh_.node(1, int(j)), std::size_t(mesh_.imax));
         interior_row_done_[j] = 1;
       }
+      // The displacement increments of the next evaluation: node row j once both its element
+      // rows j - 1 and j have read ux_prev (the first row of a band, and the last node row, once
+      // every thread is through, below).
+      if (updated_lagrangian && j > j0) keep_displacement_of_node_row(j);
     }
-    // The displacement increments of the next evaluation, once every row has read ux_prev.
     if (updated_lagrangian) {
 #pragma omp barrier
-#pragma omp for schedule(static)
-      for (std::size_t n = 0; n < nodes; ++n)
-        ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
+      keep_displacement_of_node_row(j0);
+      if (t + 1 == threads) keep_displacement_of_node_row(rows);
     }
   }
+}
+
+void SoilModel::keep_displacement_of_node_row(std::size_t j) {
+  const std::size_t n0 = j * std::size_t(mesh_.imax + 1), n1 = n0 + std::size_t(mesh_.imax + 1);
+  for (std::size_t n = n0; n < n1; ++n) ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
 }
 
 void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
@@ -666,6 +680,7 @@ NodeForceArrays SoilModel::node_force_arrays() {
           .vy = nodes_.vy.data(),
           .fres_x = fres_x_.data(),
           .fres_y = fres_y_.data(),
+          .fconst_y = fconst_y_.data(),
           .fint_x = fint_x_.data(),
           .fint_y = fint_y_.data(),
           .fhg_x = fhg_x_.data(),

@@ -186,6 +186,7 @@ class SoilModel {
   void prescribe_fixed_and_roller_sides();
   void collect_boundary_edges();
   void compute_residual_force();
+  void const_force_y_from_gravity_and_residual();
   // Step 1 above, chunk by chunk (element_kernels.hpp): kinematics, constitutive update, element
   // nodal forces.
   void make_element_chunks();
@@ -204,6 +205,8 @@ class SoilModel {
   // Row j of the whole-mesh arrays f1x_ .. f2y_ and (shapes per step) hg_c13_, hg_c24_.
   ElementRowOutputs stored_row(std::size_t j);
   void keep_for_side_nodes(std::size_t j, const ElementRowOutputs& row, bool whole_row);
+  // ux_prev_, uy_prev_ of node row j (updated Lagrangian).
+  void keep_displacement_of_node_row(std::size_t j);
   // What the nodes gather from element row j, whose forces (and shapes) are in `buffer`.
   ElementRowForces row_forces(const ElementRowOutputs& buffer, std::size_t j) const;
   static ElementRowOutputs offset(const ElementRowOutputs& r, std::size_t i) {
@@ -252,6 +255,7 @@ class SoilModel {
 
   // Nodal arrays beyond NodalState.
   std::vector<double> fres_x_, fres_y_;    // residual force -r (3.18)
+  std::vector<double> fconst_y_;           // m g + fres_y, the constant vertical force
   std::vector<double> fbnd_x_, fbnd_y_;    // transmitting-boundary forces
   std::vector<double> fload_x_, fload_y_;  // surface-load forces
   std::vector<double> fhg_x_, fhg_y_;      // hour-glass forces (flanagan-belytschko*)

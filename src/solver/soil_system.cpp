@@ -26,7 +26,8 @@ double SoilSystem::compute_forces(double t, double dt_since_last) {
   return stable;
 }
 
-void SoilSystem::compute_accelerations(double t, double kick_dt, const std::vector<const double*>& v_before) {
+void SoilSystem::compute_accelerations(double t, double kick_dt,
+                                       const std::vector<const double*>& v_before) {
   for (Coupling* c : couplings_) c->couple(soil_, t, kick_dt, v_before);
   soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_]);
 }

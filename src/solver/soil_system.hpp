@@ -20,7 +20,8 @@ class SoilSystem final : public ExplicitSystem {
 
   std::vector<DofBlock> dof_blocks() override;
   double compute_forces(double t, double dt_since_last) override;
-  void compute_accelerations(double t, double kick_dt, const std::vector<const double*>& v_before) override;
+  void compute_accelerations(double t, double kick_dt,
+                             const std::vector<const double*>& v_before) override;
   void correct_velocities(const std::vector<double*>& v) override;
 
   SoilModel& soil() { return soil_; }

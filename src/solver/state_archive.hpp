@@ -50,7 +50,8 @@ class ArchiveReader {
   void value(const char* tag, T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     const std::string_view r = record(tag);
-    if (r.size() != sizeof(T)) throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
+    if (r.size() != sizeof(T))
+      throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
     std::memcpy(&v, r.data(), sizeof(T));
   }
   // Reads into a vector whose size must already match (the state it restores is allocated).
@@ -60,12 +61,14 @@ class ArchiveReader {
     const std::string_view r = record(tag);
     if (resize) v.resize(r.size() / sizeof(T));
     if (r.size() != v.size() * sizeof(T))
-      throw CheckpointError(std::string("checkpoint record '") + tag + "' does not match the mesh of this scenario");
+      throw CheckpointError(std::string("checkpoint record '") + tag +
+                            "' does not match the mesh of this scenario");
     if (!v.empty()) std::memcpy(v.data(), r.data(), r.size());
   }
   void raw(const char* tag, void* data, std::size_t bytes) {
     const std::string_view r = record(tag);
-    if (r.size() != bytes) throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
+    if (r.size() != bytes)
+      throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
     std::memcpy(data, r.data(), bytes);
   }
   std::string text(const char* tag) { return std::string(record(tag)); }
@@ -81,7 +84,8 @@ class ArchiveReader {
     const std::string found(in_.data() + pos_, tag_len);
     pos_ += tag_len;
     if (found != tag)
-      throw CheckpointError("checkpoint record '" + found + "' found where '" + tag + "' was expected");
+      throw CheckpointError("checkpoint record '" + found + "' found where '" + tag +
+                            "' was expected");
     std::memcpy(&len, in_.data() + pos_, sizeof len);
     pos_ += sizeof len;
     if (pos_ + len > in_.size()) throw CheckpointError("checkpoint is truncated");
@@ -103,23 +107,31 @@ class Archive {
 
   template <class T>
   void value(const char* tag, T& v) {
-    if (reader_) reader_->value(tag, v);
-    else writer_->value(tag, v);
+    if (reader_)
+      reader_->value(tag, v);
+    else
+      writer_->value(tag, v);
   }
   // A vector of the state. `resizable`: its length is part of the state (a contact list); else it
   // must match the allocated state (an array of the mesh).
   template <class T>
   void array(const char* tag, std::vector<T>& v, bool resizable = false) {
-    if (reader_) reader_->array(tag, v, resizable);
-    else writer_->array(tag, v);
+    if (reader_)
+      reader_->array(tag, v, resizable);
+    else
+      writer_->array(tag, v);
   }
   void raw(const char* tag, void* data, std::size_t bytes) {
-    if (reader_) reader_->raw(tag, data, bytes);
-    else writer_->raw(tag, data, bytes);
+    if (reader_)
+      reader_->raw(tag, data, bytes);
+    else
+      writer_->raw(tag, data, bytes);
   }
   void text(const char* tag, std::string& s) {
-    if (reader_) s = reader_->text(tag);
-    else writer_->text(tag, s);
+    if (reader_)
+      s = reader_->text(tag);
+    else
+      writer_->text(tag, s);
   }
 
  private:
