@@ -5,6 +5,8 @@
 // stress and geometry, plus gravity and the residual force; its acceleration is F (1/m). The
 // tolerance is zero: the kernels promise the same operations, not merely close results (that is
 // what keeps runs bit-identical across the AVX2 and portable clones and across thread counts).
+// The same holds for Last and Harkness's velocity correction at every node, interior (vector
+// kernel) and on the sides (scalar code), against its formula evaluated here.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -21,10 +23,11 @@ namespace {
 // A distorted grid of soil A (70 x 30 elements unless told) with a smooth displacement and
 // velocity field, its forces evaluated once after a first evaluation of the undeformed state (so
 // that the updated-Lagrangian increments are the field itself).
-SoilModel deformed_soil(Kinematics kinematics, int elements_x = 70, int elements_y = 30) {
+SoilModel deformed_soil(Kinematics kinematics, int elements_x = 70, int elements_y = 30,
+                        HourglassControl hourglass = HourglassControl::none) {
   SoilSettings settings;
   settings.kinematics = kinematics;
-  settings.hourglass = HourglassControl::none;
+  settings.hourglass = hourglass;
   StructuredMesh mesh =
       testing::distort(make_rectangular_mesh(0.05 * elements_x, 0.05 * elements_y, elements_x + 1,
                                              elements_y + 1, 0.0, 0.0),
@@ -113,6 +116,73 @@ TEST(VectorKernels, InteriorAccelerationsAreForceOverMass) {
           << "node (" << i << ", " << j << ")";
     }
   }
+}
+
+// Last and Harkness's correction (model.md 2.7.1) of every node, interior (vector kernel) and on
+// the sides (scalar code): v += -(kappa / 4m) sum_e (+-) m_k,e h_e, the elements in the fixed
+// order (i, j), (i - 1, j), (i - 1, j - 1), (i, j - 1) with signs G_k = +1, -1, +1, -1, and the
+// amplitude h = sum G v - (sum G x) dv/dx - (sum G y) dv/dy on the current geometry.
+void expect_last_harkness_correction_is_the_formula(SoilModel& soil) {
+  const StructuredMesh& mesh = soil.mesh();
+  std::vector<double> vx(soil.node_count()), vy(soil.node_count());
+  for (std::size_t n = 0; n < soil.node_count(); ++n)
+    vx[n] = 0.1 * std::sin(3.0 * soil.mesh().x[n]), vy[n] = 0.05 * std::cos(5.0 * soil.mesh().y[n]);
+  const std::vector<double> vx0 = vx, vy0 = vy;
+  soil.apply_hourglass_correction(vx.data(), vy.data());
+  auto amplitude = [&](std::size_t e, const std::vector<double>& v) {
+    const auto nd = mesh.element_nodes(e);
+    ElementGeometry g;
+    double u[4];
+    for (int q = 0; q < 4; ++q) {
+      const std::size_t n = nd[std::size_t(q)];
+      g.x[q] = mesh.x[n] + soil.nodes().ux[n], g.y[q] = mesh.y[n] + soil.nodes().uy[n];
+      u[q] = v[n];
+    }
+    const MeanGradient grad = g.mean_gradient();
+    const double gam_x = g.x[0] - g.x[1] + g.x[2] - g.x[3],
+                 gam_y = g.y[0] - g.y[1] + g.y[2] - g.y[3];
+    return (u[0] - u[1] + u[2] - u[3]) - gam_x * grad.d_dx(u) - gam_y * grad.d_dy(u);
+  };
+  const double kappa = soil.settings().hourglass_strength;
+  ASSERT_GT(kappa, 0.0);
+  for (int j = 0; j <= mesh.jmax; ++j) {
+    for (int i = 0; i <= mesh.imax; ++i) {
+      const std::size_t n = mesh.node(i, j);
+      double sx = 0.0, sy = 0.0;
+      auto add = [&](bool present, int ei, int ej, int k, double sign) {
+        if (!present) return;
+        const std::size_t e = mesh.element(ei, ej);
+        const double mk = soil.cv_mass_part(e, k);
+        sx += sign * (mk * amplitude(e, vx0)), sy += sign * (mk * amplitude(e, vy0));
+      };
+      add(i < mesh.imax && j < mesh.jmax, i, j, 0, +1.0);
+      add(i > 0 && j < mesh.jmax, i - 1, j, 1, -1.0);
+      add(i > 0 && j > 0, i - 1, j - 1, 2, +1.0);
+      add(i < mesh.imax && j > 0, i, j - 1, 3, -1.0);
+      const double scale = -0.25 * kappa / soil.nodes().mass[n];
+      const double ex = soil.nodes().fixed_x[n] ? vx0[n] : vx0[n] + scale * sx;
+      const double ey = soil.nodes().fixed_y[n] ? vy0[n] : vy0[n] + scale * sy;
+      ASSERT_EQ(vx[n], ex) << "node (" << i << ", " << j << ")";
+      ASSERT_EQ(vy[n], ey) << "node (" << i << ", " << j << ")";
+    }
+  }
+}
+
+TEST(VectorKernels, LastHarknessCorrectionIsTheFormulaAtEveryNode) {
+  SoilModel soil = deformed_soil(Kinematics::small_strain, 70, 30, HourglassControl::last_harkness);
+  expect_last_harkness_correction_is_the_formula(soil);
+}
+
+TEST(VectorKernels, LastHarknessCorrectionIsTheFormulaOnTwoThreads) {
+  // 100 x 50 elements: above the parallel threshold, the rows of nodes shared by the threads.
+  struct TwoThreads {
+    int previous = omp_get_max_threads();
+    TwoThreads() { omp_set_num_threads(2); }
+    ~TwoThreads() { omp_set_num_threads(previous); }
+  } two_threads;
+  SoilModel soil =
+      deformed_soil(Kinematics::small_strain, 100, 50, HourglassControl::last_harkness);
+  expect_last_harkness_correction_is_the_formula(soil);
 }
 
 }  // namespace
