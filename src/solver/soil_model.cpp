@@ -693,10 +693,10 @@ NodeForceArrays SoilModel::node_force_arrays() {
 
 void SoilModel::node_pass() {
   // The nodes the element pass did not gather: the sides of the grid, and the rows between the
-  // threads' bands.
+  // threads' bands. On one thread: they are a few per cent of the nodes, less work than waking
+  // the other threads (which wait passively, docs/performance.md).
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const NodeForceArrays gather = node_force_arrays();
-#pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
     if (j == 0 || j == jmax || imax < 2) {
       for (int i = 0; i <= imax; ++i) side_node_force(i, j);
