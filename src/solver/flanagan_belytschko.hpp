@@ -72,11 +72,6 @@ inline HourglassShape hourglass_shape(HourglassCoefficients c, const MeanGradien
   return shape;
 }
 
-inline HourglassShape hourglass_shape(const ElementGeometry& g, const MeanGradient& grad,
-                                      double area) {
-  return hourglass_shape(hourglass_coefficients(g, grad), grad, area);
-}
-
 // sum_k gamma_k u_k.
 inline double hourglass_amplitude(const HourglassShape& s, const double* u) {
   return s.gamma[0] * u[0] + s.gamma[1] * u[1] + s.gamma[2] * u[2] + s.gamma[3] * u[3];

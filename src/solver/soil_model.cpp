@@ -562,10 +562,9 @@ void SoilModel::initial_hourglass_shapes() {
     ElementGeometry g;
     for (int q = 0; q < 4; ++q) g.x[q] = mesh_.x[nd[q]], g.y[q] = mesh_.y[nd[q]];
     const MeanGradient grad = g.mean_gradient();
-    const HourglassShape shape = hourglass_shape(g, grad, area0_[e]);
     const HourglassCoefficients c = hourglass_coefficients(g, grad);
     hg_c13_[e] = c.c13, hg_c24_[e] = c.c24;
-    hg_stiffness_[e] = s * c11 * shape.beta;
+    hg_stiffness_[e] = s * c11 * hourglass_beta(grad, area0_[e]);
   }
 }
 

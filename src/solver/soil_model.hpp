@@ -11,7 +11,7 @@
 //      (3.80)-(3.87), stable time step (3.32)-(3.44); after each row of elements, the gather of
 //      the interior nodes above it (step 3) from a two-row buffer in the cache;
 //   2. boundary edges: transmitting tractions (4.4) and the surface load (4.2);
-//   3. node pass (threads) for the nodes step 1 did not gather (the sides of the grid and the
+//   3. node pass (one thread) for the nodes step 1 did not gather (the sides of the grid and the
 //      rows between the bands): gather of element forces (race-free: every node reads its <= 4
 //      elements in a fixed order, the same result for any thread count), gravity,
 //      mass-proportional damping, residual force (3.18), boundary forces, internal work;
