@@ -12,7 +12,7 @@ template <bool kHourglass, bool kDamping>
                                                std::size_t imax) {
   const ElementRowForces& up = a.above;
   const ElementRowForces& down = a.below;
-  const double c = a.damping, g = a.gravity;
+  const double c = a.damping;
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k + 1 < imax; ++k) {  // node i = k + 1
     const std::size_t n = n0 + k, ea = k + 1, eb = k;
@@ -38,7 +38,7 @@ template <bool kHourglass, bool kDamping>
     if constexpr (kDamping) {
       const double m = a.mass[n];
       fx += a.fres_x[n] - c * m * a.vx[n];
-      fy += m * g + a.fres_y[n] - c * m * a.vy[n];
+      fy += a.fconst_y[n] - c * m * a.vy[n];
     } else {  // c = 0: the terms c m v above are zeros, which change no sum
       fx += a.fres_x[n];
       fy += a.fconst_y[n];
@@ -52,7 +52,6 @@ template <bool kHourglass>
 [[gnu::always_inline]] inline void accelerations(const AccelerationArrays& a, std::size_t n0,
                                                  std::size_t count, double kick_dt,
                                                  NodeEnergyTerms& t) {
-  const double g = a.gravity;
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t n = n0 + k;
@@ -67,7 +66,7 @@ template <bool kHourglass>
     t.internal[k] = (a.fint_x[n] * vcx + a.fint_y[n] * vcy) * kick_dt;
     if constexpr (kHourglass) t.hourglass[k] = (a.fhg_x[n] * vcx + a.fhg_y[n] * vcy) * kick_dt;
     const double m = a.mass[n];
-    t.constant[k] = (a.fres_x[n] * vcx + (m * g + a.fres_y[n]) * vcy) * kick_dt;
+    t.constant[k] = (a.fres_x[n] * vcx + a.fconst_y[n] * vcy) * kick_dt;
     const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
     t.kinetic[k] = 0.5 * m * (v1x * v1x + v1y * v1y);
   }

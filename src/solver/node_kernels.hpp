@@ -31,15 +31,14 @@ struct NodeForceArrays {
   // The elements of the nodes' row j (the node is their local node 1 or 2) and of row j - 1 (3
   // or 4).
   ElementRowForces above, below;
-  // Nodal: mass, velocity, residual force; the constant vertical force m g + residual force, which
-  // is all a soil without mass-proportional damping reads of them besides fres_x.
-  const double *mass = nullptr, *vx = nullptr, *vy = nullptr, *fres_x = nullptr, *fres_y = nullptr;
-  const double* fconst_y = nullptr;
+  // Nodal: mass and velocity (for the damping only), the constant forces: the residual force
+  // fres_x and the vertical m g + fres_y.
+  const double *mass = nullptr, *vx = nullptr, *vy = nullptr;
+  const double *fres_x = nullptr, *fconst_y = nullptr;
   // Out: gathered element forces (internal work), hour-glass forces, total force.
   double *fint_x = nullptr, *fint_y = nullptr, *fhg_x = nullptr, *fhg_y = nullptr;
   double *fx = nullptr, *fy = nullptr;
   double damping = 0.0;  // mass-proportional damping c, 1/s
-  double gravity = 0.0;  // m/s^2, +y
 };
 
 // Total force of the interior nodes i = 1 .. imax - 1 of a row, the first of which is node n0:
@@ -54,9 +53,8 @@ struct AccelerationArrays {
   const std::uint8_t *fixed_x = nullptr, *fixed_y = nullptr;
   const double *v_before_x = nullptr, *v_before_y = nullptr;  // before the coming update
   const double *fint_x = nullptr, *fint_y = nullptr, *fhg_x = nullptr, *fhg_y = nullptr;
-  const double *fres_x = nullptr, *fres_y = nullptr;
+  const double *fres_x = nullptr, *fconst_y = nullptr;  // constant forces (NodeForceArrays)
   double *ax = nullptr, *ay = nullptr;
-  double gravity = 0.0;
 };
 
 // Each node's share of the energy terms of SoilModel::accelerations_from_forces; the caller sums

@@ -364,24 +364,21 @@ ElementRowOutputs SoilModel::row_buffer(std::size_t thread, std::size_t j) {
 }
 
 ElementRowForces SoilModel::row_forces(const ElementRowOutputs& buffer, std::size_t j) const {
-  const std::size_t e0 = j * std::size_t(mesh_.imax);
-  if (!hourglass_forces_active())
-    return {.f1x = buffer.f1x,
-            .f1y = buffer.f1y,
-            .f2x = buffer.f2x,
-            .f2y = buffer.f2y,
-            .qx = nullptr,
-            .qy = nullptr,
-            .c13 = nullptr,
-            .c24 = nullptr};
-  return {.f1x = buffer.f1x,
-          .f1y = buffer.f1y,
-          .f2x = buffer.f2x,
-          .f2y = buffer.f2y,
-          .qx = hg_qx_.data() + e0,
-          .qy = hg_qy_.data() + e0,
-          .c13 = buffer.c13 ? buffer.c13 : hg_c13_.data() + e0,
-          .c24 = buffer.c24 ? buffer.c24 : hg_c24_.data() + e0};
+  ElementRowForces r{.f1x = buffer.f1x,
+                     .f1y = buffer.f1y,
+                     .f2x = buffer.f2x,
+                     .f2y = buffer.f2y,
+                     .qx = nullptr,
+                     .qy = nullptr,
+                     .c13 = nullptr,
+                     .c24 = nullptr};
+  if (hourglass_forces_active()) {
+    const std::size_t e0 = j * std::size_t(mesh_.imax);
+    r.qx = hg_qx_.data() + e0, r.qy = hg_qy_.data() + e0;
+    r.c13 = buffer.c13 ? buffer.c13 : hg_c13_.data() + e0;  // shapes per step, else constant
+    r.c24 = buffer.c24 ? buffer.c24 : hg_c24_.data() + e0;
+  }
+  return r;
 }
 
 ElementRowOutputs SoilModel::stored_row(std::size_t j) {
@@ -626,7 +623,7 @@ void SoilModel::boundary_pass(double t) {
 // boundary forces.
 void SoilModel::side_node_force(int i, int j) {
   const int imax = mesh_.imax, jmax = mesh_.jmax;
-  const double c = settings_.damping, g = settings_.gravity;
+  const double c = settings_.damping;
   const bool hourglass = hourglass_forces_active();
   const std::size_t n = mesh_.node(i, j);
   // Gather in a fixed order: element (i,j) as local node 1, (i-1,j) as 2, (i-1,j-1) as 3,
@@ -666,7 +663,7 @@ void SoilModel::side_node_force(int i, int j) {
   const double m = nodes_.mass[n];
   const double vx = nodes_.vx[n], vy = nodes_.vy[n];
   fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
-  fy += m * g + fres_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
+  fy += fconst_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
   nodes_.fx[n] = fx;
   nodes_.fy[n] = fy;
 }
@@ -678,7 +675,6 @@ NodeForceArrays SoilModel::node_force_arrays() {
           .vx = nodes_.vx.data(),
           .vy = nodes_.vy.data(),
           .fres_x = fres_x_.data(),
-          .fres_y = fres_y_.data(),
           .fconst_y = fconst_y_.data(),
           .fint_x = fint_x_.data(),
           .fint_y = fint_y_.data(),
@@ -686,8 +682,7 @@ NodeForceArrays SoilModel::node_force_arrays() {
           .fhg_y = fhg_y_.data(),
           .fx = nodes_.fx.data(),
           .fy = nodes_.fy.data(),
-          .damping = settings_.damping,
-          .gravity = settings_.gravity};
+          .damping = settings_.damping};
 }
 
 void SoilModel::node_pass() {
@@ -716,7 +711,7 @@ void SoilModel::node_pass() {
 // the damping; adds the node's energy terms to r.
 void SoilModel::any_node_acceleration(int i, int j, double kick_dt, const double* vbx,
                                       const double* vby, RowEnergy& r) {
-  const double c = settings_.damping, g = settings_.gravity;
+  const double c = settings_.damping;
   const bool hourglass_forces = hourglass_forces_active();
   const std::size_t n = mesh_.node(i, j);
   const double m = nodes_.mass[n];
@@ -751,7 +746,7 @@ void SoilModel::any_node_acceleration(int i, int j, double kick_dt, const double
   if (on_boundary) r.load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
   r.internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
   if (hourglass_forces) r.hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
-  r.constant += (fres_x_[n] * vcx + (m * g + fres_y_[n]) * vcy) * kick_dt;
+  r.constant += (fres_x_[n] * vcx + fconst_y_[n] * vcy) * kick_dt;
   const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
   r.kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
 }
@@ -770,10 +765,9 @@ AccelerationArrays SoilModel::acceleration_arrays(const double* vbx, const doubl
           .fhg_x = fhg_x_.data(),
           .fhg_y = fhg_y_.data(),
           .fres_x = fres_x_.data(),
-          .fres_y = fres_y_.data(),
+          .fconst_y = fconst_y_.data(),
           .ax = nodes_.ax.data(),
-          .ay = nodes_.ay.data(),
-          .gravity = settings_.gravity};
+          .ay = nodes_.ay.data()};
 }
 
 void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, const double* vby) {
