@@ -1,6 +1,8 @@
 #include "solver/element_kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "material/incremental_rotation.hpp"
 #include "solver/element_geometry.hpp"
@@ -140,7 +142,7 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
     v.area[k] = ar;
     const double rho = v.rho0 * v.area0[k] / ar;  // mass conservation (2.24)
     v.density[k] = rho;
-    s.dt2[k] = g.shortest_distance2() * rho / v.c11;
+    s.length2_density[k] = g.shortest_distance2() * rho;
     s.dy42[k] = g.y[3] - g.y[1], s.dx42[k] = g.x[3] - g.x[1];
     s.dy13[k] = g.y[0] - g.y[2], s.dx13[k] = g.x[0] - g.x[2];
     if constexpr (kUpdatedLagrangian)
@@ -169,13 +171,22 @@ template <bool kUpdatedLagrangian>
 }  // namespace
 
 WHEELSOIL_MULTIVERSION
-void element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglass,
-                              const ElementPassArrays& a, const ElementFields& f,
-                              const ElementChunk& c, ElementChunkScratch& s) {
+ChunkStability element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglass,
+                                        const ElementPassArrays& a, const ElementFields& f,
+                                        const ElementChunk& c, ElementChunkScratch& s) {
   if (updated_lagrangian)
     kinematics_of_form<true>(hourglass, a, f, c, s);
   else
     kinematics_of_form<false>(hourglass, a, f, c, s);
+  const double* area = a.area + c.e0;
+  double min_length2_density = std::numeric_limits<double>::infinity();
+  std::size_t not_positive = 0;
+#pragma omp simd reduction(min : min_length2_density) reduction(+ : not_positive)
+  for (std::size_t k = 0; k < c.count; ++k) {
+    min_length2_density = std::min(min_length2_density, s.length2_density[k]);
+    not_positive += area[k] > 0.0 ? 0 : 1;
+  }
+  return {min_length2_density / a.c11, not_positive};
 }
 
 WHEELSOIL_MULTIVERSION

@@ -6,8 +6,8 @@
 // (AVX2 where the processor has it: solver/multiversion.hpp).
 //
 // A chunk is processed in three steps by SoilModel::element_pass:
-//   1. element_kinematics_chunk: current geometry, area, density (2.24), squared stable step
-//      length (2.6), strain increment and rotation (small strain or updated Lagrangian, with the
+//   1. element_kinematics_chunk: current geometry, area, density (2.24), the chunk's stable step
+//      (2.6), strain increment and rotation (small strain or updated Lagrangian, with the
 //      objective rotation of stress and strain), and the generalised hour-glass forces Q of the
 //      Flanagan-Belytschko forms (2.7.2), which do not depend on the stress;
 //   2. the constitutive model's update of the chunk (material/constitutive_model.hpp);
@@ -58,7 +58,9 @@ struct ElementPassArrays {
 struct ElementChunkScratch {
   double dexx[kElementChunk], deyy[kElementChunk], dexy[kElementChunk];  // strain increments
   double spin[kElementChunk];  // rotation increments (updated Lagrangian)
-  double dt2[kElementChunk];   // squared stable step of each element, s^2
+  // The squared shortest inter-nodal distance times the density, l^2 rho (the squared stable
+  // step times C11, model.md 2.6), kg/m.
+  double length2_density[kElementChunk];
   // Diagonals of the current geometry for the nodal forces: y4 - y2, x4 - x2, y1 - y3, x1 - x3.
   double dy42[kElementChunk], dx42[kElementChunk], dy13[kElementChunk], dx13[kElementChunk];
   // Hour-glass shape of the current geometry (updated-Lagrangian stiffness and viscous forms).
@@ -73,11 +75,21 @@ struct ElementRowOutputs {
   double *c13 = nullptr, *c24 = nullptr;
 };
 
+// What step 1 finds of the chunk as a whole: its smallest squared stable step (model.md 2.6),
+// s^2, and how many of its elements have no positive area (inverted or degenerate).
+struct ChunkStability {
+  double min_dt2 = 0.0;
+  std::size_t not_positive = 0;
+};
+
 // Step 1 for the chunk; `f` holds the whole-mesh strain and stress (rotated and incremented in
-// place).
-void element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglass,
-                              const ElementPassArrays& a, const ElementFields& f,
-                              const ElementChunk& c, ElementChunkScratch& s);
+// place). The smallest step is min(l^2 rho) / C11: a correctly rounded division by a positive
+// number is monotone, so this is the smallest of the elements' l^2 rho / C11, bit for bit, with
+// one division per chunk instead of one per element. Neither the minimum nor the count depends
+// on the order in which the vector lanes take the elements.
+ChunkStability element_kinematics_chunk(bool updated_lagrangian, ElementHourglass hourglass,
+                                        const ElementPassArrays& a, const ElementFields& f,
+                                        const ElementChunk& c, ElementChunkScratch& s);
 
 // Step 3: the nodal forces of the new stress, and the shape of step 1 where it changes.
 void element_forces_chunk(const ElementFields& f, const ElementChunk& c,

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "solver/dof_updates.hpp"
+
 namespace wheelsoil {
 
 namespace {
@@ -20,8 +22,8 @@ std::size_t dof_count(const std::vector<DofBlock>& blocks) {
 
 // Calls update(block, begin, end) over the degrees of freedom of every block, the threads
 // sharing each block's range in static slices (no barrier between blocks); `update` loops over
-// [begin, end) itself, so that the loop over raw arrays vectorises. Each degree of freedom is
-// updated by itself, so the result is the same for any number of threads.
+// [begin, end) itself (solver/dof_updates.hpp), so that the loop over raw arrays vectorises. Each
+// degree of freedom is updated by itself, so the result is the same for any number of threads.
 template <class Update>
 void for_each_dof(const std::vector<DofBlock>& blocks, Update update) {
 #pragma omp parallel if (dof_count(blocks) >= kParallelDofs)
@@ -97,21 +99,13 @@ void CentralDifference::initialize(ExplicitSystem& system, double t0) {
 void CentralDifference::step(ExplicitSystem& system) {
   const double dt = next_dt_, kick = kick_dt_;
   for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    double* vh = v_half_ptr_[b];
-    const double* a = blocks_[b].a;
-    for (std::size_t i = begin; i < end; ++i) vh[i] += kick * a[i];
+    kick_velocities(v_half_ptr_[b] + begin, blocks_[b].a + begin, kick, end - begin);
   });
   system.correct_velocities(v_half_ptr_);
   for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
-    const double* vh = v_half_ptr_[b];
-    double* d = blk.d;
-    double* v = blk.v;
-    const double* a = blk.a;
-    for (std::size_t i = begin; i < end; ++i) {
-      d[i] += dt * vh[i];
-      v[i] = vh[i] + 0.5 * dt * a[i];  // extrapolation (3.25)
-    }
+    drift_and_extrapolate(blk.d + begin, blk.v + begin, v_half_ptr_[b] + begin, blk.a + begin, dt,
+                          end - begin);  // extrapolation (3.25)
   });
   time_ += dt;
   last_dt_ = dt;
@@ -146,12 +140,8 @@ void PredictorCorrector::step(ExplicitSystem& system) {
   const double dt = next_dt_;
   for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
-    double* vp = v_pred_[b].data();
-    for (std::size_t i = begin; i < end; ++i) {
-      blk.d[i] += dt * blk.v[i] + 0.5 * dt * dt * (1.0 - 2.0 * beta_) * blk.a[i];  // d~
-      vp[i] = blk.v[i] + dt * (1.0 - gamma_) * blk.a[i];                           // v~
-      blk.v[i] = vp[i];
-    }
+    newmark_predict(blk.d + begin, blk.v + begin, v_pred_[b].data() + begin, blk.a + begin, dt,
+                    beta_, gamma_, end - begin);
   });
   time_ += dt;
   last_dt_ = dt;
@@ -159,11 +149,8 @@ void PredictorCorrector::step(ExplicitSystem& system) {
   system.compute_accelerations(time_, gamma_ * dt, v_pred_cptr_);
   for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
-    const double* vp = v_pred_[b].data();
-    for (std::size_t i = begin; i < end; ++i) {
-      blk.d[i] += beta_ * dt * dt * blk.a[i];
-      blk.v[i] = vp[i] + gamma_ * dt * blk.a[i];
-    }
+    newmark_correct(blk.d + begin, blk.v + begin, v_pred_[b].data() + begin, blk.a + begin, dt,
+                    beta_, gamma_, end - begin);
   });
   system.correct_velocities(v_ptr_);
   next_dt_ = choose_dt(stable_dt_);

@@ -48,6 +48,29 @@ template <bool kHourglass, bool kDamping>
   }
 }
 
+// Adds t_m[0 .. count) to the four lanes of s[m] (LaneSum), t_m[k] to lane k mod 4, for the M
+// terms m at once (one pass over the terms).
+template <std::size_t M>
+[[gnu::always_inline]] inline void add_in_lanes(const double* const (&t)[M], std::size_t count,
+                                                LaneSum* const (&s)[M]) {
+  double l[M][4];
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t q = 0; q < 4; ++q) l[m][q] = s[m]->lane[q];
+  std::size_t k = 0;
+  for (; k + 4 <= count; k += 4)
+    for (std::size_t m = 0; m < M; ++m)
+      for (std::size_t q = 0; q < 4; ++q) l[m][q] += t[m][k + q];
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t q = 0; k + q < count; ++q) l[m][q] += t[m][k + q];
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t q = 0; q < 4; ++q) s[m]->lane[q] = l[m][q];
+}
+
+// Each node's share of the energy terms, before they are summed.
+struct NodeEnergyTerms {
+  double internal[kNodeRun], hourglass[kNodeRun], constant[kNodeRun], kinetic[kNodeRun];
+};
+
 template <bool kHourglass>
 [[gnu::always_inline]] inline void accelerations(const AccelerationArrays& a, std::size_t n0,
                                                  std::size_t count, double kick_dt,
@@ -85,16 +108,24 @@ void interior_node_forces(const NodeForceArrays& a, std::size_t n0, std::size_t 
 
 WHEELSOIL_MULTIVERSION
 void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
-                            double kick_dt, bool hourglass_forces, NodeEnergyTerms& terms) {
+                            double kick_dt, bool hourglass_forces, NodeEnergySums& sums) {
+  NodeEnergyTerms terms;
   if (hourglass_forces)
     accelerations<true>(a, n0, count, kick_dt, terms);
   else
     accelerations<false>(a, n0, count, kick_dt, terms);
+  if (hourglass_forces)
+    add_in_lanes({terms.internal, terms.hourglass, terms.constant, terms.kinetic}, count,
+                 {&sums.internal, &sums.hourglass, &sums.constant, &sums.kinetic});
+  else
+    add_in_lanes({terms.internal, terms.constant, terms.kinetic}, count,
+                 {&sums.internal, &sums.constant, &sums.kinetic});
 }
 
 WHEELSOIL_MULTIVERSION
 void interior_last_harkness_correction(const LastHarknessArrays& a, const InteriorNodeRun& run,
-                                       double* removed) {
+                                       LaneSum& removed_sum) {
+  double removed[kNodeRun];
   const std::size_t n0 = run.n0, ea = run.e0, eb = run.e0 - 1, ec = run.e0 - run.imax - 1,
                     ed = run.e0 - run.imax;
   WHEELSOIL_INDEPENDENT_ITERATIONS
@@ -113,6 +144,7 @@ void interior_last_harkness_correction(const LastHarknessArrays& a, const Interi
     a.vx[n] = nx, a.vy[n] = ny;
     removed[k] = 0.5 * m * (ox * ox + oy * oy - nx * nx - ny * ny);
   }
+  add_in_lanes<1>({removed}, run.count, {&removed_sum});
 }
 
 }  // namespace wheelsoil

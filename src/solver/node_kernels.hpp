@@ -5,7 +5,8 @@
 // consecutive along the row, so the loops over a run of such nodes are plain vector loops (AVX2
 // where the processor has it: solver/multiversion.hpp). The nodes on the sides of the grid go
 // through the scalar code of SoilModel, which handles every case; both compute the same
-// floating-point operations in the same order.
+// floating-point operations in the same order for each node. The energy terms of the interior
+// nodes are summed in four lanes (LaneSum).
 #include <cstddef>
 #include <cstdint>
 
@@ -57,21 +58,30 @@ struct AccelerationArrays {
   double *ax = nullptr, *ay = nullptr;
 };
 
-// Each node's share of the energy terms of SoilModel::accelerations_from_forces; the caller sums
-// them in node order.
-struct NodeEnergyTerms {
-  double internal[kNodeRun], hourglass[kNodeRun], constant[kNodeRun], kinetic[kNodeRun];
+// A sum over the interior nodes of a row in four lanes: node k of a run (the runs start at
+// multiples of 4 from the row's first interior node) is added to lane k mod 4, each lane in node
+// order, and the lanes are combined as (l0 + l1) + (l2 + l3). The order is fixed by the grid,
+// not by the vector width or the threads: both clones of the kernels and any number of threads
+// give the same bits. (The lanes are what a vector register sums at once.)
+struct LaneSum {
+  double lane[4] = {0.0, 0.0, 0.0, 0.0};
+  double combined() const { return (lane[0] + lane[1]) + (lane[2] + lane[3]); }
+};
+
+// The energy terms of SoilModel::accelerations_from_forces over the interior nodes of a row.
+struct NodeEnergySums {
+  LaneSum internal, hourglass, constant, kinetic;
 };
 
 // a = F/m (zero on prescribed components) of the run's nodes (count <= kNodeRun), for a soil
 // without mass-proportional damping (no implicit dashpot term off the boundary), and the work
-// terms over the coming update v_new = v_before + kick a.
+// terms over the coming update v_new = v_before + kick a, added to `sums`.
 void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
-                            double kick_dt, bool hourglass_forces, NodeEnergyTerms& terms);
+                            double kick_dt, bool hourglass_forces, NodeEnergySums& sums);
 
 // Last and Harkness's nodal velocity correction (model.md 2.7.1) of a run of interior nodes
 // (count <= kNodeRun): the mass-weighted average of the elements' corrections -(h/4) G_k,
-// applied to (vx, vy) in place, and each node's kinetic energy removed, in `removed`.
+// applied to (vx, vy) in place, and the kinetic energy it removes, added to `removed`.
 struct LastHarknessArrays {
   const double* mk[4] = {nullptr, nullptr, nullptr, nullptr};  // CV mass parts m_k,e
   const double *hgx = nullptr, *hgy = nullptr;                 // element amplitudes h
@@ -81,6 +91,6 @@ struct LastHarknessArrays {
   double kappa = 1.0;
 };
 void interior_last_harkness_correction(const LastHarknessArrays& a, const InteriorNodeRun& run,
-                                       double* removed);
+                                       LaneSum& removed);
 
 }  // namespace wheelsoil

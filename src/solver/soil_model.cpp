@@ -508,7 +508,8 @@ void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
                                    ElementFields& f, double dt, const ElementRowOutputs& out) {
   const ElementChunk& chunk = chunks_[b];
   ElementChunkScratch scratch;
-  element_kinematics_chunk(updated_lagrangian, hourglass, arrays, f, chunk, scratch);
+  const ChunkStability stability =
+      element_kinematics_chunk(updated_lagrangian, hourglass, arrays, f, chunk, scratch);
   // Constitutive update of the chunk (model.md 3).
   const StrainIncrementBlock inc{.begin = chunk.e0,
                                  .end = chunk.e0 + chunk.count,
@@ -520,27 +521,17 @@ void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
                                  .dt = dt};
   model_->update_stress(inc, f);
   element_forces_chunk(f, chunk, scratch, out);
-  // The chunk's smallest stable step and its first inverted element: the smallest value and the
-  // count of inverted elements do not depend on the order in which the vector lanes take the
-  // elements; the scan that follows finds the first inverted one. The element that has the
+  // The chunk's first inverted element, if the kinematics counted any. The element that has the
   // smallest step is found when asked (critical_element).
-  const double* dt2 = scratch.dt2;
   const double* area = area_.data() + chunk.e0;
-  double min_dt2 = std::numeric_limits<double>::infinity();
-  std::size_t not_positive = 0;
-#pragma omp simd reduction(min : min_dt2) reduction(+ : not_positive)
-  for (std::size_t k = 0; k < chunk.count; ++k) {
-    min_dt2 = std::min(min_dt2, dt2[k]);
-    not_positive += area[k] > 0.0 ? 0 : 1;
-  }
   std::int64_t inverted = -1;
-  for (std::size_t k = 0; not_positive > 0 && k < chunk.count; ++k) {
+  for (std::size_t k = 0; stability.not_positive > 0 && k < chunk.count; ++k) {
     if (!(area[k] > 0.0)) {
       inverted = std::int64_t(chunk.e0 + k);
       break;
     }
   }
-  block_min_dt2_[b] = min_dt2;
+  block_min_dt2_[b] = stability.min_dt2;
   block_inverted_[b] = inverted;
 }
 
@@ -786,17 +777,18 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   const double c = settings_.damping;
   const bool hourglass_forces = hourglass_forces_active();
   // Interior nodes of an undamped soil (no dashpot there): the vector kernel, whose terms are
-  // summed here in node order, as any_node_acceleration would.
+  // summed in four lanes over the row (node_kernels.hpp, LaneSum).
   const AccelerationArrays arrays = acceleration_arrays(vbx, vby);
-  auto interior_run = [&](std::size_t n0, std::size_t count, RowEnergy& r) {
-    NodeEnergyTerms terms;
-    interior_accelerations(arrays, n0, count, kick_dt, hourglass_forces, terms);
-    for (std::size_t k = 0; k < count; ++k) {
-      r.internal -= terms.internal[k];
-      if (hourglass_forces) r.hourglass -= terms.hourglass[k];
-      r.constant += terms.constant[k];
-      r.kinetic += terms.kinetic[k];
-    }
+  auto interior_nodes = [&](int j, RowEnergy& r) {
+    NodeEnergySums sums;
+    for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
+      interior_accelerations(arrays, mesh_.node(int(i), j),
+                             std::min(kNodeRun, std::size_t(imax) - i), kick_dt, hourglass_forces,
+                             sums);
+    r.internal -= sums.internal.combined();
+    if (hourglass_forces) r.hourglass -= sums.hourglass.combined();
+    r.constant += sums.constant.combined();
+    r.kinetic += sums.kinetic.combined();
   };
 #pragma omp parallel for schedule(static) if (parallel_)
   for (int j = 0; j <= jmax; ++j) {
@@ -805,8 +797,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
       for (int i = 0; i <= imax; ++i) any_node_acceleration(i, j, kick_dt, vbx, vby, r);
     } else {
       any_node_acceleration(0, j, kick_dt, vbx, vby, r);
-      for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
-        interior_run(mesh_.node(int(i), j), std::min(kNodeRun, std::size_t(imax) - i), r);
+      interior_nodes(j, r);
       any_node_acceleration(imax, j, kick_dt, vbx, vby, r);
     }
     double* row = &row_energy_[kEnergyTerms * std::size_t(j)];
@@ -886,7 +877,7 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
                                      nodes_.uy.data(), vx, vy, chunks_[b], hgx_.data(),
                                      hgy_.data());
       // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
-      // kinetic energy removed, summed in node order.
+      // kinetic energy removed, summed per row (the interior nodes in four lanes).
 #pragma omp for schedule(static)
     for (int j = 0; j <= jmax; ++j) {
       double removed = 0.0;
@@ -894,17 +885,15 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
         for (int i = 0; i <= imax; ++i) removed += side_node(i, j);
       } else {
         removed += side_node(0, j);
-        for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun) {
-          const std::size_t count = std::min(kNodeRun, std::size_t(imax) - i);
-          double terms[kNodeRun];
+        LaneSum interior;  // in four lanes (node_kernels.hpp)
+        for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
           interior_last_harkness_correction(arrays,
                                             {.n0 = mesh_.node(int(i), j),
                                              .e0 = mesh_.element(int(i), j),
                                              .imax = std::size_t(imax),
-                                             .count = count},
-                                            terms);
-          for (std::size_t k = 0; k < count; ++k) removed += terms[k];
-        }
+                                             .count = std::min(kNodeRun, std::size_t(imax) - i)},
+                                            interior);
+        removed += interior.combined();
         removed += side_node(imax, j);
       }
       row_removed[j] = removed;
