@@ -1,17 +1,20 @@
 #include "run/checkpoint.hpp"
 
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
 #include "output/output_files.hpp"
 
 namespace wheelsoil {
 
 namespace {
-constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-1";
-}
+// Format 2: the central difference's half-step velocities are stored after the kick of the step to
+// come (solver/integrator.hpp), not before it as in format 1.
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-2";
+constexpr char kFormerMagicPrefix[] = "wheelsoil-checkpoint-";
+}  // namespace
 
 ArchiveWriter begin_checkpoint(const CheckpointInfo& info) {
   ArchiveWriter a;
@@ -35,13 +38,22 @@ ArchiveReader open_checkpoint(const std::filesystem::path& run_directory, Checkp
   const std::filesystem::path file = run_directory / "checkpoint.bin";
   std::ifstream in(file, std::ios::binary);
   if (!in)
-    throw CheckpointError(file.string() +
-                          ": no checkpoint to restart from (was the run started with --checkpoint-every, or "
-                          "interrupted?)");
+    throw CheckpointError(
+        file.string() +
+        ": no checkpoint to restart from (was the run started with --checkpoint-every, or "
+        "interrupted?)");
   std::stringstream bytes;
   bytes << in.rdbuf();
   ArchiveReader a(bytes.str());
-  if (a.text("magic") != kCheckpointMagic) throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
+  const std::string magic = a.text("magic");
+  if (magic != kCheckpointMagic) {
+    if (magic.rfind(kFormerMagicPrefix, 0) == 0)
+      throw CheckpointError(
+          file.string() + " is a checkpoint of another format (\"" + magic +
+          "\"; this wheelsoil reads \"" + kCheckpointMagic +
+          "\"): restart it with the wheelsoil that wrote it, or run the scenario again");
+    throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
+  }
   // A damaged header is a checkpoint that cannot be used (exit 2, "cannot restart"), not an
   // internal error.
   try {

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/dof_updates.hpp"
+
 namespace wheelsoil {
 
 // A named, contiguous run of degrees of freedom: displacement d, velocity v (the velocity at
@@ -59,6 +61,18 @@ class ExplicitSystem {
   // level (contact) use them.
   virtual void compute_accelerations(double t, double kick_dt,
                                      const std::vector<const double*>& v_before) = 0;
+  // The form of compute_accelerations of the central difference: the accelerations, then the kick
+  // v_half[b][i] += kick_dt a[b][i] of every block (blocks: those of dof_blocks(); v_before[b] and
+  // v_half[b] are the same array, read before it is kicked). A system may do both in one pass
+  // over its arrays; this default does one after the other.
+  virtual void compute_accelerations_and_kick(double t, double kick_dt,
+                                              const std::vector<DofBlock>& blocks,
+                                              const std::vector<const double*>& v_before,
+                                              const std::vector<double*>& v_half) {
+    compute_accelerations(t, kick_dt, v_before);
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      kick_velocities(v_half[b], blocks[b].a, kick_dt, blocks[b].size);
+  }
   // Correction of freshly updated velocities (hour-glass control, contact impulses), one array per
   // DofBlock.
   virtual void correct_velocities(const std::vector<double*>& v) = 0;

@@ -73,7 +73,6 @@ void Integrator::visit(Archive& a) {
 
 void CentralDifference::visit(Archive& a) {
   Integrator::visit(a);
-  a.value("integrator.kick_dt", kick_dt_);
   for (auto& v : v_half_) a.array("integrator.v_half", v);
 }
 
@@ -92,15 +91,13 @@ void CentralDifference::initialize(ExplicitSystem& system, double t0) {
   time_ = t0;
   stable_dt_ = system.compute_forces(t0, 0.0);
   next_dt_ = choose_dt(stable_dt_);
-  kick_dt_ = 0.5 * next_dt_;  // starting formula v^{1/2} = v^0 + (dt/2) a^0 (3.24)
-  system.compute_accelerations(t0, kick_dt_, v_half_cptr_);
+  const double kick_dt = 0.5 * next_dt_;  // starting formula v^{1/2} = v^0 + (dt/2) a^0 (3.24)
+  system.compute_accelerations_and_kick(t0, kick_dt, blocks_, v_half_cptr_, v_half_ptr_);
 }
 
 void CentralDifference::step(ExplicitSystem& system) {
-  const double dt = next_dt_, kick = kick_dt_;
-  for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    kick_velocities(v_half_ptr_[b] + begin, blocks_[b].a + begin, kick, end - begin);
-  });
+  // v_half_ holds v^{n+1/2} already: the kick was part of the last compute_accelerations_and_kick.
+  const double dt = next_dt_;
   system.correct_velocities(v_half_ptr_);
   for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     const DofBlock& blk = blocks_[b];
@@ -111,8 +108,8 @@ void CentralDifference::step(ExplicitSystem& system) {
   last_dt_ = dt;
   stable_dt_ = system.compute_forces(time_, dt);
   next_dt_ = choose_dt(stable_dt_);
-  kick_dt_ = 0.5 * (dt + next_dt_);  // dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2
-  system.compute_accelerations(time_, kick_dt_, v_half_cptr_);
+  const double kick_dt = 0.5 * (dt + next_dt_);  // dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2
+  system.compute_accelerations_and_kick(time_, kick_dt, blocks_, v_half_cptr_, v_half_ptr_);
 }
 
 PredictorCorrector::PredictorCorrector(TimeStepControl control, double beta, double gamma)

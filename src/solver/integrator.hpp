@@ -44,6 +44,9 @@ class Integrator {
 // integer steps for the velocity-dependent forces by extrapolation (3.25):
 //   v^{n+1/2} = v^{n-1/2} + dt^n a^n,  d^{n+1} = d^n + dt^{n+1/2} v^{n+1/2},
 //   v^{n+1} ~ v^{n+1/2} + (dt^{n+1/2}/2) a^n,  dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2.
+// The kick to v^{n+1/2} is made with a^n, in the system's pass that computes a^n
+// (ExplicitSystem::compute_accelerations_and_kick); between steps the half-step velocities are
+// v^{n+1/2}, and a step is: velocity corrections, drift, forces, accelerations and kick.
 class CentralDifference final : public Integrator {
  public:
   explicit CentralDifference(TimeStepControl control) : Integrator(control) {}
@@ -56,7 +59,6 @@ class CentralDifference final : public Integrator {
   std::vector<std::vector<double>> v_half_;
   std::vector<double*> v_half_ptr_;
   std::vector<const double*> v_half_cptr_;
-  double kick_dt_ = 0.0;
 };
 
 // Newmark predictor-corrector (3.28)-(3.31), explicit: the forces are evaluated with the

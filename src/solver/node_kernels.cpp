@@ -71,7 +71,7 @@ struct NodeEnergyTerms {
   double internal[kNodeRun], hourglass[kNodeRun], constant[kNodeRun], kinetic[kNodeRun];
 };
 
-template <bool kHourglass>
+template <bool kHourglass, bool kKick>
 [[gnu::always_inline]] inline void accelerations(const AccelerationArrays& a, std::size_t n0,
                                                  std::size_t count, double kick_dt,
                                                  NodeEnergyTerms& t) {
@@ -92,6 +92,10 @@ template <bool kHourglass>
     t.constant[k] = (a.fres_x[n] * vcx + a.fconst_y[n] * vcy) * kick_dt;
     const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
     t.kinetic[k] = 0.5 * m * (v1x * v1x + v1y * v1y);
+    if constexpr (kKick) {  // after the node's last read of v_before (the same array)
+      a.kicked_x[n] = a.v_before_x[n] + kick_dt * ax;
+      a.kicked_y[n] = a.v_before_y[n] + kick_dt * ay;
+    }
   }
 }
 
@@ -110,10 +114,13 @@ WHEELSOIL_MULTIVERSION
 void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
                             double kick_dt, bool hourglass_forces, NodeEnergySums& sums) {
   NodeEnergyTerms terms;
+  const bool kick = a.kicked_x != nullptr;
   if (hourglass_forces)
-    accelerations<true>(a, n0, count, kick_dt, terms);
+    kick ? accelerations<true, true>(a, n0, count, kick_dt, terms)
+         : accelerations<true, false>(a, n0, count, kick_dt, terms);
   else
-    accelerations<false>(a, n0, count, kick_dt, terms);
+    kick ? accelerations<false, true>(a, n0, count, kick_dt, terms)
+         : accelerations<false, false>(a, n0, count, kick_dt, terms);
   if (hourglass_forces)
     add_in_lanes({terms.internal, terms.hourglass, terms.constant, terms.kinetic}, count,
                  {&sums.internal, &sums.hourglass, &sums.constant, &sums.kinetic});

@@ -56,6 +56,9 @@ struct AccelerationArrays {
   const double *fint_x = nullptr, *fint_y = nullptr, *fhg_x = nullptr, *fhg_y = nullptr;
   const double *fres_x = nullptr, *fconst_y = nullptr;  // constant forces (NodeForceArrays)
   double *ax = nullptr, *ay = nullptr;
+  // The central difference's kick, v_before + kick_dt a, written here (the arrays of v_before),
+  // or nullptr.
+  double *kicked_x = nullptr, *kicked_y = nullptr;
 };
 
 // A sum over the interior nodes of a row in four lanes: node k of a run (the runs start at

@@ -499,8 +499,9 @@ void SoilModel::element_pass(double dt_since_last) {
 }
 
 void SoilModel::keep_displacement_of_node_row(std::size_t j) {
-  const std::size_t n0 = j * std::size_t(mesh_.imax + 1), n1 = n0 + std::size_t(mesh_.imax + 1);
-  for (std::size_t n = n0; n < n1; ++n) ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
+  const std::ptrdiff_t n0 = std::ptrdiff_t(j) * (mesh_.imax + 1), n1 = n0 + (mesh_.imax + 1);
+  std::copy(nodes_.ux.begin() + n0, nodes_.ux.begin() + n1, ux_prev_.begin() + n0);
+  std::copy(nodes_.uy.begin() + n0, nodes_.uy.begin() + n1, uy_prev_.begin() + n0);
 }
 
 void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
@@ -701,7 +702,8 @@ void SoilModel::node_pass() {
 // Any node: the scalar form of accelerations_from_forces, with the dashpots of the boundary and
 // the damping; adds the node's energy terms to r.
 void SoilModel::any_node_acceleration(int i, int j, double kick_dt, const double* vbx,
-                                      const double* vby, RowEnergy& r) {
+                                      const double* vby, double* kicked_x, double* kicked_y,
+                                      RowEnergy& r) {
   const double c = settings_.damping;
   const bool hourglass_forces = hourglass_forces_active();
   const std::size_t n = mesh_.node(i, j);
@@ -740,9 +742,11 @@ void SoilModel::any_node_acceleration(int i, int j, double kick_dt, const double
   r.constant += (fres_x_[n] * vcx + fconst_y_[n] * vcy) * kick_dt;
   const double v1x = vcx + 0.5 * kick_dt * ax, v1y = vcy + 0.5 * kick_dt * ay;
   r.kinetic += 0.5 * m * (v1x * v1x + v1y * v1y);
+  if (kicked_x) kicked_x[n] = vbx[n] + kick_dt * ax, kicked_y[n] = vby[n] + kick_dt * ay;
 }
 
-AccelerationArrays SoilModel::acceleration_arrays(const double* vbx, const double* vby) {
+AccelerationArrays SoilModel::acceleration_arrays(const double* vbx, const double* vby,
+                                                  double* kicked_x, double* kicked_y) {
   return {.fx = nodes_.fx.data(),
           .fy = nodes_.fy.data(),
           .mass = nodes_.mass.data(),
@@ -758,10 +762,13 @@ AccelerationArrays SoilModel::acceleration_arrays(const double* vbx, const doubl
           .fres_x = fres_x_.data(),
           .fconst_y = fconst_y_.data(),
           .ax = nodes_.ax.data(),
-          .ay = nodes_.ay.data()};
+          .ay = nodes_.ay.data(),
+          .kicked_x = kicked_x,
+          .kicked_y = kicked_y};
 }
 
-void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, const double* vby) {
+void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, const double* vby,
+                                          double* kicked_x, double* kicked_y) {
   // The velocity-proportional forces (transmitting-boundary dashpots, mass-proportional damping)
   // were evaluated with the integer-step velocity v; their part proportional to the node's own
   // velocity is re-evaluated at the centred velocity of the coming update,
@@ -778,7 +785,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   const bool hourglass_forces = hourglass_forces_active();
   // Interior nodes of an undamped soil (no dashpot there): the vector kernel, whose terms are
   // summed in four lanes over the row (node_kernels.hpp, LaneSum).
-  const AccelerationArrays arrays = acceleration_arrays(vbx, vby);
+  const AccelerationArrays arrays = acceleration_arrays(vbx, vby, kicked_x, kicked_y);
   auto interior_nodes = [&](int j, RowEnergy& r) {
     NodeEnergySums sums;
     for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
@@ -794,11 +801,12 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   for (int j = 0; j <= jmax; ++j) {
     RowEnergy r;
     if (j == 0 || j == jmax || imax < 2 || c != 0.0) {
-      for (int i = 0; i <= imax; ++i) any_node_acceleration(i, j, kick_dt, vbx, vby, r);
+      for (int i = 0; i <= imax; ++i)
+        any_node_acceleration(i, j, kick_dt, vbx, vby, kicked_x, kicked_y, r);
     } else {
-      any_node_acceleration(0, j, kick_dt, vbx, vby, r);
+      any_node_acceleration(0, j, kick_dt, vbx, vby, kicked_x, kicked_y, r);
       interior_nodes(j, r);
-      any_node_acceleration(imax, j, kick_dt, vbx, vby, r);
+      any_node_acceleration(imax, j, kick_dt, vbx, vby, kicked_x, kicked_y, r);
     }
     double* row = &row_energy_[kEnergyTerms * std::size_t(j)];
     row[0] = r.boundary, row[1] = r.damping, row[2] = r.load, row[3] = r.internal,

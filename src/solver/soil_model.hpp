@@ -109,9 +109,11 @@ class SoilModel {
   // safety factor. Throws InvertedElementError when an element has A <= 0.
   double evaluate_forces(double t, double dt_since_last);
   // Step 5: accelerations for the coming velocity update v_new = v_before + kick_dt a (velocity-
-  // proportional forces centred on it, see the .cpp), zero on prescribed components.
-  void accelerations_from_forces(double kick_dt, const double* v_before_x,
-                                 const double* v_before_y);
+  // proportional forces centred on it, see the .cpp), zero on prescribed components. With
+  // kicked_x and kicked_y (the arrays of v_before: the central difference's kick), v_before +
+  // kick_dt a is written there in the same pass, once a node's a is known.
+  void accelerations_from_forces(double kick_dt, const double* v_before_x, const double* v_before_y,
+                                 double* kicked_x = nullptr, double* kicked_y = nullptr);
   // Nodes whose forces a coupling (the wheel) has used in its own equations: a = F/m there.
   std::vector<std::uint8_t>& coupled_nodes() { return coupled_; }
   // Hour-glass correction of model.md 2.7.1 (last-harkness; nothing for the other controls)
@@ -228,9 +230,10 @@ class SoilModel {
     double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
     double hourglass = 0.0;
   };
-  AccelerationArrays acceleration_arrays(const double* vbx, const double* vby);
+  AccelerationArrays acceleration_arrays(const double* vbx, const double* vby, double* kicked_x,
+                                         double* kicked_y);
   void any_node_acceleration(int i, int j, double kick_dt, const double* vbx, const double* vby,
-                             RowEnergy& r);
+                             double* kicked_x, double* kicked_y, RowEnergy& r);
 
   StructuredMesh mesh_;
   std::unique_ptr<ConstitutiveModel> model_;

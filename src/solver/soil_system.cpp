@@ -32,6 +32,18 @@ void SoilSystem::compute_accelerations(double t, double kick_dt,
   soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_]);
 }
 
+void SoilSystem::compute_accelerations_and_kick(double t, double kick_dt,
+                                                const std::vector<DofBlock>& blocks,
+                                                const std::vector<const double*>& v_before,
+                                                const std::vector<double*>& v_half) {
+  for (Coupling* c : couplings_) c->couple(soil_, t, kick_dt, v_before);
+  soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_], v_half[soil_x_],
+                                  v_half[soil_y_]);
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    if (b != soil_x_ && b != soil_y_)
+      kick_velocities(v_half[b], blocks[b].a, kick_dt, blocks[b].size);
+}
+
 void SoilSystem::correct_velocities(const std::vector<double*>& v) {
   soil_.apply_hourglass_correction(v[soil_x_], v[soil_y_]);
   for (Coupling* c : couplings_) c->after_velocity_update(soil_, v);

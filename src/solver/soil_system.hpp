@@ -22,6 +22,11 @@ class SoilSystem final : public ExplicitSystem {
   double compute_forces(double t, double dt_since_last) override;
   void compute_accelerations(double t, double kick_dt,
                              const std::vector<const double*>& v_before) override;
+  // The soil's kick in its acceleration pass; the bodies' after the couplings have set their
+  // accelerations.
+  void compute_accelerations_and_kick(double t, double kick_dt, const std::vector<DofBlock>& blocks,
+                                      const std::vector<const double*>& v_before,
+                                      const std::vector<double*>& v_half) override;
   void correct_velocities(const std::vector<double*>& v) override;
 
   SoilModel& soil() { return soil_; }
