@@ -261,6 +261,19 @@ TEST(RunGuards, NonFiniteVelocityNamesTheNode) {
   EXPECT_NE(reason->find("solver.safety"), std::string::npos) << *reason;
 }
 
+// An infinite value (not a NaN) is found too: the scan's vector test multiplies by zero, and
+// inf * 0 is NaN. The last node of the grid: the scan covers every node.
+TEST(RunGuards, InfiniteAccelerationAtTheLastNodeNamesTheNode) {
+  Block b;
+  const std::size_t node = b.soil.node_count() - 1;
+  b.soil.nodes().ay[node] = -std::numeric_limits<double>::infinity();
+  RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
+  const auto reason = guards.check(3, b.row(), b.soil, *b.integrator, nullptr);
+  ASSERT_TRUE(reason.has_value());
+  EXPECT_EQ(reason->rfind("non-finite value at step 3, t = ", 0), 0u) << *reason;
+  EXPECT_NE(reason->find("node 44 (i=8, j=4)"), std::string::npos) << *reason;
+}
+
 TEST(RunGuards, EnergyGrowthFromACraftedHistoryRow) {
   Block b;
   RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
