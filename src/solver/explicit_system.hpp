@@ -55,6 +55,17 @@ class ExplicitSystem {
   // Forces for the current d and v at time t; dt_since_last: time since the previous call (0 for
   // the first). Returns the stable time step (without safety factor).
   virtual double compute_forces(double t, double dt_since_last) = 0;
+  // The form of compute_forces of the central difference: first the drift of every block,
+  // d[b][i] += dt v_half[b][i], and the velocity the forces are evaluated at, v[b][i] =
+  // v_half[b][i] + (dt/2) a[b][i] (3.25); then compute_forces(t, dt). A system may drift each part
+  // of its state in the pass that first reads it (the same operations); this default drifts
+  // every block first.
+  virtual double drift_and_compute_forces(double t, double dt, const std::vector<DofBlock>& blocks,
+                                          const std::vector<const double*>& v_half) {
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+      drift_and_extrapolate(blocks[b].d, blocks[b].v, v_half[b], blocks[b].a, dt, blocks[b].size);
+    return compute_forces(t, dt);
+  }
   // Accelerations from the forces of the last compute_forces. The next velocity update will be
   // v_new = v_before[b][i] + kick_dt * a, with v_before the integrator's velocities before that
   // update, one array per DofBlock in the order of dof_blocks(); constraints imposed at velocity

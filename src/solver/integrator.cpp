@@ -99,14 +99,9 @@ void CentralDifference::step(ExplicitSystem& system) {
   // v_half_ holds v^{n+1/2} already: the kick was part of the last compute_accelerations_and_kick.
   const double dt = next_dt_;
   system.correct_velocities(v_half_ptr_);
-  for_each_dof(blocks_, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    const DofBlock& blk = blocks_[b];
-    drift_and_extrapolate(blk.d + begin, blk.v + begin, v_half_ptr_[b] + begin, blk.a + begin, dt,
-                          end - begin);  // extrapolation (3.25)
-  });
   time_ += dt;
   last_dt_ = dt;
-  stable_dt_ = system.compute_forces(time_, dt);
+  stable_dt_ = system.drift_and_compute_forces(time_, dt, blocks_, v_half_cptr_);
   next_dt_ = choose_dt(stable_dt_);
   const double kick_dt = 0.5 * (dt + next_dt_);  // dt^n = (dt^{n-1/2} + dt^{n+1/2}) / 2
   system.compute_accelerations_and_kick(time_, kick_dt, blocks_, v_half_cptr_, v_half_ptr_);

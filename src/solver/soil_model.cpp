@@ -12,6 +12,7 @@
 #include "boundary/transmitting_boundary.hpp"
 #include "material/incremental_rotation.hpp"
 #include "material/plastic_state.hpp"
+#include "solver/dof_updates.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/flanagan_belytschko.hpp"
 #include "solver/node_kernels.hpp"
@@ -294,7 +295,7 @@ void SoilModel::compute_residual_force() {
   std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
   const double damping = settings_.damping;
   settings_.damping = 0.0;
-  element_pass(0.0);
+  element_pass(0.0, nullptr);
   for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
   node_pass();
   settings_.damping = damping;
@@ -305,8 +306,8 @@ void SoilModel::compute_residual_force() {
   energies_ = SoilEnergies{};
 }
 
-double SoilModel::evaluate_forces(double t, double dt_since_last) {
-  element_pass(dt_since_last);
+double SoilModel::evaluate_forces(double t, double dt_since_last, const SoilDrift* drift) {
+  element_pass(dt_since_last, drift);
   for (std::size_t b = 0; b < block_inverted_.size(); ++b) {
     if (block_inverted_[b] >= 0) {
       const std::size_t e = std::size_t(block_inverted_[b]);
@@ -441,7 +442,7 @@ ElementHourglass SoilModel::element_hourglass() const {
              : ElementHourglass::stiffness;
 }
 
-void SoilModel::element_pass(double dt_since_last) {
+void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
   // Generalised hour-glass forces Q of the Flanagan-Belytschko forms (model.md 2.7.2), in the
   // kinematics of each chunk:
   //  - stiffness form, small strain: a linear spring on the initial geometry, Q = k_hg,0 q with
@@ -458,6 +459,10 @@ void SoilModel::element_pass(double dt_since_last) {
   // in the cache, not through memory. The whole-mesh arrays keep what the nodes on the sides and
   // between the bands need (node_pass): the first and last row of each band and the first and
   // last element of every row.
+  //
+  // With a drift, each thread drifts the node rows of its band, row j + 1 just before element row j
+  // reads it; the first row of each band before a barrier, since the band before reads it too
+  // (and the last node row of the grid with the last band).
   const bool updated_lagrangian = settings_.kinematics == Kinematics::updated_lagrangian;
   const ElementHourglass hourglass = element_hourglass();
   const ElementPassArrays arrays = element_pass_arrays();
@@ -472,7 +477,12 @@ void SoilModel::element_pass(double dt_since_last) {
     const std::size_t threads = std::size_t(omp_get_num_threads()),
                       t = std::size_t(omp_get_thread_num());
     const std::size_t j0 = rows * t / threads, j1 = rows * (t + 1) / threads;
+    if (drift) {
+      if (j0 < j1) drift_node_row(*drift, j0);
+#pragma omp barrier
+    }
     for (std::size_t j = j0; j < j1; ++j) {
+      if (drift && (j + 1 < j1 || j + 1 == rows)) drift_node_row(*drift, j + 1);
       const ElementRowOutputs row = row_buffer(t, j);
       for (std::size_t b = j * chunks_per_row_; b < (j + 1) * chunks_per_row_; ++b)
         element_chunk_pass(b, updated_lagrangian, hourglass, arrays, f, dt_since_last,
@@ -496,6 +506,14 @@ void SoilModel::element_pass(double dt_since_last) {
       if (t + 1 == threads) keep_displacement_of_node_row(rows);
     }
   }
+}
+
+void SoilModel::drift_node_row(const SoilDrift& drift, std::size_t j) {
+  const std::size_t n0 = j * std::size_t(mesh_.imax + 1), count = std::size_t(mesh_.imax + 1);
+  drift_and_extrapolate(nodes_.ux.data() + n0, nodes_.vx.data() + n0, drift.v_half_x + n0,
+                        nodes_.ax.data() + n0, drift.dt, count);
+  drift_and_extrapolate(nodes_.uy.data() + n0, nodes_.vy.data() + n0, drift.v_half_y + n0,
+                        nodes_.ay.data() + n0, drift.dt, count);
 }
 
 void SoilModel::keep_displacement_of_node_row(std::size_t j) {

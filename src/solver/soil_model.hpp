@@ -6,7 +6,8 @@
 //
 // One evaluation (evaluate_forces, then accelerations_from_forces):
 //   1. element pass over chunks of a grid row (threads, each a band of whole rows;
-//      element_kernels.hpp): current geometry, density (2.24), strain (small-strain or
+//      element_kernels.hpp): for the central difference first the drift of the node rows it
+//      reads (SoilDrift), then current geometry, density (2.24), strain (small-strain or
 //      updated-Lagrangian), stress through the constitutive model, element nodal forces
 //      (3.80)-(3.87), stable time step (3.32)-(3.44); after each row of elements, the gather of
 //      the interior nodes above it (step 3) from a two-row buffer in the cache;
@@ -16,7 +17,8 @@
 //      elements in a fixed order, the same result for any thread count), gravity,
 //      mass-proportional damping, residual force (3.18), boundary forces, internal work;
 //   4. (a coupling such as the wheel may add forces to contact nodes here);
-//   5. accelerations a = F/m, zero for prescribed components.
+//   5. accelerations a = F/m, zero for prescribed components (and for the central difference the
+//      kick of the half-step velocities in the same pass).
 // No heap allocation happens after construction (but once, should an evaluation run on more
 // threads than omp_get_max_threads() gave at construction: the row buffers grow).
 #include <array>
@@ -36,6 +38,13 @@
 namespace wheelsoil {
 
 enum class Kinematics { small_strain, updated_lagrangian };
+
+// The central difference's drift of the soil's nodes, made by the element pass:
+// u += dt v_half, v = v_half + (dt/2) a (3.25) (solver/dof_updates.hpp).
+struct SoilDrift {
+  const double *v_half_x = nullptr, *v_half_y = nullptr;
+  double dt = 0.0;
+};
 // Hour-glass control (model.md 2.7): the source's velocity correction (Last and Harkness), the
 // stiffness and the viscous forms of Flanagan and Belytschko (1981), or none.
 enum class HourglassControl {
@@ -107,7 +116,9 @@ class SoilModel {
   // time since the previous evaluation (0 for the first), the step of the material update and of
   // the energy accumulation. Returns the stable time step of the current geometry, without the
   // safety factor. Throws InvertedElementError when an element has A <= 0.
-  double evaluate_forces(double t, double dt_since_last);
+  // With `drift` (the central difference), the nodes are first drifted, row by row in the
+  // element pass just before the first element that reads them (SoilDrift).
+  double evaluate_forces(double t, double dt_since_last, const SoilDrift* drift = nullptr);
   // Step 5: accelerations for the coming velocity update v_new = v_before + kick_dt a (velocity-
   // proportional forces centred on it, see the .cpp), zero on prescribed components. With
   // kicked_x and kicked_y (the arrays of v_before: the central difference's kick), v_before +
@@ -194,7 +205,8 @@ class SoilModel {
   void make_element_chunks();
   ElementPassArrays element_pass_arrays();
   ElementHourglass element_hourglass() const;
-  void element_pass(double dt_since_last);
+  void element_pass(double dt_since_last, const SoilDrift* drift);
+  void drift_node_row(const SoilDrift& drift, std::size_t j);
   // Kinematics, constitutive update and forces of chunk b, and its smallest stable step.
   void element_chunk_pass(std::size_t b, bool updated_lagrangian, ElementHourglass hourglass,
                           const ElementPassArrays& arrays, ElementFields& f, double dt,

@@ -20,7 +20,20 @@ std::vector<DofBlock> SoilSystem::dof_blocks() {
 }
 
 double SoilSystem::compute_forces(double t, double dt_since_last) {
-  double stable = soil_.evaluate_forces(t, dt_since_last);
+  return with_bodies_stable_step(soil_.evaluate_forces(t, dt_since_last));
+}
+
+double SoilSystem::drift_and_compute_forces(double t, double dt,
+                                            const std::vector<DofBlock>& blocks,
+                                            const std::vector<const double*>& v_half) {
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    if (b != soil_x_ && b != soil_y_)
+      drift_and_extrapolate(blocks[b].d, blocks[b].v, v_half[b], blocks[b].a, dt, blocks[b].size);
+  const SoilDrift drift{.v_half_x = v_half[soil_x_], .v_half_y = v_half[soil_y_], .dt = dt};
+  return with_bodies_stable_step(soil_.evaluate_forces(t, dt, &drift));
+}
+
+double SoilSystem::with_bodies_stable_step(double stable) const {
   for (const Body* b : bodies_) stable = std::min(stable, b->stable_time_step());
   for (const Coupling* c : couplings_) stable = std::min(stable, c->stable_time_step());
   return stable;

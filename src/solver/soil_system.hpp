@@ -20,6 +20,9 @@ class SoilSystem final : public ExplicitSystem {
 
   std::vector<DofBlock> dof_blocks() override;
   double compute_forces(double t, double dt_since_last) override;
+  // The soil's drift row by row in its element pass; the bodies' first.
+  double drift_and_compute_forces(double t, double dt, const std::vector<DofBlock>& blocks,
+                                  const std::vector<const double*>& v_half) override;
   void compute_accelerations(double t, double kick_dt,
                              const std::vector<const double*>& v_before) override;
   // The soil's kick in its acceleration pass; the bodies' after the couplings have set their
@@ -36,6 +39,8 @@ class SoilSystem final : public ExplicitSystem {
   const DofLayout& layout() const { return layout_; }
 
  private:
+  // The smallest of the soil's stable step and those of the bodies and couplings.
+  double with_bodies_stable_step(double soil_stable) const;
   SoilModel& soil_;
   std::vector<Body*> bodies_;
   std::vector<Coupling*> couplings_;
