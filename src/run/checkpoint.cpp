@@ -1,9 +1,10 @@
 #include "run/checkpoint.hpp"
 
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "output/output_files.hpp"
 
@@ -38,20 +39,17 @@ ArchiveReader open_checkpoint(const std::filesystem::path& run_directory, Checkp
   const std::filesystem::path file = run_directory / "checkpoint.bin";
   std::ifstream in(file, std::ios::binary);
   if (!in)
-    throw CheckpointError(
-        file.string() +
-        ": no checkpoint to restart from (was the run started with --checkpoint-every, or "
-        "interrupted?)");
+    throw CheckpointError(file.string() +
+                          ": no checkpoint to restart from (was the run started with --checkpoint-every, or "
+                          "interrupted?)");
   std::stringstream bytes;
   bytes << in.rdbuf();
   ArchiveReader a(bytes.str());
   const std::string magic = a.text("magic");
   if (magic != kCheckpointMagic) {
     if (magic.rfind(kFormerMagicPrefix, 0) == 0)
-      throw CheckpointError(
-          file.string() + " is a checkpoint of another format (\"" + magic +
-          "\"; this wheelsoil reads \"" + kCheckpointMagic +
-          "\"): restart it with the wheelsoil that wrote it, or run the scenario again");
+      throw CheckpointError(file.string() + " is a checkpoint of another format (\"" + magic + "\"; this wheelsoil reads \"" +
+                            kCheckpointMagic + "\"): restart it with the wheelsoil that wrote it, or run the scenario again");
     throw CheckpointError(file.string() + " is not a wheelsoil checkpoint");
   }
   // A damaged header is a checkpoint that cannot be used (exit 2, "cannot restart"), not an

@@ -14,24 +14,22 @@ namespace {
 // zero is zero if so, and NaN if not (inf * 0 and NaN * 0 are NaN), in any order of addition, so
 // the loop is a vector reduction with no early exit (the scan that every step makes).
 WHEELSOIL_MULTIVERSION
-bool every_node_finite(const double* ux, const double* uy, const double* vx, const double* vy,
-                       const double* ax, const double* ay, std::size_t nodes) {
+bool every_node_finite(const double* ux, const double* uy, const double* vx, const double* vy, const double* ax,
+                       const double* ay, std::size_t nodes) {
   double zero_if_finite = 0.0;
 #pragma omp simd reduction(+ : zero_if_finite)
-  for (std::size_t n = 0; n < nodes; ++n)
-    zero_if_finite += (ux[n] + uy[n] + vx[n] + vy[n] + ax[n] + ay[n]) * 0.0;
+  for (std::size_t n = 0; n < nodes; ++n) zero_if_finite += (ux[n] + uy[n] + vx[n] + vy[n] + ax[n] + ay[n]) * 0.0;
   return zero_if_finite == 0.0;
 }
 
 // First node with a non-finite displacement, velocity or acceleration, or -1.
 long long first_non_finite_node(const SoilModel& soil) {
   const NodalState& s = soil.nodes();
-  if (every_node_finite(s.ux.data(), s.uy.data(), s.vx.data(), s.vy.data(), s.ax.data(),
-                        s.ay.data(), soil.node_count()))
+  if (every_node_finite(s.ux.data(), s.uy.data(), s.vx.data(), s.vy.data(), s.ax.data(), s.ay.data(),
+                        soil.node_count()))
     return -1;
   for (std::size_t n = 0; n < soil.node_count(); ++n)
-    if (!std::isfinite(s.ux[n] + s.uy[n] + s.vx[n] + s.vy[n] + s.ax[n] + s.ay[n]))
-      return (long long)n;
+    if (!std::isfinite(s.ux[n] + s.uy[n] + s.vx[n] + s.vy[n] + s.ax[n] + s.ay[n])) return (long long)n;
   return -1;
 }
 
@@ -43,20 +41,16 @@ std::string at(long long step, double t) {
 
 }  // namespace
 
-std::optional<std::string> RunGuards::check(long long step, const HistoryRecord& row,
-                                            const SoilModel& soil, const Integrator& integrator,
-                                            const SoilContactInterface* contact) {
+std::optional<std::string> RunGuards::check(long long step, const HistoryRecord& row, const SoilModel& soil,
+                                            const Integrator& integrator, const SoilContactInterface* contact) {
   const StructuredMesh& mesh = soil.mesh();
   const double t = row.time();
-  const double kinetic = row.total(ColumnRole::kinetic),
-               work = row.total(ColumnRole::external_work);
+  const double kinetic = row.total(ColumnRole::kinetic), work = row.total(ColumnRole::external_work);
   if (const long long n = first_non_finite_node(soil); n >= 0 || !std::isfinite(kinetic + work)) {
     std::ostringstream s;
     s << "non-finite value at " << at(step, t);
-    if (n >= 0)
-      s << ", node " << n << " (i=" << n % (mesh.imax + 1) << ", j=" << n / (mesh.imax + 1) << ")";
-    else
-      s << " in the wheel state";
+    if (n >= 0) s << ", node " << n << " (i=" << n % (mesh.imax + 1) << ", j=" << n / (mesh.imax + 1) << ")";
+    else s << " in the wheel state";
     s << ": the solution diverged; likely cause: a time step above the stability limit "
          "(reduce solver.safety, at most 1) or a mesh too coarse for the sinkage";
     return s.str();
@@ -69,21 +63,19 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRecord&
   const double energy = kinetic + std::max(row.total(ColumnRole::internal), 0.0);
   if (energy > limits_.energy_growth_factor * supplied) {
     std::ostringstream s;
-    s << "energy growth at " << at(step, t) << ": kinetic + strain energy " << energy
-      << " J/m is more than " << limits_.energy_growth_factor << " times the energy supplied ("
-      << supplied << " J/m), near element " << soil.critical_element()
+    s << "energy growth at " << at(step, t) << ": kinetic + strain energy " << energy << " J/m is more than "
+      << limits_.energy_growth_factor << " times the energy supplied (" << supplied
+      << " J/m), near element " << soil.critical_element()
       << "; likely cause: a time step above the stability limit (reduce solver.safety, at most 1)";
     return s.str();
   }
   if (integrator.stable_dt() < limits_.time_step_collapse * initial_stable_dt_) {
     const std::size_t e = soil.critical_element();
     std::ostringstream s;
-    s << "time-step collapse at " << at(step, t) << ": the stable time step "
-      << integrator.stable_dt() << " s is below " << limits_.time_step_collapse
-      << " of the initial " << initial_stable_dt_ << " s, set by element " << e
-      << " (i=" << e % std::size_t(mesh.imax) << ", j=" << e / std::size_t(mesh.imax)
-      << "), which is collapsing; likely cause: a mesh too coarse for the deformation under the "
-         "wheel";
+    s << "time-step collapse at " << at(step, t) << ": the stable time step " << integrator.stable_dt()
+      << " s is below " << limits_.time_step_collapse << " of the initial " << initial_stable_dt_
+      << " s, set by element " << e << " (i=" << e % std::size_t(mesh.imax) << ", j=" << e / std::size_t(mesh.imax)
+      << "), which is collapsing; likely cause: a mesh too coarse for the deformation under the wheel";
     return s.str();
   }
   // A wheel deeper than its own diameter below the original surface has passed through the soil
@@ -91,8 +83,8 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRecord&
   // wheel-soil interaction. No wheel: the column is absent (NaN) and the test is false.
   if (const double sinkage = row.value("sinkage_ratio"); sinkage > limits_.sinkage_ratio_through) {
     std::ostringstream s;
-    s << "the wheel went through the soil surface at " << at(step, t) << ": sinkage " << sinkage
-      << " radii, deeper than its diameter; likely cause: a mesh too coarse for the "
+    s << "the wheel went through the soil surface at " << at(step, t) << ": sinkage "
+      << sinkage << " radii, deeper than its diameter; likely cause: a mesh too coarse for the "
          "flow of the soil under the wheel (domain.refine), or a time step too large for the "
          "contact (reduce solver.safety)";
     return s.str();

@@ -23,21 +23,19 @@
 #include <thread>
 #include <vector>
 
-#include "test_program.hpp"
 #include "wheelsoil/version.hpp"
+
+#include "test_program.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using clock_type = std::chrono::steady_clock;
 
-std::string read_bytes(const fs::path& file) {
-  return wheelsoil::testing::read_file(file);
-}
+std::string read_bytes(const fs::path& file) { return wheelsoil::testing::read_file(file); }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("wheelsoil_restart_" + name + "_" + std::to_string(getpid()));
+  const fs::path dir = fs::temp_directory_path() / ("wheelsoil_restart_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -49,8 +47,7 @@ struct Result {
 
 // Runs `wheelsoil ARGS`, stdout and stderr captured.
 Result wheelsoil(const std::string& arguments, const fs::path& log) {
-  const std::string command =
-      std::string(WHEELSOIL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command = std::string(WHEELSOIL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
   const int raw = std::system(command.c_str());
   Result r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -59,32 +56,21 @@ Result wheelsoil(const std::string& arguments, const fs::path& log) {
   return r;
 }
 
-nlohmann::json summary_of(const fs::path& dir) {
-  return nlohmann::json::parse(read_bytes(dir / "summary.json"));
-}
+nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(read_bytes(dir / "summary.json")); }
 
 // The reference landing on a mesh above the parallel threshold (180 x 36 elements): about 200
 // steps to 0.012 s, long enough to be interrupted. Fields at 0, 0.006 s and at the end. One
 // thread: the state does not depend on the thread count (test_determinism.cpp), and two threads
 // on a loaded two-core machine spin in OpenMP barriers (seconds instead of a fraction of one).
 std::vector<std::string> fine_landing(double end_time) {
-  return {"--quiet",
-          "--threads",
-          "1",
-          "--set",
-          "output.figures=false",
-          "--set",
-          "domain.nodes_x=181",
-          "--set",
-          "domain.nodes_y=37",
-          "--set",
-          "wheel.touchdown_node=44",
-          "--set",
-          "domain.packing_y=2.7",
-          "--set",
-          "output.snapshot_times=[0.006]",
-          "--set",
-          "solver.end_time=" + std::to_string(end_time)};
+  return {"--quiet",           "--threads",        "1",
+          "--set",             "output.figures=false",
+          "--set",             "domain.nodes_x=181",
+          "--set",             "domain.nodes_y=37",
+          "--set",             "wheel.touchdown_node=44",
+          "--set",             "domain.packing_y=2.7",
+          "--set",             "output.snapshot_times=[0.006]",
+          "--set",             "solver.end_time=" + std::to_string(end_time)};
 }
 
 std::string joined(const std::vector<std::string>& args) {
@@ -101,8 +87,7 @@ struct Interrupted {
 
 // Starts `wheelsoil run ARGS -o DIR`, waits until the time loop runs (history.csv has a row after
 // its header and the t = 0 row), sends `signal_number` and waits for the exit.
-Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::path& dir,
-                              int signal_number = SIGINT) {
+Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::path& dir, int signal_number = SIGINT) {
   std::vector<std::string> argv_strings{WHEELSOIL_BINARY, "run"};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   argv_strings.insert(argv_strings.end(), {"-o", dir.string()});
@@ -112,9 +97,7 @@ Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::pa
   const pid_t pid = fork();
   if (pid == 0) {
     // Child: quiet, then the program.
-    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
-        std::freopen("/dev/null", "w", stderr) == nullptr)
-      _exit(127);
+    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr) _exit(127);
     execv(argv[0], argv.data());
     _exit(127);
   }
@@ -163,28 +146,25 @@ TEST(Restart, InterruptedLandingRestartsToTheUninterruptedHistory) {
   ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
   EXPECT_GT(read_bytes(dir / "history.csv").size(), 2000u);
   std::printf("  interrupted at t = %.5f s of %.3f s (%lld steps), exit %.3f s after SIGINT\n",
-              stopped["results"]["end_time"].get<double>(), end_time,
-              stopped["results"]["steps"].get<long long>(), stop.seconds_after_signal);
+              stopped["results"]["end_time"].get<double>(), end_time, stopped["results"]["steps"].get<long long>(),
+              stop.seconds_after_signal);
 
-  const Result restarted =
-      wheelsoil("run --restart " + dir.string() + " --threads 1 --quiet", dir.string() + ".log");
+  const Result restarted = wheelsoil("run --restart " + dir.string() + " --threads 1 --quiet", dir.string() + ".log");
   ASSERT_EQ(restarted.status, 0) << restarted.output;
   EXPECT_EQ(summary_of(dir)["run"]["status"], "completed");
 
-  const Result full =
-      wheelsoil("run" + joined(fine_landing(end_time)) + " -o " + reference.string(),
-                reference.string() + ".log");
+  const Result full = wheelsoil("run" + joined(fine_landing(end_time)) + " -o " + reference.string(),
+                                reference.string() + ".log");
   ASSERT_EQ(full.status, 0) << full.output;
   EXPECT_EQ(summary_of(reference)["results"]["steps"], summary_of(dir)["results"]["steps"]);
   for (const char* file : {"history.csv", "contacts.csv", "fields.pvd"}) {
     const std::string a = read_bytes(reference / file), b = read_bytes(dir / file);
     EXPECT_FALSE(a.empty()) << file;
-    EXPECT_TRUE(a == b) << file << " of the restarted run differs from the uninterrupted run's ("
-                        << b.size() << " vs " << a.size() << " bytes)";
+    EXPECT_TRUE(a == b) << file << " of the restarted run differs from the uninterrupted run's (" << b.size()
+                        << " vs " << a.size() << " bytes)";
   }
   // The last field snapshot is the same state.
-  EXPECT_TRUE(read_bytes(reference / "fields/field_0002.vtu") ==
-              read_bytes(dir / "fields/field_0002.vtu"));
+  EXPECT_TRUE(read_bytes(reference / "fields/field_0002.vtu") == read_bytes(dir / "fields/field_0002.vtu"));
   fs::remove_all(reference);
   fs::remove_all(dir);
 }
@@ -203,22 +183,18 @@ TEST(Restart, SigtermStopsTheRunLikeSigint) {
   EXPECT_LT(stop.seconds_after_signal, 5.0);
   const nlohmann::json stopped = summary_of(dir);
   EXPECT_EQ(stopped["run"]["status"], "interrupted");
-  EXPECT_EQ(stopped["results"]["end_reason"].get<std::string>().rfind("signal SIGTERM at step ", 0),
-            0u)
+  EXPECT_EQ(stopped["results"]["end_reason"].get<std::string>().rfind("signal SIGTERM at step ", 0), 0u)
       << stopped["results"]["end_reason"];
   EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
   fs::remove_all(dir);
 }
 
 // The reference landing on its own small mesh (about 4 steps per ms).
-const std::string kSmall =
-    " --quiet --threads 1 --set output.figures=false --set output.snapshot_times=[0.01,0.02]";
+const std::string kSmall = " --quiet --threads 1 --set output.figures=false --set output.snapshot_times=[0.01,0.02]";
 
 TEST(Restart, RestartOfACompletedRunComputesNothing) {
   const fs::path dir = fresh_dir("completed");
-  const Result first = wheelsoil(
-      "run" + kSmall + " --set solver.end_time=0.025 --checkpoint-every 0.01 -o " + dir.string(),
-      dir.string() + ".log");
+  const Result first = wheelsoil("run" + kSmall + " --set solver.end_time=0.025 --checkpoint-every 0.01 -o " + dir.string(), dir.string() + ".log");
   ASSERT_EQ(first.status, 0) << first.output;
   ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
   const std::string history = read_bytes(dir / "history.csv"),
@@ -245,16 +221,15 @@ TEST(Restart, RestartOfACompletedRunComputesNothing) {
 
 TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   const fs::path dir = fresh_dir("refused");
-  const Result first = wheelsoil(
-      "run" + kSmall + " --set solver.end_time=0.01 --checkpoint-every 0.005 -o " + dir.string(),
-      dir.string() + ".log");
+  const Result first =
+      wheelsoil("run" + kSmall + " --set solver.end_time=0.01 --checkpoint-every 0.005 -o " + dir.string(),
+                dir.string() + ".log");
   ASSERT_EQ(first.status, 0) << first.output;
-  const std::string history = read_bytes(dir / "history.csv"),
-                    summary = read_bytes(dir / "summary.json");
+  const std::string history = read_bytes(dir / "history.csv"), summary = read_bytes(dir / "summary.json");
 
   // Another scenario: the --set options given replace the original ones, so the inputs differ.
-  const Result other = wheelsoil(
-      "run --restart " + dir.string() + " --quiet --set wheel.radius=0.5", dir.string() + ".log");
+  const Result other = wheelsoil("run --restart " + dir.string() + " --quiet --set wheel.radius=0.5",
+                                 dir.string() + ".log");
   EXPECT_EQ(other.status, 2);
   EXPECT_NE(other.output.find("cannot restart"), std::string::npos) << other.output;
   EXPECT_NE(other.output.find("belongs to another scenario"), std::string::npos) << other.output;
@@ -281,8 +256,7 @@ TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   write_checkpoint(checkpoint);
   const Result old = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(old.status, 2);
-  EXPECT_NE(old.output.find("written by wheelsoil " + patched_version), std::string::npos)
-      << old.output;
+  EXPECT_NE(old.output.find("written by wheelsoil " + patched_version), std::string::npos) << old.output;
   EXPECT_NE(old.output.find("this is wheelsoil " + version), std::string::npos) << old.output;
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "summary.json") == summary);
@@ -294,8 +268,7 @@ TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   ASSERT_NE(magic_at, std::string::npos);
   checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-1");
   write_checkpoint(checkpoint);
-  const Result former =
-      wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
+  const Result former = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(former.status, 2);
   EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-1\"; this wheelsoil reads "
                                "\"wheelsoil-checkpoint-2\")"),
@@ -307,24 +280,20 @@ TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   checkpoint = original;
   checkpoint[checkpoint.find("{\"")] = '#';
   write_checkpoint(checkpoint);
-  const Result damaged =
-      wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
+  const Result damaged = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(damaged.status, 2);
   EXPECT_NE(damaged.output.find("cannot restart"), std::string::npos) << damaged.output;
   EXPECT_NE(damaged.output.find("is damaged"), std::string::npos) << damaged.output;
   write_checkpoint(original.substr(0, original.size() / 2));
-  const Result truncated =
-      wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
+  const Result truncated = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(truncated.status, 2);
-  EXPECT_NE(truncated.output.find("checkpoint is truncated"), std::string::npos)
-      << truncated.output;
+  EXPECT_NE(truncated.output.find("checkpoint is truncated"), std::string::npos) << truncated.output;
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "summary.json") == summary);
 
   // No checkpoint at all.
   fs::remove(dir / "checkpoint.bin");
-  const Result none =
-      wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
+  const Result none = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.output.find("no checkpoint to restart from"), std::string::npos) << none.output;
   fs::remove_all(dir);
