@@ -27,7 +27,7 @@ double SoilSystem::drift_and_compute_forces(double t, double dt,
                                             const std::vector<DofBlock>& blocks,
                                             const std::vector<const double*>& v_half) {
   for (std::size_t b = 0; b < blocks.size(); ++b)
-    if (b != soil_x_ && b != soil_y_)
+    if (is_body_block(b))
       drift_and_extrapolate(blocks[b].d, blocks[b].v, v_half[b], blocks[b].a, dt, blocks[b].size);
   const SoilDrift drift{.v_half_x = v_half[soil_x_], .v_half_y = v_half[soil_y_], .dt = dt};
   return with_bodies_stable_step(soil_.evaluate_forces(t, dt, &drift));
@@ -41,20 +41,24 @@ double SoilSystem::with_bodies_stable_step(double stable) const {
 
 void SoilSystem::compute_accelerations(double t, double kick_dt,
                                        const std::vector<const double*>& v_before) {
-  for (Coupling* c : couplings_) c->couple(soil_, t, kick_dt, v_before);
-  soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_]);
+  couple_and_accelerate(t, kick_dt, v_before, nullptr, nullptr);
 }
 
 void SoilSystem::compute_accelerations_and_kick(double t, double kick_dt,
                                                 const std::vector<DofBlock>& blocks,
                                                 const std::vector<const double*>& v_before,
                                                 const std::vector<double*>& v_half) {
-  for (Coupling* c : couplings_) c->couple(soil_, t, kick_dt, v_before);
-  soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_], v_half[soil_x_],
-                                  v_half[soil_y_]);
+  couple_and_accelerate(t, kick_dt, v_before, v_half[soil_x_], v_half[soil_y_]);
   for (std::size_t b = 0; b < blocks.size(); ++b)
-    if (b != soil_x_ && b != soil_y_)
-      kick_velocities(v_half[b], blocks[b].a, kick_dt, blocks[b].size);
+    if (is_body_block(b)) kick_velocities(v_half[b], blocks[b].a, kick_dt, blocks[b].size);
+}
+
+void SoilSystem::couple_and_accelerate(double t, double kick_dt,
+                                       const std::vector<const double*>& v_before, double* kicked_x,
+                                       double* kicked_y) {
+  for (Coupling* c : couplings_) c->couple(soil_, t, kick_dt, v_before);
+  soil_.accelerations_from_forces(kick_dt, v_before[soil_x_], v_before[soil_y_], kicked_x,
+                                  kicked_y);
 }
 
 void SoilSystem::correct_velocities(const std::vector<double*>& v) {

@@ -41,6 +41,12 @@ class SoilSystem final : public ExplicitSystem {
  private:
   // The smallest of the soil's stable step and those of the bodies and couplings.
   double with_bodies_stable_step(double soil_stable) const;
+  // The couplings, then the soil's accelerations (and its kick into kicked_x, kicked_y, when
+  // given: SoilModel::accelerations_from_forces).
+  void couple_and_accelerate(double t, double kick_dt, const std::vector<const double*>& v_before,
+                             double* kicked_x, double* kicked_y);
+  // A block of a body, not one of the soil's two.
+  bool is_body_block(std::size_t b) const { return b != soil_x_ && b != soil_y_; }
   SoilModel& soil_;
   std::vector<Body*> bodies_;
   std::vector<Coupling*> couplings_;
