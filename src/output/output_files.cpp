@@ -36,11 +36,17 @@ void prepare_run_directory(const std::filesystem::path& dir, bool overwrite) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::string_view whole = text;
+  write_file_atomically(path, std::span<const std::string_view>(&whole, 1));
+}
+
+void write_file_atomically(const std::filesystem::path& path,
+                           std::span<const std::string_view> pieces) {
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
+    for (std::string_view p : pieces) out.write(p.data(), std::streamsize(p.size()));
     out.flush();
     if (!out) throw std::runtime_error("error while writing " + tmp.string());
   }

@@ -3,8 +3,10 @@
 // asked) and atomic writes (temporary name, then rename), so a crash never leaves a truncated
 // summary or snapshot.
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace wheelsoil {
 
@@ -19,5 +21,8 @@ struct OutputDirectoryInUse : std::runtime_error {
 
 // Writes `text` to `path` atomically: `path`.tmp, flushed, then renamed over `path`.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+// The same for a text in pieces: the file is the pieces one after the other.
+void write_file_atomically(const std::filesystem::path& path,
+                           std::span<const std::string_view> pieces);
 
 }  // namespace wheelsoil

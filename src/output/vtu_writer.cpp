@@ -78,14 +78,15 @@ void write_array(std::string& out, const VtuArray& a, VtuEncoding encoding, int 
   out += "        </DataArray>\n";
 }
 
-// The points (x, y, 0).
+// The points (x, y, 0); `points`: room for the binary values.
 void append_points(std::string& out, const StructuredMesh& mesh, const std::vector<double>& x,
-                   const std::vector<double>& y, VtuEncoding encoding, int digits) {
+                   const std::vector<double>& y, VtuEncoding encoding, int digits,
+                   std::vector<double>& points) {
   out += "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"";
   out += format_name(encoding);
   out += "\">\n";
   if (encoding == VtuEncoding::binary) {
-    std::vector<double> points(3 * mesh.node_count(), 0.0);
+    points.assign(3 * mesh.node_count(), 0.0);
     for (std::size_t n = 0; n < mesh.node_count(); ++n)
       points[3 * n] = x[n], points[3 * n + 1] = y[n];
     append_binary(out, points);
@@ -163,35 +164,58 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
                      const std::string& cells) {
+  VtuText text;
+  make_vtu(mesh, x, y, point_data, cell_data, encoding, digits, cells, text);
+  return text.joined();
+}
+
+std::string VtuText::joined() const {
+  std::size_t size = 0;
+  for (std::string_view p : pieces_) size += p.size();
+  std::string out;
+  out.reserve(size);
+  for (std::string_view p : pieces_) out += p;
+  return out;
+}
+
+void make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+              const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+              const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
+              const std::string& cells, VtuText& text) {
   // The data arrays are formatted apart, on the threads of the run (the text of a fine mesh's
-  // snapshot is millions of numbers), then joined in their order: the same file for any number
+  // snapshot is millions of numbers), each into its own string: the same file for any number
   // of threads.
   const std::size_t arrays = point_data.size() + cell_data.size();
-  std::vector<std::string> text(arrays);
+  text.arrays_.resize(arrays);
 #pragma omp parallel for schedule(dynamic) if (arrays > 1 && mesh.element_count() >= 4096)
-  for (std::size_t k = 0; k < arrays; ++k)
-    write_array(text[k], k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()],
-                encoding, digits);
-  std::string out;
-  std::size_t size = std::size_t(64) * mesh.node_count() + cells.size() + 1024;
-  for (const std::string& t : text) size += t.size();
-  out.reserve(size);
-  out +=
+  for (std::size_t k = 0; k < arrays; ++k) {
+    text.arrays_[k].clear();  // keeps its capacity
+    write_array(text.arrays_[k],
+                k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()], encoding,
+                digits);
+  }
+  text.head_ =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\">\n"
       "  <UnstructuredGrid>\n";
-  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) +
-         "\" NumberOfCells=\"" + std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
-  for (std::size_t k = 0; k < point_data.size(); ++k) out += text[k];
-  out += "      </PointData>\n      <CellData>\n";
-  for (std::size_t k = point_data.size(); k < arrays; ++k) out += text[k];
-  out += "      </CellData>\n      <Points>\n";
-  append_points(out, mesh, x, y, encoding, digits);
-  out += "      </Points>\n";
-  out += cells;
-  out += "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  return out;
+  text.head_ += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) +
+                "\" NumberOfCells=\"" + std::to_string(mesh.element_count()) +
+                "\">\n      <PointData>\n";
+  text.between_ = "      </PointData>\n      <CellData>\n";
+  text.points_ = "      </CellData>\n      <Points>\n";
+  append_points(text.points_, mesh, x, y, encoding, digits, text.xyz_);
+  text.points_ += "      </Points>\n";
+  text.tail_ = "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  std::vector<std::string_view>& p = text.pieces_;
+  p.clear();
+  p.push_back(text.head_);
+  for (std::size_t k = 0; k < point_data.size(); ++k) p.push_back(text.arrays_[k]);
+  p.push_back(text.between_);
+  for (std::size_t k = point_data.size(); k < arrays; ++k) p.push_back(text.arrays_[k]);
+  p.push_back(text.points_);
+  p.push_back(cells);
+  p.push_back(text.tail_);
 }
 
 void write_vtu(const std::filesystem::path& file, const StructuredMesh& mesh,

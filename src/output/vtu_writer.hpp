@@ -4,6 +4,7 @@
 // grid of `wheelsoil grid` (text).
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -41,12 +42,38 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
 
 // The <Cells> section of a .vtu file of `mesh` (connectivity, offsets, VTK_QUAD types). It is the
 // same in every snapshot of a run: a writer of many files makes it once and passes it to the
-// overload below, which gives the same file as the one above.
+// overloads below, which give the same file as the one above.
 std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding);
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
                      const std::string& cells);
+
+// The text of a .vtu file in pieces: the file is the pieces one after the other. A snapshot of a
+// fine mesh is megabytes; its pieces are written to the file as they are (write_file_atomically),
+// not joined into one more copy first, and a writer of many files keeps one VtuText, whose
+// strings keep their capacity from one file to the next (no allocation, no fresh pages).
+class VtuText {
+ public:
+  const std::vector<std::string_view>& pieces() const { return pieces_; }
+  std::string joined() const;
+
+ private:
+  friend void make_vtu(const StructuredMesh&, const std::vector<double>&,
+                       const std::vector<double>&, const std::vector<VtuArray>&,
+                       const std::vector<VtuArray>&, VtuEncoding, int, const std::string&,
+                       VtuText&);
+  std::string head_, between_, points_, tail_;
+  std::vector<std::string> arrays_;  // point arrays, then cell arrays
+  std::vector<double> xyz_;          // the points (x, y, 0), before they are encoded
+  std::vector<std::string_view> pieces_;
+};
+// The file of make_vtu(..., cells) into `text`; its pieces refer to `cells`, which must outlive
+// their use.
+void make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+              const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+              const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
+              const std::string& cells, VtuText& text);
 
 // Writes make_vtu(...) to `file` atomically (write_file_atomically: a reader, or a crash, never
 // sees half a file; a previous file stays whole when writing fails). Throws std::runtime_error or

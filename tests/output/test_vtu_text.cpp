@@ -3,7 +3,9 @@
 //    writes (the format of the grid files, read back by later runs);
 //  - binary (the field snapshots): base64 of the UInt64 byte count and the raw values, decoded
 //    here back to the same doubles bit for bit;
-//  - arrays formatted on several threads join into the same file as on one.
+//  - arrays formatted on several threads join into the same file as on one;
+//  - a VtuText used again for another file (the snapshots of a run) gives that file, as a fresh
+//    one does: nothing of the earlier file is left in it.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -116,6 +118,35 @@ TEST(VtuText, TheSameFileOnOneAndOnTwoThreads) {
   EXPECT_EQ(one, two);
   EXPECT_EQ(one_binary, two_binary);
   EXPECT_NE(one.find("Name=\"c2\""), std::string::npos);
+}
+
+TEST(VtuText, TextUsedAgainGivesTheFileOfAFreshOne) {
+  // First a larger file with more arrays (a plastic soil's snapshot has seven cell arrays), then
+  // a smaller one with fewer: each array's string and the points are shorter the second time.
+  const StructuredMesh large = make_rectangular_mesh(2.0, 1.0, 9, 5, 0.0, 0.0);
+  const StructuredMesh small = make_rectangular_mesh(1.0, 1.0, 4, 3, 0.5, -1.0);
+  auto arrays = [](const StructuredMesh& mesh, int count, double scale) {
+    std::vector<VtuArray> a;
+    for (int k = 0; k < count; ++k) {
+      VtuArray c{.name = "c" + std::to_string(k), .components = 1, .values = {}};
+      for (std::size_t e = 0; e < mesh.element_count(); ++e)
+        c.values.push_back(scale * double(e + k));
+      a.push_back(c);
+    }
+    return a;
+  };
+  VtuText text;
+  for (const VtuEncoding encoding : {VtuEncoding::binary, VtuEncoding::text}) {
+    const std::string large_cells = make_vtu_cells(large, encoding);
+    const std::vector<VtuArray> large_arrays = arrays(large, 3, 1.5);
+    make_vtu(large, large.x, large.y, large_arrays, large_arrays, encoding, 10, large_cells, text);
+    EXPECT_EQ(text.joined(),
+              make_vtu(large, large.x, large.y, large_arrays, large_arrays, encoding, 10));
+    const std::string small_cells = make_vtu_cells(small, encoding);
+    const std::vector<VtuArray> small_arrays = arrays(small, 1, -0.25);
+    make_vtu(small, small.x, small.y, {}, small_arrays, encoding, 10, small_cells, text);
+    EXPECT_EQ(text.joined(), make_vtu(small, small.x, small.y, {}, small_arrays, encoding, 10));
+  }
 }
 
 }  // namespace
