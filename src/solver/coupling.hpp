@@ -19,7 +19,10 @@ class Coupling : public HistorySource {
   // Called once the system's degrees of freedom are known: look up the blocks by name.
   virtual void bind(const DofLayout& layout) = 0;
   // Called after the soil forces are known (without the coupling forces): adds the coupling
-  // forces to soil.nodes().fx/fy and sets the accelerations of the bodies. v_before: the
+  // forces to soil.nodes().fx/fy of nodes on the sides of the grid (the contact: the surface
+  // row) and sets the accelerations of the bodies. An interior node's force is not read again
+  // after the central difference's element pass, which makes its acceleration (SoilModel step
+  // 1): a coupling that acts inside the soil needs the soil to leave that to step 5. v_before: the
   // velocities before the coming update v_new = v_before + kick_dt a, one array per DofBlock of
   // the system (positions from the layout given to bind).
   virtual void couple(SoilModel& soil, double t, double kick_dt,

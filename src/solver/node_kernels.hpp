@@ -82,6 +82,48 @@ struct NodeEnergySums {
 void interior_accelerations(const AccelerationArrays& a, std::size_t n0, std::size_t count,
                             double kick_dt, bool hourglass_forces, NodeEnergySums& sums);
 
+// The central difference's evaluation of an undamped soil computes the accelerations of the
+// interior nodes in the element pass, with their gather (interior_node_accelerations): their
+// forces are then neither stored nor read again (no coupling acts on an interior node: the
+// contact acts on the surface row). The work of a force F over the coming update,
+// F . (v_before + (kick/2) a) kick, needs the kick, which is known only once every element's
+// stable step is: so each row's terms are kept as the lane sums of F . v_before and F . a, and
+// the work is (S_v + (kick/2) S_a) kick (accelerations_from_forces). interior_kick then makes
+// the kick and the kinetic energy after it.
+struct NodeAccelerationArrays {
+  const double* inv_mass = nullptr;
+  const std::uint8_t *fixed_x = nullptr, *fixed_y = nullptr;
+  const double *v_before_x = nullptr, *v_before_y = nullptr;  // before the coming update
+  double *ax = nullptr, *ay = nullptr;
+};
+
+// One row's work coefficients: for the element forces (internal work), the hour-glass forces
+// and the constant forces, the sums of F . v_before (_v) and of F . a (_a) over its interior
+// nodes.
+struct NodeWorkCoefficients {
+  LaneSum internal_v, internal_a, hourglass_v, hourglass_a, constant_v, constant_a;
+};
+
+// For the interior nodes i = 1 .. imax - 1 of a row (the first is node n0), of a soil without
+// mass-proportional damping: the total force of interior_node_forces (the same operations) and
+// the acceleration of interior_accelerations, a = F/m (zero on prescribed components), written
+// to a.ax, a.ay; the work coefficients added to `w`. Nothing is written to the force arrays of
+// `f` (fint, fhg, fx, fy).
+void interior_node_accelerations(const NodeForceArrays& f, const NodeAccelerationArrays& a,
+                                 std::size_t n0, std::size_t imax, NodeWorkCoefficients& w);
+
+struct KickArrays {
+  const double *mass = nullptr, *ax = nullptr, *ay = nullptr;
+  const double *v_before_x = nullptr, *v_before_y = nullptr;
+  double *kicked_x = nullptr, *kicked_y = nullptr;  // the arrays of v_before, or nullptr
+};
+
+// For a run of nodes (count <= kNodeRun) whose accelerations are known: the kinetic energy after
+// the coming update v_new = v_before + kick a, 0.5 m |v_new|^2, added to `kinetic`, and with
+// kicked_x, kicked_y, v_new written there.
+void interior_kick(const KickArrays& a, std::size_t n0, std::size_t count, double kick_dt,
+                   LaneSum& kinetic);
+
 // Last and Harkness's nodal velocity correction (model.md 2.7.1) of a run of interior nodes
 // (count <= kNodeRun): the mass-weighted average of the elements' corrections -(h/4) G_k,
 // applied to (vx, vy) in place, and the kinetic energy it removes, added to `removed`.

@@ -166,6 +166,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   block_inverted_.assign(blocks, -1);
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
   row_energy_.assign(kEnergyTerms * std::size_t(mesh_.jmax + 1), 0.0);
+  row_work_.assign(std::size_t(mesh_.jmax + 1), NodeWorkCoefficients{});
   coupled_.assign(nn, 0);
   on_boundary_.assign(nn, 0);
   inv_mass_.assign(nn, 0.0);
@@ -295,6 +296,7 @@ void SoilModel::compute_residual_force() {
   std::fill(fres_y_.begin(), fres_y_.end(), 0.0);
   const double damping = settings_.damping;
   settings_.damping = 0.0;
+  interior_accelerated_ = false;  // the forces of every node are needed
   element_pass(0.0, nullptr);
   for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
   node_pass();
@@ -307,6 +309,10 @@ void SoilModel::compute_residual_force() {
 }
 
 double SoilModel::evaluate_forces(double t, double dt_since_last, const SoilDrift* drift) {
+  // The central difference's evaluation of an undamped soil makes the interior nodes'
+  // accelerations in its gather (node_kernels.hpp, interior_node_accelerations).
+  interior_accelerated_ = drift != nullptr && settings_.damping == 0.0;
+  accelerated_with_ = drift ? *drift : SoilDrift{};
   element_pass(dt_since_last, drift);
   for (std::size_t b = 0; b < block_inverted_.size(); ++b) {
     if (block_inverted_[b] >= 0) {
@@ -492,7 +498,7 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
         NodeForceArrays a = gather;
         a.above = row_forces(row, j);
         a.below = row_forces(row_buffer(t, j - 1), j - 1);
-        interior_node_forces(a, mesh_.node(1, int(j)), std::size_t(mesh_.imax));
+        gather_interior_row(a, j);
         interior_row_done_[j] = 1;
       }
       // The displacement increments of the next evaluation: node row j once both its element
@@ -695,10 +701,25 @@ NodeForceArrays SoilModel::node_force_arrays() {
           .damping = settings_.damping};
 }
 
+void SoilModel::gather_interior_row(const NodeForceArrays& a, std::size_t j) {
+  const std::size_t n0 = mesh_.node(1, int(j)), imax = std::size_t(mesh_.imax);
+  if (!interior_accelerated_) return interior_node_forces(a, n0, imax);
+  const NodeAccelerationArrays acc{.inv_mass = inv_mass_.data(),
+                                   .fixed_x = nodes_.fixed_x.data(),
+                                   .fixed_y = nodes_.fixed_y.data(),
+                                   .v_before_x = accelerated_with_.v_half_x,
+                                   .v_before_y = accelerated_with_.v_half_y,
+                                   .ax = nodes_.ax.data(),
+                                   .ay = nodes_.ay.data()};
+  row_work_[j] = NodeWorkCoefficients{};
+  interior_node_accelerations(a, acc, n0, imax, row_work_[j]);
+}
+
 void SoilModel::node_pass() {
   // The nodes the element pass did not gather: the sides of the grid, and the rows between the
   // threads' bands. On one thread: they are a few per cent of the nodes, less work than waking
-  // the other threads (which wait passively, docs/performance.md).
+  // the other threads (which wait passively, docs/performance.md). The interior nodes of those
+  // rows get their accelerations here too when the element pass makes them (gather_interior_row).
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const NodeForceArrays gather = node_force_arrays();
   for (int j = 0; j <= jmax; ++j) {
@@ -711,7 +732,7 @@ void SoilModel::node_pass() {
       NodeForceArrays a = gather;
       a.above = row_forces(stored_row(std::size_t(j)), std::size_t(j));
       a.below = row_forces(stored_row(std::size_t(j - 1)), std::size_t(j - 1));
-      interior_node_forces(a, mesh_.node(1, j), std::size_t(imax));
+      gather_interior_row(a, std::size_t(j));
     }
     side_node_force(imax, j);
   }
@@ -802,9 +823,16 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   const double c = settings_.damping;
   const bool hourglass_forces = hourglass_forces_active();
   // Interior nodes of an undamped soil (no dashpot there): the vector kernel, whose terms are
-  // summed in four lanes over the row (node_kernels.hpp, LaneSum).
+  // summed in four lanes over the row (node_kernels.hpp, LaneSum); or, when the element pass
+  // made their accelerations and work coefficients, the kick.
+  if (interior_accelerated_ &&
+      (vbx != accelerated_with_.v_half_x || vby != accelerated_with_.v_half_y))
+    throw std::logic_error(
+        "SoilModel::accelerations_from_forces: the velocities before the update must be the "
+        "half-step velocities of the drift of the last evaluate_forces");
   const AccelerationArrays arrays = acceleration_arrays(vbx, vby, kicked_x, kicked_y);
   auto interior_nodes = [&](int j, RowEnergy& r) {
+    if (interior_accelerated_) return interior_kick_and_work(j, kick_dt, arrays, r);
     NodeEnergySums sums;
     for (std::size_t i = 1; i < std::size_t(imax); i += kNodeRun)
       interior_accelerations(arrays, mesh_.node(int(i), j),
@@ -841,6 +869,31 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   energies_.constant_force_work += total[4];
   kinetic_after_update_ = total[5];
   energies_.hourglass += total[6];
+}
+
+void SoilModel::interior_kick_and_work(int j, double kick_dt, const AccelerationArrays& arrays,
+                                       RowEnergy& r) const {
+  const KickArrays kick{.mass = arrays.mass,
+                        .ax = arrays.ax,
+                        .ay = arrays.ay,
+                        .v_before_x = arrays.v_before_x,
+                        .v_before_y = arrays.v_before_y,
+                        .kicked_x = arrays.kicked_x,
+                        .kicked_y = arrays.kicked_y};
+  LaneSum kinetic;
+  const std::size_t imax = std::size_t(mesh_.imax);
+  for (std::size_t i = 1; i < imax; i += kNodeRun)
+    interior_kick(kick, mesh_.node(int(i), j), std::min(kNodeRun, imax - i), kick_dt, kinetic);
+  r.kinetic += kinetic.combined();
+  // The work of each force over the update, F . (v_before + (kick/2) a) kick, from the row's
+  // sums of F . v_before and F . a (node_kernels.hpp, NodeWorkCoefficients).
+  const NodeWorkCoefficients& w = row_work_[std::size_t(j)];
+  auto work = [kick_dt](const LaneSum& v, const LaneSum& a) {
+    return (v.combined() + 0.5 * kick_dt * a.combined()) * kick_dt;
+  };
+  r.internal -= work(w.internal_v, w.internal_a);
+  if (hourglass_forces_active()) r.hourglass -= work(w.hourglass_v, w.hourglass_a);
+  r.constant += work(w.constant_v, w.constant_a);
 }
 
 void SoilModel::enforce_prescribed(double* vx, double* vy) const {

@@ -10,15 +10,20 @@
 //      reads (SoilDrift), then current geometry, density (2.24), strain (small-strain or
 //      updated-Lagrangian), stress through the constitutive model, element nodal forces
 //      (3.80)-(3.87), stable time step (3.32)-(3.44); after each row of elements, the gather of
-//      the interior nodes above it (step 3) from a two-row buffer in the cache;
+//      the interior nodes above it (step 3) from a two-row buffer in the cache; for the central
+//      difference (a drift) of an undamped soil, their accelerations (step 5) as well, and the
+//      coefficients of their work terms (the terms need the kick, known once every element's
+//      stable step is: node_kernels.hpp, NodeWorkCoefficients);
 //   2. boundary edges: transmitting tractions (4.4) and the surface load (4.2);
 //   3. node pass (one thread) for the nodes step 1 did not gather (the sides of the grid and the
 //      rows between the bands): gather of element forces (race-free: every node reads its <= 4
 //      elements in a fixed order, the same result for any thread count), gravity,
 //      mass-proportional damping, residual force (3.18), boundary forces, internal work;
-//   4. (a coupling such as the wheel may add forces to contact nodes here);
+//   4. (a coupling such as the wheel may add forces to the nodes of the grid's sides here: the
+//      contact acts on the surface row);
 //   5. accelerations a = F/m, zero for prescribed components (and for the central difference the
-//      kick of the half-step velocities in the same pass).
+//      kick of the half-step velocities in the same pass; of the interior nodes accelerated in
+//      step 1, the kick alone, and their work terms from the coefficients).
 // No heap allocation happens after construction (but once, should an evaluation run on more
 // threads than omp_get_max_threads() gave at construction: the row buffers grow).
 #include <array>
@@ -79,8 +84,11 @@ struct NodalState {
   std::vector<double> ux, uy;  // displacement, m
   std::vector<double> vx, vy;  // velocity at the evaluation time, m/s
   std::vector<double> ax, ay;  // acceleration, m/s^2
-  std::vector<double> fx, fy;  // total force of the last evaluation, N per unit width
-  std::vector<double> mass;    // lumped CV mass (constant), kg per unit width
+  // Total force of the last evaluation, N per unit width; of the nodes on the grid's sides only
+  // after an evaluation with a drift of an undamped soil (the interior nodes' accelerations are
+  // made from their forces in the element pass, without storing them: SoilModel step 1).
+  std::vector<double> fx, fy;
+  std::vector<double> mass;                    // lumped CV mass (constant), kg per unit width
   std::vector<std::uint8_t> fixed_x, fixed_y;  // prescribed (zero) velocity components
 };
 
@@ -246,6 +254,11 @@ class SoilModel {
                                          double* kicked_y);
   void any_node_acceleration(int i, int j, double kick_dt, const double* vbx, const double* vby,
                              double* kicked_x, double* kicked_y, RowEnergy& r);
+  // The gather of the interior nodes of row j from the element rows `a` (with their
+  // accelerations when interior_accelerated_), and the kick and work of those accelerated.
+  void gather_interior_row(const NodeForceArrays& a, std::size_t j);
+  void interior_kick_and_work(int j, double kick_dt, const AccelerationArrays& arrays,
+                              RowEnergy& r) const;
 
   StructuredMesh mesh_;
   std::unique_ptr<ConstitutiveModel> model_;
@@ -294,6 +307,13 @@ class SoilModel {
   std::vector<double> row_sums_, row_energy_;     // per grid row j partial sums of the node passes
   static double sum_rows(const std::vector<double>& rows);
   std::vector<double> fint_x_, fint_y_;  // element forces gathered at the nodes (internal work)
+  // Whether the last evaluation made the interior nodes' accelerations in its gather (the
+  // central difference, an undamped soil): their forces (fx, fy, fint, fhg) are then not stored,
+  // and each row's work coefficients are. accelerated_with_: that evaluation's drift, whose
+  // half-step velocities are the v_before of the work terms.
+  bool interior_accelerated_ = false;
+  SoilDrift accelerated_with_;
+  std::vector<NodeWorkCoefficients> row_work_;  // per grid row j
   double kinetic_after_update_ = 0.0;
 
   SoilEnergies energies_;

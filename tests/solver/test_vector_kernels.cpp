@@ -6,13 +6,19 @@
 // tolerance is zero: the kernels promise the same operations, not merely close results (that is
 // what keeps runs bit-identical across the AVX2 and portable clones and across thread counts).
 // The same holds for Last and Harkness's velocity correction at every node, interior (vector
-// kernel) and on the sides (scalar code), against its formula evaluated here.
+// kernel) and on the sides (scalar code), against its formula evaluated here, and for the
+// central difference's evaluation, which makes the interior accelerations in the gather: the
+// same accelerations and kicked velocities as an evaluation of the drifted state, bit for bit,
+// and the same energies within the round-off of their other association (bound derived there).
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "material/standard_linear_solid.hpp"
+#include "solver/dof_updates.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/soil_model.hpp"
 #include "test_helpers.hpp"
@@ -183,6 +189,92 @@ TEST(VectorKernels, LastHarknessCorrectionIsTheFormulaOnTwoThreads) {
   SoilModel soil =
       deformed_soil(Kinematics::small_strain, 100, 50, HourglassControl::last_harkness);
   expect_last_harkness_correction_is_the_formula(soil);
+}
+
+// The central difference's evaluation (a drift, an undamped soil) against the same step made
+// apart: the drift of every node, an evaluation without drift (which stores the forces), then
+// the accelerations and the kick.
+void expect_central_difference_evaluation_is_the_separate_one(HourglassControl hourglass) {
+  SoilModel fused = deformed_soil(Kinematics::updated_lagrangian, 70, 30, hourglass);
+  SoilModel apart = deformed_soil(Kinematics::updated_lagrangian, 70, 30, hourglass);
+  const StructuredMesh& mesh = fused.mesh();
+  const std::size_t nn = fused.node_count();
+  // Two interior nodes with a prescribed component: the kernels' other path.
+  for (SoilModel* s : {&fused, &apart})
+    s->nodes().fixed_y[mesh.node(20, 10)] = 1, s->nodes().fixed_x[mesh.node(50, 20)] = 1;
+  std::vector<double> hx(nn), hy(nn);  // v^{n+1/2}
+  for (std::size_t n = 0; n < nn; ++n)
+    hx[n] = 0.2 * std::sin(4.0 * mesh.y[n]), hy[n] = -0.1 * std::cos(3.0 * mesh.x[n]);
+  std::vector<double> fused_x = hx, fused_y = hy, apart_x = hx, apart_y = hy;
+  const double dt = 1e-5, kick = 1.1e-5;
+  const SoilDrift drift{.v_half_x = fused_x.data(), .v_half_y = fused_y.data(), .dt = dt};
+  fused.evaluate_forces(2e-5, dt, &drift);
+  fused.accelerations_from_forces(kick, fused_x.data(), fused_y.data(), fused_x.data(),
+                                  fused_y.data());
+  NodalState& s = apart.nodes();
+  drift_and_extrapolate(s.ux.data(), s.vx.data(), apart_x.data(), s.ax.data(), dt, nn);
+  drift_and_extrapolate(s.uy.data(), s.vy.data(), apart_y.data(), s.ay.data(), dt, nn);
+  apart.evaluate_forces(2e-5, dt);
+  apart.accelerations_from_forces(kick, apart_x.data(), apart_y.data(), apart_x.data(),
+                                  apart_y.data());
+  for (std::size_t n = 0; n < nn; ++n) {
+    ASSERT_EQ(fused.nodes().ux[n], s.ux[n]) << n;
+    ASSERT_EQ(fused.nodes().ax[n], s.ax[n]) << n;
+    ASSERT_EQ(fused.nodes().ay[n], s.ay[n]) << n;
+    ASSERT_EQ(fused_x[n], apart_x[n]) << n;
+    ASSERT_EQ(fused_y[n], apart_y[n]) << n;
+  }
+  EXPECT_EQ(s.ay[mesh.node(20, 10)], 0.0);
+  EXPECT_EQ(s.ax[mesh.node(50, 20)], 0.0);
+  // The energies of the step (booked by this accelerations_from_forces alone: the two
+  // evaluations of deformed_soil booked none). The interior nodes' work is formed as
+  // (sum F.v_b + (kick/2) sum F.a) kick instead of sum F.(v_b + (kick/2) a) kick, and the
+  // kinetic energy from v_b + kick a instead of (v_b + (kick/2) a) + (kick/2) a: each node's term
+  // differs by a few roundings of its magnitude |F| (|v_b| + kick |a|) kick (or m |v|^2), and
+  // the sums over a row (N terms in four lanes) by N/4 + 2 roundings of the sum of magnitudes.
+  // Bound: (N/4 + 8) eps times the sum of the terms' magnitudes, with the internal forces of the
+  // gather of four elements, the constant forces m g + f_res, and the hour-glass forces as what
+  // remains of the stored total force (a magnitude, not the exact bits).
+  const double g = apart.settings().gravity;
+  double internal = 0.0, constant = 0.0, glass = 0.0, kinetic = 0.0;
+  for (int j = 1; j < mesh.jmax; ++j) {
+    for (int i = 1; i < mesh.imax; ++i) {
+      const std::size_t n = mesh.node(i, j);
+      const ElementNodalForces a = element_forces(apart, mesh.element(i, j));
+      const ElementNodalForces b = element_forces(apart, mesh.element(i - 1, j));
+      const ElementNodalForces c = element_forces(apart, mesh.element(i - 1, j - 1));
+      const ElementNodalForces d = element_forces(apart, mesh.element(i, j - 1));
+      const double fix = a.f1x + b.f2x - c.f1x - d.f2x, fiy = a.f1y + b.f2y - c.f1y - d.f2y;
+      const double m = s.mass[n];
+      const double fcx = apart.residual_force_x()[n], fcy = m * g + apart.residual_force_y()[n];
+      const double v = std::hypot(hx[n], hy[n]) + kick * std::hypot(s.ax[n], s.ay[n]);
+      internal += std::hypot(fix, fiy) * v * kick;
+      constant += std::hypot(fcx, fcy) * v * kick;
+      glass += std::hypot(s.fx[n] - fix - fcx, s.fy[n] - fiy - fcy) * v * kick;
+      kinetic += 0.5 * m * v * v;
+    }
+  }
+  const double roundings = double(mesh.imax) / 4.0 + 8.0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  const SoilEnergies& e = fused.energies();
+  const SoilEnergies& r = apart.energies();
+  EXPECT_NE(r.internal_work, 0.0);
+  EXPECT_NEAR(e.internal_work, r.internal_work, roundings * eps * internal);
+  EXPECT_NEAR(e.constant_force_work, r.constant_force_work, roundings * eps * constant);
+  EXPECT_NEAR(e.hourglass, r.hourglass, roundings * eps * glass + 1e-300);
+  EXPECT_NEAR(fused.kinetic_energy_after_update(), apart.kinetic_energy_after_update(),
+              roundings * eps * kinetic);
+  if (hourglass == HourglassControl::flanagan_belytschko) {
+    EXPECT_NE(r.hourglass, 0.0);
+  }
+}
+
+TEST(VectorKernels, CentralDifferenceEvaluationIsTheSeparateOne) {
+  expect_central_difference_evaluation_is_the_separate_one(HourglassControl::none);
+}
+
+TEST(VectorKernels, CentralDifferenceEvaluationIsTheSeparateOneWithHourglassForces) {
+  expect_central_difference_evaluation_is_the_separate_one(HourglassControl::flanagan_belytschko);
 }
 
 }  // namespace
