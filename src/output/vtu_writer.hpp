@@ -53,8 +53,13 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
 // fine mesh is megabytes; its pieces are written to the file as they are (write_file_atomically),
 // not joined into one more copy first, and a writer of many files keeps one VtuText, whose
 // strings keep their capacity from one file to the next (no allocation, no fresh pages).
+// Its pieces refer to its own strings and to the cells passed to make_vtu: it is neither copied
+// nor moved.
 class VtuText {
  public:
+  VtuText() = default;
+  VtuText(const VtuText&) = delete;
+  VtuText& operator=(const VtuText&) = delete;
   const std::vector<std::string_view>& pieces() const { return pieces_; }
   std::string joined() const;
 

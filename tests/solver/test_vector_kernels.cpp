@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "material/standard_linear_solid.hpp"
@@ -275,6 +276,18 @@ TEST(VectorKernels, CentralDifferenceEvaluationIsTheSeparateOne) {
 
 TEST(VectorKernels, CentralDifferenceEvaluationIsTheSeparateOneWithHourglassForces) {
   expect_central_difference_evaluation_is_the_separate_one(HourglassControl::flanagan_belytschko);
+}
+
+TEST(VectorKernels, AccelerationsAfterADriftTakeItsHalfStepVelocities) {
+  // The interior work coefficients of a drifted evaluation were made with the drift's half-step
+  // velocities: other velocities before the update are refused, not booked with the wrong work.
+  SoilModel soil = deformed_soil(Kinematics::updated_lagrangian);
+  std::vector<double> hx(soil.node_count(), 0.01), hy(soil.node_count(), -0.01);
+  const SoilDrift drift{.v_half_x = hx.data(), .v_half_y = hy.data(), .dt = 1e-5};
+  soil.evaluate_forces(2e-5, 1e-5, &drift);
+  const std::vector<double> other(soil.node_count(), 0.01);
+  EXPECT_THROW(soil.accelerations_from_forces(1e-5, other.data(), other.data()), std::logic_error);
+  EXPECT_NO_THROW(soil.accelerations_from_forces(1e-5, hx.data(), hy.data()));
 }
 
 }  // namespace
