@@ -80,6 +80,15 @@ bool any_prescribed(const std::uint8_t* fixed_x, const std::uint8_t* fixed_y, st
   return any != 0;
 }
 
+// a = F/m of one component, zero where prescribed (with kPrescribed): the F/m of every node is
+// formed unconditionally, then selected. The one form of both acceleration kernels below.
+template <bool kPrescribed>
+[[gnu::always_inline]] inline double acceleration(double force, double inv_mass,
+                                                  std::uint8_t fixed) {
+  const double free = force * inv_mass;
+  return kPrescribed && fixed ? 0.0 : free;
+}
+
 // Adds t_m[0 .. count) to the four lanes of s[m] (LaneSum), t_m[k] to lane k mod 4, for the M
 // terms m at once (one pass over the terms).
 template <std::size_t M>
@@ -111,9 +120,8 @@ template <bool kHourglass, bool kKick, bool kPrescribed>
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t n = n0 + k;
     const double inv_m = a.inv_mass[n];
-    const double free_ax = a.fx[n] * inv_m, free_ay = a.fy[n] * inv_m;  // loaded unconditionally,
-    const double ax = kPrescribed && a.fixed_x[n] ? 0.0 : free_ax;      // then selected
-    const double ay = kPrescribed && a.fixed_y[n] ? 0.0 : free_ay;
+    const double ax = acceleration<kPrescribed>(a.fx[n], inv_m, a.fixed_x[n]);
+    const double ay = acceleration<kPrescribed>(a.fy[n], inv_m, a.fixed_y[n]);
     a.ax[n] = ax;
     a.ay[n] = ay;
     const double vcx = a.v_before_x[n] + 0.5 * kick_dt * ax,
@@ -149,9 +157,8 @@ template <bool kHourglass, bool kPrescribed>
     const std::size_t k = k0 + q, n = n0 + k;
     const GatheredForce g = gathered_force<kHourglass, false>(f, n, k + 1, k);
     const double inv_m = a.inv_mass[n];
-    const double free_ax = g.x * inv_m, free_ay = g.y * inv_m;
-    const double ax = kPrescribed && a.fixed_x[n] ? 0.0 : free_ax;
-    const double ay = kPrescribed && a.fixed_y[n] ? 0.0 : free_ay;
+    const double ax = acceleration<kPrescribed>(g.x, inv_m, a.fixed_x[n]);
+    const double ay = acceleration<kPrescribed>(g.y, inv_m, a.fixed_y[n]);
     a.ax[n] = ax;
     a.ay[n] = ay;
     const double vbx = a.v_before_x[n], vby = a.v_before_y[n];

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "material/standard_linear_solid.hpp"
@@ -62,6 +63,23 @@ ElementNodalForces element_forces(const SoilModel& soil, std::size_t e) {
   return g.nodal_forces(soil.sxx()[e], soil.syy()[e], soil.sxy()[e]);
 }
 
+// The gather of the element nodal forces of interior node (i, j) in the fixed order: the node as
+// local node 1 of element (i, j), 2 of (i - 1, j), 3 of (i - 1, j - 1) (f3 = -f1), 4 of
+// (i, j - 1) (f4 = -f2).
+std::pair<double, double> gathered_element_forces(const SoilModel& soil, int i, int j) {
+  const StructuredMesh& mesh = soil.mesh();
+  const ElementNodalForces a = element_forces(soil, mesh.element(i, j));
+  const ElementNodalForces b = element_forces(soil, mesh.element(i - 1, j));
+  const ElementNodalForces c = element_forces(soil, mesh.element(i - 1, j - 1));
+  const ElementNodalForces d = element_forces(soil, mesh.element(i, j - 1));
+  double fx = 0.0, fy = 0.0;
+  fx += a.f1x, fy += a.f1y;
+  fx += b.f2x, fy += b.f2y;
+  fx -= c.f1x, fy -= c.f1y;
+  fx -= d.f2x, fy -= d.f2y;
+  return {fx, fy};
+}
+
 void expect_interior_forces_are_the_scalar_gather(const SoilModel& soil) {
   const StructuredMesh& mesh = soil.mesh();
   const double g = soil.settings().gravity;
@@ -69,15 +87,7 @@ void expect_interior_forces_are_the_scalar_gather(const SoilModel& soil) {
   for (int j = 1; j < mesh.jmax; ++j) {
     for (int i = 1; i < mesh.imax; ++i) {
       const std::size_t n = mesh.node(i, j);
-      const ElementNodalForces a = element_forces(soil, mesh.element(i, j));
-      const ElementNodalForces b = element_forces(soil, mesh.element(i - 1, j));
-      const ElementNodalForces c = element_forces(soil, mesh.element(i - 1, j - 1));
-      const ElementNodalForces d = element_forces(soil, mesh.element(i, j - 1));
-      double fx = 0.0, fy = 0.0;
-      fx += a.f1x, fy += a.f1y;
-      fx += b.f2x, fy += b.f2y;
-      fx -= c.f1x, fy -= c.f1y;
-      fx -= d.f2x, fy -= d.f2y;
+      auto [fx, fy] = gathered_element_forces(soil, i, j);
       const double m = soil.nodes().mass[n];
       fx += soil.residual_force_x()[n] - 0.0 * m * soil.nodes().vx[n];
       fy += m * g + soil.residual_force_y()[n] - 0.0 * m * soil.nodes().vy[n];
@@ -241,11 +251,7 @@ void expect_central_difference_evaluation_is_the_separate_one(HourglassControl h
   for (int j = 1; j < mesh.jmax; ++j) {
     for (int i = 1; i < mesh.imax; ++i) {
       const std::size_t n = mesh.node(i, j);
-      const ElementNodalForces a = element_forces(apart, mesh.element(i, j));
-      const ElementNodalForces b = element_forces(apart, mesh.element(i - 1, j));
-      const ElementNodalForces c = element_forces(apart, mesh.element(i - 1, j - 1));
-      const ElementNodalForces d = element_forces(apart, mesh.element(i, j - 1));
-      const double fix = a.f1x + b.f2x - c.f1x - d.f2x, fiy = a.f1y + b.f2y - c.f1y - d.f2y;
+      const auto [fix, fiy] = gathered_element_forces(apart, i, j);
       const double m = s.mass[n];
       const double fcx = apart.residual_force_x()[n], fcy = m * g + apart.residual_force_y()[n];
       const double v = std::hypot(hx[n], hy[n]) + kick * std::hypot(s.ax[n], s.ay[n]);
