@@ -42,7 +42,7 @@ file(GLOB_RECURSE WHEELSOIL_LIB_SOURCES CONFIGURE_DEPENDS
 # themselves with static objects (src/scenario/component_registry.hpp) are never dropped.
 add_library(wheelsoil_core OBJECT ${WHEELSOIL_LIB_SOURCES})
 target_include_directories(wheelsoil_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-# No fused multiply-add contraction: the portable and the AVX2 clones of the kernels
+# No fused multiply-add contraction: the portable, AVX2 and AVX-512 clones of the kernels
 # (src/solver/multiversion.hpp), and a build with -march=native, then round alike. No errno from
 # sqrt and no floating-point traps (a vectorised loop evaluates both sides of a select; no part of
 # the program reads errno or the exception flags, and the results are the same).

@@ -4,7 +4,7 @@
 // elements in the fixed order, evaluated here with ElementGeometry from the model's current
 // stress and geometry, plus gravity and the residual force; its acceleration is F (1/m). The
 // tolerance is zero: the kernels promise the same operations, not merely close results (that is
-// what keeps runs bit-identical across the AVX2 and portable clones and across thread counts).
+// what keeps runs bit-identical across the AVX-512, AVX2 and portable clones and across thread counts).
 // The same holds for Last and Harkness's velocity correction at every node, interior (vector
 // kernel) and on the sides (scalar code), against its formula evaluated here, and for the
 // central difference's evaluation, which makes the interior accelerations in the gather: the
