@@ -160,7 +160,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   if (hourglass_forces_active()) hg_c13_.assign(ne, 0.0), hg_c24_.assign(ne, 0.0);
   make_element_chunks();
   interior_row_done_.assign(std::size_t(mesh_.jmax + 1), 0);
-  reserve_row_buffers(std::size_t(omp_get_max_threads()));
+  reserve_row_buffers(thread_team().size());
   const std::size_t blocks = chunks_.size();
   block_min_dt2_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
@@ -353,6 +353,11 @@ bool SoilModel::hourglass_shapes_per_step() const {
            settings_.kinematics == Kinematics::small_strain);
 }
 
+ThreadTeam& SoilModel::thread_team() {
+  team_->resize(parallel_ ? std::size_t(omp_get_max_threads()) : 1);
+  return *team_;
+}
+
 void SoilModel::reserve_row_buffers(std::size_t threads) {
   const std::size_t size = threads * 2 * kRowBufferArrays * std::size_t(mesh_.imax);
   if (row_buffers_.size() < size) row_buffers_.assign(size, 0.0);
@@ -474,18 +479,15 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
   const ElementPassArrays arrays = element_pass_arrays();
   ElementFields f = fields_view();
   const std::size_t rows = std::size_t(mesh_.jmax);
-  const std::size_t teams = parallel_ ? std::size_t(omp_get_max_threads()) : 1;
-  reserve_row_buffers(teams);
+  ThreadTeam& team = thread_team();
+  reserve_row_buffers(team.size());
   std::fill(interior_row_done_.begin(), interior_row_done_.end(), 0);
   NodeForceArrays gather = node_force_arrays();
-#pragma omp parallel num_threads(int(teams)) if (parallel_)
-  {
-    const std::size_t threads = std::size_t(omp_get_num_threads()),
-                      t = std::size_t(omp_get_thread_num());
-    const std::size_t j0 = rows * t / threads, j1 = rows * (t + 1) / threads;
+  auto band = [&](std::size_t t) {
+    const auto [j0, j1] = team_slice(rows, t, team.size());
     if (drift) {
       if (j0 < j1) drift_node_row(*drift, j0);
-#pragma omp barrier
+      team.barrier();
     }
     for (std::size_t j = j0; j < j1; ++j) {
       if (drift && (j + 1 < j1 || j + 1 == rows)) drift_node_row(*drift, j + 1);
@@ -507,11 +509,12 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
       if (updated_lagrangian && j > j0) keep_displacement_of_node_row(j);
     }
     if (updated_lagrangian) {
-#pragma omp barrier
+      team.barrier();
       keep_displacement_of_node_row(j0);
-      if (t + 1 == threads) keep_displacement_of_node_row(rows);
+      if (t + 1 == team.size()) keep_displacement_of_node_row(rows);
     }
-  }
+  };
+  team.run(band);
 }
 
 void SoilModel::drift_node_row(const SoilDrift& drift, std::size_t j) {
@@ -843,8 +846,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
     r.constant += sums.constant.combined();
     r.kinetic += sums.kinetic.combined();
   };
-#pragma omp parallel for schedule(static) if (parallel_)
-  for (int j = 0; j <= jmax; ++j) {
+  auto row = [&](int j) {
     RowEnergy r;
     if (j == 0 || j == jmax || imax < 2 || c != 0.0) {
       for (int i = 0; i <= imax; ++i)
@@ -854,10 +856,16 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
       interior_nodes(j, r);
       any_node_acceleration(imax, j, kick_dt, vbx, vby, kicked_x, kicked_y, r);
     }
-    double* row = &row_energy_[kEnergyTerms * std::size_t(j)];
-    row[0] = r.boundary, row[1] = r.damping, row[2] = r.load, row[3] = r.internal,
-    row[4] = r.constant, row[5] = r.kinetic, row[6] = r.hourglass;
-  }
+    double* terms = &row_energy_[kEnergyTerms * std::size_t(j)];
+    terms[0] = r.boundary, terms[1] = r.damping, terms[2] = r.load, terms[3] = r.internal,
+    terms[4] = r.constant, terms[5] = r.kinetic, terms[6] = r.hourglass;
+  };
+  ThreadTeam& team = thread_team();
+  auto rows = [&](std::size_t t) {
+    const auto [j0, j1] = team_slice(std::size_t(jmax + 1), t, team.size());
+    for (std::size_t j = j0; j < j1; ++j) row(int(j));
+  };
+  team.run(rows);
   double total[kEnergyTerms] = {0, 0, 0, 0, 0, 0, 0};
   for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
     for (std::size_t k = 0; k < kEnergyTerms; ++k)
@@ -947,18 +955,19 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
     return 0.5 * m * (ox * ox + oy * oy - vx[n] * vx[n] - vy[n] * vy[n]);
   };
   double* row_removed = row_sums_.data();
-#pragma omp parallel if (parallel_)
-  {
+  ThreadTeam& team = thread_team();
+  auto correction = [&](std::size_t t) {
     // Element hour-glass amplitudes (model.md 2.7.1), chunk by chunk.
-#pragma omp for schedule(static)
-    for (std::size_t b = 0; b < chunks_.size(); ++b)
+    const auto [b0, b1] = team_slice(chunks_.size(), t, team.size());
+    for (std::size_t b = b0; b < b1; ++b)
       last_harkness_amplitudes_chunk(mesh_.x.data(), mesh_.y.data(), nodes_.ux.data(),
                                      nodes_.uy.data(), vx, vy, chunks_[b], hgx_.data(),
                                      hgy_.data());
-      // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
-      // kinetic energy removed, summed per row (the interior nodes in four lanes).
-#pragma omp for schedule(static)
-    for (int j = 0; j <= jmax; ++j) {
+    // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
+    // kinetic energy removed, summed per row (the interior nodes in four lanes).
+    team.barrier();
+    const auto [j0, j1] = team_slice(std::size_t(jmax + 1), t, team.size());
+    for (int j = int(j0); j < int(j1); ++j) {
       double removed = 0.0;
       if (j == 0 || j == jmax || imax < 2) {
         for (int i = 0; i <= imax; ++i) removed += side_node(i, j);
@@ -977,7 +986,8 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
       }
       row_removed[j] = removed;
     }
-  }
+  };
+  team.run(correction);
   energies_.hourglass += sum_rows(row_sums_);
 }
 

@@ -24,8 +24,10 @@
 //   5. accelerations a = F/m, zero for prescribed components (and for the central difference the
 //      kick of the half-step velocities in the same pass; of the interior nodes accelerated in
 //      step 1, the kick alone, and their work terms from the coefficients).
-// No heap allocation happens after construction (but once, should an evaluation run on more
-// threads than omp_get_max_threads() gave at construction: the row buffers grow).
+// The passes run on the model's ThreadTeam (solver/thread_team.hpp), of omp_get_max_threads()
+// threads. No heap allocation happens after construction (but once, should an evaluation run on
+// another thread count than omp_get_max_threads() gave at construction: the team starts its
+// threads again and the row buffers grow).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -39,6 +41,7 @@
 #include "solver/element_kernels.hpp"
 #include "solver/node_kernels.hpp"
 #include "solver/state_archive.hpp"
+#include "solver/thread_team.hpp"
 
 namespace wheelsoil {
 
@@ -318,7 +321,12 @@ class SoilModel {
 
   SoilEnergies energies_;
   bool first_evaluation_ = true;
-  bool parallel_ = false;
+  bool parallel_ = false;  // meshes of kParallelThreshold elements and more
+  // The threads of the element and node passes: omp_get_max_threads() of them for a parallel
+  // mesh (the count the run's --threads sets), resized when that count changes; 1 otherwise. On
+  // the heap: its threads refer to it, and the model stays movable.
+  std::unique_ptr<ThreadTeam> team_ = std::make_unique<ThreadTeam>();
+  ThreadTeam& thread_team();
   std::size_t critical_chunk_ = 0;  // the first chunk with the smallest stable step
   std::uint64_t element_updates_ = 0;
 };
