@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -353,6 +354,14 @@ bool SoilModel::hourglass_shapes_per_step() const {
            settings_.kinematics == Kinematics::small_strain);
 }
 
+TeamSlice SoilModel::node_rows_of(std::size_t member, std::size_t members) const {
+  const std::size_t rows = std::size_t(mesh_.jmax);
+  if (bands_.rows() != rows || bands_.members() != members)
+    return team_slice(rows + 1, member, members);
+  const TeamSlice band = bands_.band(member);
+  return {band.begin, member + 1 == members ? rows + 1 : band.end};
+}
+
 ThreadTeam& SoilModel::thread_team() {
   team_->resize(parallel_ ? std::size_t(omp_get_max_threads()) : 1);
   return *team_;
@@ -481,14 +490,16 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
   const std::size_t rows = std::size_t(mesh_.jmax);
   ThreadTeam& team = thread_team();
   reserve_row_buffers(team.size());
+  if (bands_.rows() != rows || bands_.members() != team.size()) bands_.reset(rows, team.size());
   std::fill(interior_row_done_.begin(), interior_row_done_.end(), 0);
   NodeForceArrays gather = node_force_arrays();
   auto band = [&](std::size_t t) {
-    const auto [j0, j1] = team_slice(rows, t, team.size());
+    const auto [j0, j1] = bands_.band(t);
     if (drift) {
       if (j0 < j1) drift_node_row(*drift, j0);
       team.barrier();
     }
+    const auto began = std::chrono::steady_clock::now();
     for (std::size_t j = j0; j < j1; ++j) {
       if (drift && (j + 1 < j1 || j + 1 == rows)) drift_node_row(*drift, j + 1);
       const ElementRowOutputs row = row_buffer(t, j);
@@ -508,6 +519,8 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
       // every thread is through, below).
       if (updated_lagrangian && j > j0) keep_displacement_of_node_row(j);
     }
+    bands_.record(t,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
     if (updated_lagrangian) {
       team.barrier();
       keep_displacement_of_node_row(j0);
@@ -515,6 +528,7 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
     }
   };
   team.run(band);
+  bands_.rebalance();
 }
 
 void SoilModel::drift_node_row(const SoilDrift& drift, std::size_t j) {
@@ -862,7 +876,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   };
   ThreadTeam& team = thread_team();
   auto rows = [&](std::size_t t) {
-    const auto [j0, j1] = team_slice(std::size_t(jmax + 1), t, team.size());
+    const auto [j0, j1] = node_rows_of(t, team.size());
     for (std::size_t j = j0; j < j1; ++j) row(int(j));
   };
   team.run(rows);

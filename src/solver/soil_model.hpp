@@ -40,6 +40,7 @@
 #include "mesh/structured_mesh.hpp"
 #include "solver/element_kernels.hpp"
 #include "solver/node_kernels.hpp"
+#include "solver/row_balance.hpp"
 #include "solver/state_archive.hpp"
 #include "solver/thread_team.hpp"
 
@@ -327,6 +328,11 @@ class SoilModel {
   // the heap: its threads refer to it, and the model stays movable.
   std::unique_ptr<ThreadTeam> team_ = std::make_unique<ThreadTeam>();
   ThreadTeam& thread_team();
+  // The element rows of each member's band, in proportion to its speed (solver/row_balance.hpp);
+  // the acceleration pass gives each member the node rows of its band (the last member also the
+  // top one).
+  RowBalance bands_;
+  TeamSlice node_rows_of(std::size_t member, std::size_t members) const;
   std::size_t critical_chunk_ = 0;  // the first chunk with the smallest stable step
   std::uint64_t element_updates_ = 0;
 };
