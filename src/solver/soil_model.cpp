@@ -300,7 +300,7 @@ void SoilModel::compute_residual_force() {
   interior_accelerated_ = false;  // the forces of every node are needed
   element_pass(0.0, nullptr);
   for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
-  node_pass();
+  node_pass(std::nullopt);
   settings_.damping = damping;
   for (std::size_t n = 0; n < node_count(); ++n) {
     fres_x_[n] = -nodes_.fx[n];
@@ -326,8 +326,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last, const SoilDrif
   for (std::size_t b = 0; b < block_min_dt2_.size(); ++b) {
     if (block_min_dt2_[b] < min_dt2) min_dt2 = block_min_dt2_[b], critical_chunk_ = b;
   }
-  boundary_pass(t);
-  node_pass();
+  node_pass(t);
   first_evaluation_ = false;
   element_updates_ += element_count();
   return std::sqrt(min_dt2);
@@ -732,27 +731,40 @@ void SoilModel::gather_interior_row(const NodeForceArrays& a, std::size_t j) {
   interior_node_accelerations(a, acc, n0, imax, row_work_[j]);
 }
 
-void SoilModel::node_pass() {
+void SoilModel::node_pass(std::optional<double> boundary_time) {
   // The nodes the element pass did not gather: the sides of the grid, and the rows between the
-  // threads' bands. On one thread: they are a few per cent of the nodes, less work than waking
-  // the other threads (which wait passively, docs/performance.md). The interior nodes of those
-  // rows get their accelerations here too when the element pass makes them (gather_interior_row).
+  // threads' bands, on the team, each member the node rows of its band. The interior nodes of
+  // the rows between bands first (no boundary force acts on them; they get their accelerations
+  // here too when the element pass makes them, gather_interior_row), while the first member
+  // makes the boundary forces at `boundary_time`, if given (they add up at the nodes that edges
+  // share: on one thread); then the side nodes, which add the boundary forces.
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const NodeForceArrays gather = node_force_arrays();
-  for (int j = 0; j <= jmax; ++j) {
-    if (j == 0 || j == jmax || imax < 2) {
-      for (int i = 0; i <= imax; ++i) side_node_force(i, j);
-      continue;
+  ThreadTeam& team = thread_team();
+  auto rows = [&](std::size_t m) {
+    const auto [j0, j1] = node_rows_of(m, team.size());
+    for (std::size_t j = std::max<std::size_t>(j0, 1);
+         imax >= 2 && j < std::min(j1, std::size_t(jmax)); ++j)
+      if (!interior_row_done_[j]) {
+        NodeForceArrays a = gather;
+        a.above = row_forces(stored_row(j), j);
+        a.below = row_forces(stored_row(j - 1), j - 1);
+        gather_interior_row(a, j);
+      }
+    if (boundary_time) {
+      if (m == 0) boundary_pass(*boundary_time);
+      team.barrier();
     }
-    side_node_force(0, j);
-    if (!interior_row_done_[std::size_t(j)]) {
-      NodeForceArrays a = gather;
-      a.above = row_forces(stored_row(std::size_t(j)), std::size_t(j));
-      a.below = row_forces(stored_row(std::size_t(j - 1)), std::size_t(j - 1));
-      gather_interior_row(a, std::size_t(j));
+    for (int j = int(j0); j < int(j1); ++j) {
+      if (j == 0 || j == jmax || imax < 2) {
+        for (int i = 0; i <= imax; ++i) side_node_force(i, j);
+      } else {
+        side_node_force(0, j);
+        side_node_force(imax, j);
+      }
     }
-    side_node_force(imax, j);
-  }
+  };
+  team.run(rows);
 }
 
 // Any node: the scalar form of accelerations_from_forces, with the dashpots of the boundary and

@@ -245,7 +245,7 @@ class SoilModel {
   void initial_hourglass_shapes();
   bool hourglass_forces_active() const;
   void boundary_pass(double t);
-  void node_pass();
+  void node_pass(std::optional<double> boundary_time);
   NodeForceArrays node_force_arrays();
   // A node on a side of the grid in the node pass: the scalar form, for any set of elements.
   void side_node_force(int i, int j);
