@@ -73,7 +73,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("-o,--output", *directory, "Run directory (default: output.directory, or out/<scenario name>)");
   cmd->add_flag("--overwrite", *overwrite, "Replace the outputs of a previous run in the run directory");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line and no summary on the terminal");
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: all cores)")
+  cmd->add_option("--threads", *threads, "Threads of the run (default: all cores)")
       ->check(positive_integer());
   cmd->callback([=, &exit_status] {
     try {

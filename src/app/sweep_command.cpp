@@ -60,7 +60,7 @@ struct SweepOptions {
   std::vector<std::string> sets;
   std::string directory;
   int jobs = 0;     // 0: the number of cores
-  int threads = 1;  // OpenMP threads of each variant
+  int threads = 1;  // threads of each variant
   bool overwrite = false;
   bool quiet = false;
 };
@@ -504,7 +504,7 @@ void add_sweep_command(CLI::App& app, int& exit_status) {
       "Sweep directory; variant runs in DIR/<key>=<value> (default out/sweep/<scenario name>)");
   cmd->add_option("--jobs", o->jobs, "Variants run at the same time (default: the number of cores)")
       ->check(positive_integer());
-  cmd->add_option("--threads", o->threads, "OpenMP threads of each variant (default 1)")
+  cmd->add_option("--threads", o->threads, "Threads of each variant (default 1)")
       ->check(positive_integer());
   cmd->add_flag("--overwrite", o->overwrite,
                 "Replace a previous sweep and the previous runs of its variants");

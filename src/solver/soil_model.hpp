@@ -197,8 +197,8 @@ class SoilModel {
     std::size_t n1, n2, element;
     BoundarySide side;
   };
-  // Meshes below this many elements run the kernels on one thread: a parallel region costs more
-  // than the work, and on a loaded machine OpenMP's barriers cost far more.
+  // Meshes below this many elements run the kernels on one thread: there, the passes are too
+  // short for a team to share (a few microseconds each, and more on a loaded machine).
   static constexpr std::size_t kParallelThreshold = 4096;
 
   ElementFields fields_view();
