@@ -10,7 +10,6 @@ void RowBalance::reset(std::size_t rows, std::size_t members) {
   rows_ = rows;
   start_.assign(members + 1, 0);
   for (std::size_t m = 0; m <= members; ++m) start_[m] = team_slice(rows, m, members).begin;
-  start_[members] = rows;
   seconds_.assign(members, 0.0);
   speed_.assign(members, 0.0);
 }

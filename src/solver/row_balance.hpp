@@ -25,8 +25,8 @@ class RowBalance {
   // The weight of the latest step in a member's average speed.
   static constexpr double kLatestWeight = 0.2;
 
-  // Equal bands of `rows` rows for `members` members (at most `rows`; at least 1), speeds
-  // unknown.
+  // Equal bands of `rows` rows for `members` members (at least 1; with fewer rows than members
+  // some bands are empty), speeds unknown.
   void reset(std::size_t rows, std::size_t members);
   std::size_t rows() const { return rows_; }
   std::size_t members() const { return seconds_.size(); }

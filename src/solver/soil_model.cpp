@@ -353,12 +353,16 @@ bool SoilModel::hourglass_shapes_per_step() const {
            settings_.kinematics == Kinematics::small_strain);
 }
 
-TeamSlice SoilModel::node_rows_of(std::size_t member, std::size_t members) const {
-  const std::size_t rows = std::size_t(mesh_.jmax);
+TeamSlice SoilModel::element_rows_of(std::size_t member) const {
+  const std::size_t rows = std::size_t(mesh_.jmax), members = team_->size();
   if (bands_.rows() != rows || bands_.members() != members)
-    return team_slice(rows + 1, member, members);
-  const TeamSlice band = bands_.band(member);
-  return {band.begin, member + 1 == members ? rows + 1 : band.end};
+    return team_slice(rows, member, members);
+  return bands_.band(member);
+}
+
+TeamSlice SoilModel::node_rows_of(std::size_t member) const {
+  const TeamSlice band = element_rows_of(member);
+  return {band.begin, member + 1 == team_->size() ? std::size_t(mesh_.jmax) + 1 : band.end};
 }
 
 ThreadTeam& SoilModel::thread_team() {
@@ -493,7 +497,7 @@ void SoilModel::element_pass(double dt_since_last, const SoilDrift* drift) {
   std::fill(interior_row_done_.begin(), interior_row_done_.end(), 0);
   NodeForceArrays gather = node_force_arrays();
   auto band = [&](std::size_t t) {
-    const auto [j0, j1] = bands_.band(t);
+    const auto [j0, j1] = element_rows_of(t);
     if (drift) {
       if (j0 < j1) drift_node_row(*drift, j0);
       team.barrier();
@@ -742,7 +746,7 @@ void SoilModel::node_pass(std::optional<double> boundary_time) {
   const NodeForceArrays gather = node_force_arrays();
   ThreadTeam& team = thread_team();
   auto rows = [&](std::size_t m) {
-    const auto [j0, j1] = node_rows_of(m, team.size());
+    const auto [j0, j1] = node_rows_of(m);
     for (std::size_t j = std::max<std::size_t>(j0, 1);
          imax >= 2 && j < std::min(j1, std::size_t(jmax)); ++j)
       if (!interior_row_done_[j]) {
@@ -888,7 +892,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   };
   ThreadTeam& team = thread_team();
   auto rows = [&](std::size_t t) {
-    const auto [j0, j1] = node_rows_of(t, team.size());
+    const auto [j0, j1] = node_rows_of(t);
     for (std::size_t j = j0; j < j1; ++j) row(int(j));
   };
   team.run(rows);
@@ -984,15 +988,15 @@ void SoilModel::apply_hourglass_correction(double* vx, double* vy) {
   ThreadTeam& team = thread_team();
   auto correction = [&](std::size_t t) {
     // Element hour-glass amplitudes (model.md 2.7.1), chunk by chunk.
-    const auto [b0, b1] = team_slice(chunks_.size(), t, team.size());
-    for (std::size_t b = b0; b < b1; ++b)
+    const auto [e0, e1] = element_rows_of(t);  // the chunks of its band's element rows
+    for (std::size_t b = e0 * chunks_per_row_; b < e1 * chunks_per_row_; ++b)
       last_harkness_amplitudes_chunk(mesh_.x.data(), mesh_.y.data(), nodes_.ux.data(),
                                      nodes_.uy.data(), vx, vy, chunks_[b], hgx_.data(),
                                      hgy_.data());
     // Nodal correction: mass-weighted average of the local corrections dv_k,e = -(h/4) G_k; the
     // kinetic energy removed, summed per row (the interior nodes in four lanes).
     team.barrier();
-    const auto [j0, j1] = team_slice(std::size_t(jmax + 1), t, team.size());
+    const auto [j0, j1] = node_rows_of(t);
     for (int j = int(j0); j < int(j1); ++j) {
       double removed = 0.0;
       if (j == 0 || j == jmax || imax < 2) {

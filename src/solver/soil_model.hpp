@@ -328,11 +328,14 @@ class SoilModel {
   // the heap: its threads refer to it, and the model stays movable.
   std::unique_ptr<ThreadTeam> team_ = std::make_unique<ThreadTeam>();
   ThreadTeam& thread_team();
-  // The element rows of each member's band, in proportion to its speed (solver/row_balance.hpp);
-  // the acceleration pass gives each member the node rows of its band (the last member also the
-  // top one).
+  // The element rows of each member's band, in proportion to its speed (solver/row_balance.hpp;
+  // equal bands until the element pass has set them for the team's size). The node pass, the
+  // accelerations and the Last-Harkness correction give each member the node rows of its band
+  // (the last member also the top one), and the correction's amplitudes the chunks of its
+  // element rows.
   RowBalance bands_;
-  TeamSlice node_rows_of(std::size_t member, std::size_t members) const;
+  TeamSlice element_rows_of(std::size_t member) const;
+  TeamSlice node_rows_of(std::size_t member) const;
   std::size_t critical_chunk_ = 0;  // the first chunk with the smallest stable step
   std::uint64_t element_updates_ = 0;
 };
