@@ -72,6 +72,9 @@ target_compile_definitions(wheelsoil_tests PRIVATE
   WHEELSOIL_BINARY="$<TARGET_FILE:wheelsoil>")
 include(GoogleTest)
 gtest_discover_tests(wheelsoil_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+# VTK's own reader (ParaView's) reads the field snapshots of a run, raw and base64.
+add_test(NAME VtkReader.ReadsTheSnapshotsOfARun
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/output/vtk_reads_snapshots.py $<TARGET_FILE:wheelsoil>)
 
 if(WHEELSOIL_BENCHMARKS)
   find_package(benchmark REQUIRED)

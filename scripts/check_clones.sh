@@ -15,8 +15,8 @@ ARGS=(run scenarios/landing-soil-a.toml --overwrite -q --threads 2 --set output.
   --set output.vtk=false --set domain.packing_y=0 --set domain.nodes_x=121 --set domain.nodes_y=41
   --set solver.end_time=0.02 --set solver.hourglass=flanagan-belytschko
   --set solver.kinematics=updated-lagrangian)
-# OMP_WAIT_POLICY set: the program does not execute itself again (app/openmp_wait_policy.hpp).
-export OMP_WAIT_POLICY=PASSIVE
+# Both set: the program does not execute itself again (app/runtime_environment.hpp).
+export OMP_WAIT_POLICY=PASSIVE GLIBC_TUNABLES=glibc.malloc.hugetlb=1
 "$BUILD/wheelsoil" "${ARGS[@]}" -o "$OUT/native" 2>/dev/null
 valgrind -q --tool=none "$BUILD/wheelsoil" "${ARGS[@]}" -o "$OUT/emulated" 2>/dev/null
 for f in history.csv contacts.csv surface.csv; do

@@ -117,16 +117,32 @@ def read_pvd(path):
 
 
 def read_vtu(path):
-    """Points, cells (quads as an index array) and the point and cell arrays of a VTU file."""
-    piece = ET.parse(path).getroot().find("./UnstructuredGrid/Piece")
+    """Points, cells (quads as an index array) and the point and cell arrays of a VTU file.
+
+    A raw file (output.vtk_encoding = "raw") holds its numbers after the XML, in
+    <AppendedData encoding="raw">: each block is a UInt64 byte count and the little-endian
+    values, at the offset its DataArray gives, counted from the byte after the "_" mark. The
+    bytes make the file as a whole not XML; its head, closed with </VTKFile>, is."""
+    data = path.read_bytes()
+    appended = b""
+    mark = data.find(b"<AppendedData")
+    if mark >= 0:
+        appended = memoryview(data)[data.index(b"_", data.index(b">", mark)) + 1:]
+        data = data[:mark] + b"</VTKFile>\n"
+    piece = ET.fromstring(data).find("./UnstructuredGrid/Piece")
+    dtypes = {"Float64": "<f8", "Int32": "<i4", "Int64": "<i8", "UInt8": "u1"}
 
     def array(node):
-        if node.get("format") == "binary":
+        if node.get("format") == "appended":
+            offset = int(node.get("offset"))
+            count = struct.unpack_from("<Q", appended, offset)[0]
+            dtype = np.dtype(dtypes[node.get("type")])
+            values = np.frombuffer(appended, dtype=dtype, count=count // dtype.itemsize, offset=offset + 8).astype(float)
+        elif node.get("format") == "binary":
             # base64 of the UInt64 byte count and the little-endian values (VTK XML 1.0)
             raw = base64.b64decode("".join(node.text.split()))
             count = struct.unpack("<Q", raw[:8])[0]
-            dtype = {"Float64": "<f8", "Int32": "<i4", "Int64": "<i8", "UInt8": "u1"}[node.get("type")]
-            values = np.frombuffer(raw[8:8 + count], dtype=dtype).astype(float)
+            values = np.frombuffer(raw[8:8 + count], dtype=dtypes[node.get("type")]).astype(float)
         else:
             values = np.array(node.text.split(), dtype=float)
         ncomp = int(node.get("NumberOfComponents", "1"))

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "app/openmp_wait_policy.hpp"
+#include "app/runtime_environment.hpp"
 #include "wheelsoil/version.hpp"
 
 namespace {
@@ -26,7 +26,7 @@ std::string one_line_failure(const CLI::App* app, const CLI::Error& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  wheelsoil::app::prefer_passive_openmp_wait(argv);
+  wheelsoil::app::prefer_runtime_environment(argv);
   CLI::App app{"wheelsoil: transient high-speed wheel-soil interaction (2-D CVFEM)", "wheelsoil"};
   app.failure_message(one_line_failure);
   app.set_version_flag("--version", std::string("wheelsoil ") + wheelsoil::kVersion);

@@ -9,8 +9,8 @@
 
 namespace wheelsoil {
 
-FieldSnapshotWriter::FieldSnapshotWriter(std::filesystem::path run_directory)
-    : directory_(std::move(run_directory)) {
+FieldSnapshotWriter::FieldSnapshotWriter(std::filesystem::path run_directory, VtuEncoding encoding)
+    : directory_(std::move(run_directory)), encoding_(encoding) {
   std::filesystem::create_directories(directory_ / "fields");
 }
 
@@ -99,8 +99,8 @@ void FieldSnapshotWriter::write(double time, const SoilModel& soil,
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
   const StructuredMesh& mesh = soil.mesh();
-  if (cells_.empty()) cells_ = make_vtu_cells(mesh, VtuEncoding::binary);
-  make_vtu(mesh, x_, y_, points_, cells_data_, VtuEncoding::binary, 0, cells_, text_);
+  if (cells_.empty()) cells_ = make_vtu_cells(mesh, encoding_);
+  make_vtu(mesh, x_, y_, points_, cells_data_, encoding_, 0, cells_, text_);
   write_file_atomically(directory_ / name, text_.pieces());
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));

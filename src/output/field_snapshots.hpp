@@ -3,7 +3,7 @@
 // with displacement, velocity, acceleration, contact_state (0 none, 1 stick, 2 slip; surface
 // nodes), initial_position (point data) and stress, strain (symmetric tensors xx yy zz xy yz xz),
 // density, pressure (cell data); fields.pvd, the time collection, rewritten after each snapshot.
-// Every file is written atomically.
+// Every file is written atomically. The numbers are raw (appended) or base64 (output.vtk_encoding).
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -17,7 +17,8 @@ namespace wheelsoil {
 
 class FieldSnapshotWriter {
  public:
-  explicit FieldSnapshotWriter(std::filesystem::path run_directory);
+  // `encoding`: raw or binary (base64), vtu_writer.hpp.
+  FieldSnapshotWriter(std::filesystem::path run_directory, VtuEncoding encoding);
   void write(double time, const SoilModel& soil, const SoilContactInterface* contact);
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
   void restore(std::vector<std::pair<double, std::string>> entries) {
@@ -29,8 +30,9 @@ class FieldSnapshotWriter {
   void fill_cell_arrays(const SoilModel& soil);
 
   std::filesystem::path directory_;
+  VtuEncoding encoding_;
   std::vector<std::pair<double, std::string>> entries_;
-  std::string cells_;  // the <Cells> section of the soil's mesh, made at the first snapshot
+  std::string cells_;  // make_vtu_cells of the soil's mesh, made at the first snapshot
   // The arrays and the text of a snapshot, kept from one snapshot to the next: their memory is
   // allocated once, not again for each snapshot of megabytes.
   std::vector<double> x_, y_;

@@ -1,11 +1,13 @@
 #include "output/vtu_writer.hpp"
 
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <span>
 #include <sstream>
+#include <stdexcept>
 
 #include "output/base64.hpp"
 #include "output/output_files.hpp"
@@ -52,6 +54,7 @@ void append_binary(std::string& out, const std::vector<T>& values) {
   append_binary(out, std::span<const T>(values));
 }
 
+// The format attribute of the text and binary encodings' arrays.
 const char* format_name(VtuEncoding e) {
   return e == VtuEncoding::binary ? "binary" : "ascii";
 }
@@ -101,32 +104,93 @@ void append_points(std::string& out, const StructuredMesh& mesh, const std::vect
   out += "        </DataArray>\n";
 }
 
+// raw: one block of the appended data, its UInt64 byte count and its values.
+template <class T>
+void append_raw_block(std::string& out, const std::vector<T>& values) {
+  const std::uint64_t bytes = values.size() * sizeof(T);
+  out.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+  out.append(reinterpret_cast<const char*>(values.data()), std::size_t(bytes));
+}
+
+// The connectivity (four nodes a cell), the offsets and the VTK_QUAD types of `mesh`.
+struct CellArrays {
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+};
+CellArrays cell_arrays(const StructuredMesh& mesh) {
+  const std::size_t ne = mesh.element_count();
+  CellArrays c;
+  c.connectivity.reserve(4 * ne), c.offsets.reserve(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    for (std::size_t n : mesh.element_nodes(e)) c.connectivity.push_back(std::int64_t(n));
+    c.offsets.push_back(std::int64_t(4 * (e + 1)));
+  }
+  c.types.assign(ne, 9);  // VTK_QUAD
+  return c;
+}
+
+// raw: the blocks of the connectivity, the offsets and the types, one after the other.
+std::string raw_cell_blocks(const StructuredMesh& mesh) {
+  const CellArrays c = cell_arrays(mesh);
+  std::string out;
+  append_raw_block(out, c.connectivity);
+  append_raw_block(out, c.offsets);
+  append_raw_block(out, c.types);
+  return out;
+}
+
+// raw: the byte sizes of the three blocks of raw_cell_blocks(mesh), counts included.
+std::array<std::uint64_t, 3> raw_cell_block_sizes(const StructuredMesh& mesh) {
+  const std::uint64_t ne = mesh.element_count(), count = sizeof(std::uint64_t);
+  return {count + 4 * ne * sizeof(std::int64_t), count + ne * sizeof(std::int64_t),
+          count + ne * sizeof(std::uint8_t)};
+}
+
+// raw: the element of an array whose block starts `offset` bytes into the appended data.
+void append_appended_array(std::string& out, const char* type, const std::string* name,
+                           int components, std::uint64_t offset) {
+  out += "        <DataArray type=\"";
+  out += type;
+  out += '"';
+  if (name) out += " Name=\"" + *name + '"';
+  if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + '"';
+  out += " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
+}
+
+// raw: the values of `a` as bytes, as they lie in memory (Float64) or converted into `room`.
+std::string_view raw_values(const VtuArray& a, std::string& room) {
+  if (a.type == VtuType::float64)
+    return {reinterpret_cast<const char*>(a.values.data()), a.values.size() * sizeof(double)};
+  room.resize(a.values.size() * sizeof(std::int32_t));
+  for (std::size_t k = 0; k < a.values.size(); ++k) {
+    const auto v = static_cast<std::int32_t>(a.values[k]);
+    std::memcpy(room.data() + k * sizeof v, &v, sizeof v);
+  }
+  return room;
+}
+
 }  // namespace
 
 std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding) {
   const std::size_t ne = mesh.element_count();
+  if (encoding == VtuEncoding::raw) return raw_cell_blocks(mesh);
   std::string out = "      <Cells>\n";
   const char* format = format_name(encoding);
   out += std::string("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"") + format +
          "\">\n";
   if (encoding == VtuEncoding::binary) {
-    std::vector<std::int64_t> connectivity, offsets;
-    connectivity.reserve(4 * ne), offsets.reserve(ne);
-    for (std::size_t e = 0; e < ne; ++e) {
-      for (std::size_t n : mesh.element_nodes(e)) connectivity.push_back(std::int64_t(n));
-      offsets.push_back(std::int64_t(4 * (e + 1)));
-    }
-    append_binary(out, connectivity);
+    const CellArrays c = cell_arrays(mesh);
+    append_binary(out, c.connectivity);
     out += std::string(
                "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
                "format=\"") +
            format + "\">\n";
-    append_binary(out, offsets);
+    append_binary(out, c.offsets);
     out += std::string(
                "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" "
                "format=\"") +
            format + "\">\n";
-    append_binary(out, std::vector<std::uint8_t>(ne, 9));  // VTK_QUAD
+    append_binary(out, c.types);
   } else {
     for (std::size_t e = 0; e < ne; ++e) {
       const auto nd = mesh.element_nodes(e);
@@ -178,10 +242,72 @@ std::string VtuText::joined() const {
   return out;
 }
 
+void make_raw_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+                  const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+                  const std::vector<VtuArray>& cell_data, const std::string& cells, VtuText& text) {
+  const std::array<std::uint64_t, 3> cell_blocks = raw_cell_block_sizes(mesh);
+  if (cells.size() != cell_blocks[0] + cell_blocks[1] + cell_blocks[2])
+    throw std::logic_error("make_vtu: raw needs the cells of make_vtu_cells(mesh, raw)");
+  // The blocks: the point arrays, the cell arrays, then the points; the cells' come last.
+  const std::size_t arrays = point_data.size() + cell_data.size();
+  text.arrays_.resize(arrays);
+  text.xyz_.assign(3 * mesh.node_count(), 0.0);
+  for (std::size_t n = 0; n < mesh.node_count(); ++n)
+    text.xyz_[3 * n] = x[n], text.xyz_[3 * n + 1] = y[n];
+  text.blocks_.clear();
+  for (std::size_t k = 0; k < arrays; ++k)
+    text.blocks_.push_back(raw_values(
+        k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()], text.arrays_[k]));
+  text.blocks_.emplace_back(reinterpret_cast<const char*>(text.xyz_.data()),
+                            text.xyz_.size() * sizeof(double));
+  text.counts_.resize(text.blocks_.size());
+  // The XML, each array with the offset of its block.
+  std::string& h = text.head_;
+  h = "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" +
+      std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
+      std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+  std::uint64_t offset = 0;
+  for (std::size_t k = 0; k < arrays; ++k) {
+    if (k == point_data.size()) h += "      </PointData>\n      <CellData>\n";
+    const VtuArray& a = k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()];
+    append_appended_array(h, vtk_type_name(a.type), &a.name, a.components, offset);
+    text.counts_[k] = text.blocks_[k].size();
+    offset += sizeof(std::uint64_t) + text.counts_[k];
+  }
+  if (point_data.size() == arrays) h += "      </PointData>\n      <CellData>\n";
+  h += "      </CellData>\n      <Points>\n";
+  append_appended_array(h, "Float64", nullptr, 3, offset);
+  text.counts_[arrays] = text.blocks_[arrays].size();
+  offset += sizeof(std::uint64_t) + text.counts_[arrays];
+  h += "      </Points>\n      <Cells>\n";
+  const std::string names[] = {"connectivity", "offsets", "types"};
+  const char* types[] = {"Int64", "Int64", "UInt8"};
+  for (int c = 0; c < 3; ++c) {
+    append_appended_array(h, types[c], &names[c], 1, offset);
+    offset += cell_blocks[std::size_t(c)];
+  }
+  h += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   "
+       "_";
+  text.tail_ = "\n  </AppendedData>\n</VTKFile>\n";
+  std::vector<std::string_view>& p = text.pieces_;
+  p.clear();
+  p.push_back(text.head_);
+  for (std::size_t b = 0; b < text.blocks_.size(); ++b) {
+    p.emplace_back(reinterpret_cast<const char*>(&text.counts_[b]), sizeof(std::uint64_t));
+    p.push_back(text.blocks_[b]);
+  }
+  p.push_back(cells);
+  p.push_back(text.tail_);
+}
+
 void make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
               const std::vector<double>& y, const std::vector<VtuArray>& point_data,
               const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
               const std::string& cells, VtuText& text) {
+  if (encoding == VtuEncoding::raw)
+    return make_raw_vtu(mesh, x, y, point_data, cell_data, cells, text);
   // The data arrays are formatted apart, on the threads of the run (the text of a fine mesh's
   // snapshot is millions of numbers), each into its own string: the same file for any number
   // of threads.

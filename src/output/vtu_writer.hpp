@@ -1,7 +1,8 @@
 #pragma once
 // VTK XML unstructured grids (.vtu) of a structured quadrilateral mesh and ParaView time
-// collections (.pvd). The one writer of .vtu files: the field snapshots of a run (binary) and the
-// grid of `wheelsoil grid` (text).
+// collections (.pvd). The one writer of .vtu files: the field snapshots of a run (raw or binary)
+// and the grid of `wheelsoil grid` (text).
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -27,9 +28,14 @@ struct VtuArray {
 //    is an input of later runs: 17 significant digits read back bit for bit (vtu_digits).
 //  - binary (format="binary"): each array is base64 of its UInt64 byte count and its
 //    little-endian values (VTK XML 1.0, header_type UInt64). It is exact, 10.7 bytes per number,
-//    and about five times faster to write than 10-digit text: the field snapshots of a fine
-//    mesh are millions of numbers.
-enum class VtuEncoding { text, binary };
+//    and about five times faster to write than 10-digit text; the file is well-formed XML.
+//  - raw (format="appended", <AppendedData encoding="raw">): each array's UInt64 byte count and
+//    its little-endian values, after the XML, as they lie in memory: exact, 8 bytes per number,
+//    and nothing to encode (the file's pieces are the arrays themselves). The default of the
+//    field snapshots, which are millions of numbers; VTK and ParaView read it. The bytes after
+//    the XML make the file as a whole not well-formed XML: a plain XML parser reads only its
+//    head (scripts/plot_run.py, read_vtu, shows how).
+enum class VtuEncoding { text, binary, raw };
 namespace vtu_digits {
 inline constexpr int round_trip = 17;
 }  // namespace vtu_digits
@@ -40,9 +46,10 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits = 0);
 
-// The <Cells> section of a .vtu file of `mesh` (connectivity, offsets, VTK_QUAD types). It is the
-// same in every snapshot of a run: a writer of many files makes it once and passes it to the
-// overloads below, which give the same file as the one above.
+// The <Cells> section of a .vtu file of `mesh` (connectivity, offsets, VTK_QUAD types); for raw,
+// the three blocks of the appended data that the section's arrays refer to. It is the same in
+// every snapshot of a run: a writer of many files makes it once and passes it to the overloads
+// below, which give the same file as the one above.
 std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding);
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
@@ -53,8 +60,8 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
 // fine mesh is megabytes; its pieces are written to the file as they are (write_file_atomically),
 // not joined into one more copy first, and a writer of many files keeps one VtuText, whose
 // strings keep their capacity from one file to the next (no allocation, no fresh pages).
-// Its pieces refer to its own strings and to the cells passed to make_vtu: it is neither copied
-// nor moved.
+// Its pieces refer to its own strings, to the cells passed to make_vtu and, raw, to the values of
+// the arrays passed to it: it is neither copied nor moved.
 class VtuText {
  public:
   VtuText() = default;
@@ -68,9 +75,14 @@ class VtuText {
                        const std::vector<double>&, const std::vector<VtuArray>&,
                        const std::vector<VtuArray>&, VtuEncoding, int, const std::string&,
                        VtuText&);
+  friend void make_raw_vtu(const StructuredMesh&, const std::vector<double>&,
+                           const std::vector<double>&, const std::vector<VtuArray>&,
+                           const std::vector<VtuArray>&, const std::string&, VtuText&);
   std::string head_, between_, points_, tail_;
-  std::vector<std::string> arrays_;  // point arrays, then cell arrays
-  std::vector<double> xyz_;          // the points (x, y, 0), before they are encoded
+  std::vector<std::string> arrays_;    // point arrays, then cell arrays (raw: of Int32 arrays only)
+  std::vector<double> xyz_;            // the points (x, y, 0), before they are encoded
+  std::vector<std::uint64_t> counts_;  // raw: the byte count of each block
+  std::vector<std::string_view> blocks_;  // raw: the values of each block
   std::vector<std::string_view> pieces_;
 };
 // The file of make_vtu(..., cells) into `text`; its pieces refer to `cells`, which must outlive

@@ -367,6 +367,9 @@ void read_output(TableReader& r, Scenario& s) {
     }
   }
   o.vtk = r.boolean("vtk", o.vtk);
+  o.vtk_encoding = r.word("vtk_encoding", "raw", {"raw", "base64"}) == "base64"
+                       ? OutputParameters::VtkEncoding::base64
+                       : OutputParameters::VtkEncoding::raw;
   o.figures = r.boolean("figures", o.figures);
   r.finish();
 }

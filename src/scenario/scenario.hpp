@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "boundary/boundary_conditions.hpp"
+#include "gear/gear_parameters.hpp"
 #include "material/model_factory.hpp"
 #include "mesh/structured_mesh.hpp"
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
-#include "gear/gear_parameters.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {
@@ -54,6 +54,9 @@ struct OutputParameters {
   std::optional<double> plot_time;
   std::vector<std::array<double, 2>> probes;  // initial positions of virtual gauges, m
   bool vtk = true;
+  // How the snapshots' .vtu files hold their numbers: raw bytes appended after the XML (8 bytes a
+  // number, nothing to encode), or base64 inside it (well-formed XML, a third larger and slower).
+  enum class VtkEncoding { raw, base64 } vtk_encoding = VtkEncoding::raw;
   bool figures = true;
 };
 

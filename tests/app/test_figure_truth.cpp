@@ -83,13 +83,11 @@ TEST(FigureTruth, EnergyResidualAndFigureTimeOfALanding) {
   fs::remove_all(dir);
 }
 
-// The largest |v| of the point array "velocity" (binary, 3 components) of a VTU snapshot, m/s.
+// The largest |v| of the point array "velocity" (3 components) of a VTU snapshot, m/s.
 double largest_speed(const fs::path& vtu) {
-  const std::string text = read_file(vtu);
-  const std::size_t start = text.find("Name=\"velocity\"");
-  if (start == std::string::npos) return -1.0;
-  const std::size_t begin = text.find('>', start) + 1, end = text.find("</DataArray>", begin);
-  const std::vector<double> v = wheelsoil::testing::binary_float64_values(text.substr(begin, end - begin));
+  const std::vector<double> v =
+      wheelsoil::testing::float64_array(read_file(vtu), "Name=\"velocity\"");
+  if (v.empty()) return -1.0;
   double largest = 0.0;
   for (std::size_t k = 0; k + 2 < v.size(); k += 3)
     largest = std::max(largest, std::hypot(v[k], v[k + 1]));

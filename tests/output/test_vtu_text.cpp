@@ -1,8 +1,10 @@
 // The encodings of a .vtu file (output/vtu_writer.hpp):
 //  - text: numbers formatted with std::to_chars are the text an ostream with the same precision
 //    writes (the format of the grid files, read back by later runs);
-//  - binary (the field snapshots): base64 of the UInt64 byte count and the raw values, decoded
-//    here back to the same doubles bit for bit;
+//  - binary: base64 of the UInt64 byte count and the raw values, decoded here back to the same
+//    doubles bit for bit;
+//  - raw (the field snapshots' default): the same blocks appended after the XML as they are, each
+//    array's bytes the same as binary's, one block after the other to the file's end;
 //  - arrays formatted on several threads join into the same file as on one;
 //  - a VtuText used again for another file (the snapshots of a run) gives that file, as a fresh
 //    one does: nothing of the earlier file is left in it.
@@ -14,6 +16,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "mesh/structured_mesh.hpp"
@@ -93,6 +96,48 @@ TEST(VtuText, BinaryArraysHoldTheValuesBitForBit) {
   }
 }
 
+TEST(VtuText, RawArraysHoldTheBytesOfTheBinaryOnes) {
+  // 5 x 2 cells, 18 nodes: a point array, a Float64 cell array with the extremes of the double
+  // range and an Int32 cell array.
+  const StructuredMesh mesh = make_rectangular_mesh(1.0, 0.5, 6, 3, 0.25, -0.5);
+  VtuArray p{.name = "p", .components = 3, .values = {}, .type = VtuType::float64};
+  for (std::size_t n = 0; n < 3 * mesh.node_count(); ++n) p.values.push_back(std::sin(double(n)));
+  VtuArray c{.name = "c", .components = 1, .values = {}, .type = VtuType::float64};
+  c.values = {0.0,
+              -0.0,
+              std::numeric_limits<double>::denorm_min(),
+              std::numeric_limits<double>::max(),
+              -std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::quiet_NaN(),
+              1.0 / 3.0,
+              -2.5e-7,
+              1e300,
+              0.1 + 0.2};
+  VtuArray k{.name = "k", .components = 1, .values = {}, .type = VtuType::int32};
+  for (std::size_t e = 0; e < mesh.element_count(); ++e) k.values.push_back(double(e) - 4.0);
+  const std::string raw = make_vtu(mesh, mesh.x, mesh.y, {p}, {c, k}, VtuEncoding::raw);
+  const std::string binary = make_vtu(mesh, mesh.x, mesh.y, {p}, {c, k}, VtuEncoding::binary);
+  for (const char* array : {"Name=\"p\"", "Name=\"c\"", "Name=\"k\"", "<Points>",
+                            "Name=\"connectivity\"", "Name=\"offsets\"", "Name=\"types\""}) {
+    const std::vector<unsigned char> from_raw = testing::array_bytes(raw, array);
+    EXPECT_FALSE(from_raw.empty()) << array;
+    EXPECT_EQ(from_raw, testing::array_bytes(binary, array)) << array;
+  }
+  EXPECT_EQ(testing::array_bytes(raw, "Name=\"k\"").size(), 4 * mesh.element_count());  // Int32
+  // The blocks follow one another: the last (the types, a byte a cell) ends where the tail starts.
+  const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
+  ASSERT_GT(raw.size(), tail.size());
+  EXPECT_EQ(raw.substr(raw.size() - tail.size()), tail);
+  const std::size_t data = raw.find('_', raw.find("<AppendedData encoding=\"raw\">")) + 1;
+  const std::string types = "Name=\"types\" format=\"appended\" offset=\"";
+  const std::size_t offset = std::stoull(raw.substr(raw.find(types) + types.size()));
+  EXPECT_EQ(data + offset + sizeof(std::uint64_t) + mesh.element_count(), raw.size() - tail.size());
+  // The cells of another encoding are refused.
+  EXPECT_THROW(make_vtu(mesh, mesh.x, mesh.y, {p}, {c}, VtuEncoding::raw, 0,
+                        make_vtu_cells(mesh, VtuEncoding::binary)),
+               std::logic_error);
+}
+
 TEST(VtuText, TheSameFileOnOneAndOnTwoThreads) {
   // 80 x 60 = 4800 cells: above the size from which the arrays are formatted in parallel.
   const StructuredMesh mesh = make_rectangular_mesh(2.0, 1.5, 81, 61, 0.0, 0.0);
@@ -136,7 +181,7 @@ TEST(VtuText, TextUsedAgainGivesTheFileOfAFreshOne) {
     return a;
   };
   VtuText text;
-  for (const VtuEncoding encoding : {VtuEncoding::binary, VtuEncoding::text}) {
+  for (const VtuEncoding encoding : {VtuEncoding::binary, VtuEncoding::text, VtuEncoding::raw}) {
     const std::string large_cells = make_vtu_cells(large, encoding);
     const std::vector<VtuArray> large_arrays = arrays(large, 3, 1.5);
     make_vtu(large, large.x, large.y, large_arrays, large_arrays, encoding, 10, large_cells, text);
