@@ -288,6 +288,8 @@ void SoilModel::collect_boundary_edges() {
   boundary_nodes_.erase(std::unique(boundary_nodes_.begin(), boundary_nodes_.end()),
                         boundary_nodes_.end());
   for (std::size_t n : boundary_nodes_) on_boundary_[n] = 1;
+  transmitting_terms_.assign(transmitting_edges_.size(), BoundaryEdgeTerms{});
+  surface_terms_.assign(surface_edges_.size(), BoundaryEdgeTerms{});
 }
 
 void SoilModel::compute_residual_force() {
@@ -601,15 +603,16 @@ void SoilModel::initial_hourglass_shapes() {
   }
 }
 
-void SoilModel::boundary_pass(double t) {
-  for (std::size_t n : boundary_nodes_)
-    fbnd_x_[n] = fbnd_y_[n] = fload_x_[n] = fload_y_[n] = dash_x_[n] = dash_y_[n] = 0.0;
+void SoilModel::boundary_edge_terms(double t, std::size_t n_begin, std::size_t n_end) {
   const double c11 = model_->constrained_modulus(), g = model_->shear_modulus();
   const auto& vx = nodes_.vx;
   const auto& vy = nodes_.vy;
   // Transmitting edges (4.4): outward normal from the edge direction, oriented away from the
   // adjacent element's centroid.
-  for (const BoundaryEdge& edge : transmitting_edges_) {
+  auto mine = [&](const BoundaryEdge& edge) { return edge.n1 >= n_begin && edge.n1 < n_end; };
+  for (std::size_t k = 0; k < transmitting_edges_.size(); ++k) {
+    const BoundaryEdge& edge = transmitting_edges_[k];
+    if (!mine(edge)) continue;
     const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
     const double edge_length = std::hypot(x2 - x1, y2 - y1);
     double nx = -(y2 - y1) / edge_length, ny = (x2 - x1) / edge_length;
@@ -622,36 +625,65 @@ void SoilModel::boundary_pass(double t) {
     const EdgeForces ef =
         transmitting_edge_forces(boundaries_.transmitting, rho, cd, cs, x1, y1, x2, y2, nx, ny,
                                  vx[edge.n1], vy[edge.n1], vx[edge.n2], vy[edge.n2]);
-    fbnd_x_[edge.n1] += ef.f1x, fbnd_y_[edge.n1] += ef.f1y;
-    fbnd_x_[edge.n2] += ef.f2x, fbnd_y_[edge.n2] += ef.f2y;
     // Diagonal of the derivative of the linear part with respect to the node's own velocity,
     // rho l 3/8 (c_d n n^T + c_s t t^T) (from (3.108)); accelerations_from_forces treats it
     // implicitly.
     const double length = std::hypot(x2 - x1, y2 - y1);
-    const double kx = 0.375 * rho * length * (cd * nx * nx + cs * ny * ny);
-    const double ky = 0.375 * rho * length * (cd * ny * ny + cs * nx * nx);
-    dash_x_[edge.n1] += kx, dash_y_[edge.n1] += ky;
-    dash_x_[edge.n2] += kx, dash_y_[edge.n2] += ky;
+    transmitting_terms_[k] = {ef.f1x,
+                              ef.f1y,
+                              ef.f2x,
+                              ef.f2y,
+                              0.375 * rho * length * (cd * nx * nx + cs * ny * ny),
+                              0.375 * rho * length * (cd * ny * ny + cs * nx * nx)};
   }
   // Surface load (4.2, model.md 12): uniform pressure on the part of each half edge (the CV
   // boundary segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the
   // inward normal of the current surface.
   const SurfaceLoad& load = boundaries_.surface_load;
   const double pressure = load.pressure_at(t);
-  if (pressure != 0.0) {
-    for (const BoundaryEdge& edge : surface_edges_) {
-      const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
-      // Surface edges run in +x; the inward normal (into the soil, +y for a flat surface).
-      const double inx = -(y2 - y1), iny = (x2 - x1);  // scaled by the edge length
-      const double xa = mesh_.x[edge.n1], xb = mesh_.x[edge.n2], xm = 0.5 * (xa + xb);
-      auto covered = [&](double lo, double hi) {
-        const double overlap = std::max(0.0, std::min(hi, load.x_max) - std::max(lo, load.x_min));
-        return hi > lo ? overlap / (xb - xa) : 0.0;  // fraction of the whole edge
-      };
-      const double w1 = covered(xa, xm), w2 = covered(xm, xb);
-      fload_x_[edge.n1] += pressure * w1 * inx, fload_y_[edge.n1] += pressure * w1 * iny;
-      fload_x_[edge.n2] += pressure * w2 * inx, fload_y_[edge.n2] += pressure * w2 * iny;
-    }
+  if (pressure == 0.0) return;
+  for (std::size_t k = 0; k < surface_edges_.size(); ++k) {
+    const BoundaryEdge& edge = surface_edges_[k];
+    if (!mine(edge)) continue;
+    const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
+    // Surface edges run in +x; the inward normal (into the soil, +y for a flat surface).
+    const double inx = -(y2 - y1), iny = (x2 - x1);  // scaled by the edge length
+    const double xa = mesh_.x[edge.n1], xb = mesh_.x[edge.n2], xm = 0.5 * (xa + xb);
+    auto covered = [&](double lo, double hi) {
+      const double overlap = std::max(0.0, std::min(hi, load.x_max) - std::max(lo, load.x_min));
+      return hi > lo ? overlap / (xb - xa) : 0.0;  // fraction of the whole edge
+    };
+    const double w1 = covered(xa, xm), w2 = covered(xm, xb);
+    surface_terms_[k] = {pressure * w1 * inx,
+                         pressure * w1 * iny,
+                         pressure * w2 * inx,
+                         pressure * w2 * iny,
+                         0.0,
+                         0.0};
+  }
+}
+
+void SoilModel::add_boundary_edge_terms(double t, std::size_t n_begin, std::size_t n_end) {
+  for (auto n = std::lower_bound(boundary_nodes_.begin(), boundary_nodes_.end(), n_begin);
+       n != boundary_nodes_.end() && *n < n_end; ++n)
+    fbnd_x_[*n] = fbnd_y_[*n] = fload_x_[*n] = fload_y_[*n] = dash_x_[*n] = dash_y_[*n] = 0.0;
+  auto mine = [&](std::size_t n) { return n >= n_begin && n < n_end; };
+  for (std::size_t k = 0; k < transmitting_edges_.size(); ++k) {
+    const BoundaryEdge& edge = transmitting_edges_[k];
+    const BoundaryEdgeTerms& e = transmitting_terms_[k];
+    if (mine(edge.n1))
+      fbnd_x_[edge.n1] += e.f1x, fbnd_y_[edge.n1] += e.f1y, dash_x_[edge.n1] += e.kx,
+          dash_y_[edge.n1] += e.ky;
+    if (mine(edge.n2))
+      fbnd_x_[edge.n2] += e.f2x, fbnd_y_[edge.n2] += e.f2y, dash_x_[edge.n2] += e.kx,
+          dash_y_[edge.n2] += e.ky;
+  }
+  if (boundaries_.surface_load.pressure_at(t) == 0.0) return;
+  for (std::size_t k = 0; k < surface_edges_.size(); ++k) {
+    const BoundaryEdge& edge = surface_edges_[k];
+    const BoundaryEdgeTerms& e = surface_terms_[k];
+    if (mine(edge.n1)) fload_x_[edge.n1] += e.f1x, fload_y_[edge.n1] += e.f1y;
+    if (mine(edge.n2)) fload_x_[edge.n2] += e.f2x, fload_y_[edge.n2] += e.f2y;
   }
 }
 
@@ -739,9 +771,11 @@ void SoilModel::node_pass(std::optional<double> boundary_time) {
   // The nodes the element pass did not gather: the sides of the grid, and the rows between the
   // threads' bands, on the team, each member the node rows of its band. The interior nodes of
   // the rows between bands first (no boundary force acts on them; they get their accelerations
-  // here too when the element pass makes them, gather_interior_row), while the first member
-  // makes the boundary forces at `boundary_time`, if given (they add up at the nodes that edges
-  // share: on one thread); then the side nodes, which add the boundary forces.
+  // here too when the element pass makes them, gather_interior_row), and the forces of the
+  // boundary edges that start in its rows at `boundary_time`, if given (their nodes' data were
+  // written on its own processor). After a barrier, each member adds the edges' forces at the
+  // boundary nodes of its rows, edge by edge in edge order (the sums of a node shared by two
+  // edges are those of one thread), then makes the side nodes, which add the boundary forces.
   const int imax = mesh_.imax, jmax = mesh_.jmax;
   const NodeForceArrays gather = node_force_arrays();
   ThreadTeam& team = thread_team();
@@ -756,8 +790,10 @@ void SoilModel::node_pass(std::optional<double> boundary_time) {
         gather_interior_row(a, j);
       }
     if (boundary_time) {
-      if (m == 0) boundary_pass(*boundary_time);
+      const std::size_t row = std::size_t(imax) + 1;
+      boundary_edge_terms(*boundary_time, j0 * row, j1 * row);
       team.barrier();
+      add_boundary_edge_terms(*boundary_time, j0 * row, j1 * row);
     }
     for (int j = int(j0); j < int(j1); ++j) {
       if (j == 0 || j == jmax || imax < 2) {

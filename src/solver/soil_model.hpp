@@ -244,7 +244,12 @@ class SoilModel {
   bool hourglass_shapes_per_step() const;
   void initial_hourglass_shapes();
   bool hourglass_forces_active() const;
-  void boundary_pass(double t);
+  // The boundary forces at time t (transmitting edges 4.4, surface load 4.2) in two halves, on
+  // the team, each member for the nodes n_begin <= n < n_end of its node rows: the terms of the
+  // edges whose first node is one of them; then, once all members have theirs, the sums at those
+  // nodes, edge by edge in edge order, so that every node's sums are those of one thread.
+  void boundary_edge_terms(double t, std::size_t n_begin, std::size_t n_end);
+  void add_boundary_edge_terms(double t, std::size_t n_begin, std::size_t n_end);
   void node_pass(std::optional<double> boundary_time);
   NodeForceArrays node_force_arrays();
   // A node on a side of the grid in the node pass: the scalar form, for any set of elements.
@@ -297,6 +302,12 @@ class SoilModel {
   std::vector<double> inv_mass_;           // 1 / m
   std::vector<double> ux_prev_, uy_prev_;  // displacement of the previous evaluation (UL)
   std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
+  // What an edge adds at its nodes: the forces at its first and its second node and (transmitting
+  // edges) the dashpot coefficient at both.
+  struct BoundaryEdgeTerms {
+    double f1x, f1y, f2x, f2y, kx, ky;
+  };
+  std::vector<BoundaryEdgeTerms> transmitting_terms_, surface_terms_;  // per edge, of the pass
   std::vector<std::size_t> boundary_nodes_;
 
   // The chunks of the element pass, in element order, and their results (reduced in chunk order:

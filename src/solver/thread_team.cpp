@@ -1,20 +1,42 @@
 #include "solver/thread_team.hpp"
 
+#include "solver/machine_load.hpp"
+
 namespace wheelsoil {
 
 namespace {
 
-// Returns once `a` no longer holds `old`: yields the processor for up to kYieldingWait (the clock
-// read every 16 yields), then sleeps until a notify. A yield that finds no other thread to run
-// returns at once.
+// One short wait of a spinning thread: the processor's pause instruction, which tells it that
+// the thread spins (it saves power and lets a sibling hardware thread run).
+inline void pause_processor() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Returns once `a` no longer holds `old`: spins for up to kSpinningWait unless the machine is
+// busy, then yields the processor for up to kYieldingWait (the clock read every 16 looks), then
+// sleeps until a notify. A yield that finds no other thread to run returns at once.
 void wait_while_equal(const std::atomic<std::uint32_t>& a, std::uint32_t old) {
-  const auto give_up = std::chrono::steady_clock::now() + ThreadTeam::kYieldingWait;
+  if (a.load(std::memory_order_acquire) != old) return;
+  const auto start = std::chrono::steady_clock::now();
+  const auto stop_spinning =
+      MachineLoad::busy() ? start : start + std::chrono::nanoseconds(ThreadTeam::kSpinningWait);
+  const auto give_up = start + ThreadTeam::kYieldingWait;
+  bool spinning = true;
   for (unsigned k = 1; a.load(std::memory_order_acquire) == old; ++k) {
-    if (k % 16 == 0 && std::chrono::steady_clock::now() > give_up) {
-      a.wait(old, std::memory_order_acquire);
-      return;
+    if (k % 16 == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now > give_up) {
+        a.wait(old, std::memory_order_acquire);
+        return;
+      }
+      spinning = now < stop_spinning;
     }
-    std::this_thread::yield();
+    if (spinning)
+      pause_processor();
+    else
+      std::this_thread::yield();
   }
 }
 

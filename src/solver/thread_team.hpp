@@ -8,10 +8,13 @@
 //  - Sleeping threads must be woken at every parallel region and barrier. On a virtual machine a
 //    sleeping processor is given back to the host, and waking it took 100-200 us here, several
 //    times a step: two threads on an idle machine ran no faster than one.
-// A ThreadTeam's waiting threads yield their processor instead (sched_yield) for up to
-// kYieldingWait, then sleep (std::atomic::wait). On an idle machine nothing else wants the
-// processor, a yield returns at once, and the thread sees its signal within a microsecond. On a
-// busy machine each yield hands the processor to a thread that has work, as sleeping would.
+// A ThreadTeam's waiting threads spin for up to kSpinningWait unless the machine is busy
+// (machine_load.hpp), then yield their processor (sched_yield) for up to kYieldingWait, then
+// sleep (std::atomic::wait). On an idle machine most waits at a step's barriers end while the
+// thread spins, without a system call (a yield is one, which a virtual machine makes slow), and
+// a yield that follows returns at once: the thread sees its signal within a microsecond. On a
+// busy machine a waiting thread does not spin, and each yield hands the processor to a thread
+// that has work, as sleeping would.
 //
 // The calling thread is member 0 of the team; the others are threads of the team's own, started
 // by resize() and stopped by the destructor. run() calls task(member) on every member and
@@ -36,6 +39,10 @@ class ThreadTeam {
   // parallel parts of a step (the serial contact and outputs take tens of microseconds), much
   // shorter than a snapshot or a scheduler's time slice.
   static constexpr std::chrono::microseconds kYieldingWait{1000};
+  // How long a waiting member spins before it yields, on a machine that is not busy: longer than
+  // most waits at a barrier of a step (docs/performance.md, "Waiting (sixth pass)"), short beside
+  // a time slice.
+  static constexpr std::chrono::microseconds kSpinningWait{20};
 
   ThreadTeam() = default;  // the calling thread alone
   explicit ThreadTeam(std::size_t members) { resize(members); }
