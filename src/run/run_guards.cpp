@@ -4,30 +4,14 @@
 #include <cmath>
 #include <sstream>
 
-#include "solver/multiversion.hpp"
-
 namespace wheelsoil {
 
 namespace {
 
-// Whether every node's sum u_x + u_y + v_x + v_y + a_x + a_y is finite: the sum of the sums times
-// zero is zero if so, and NaN if not (inf * 0 and NaN * 0 are NaN), in any order of addition, so
-// the loop is a vector reduction with no early exit (the scan that every step makes).
-WHEELSOIL_MULTIVERSION
-bool every_node_finite(const double* ux, const double* uy, const double* vx, const double* vy, const double* ax,
-                       const double* ay, std::size_t nodes) {
-  double zero_if_finite = 0.0;
-#pragma omp simd reduction(+ : zero_if_finite)
-  for (std::size_t n = 0; n < nodes; ++n) zero_if_finite += (ux[n] + uy[n] + vx[n] + vy[n] + ax[n] + ay[n]) * 0.0;
-  return zero_if_finite == 0.0;
-}
-
 // First node with a non-finite displacement, velocity or acceleration, or -1.
 long long first_non_finite_node(const SoilModel& soil) {
   const NodalState& s = soil.nodes();
-  if (every_node_finite(s.ux.data(), s.uy.data(), s.vx.data(), s.vy.data(), s.ax.data(), s.ay.data(),
-                        soil.node_count()))
-    return -1;
+  if (soil.nodes_finite()) return -1;
   for (std::size_t n = 0; n < soil.node_count(); ++n)
     if (!std::isfinite(s.ux[n] + s.uy[n] + s.vx[n] + s.vy[n] + s.ax[n] + s.ay[n])) return (long long)n;
   return -1;

@@ -291,4 +291,14 @@ void interior_last_harkness_correction(const LastHarknessArrays& a, const Interi
   add_in_lanes<1>({removed}, run.count, {&removed_sum});
 }
 
+WHEELSOIL_MULTIVERSION
+bool nodes_finite(const double* ux, const double* uy, const double* vx, const double* vy,
+                  const double* ax, const double* ay, std::size_t count) {
+  double zero_if_finite = 0.0;
+#pragma omp simd reduction(+ : zero_if_finite)
+  for (std::size_t n = 0; n < count; ++n)
+    zero_if_finite += (ux[n] + uy[n] + vx[n] + vy[n] + ax[n] + ay[n]) * 0.0;
+  return zero_if_finite == 0.0;
+}
+
 }  // namespace wheelsoil

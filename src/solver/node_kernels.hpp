@@ -138,4 +138,11 @@ struct LastHarknessArrays {
 void interior_last_harkness_correction(const LastHarknessArrays& a, const InteriorNodeRun& run,
                                        LaneSum& removed);
 
+// Whether each of the `count` nodes has a finite sum u_x + u_y + v_x + v_y + a_x + a_y: the sum
+// of the sums times zero is zero if so, and NaN if not (inf * 0 and NaN * 0 are NaN), in any
+// order of addition, so the loop is a vector reduction with no early exit (the scan that every
+// step of a run makes, run/run_guards.hpp).
+bool nodes_finite(const double* ux, const double* uy, const double* vx, const double* vy,
+                  const double* ax, const double* ay, std::size_t count);
+
 }  // namespace wheelsoil

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -1071,6 +1072,22 @@ void SoilModel::visit(Archive& a) {
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
   a.value("soil.kinetic_after_update", kinetic_after_update_);
+}
+
+bool SoilModel::nodes_finite() const {
+  // On the team as the last pass left it (its size changes only in thread_team()).
+  const std::size_t row = std::size_t(mesh_.imax) + 1;
+  std::atomic<bool> finite{true};
+  auto scan = [&](std::size_t m) {
+    const auto [j0, j1] = node_rows_of(m);
+    const std::size_t n0 = j0 * row, count = (j1 - j0) * row;
+    if (!wheelsoil::nodes_finite(nodes_.ux.data() + n0, nodes_.uy.data() + n0,
+                                 nodes_.vx.data() + n0, nodes_.vy.data() + n0,
+                                 nodes_.ax.data() + n0, nodes_.ay.data() + n0, count))
+      finite.store(false, std::memory_order_relaxed);
+  };
+  team_->run(scan);
+  return finite.load(std::memory_order_relaxed);
 }
 
 std::size_t SoilModel::critical_element() const {

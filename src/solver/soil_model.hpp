@@ -188,6 +188,9 @@ class SoilModel {
   std::uint64_t element_updates() const { return element_updates_; }
   // Element with the smallest stable time step at the last evaluation (the critical element).
   std::size_t critical_element() const;
+  // Whether every node's displacement, velocity and acceleration are finite (the run's guard
+  // against divergence, every step): each member of the team scans the node rows of its band.
+  bool nodes_finite() const;
 
   // Checkpoints: every state variable that influences later steps.
   void visit(Archive& a);

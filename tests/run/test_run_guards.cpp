@@ -24,6 +24,7 @@
 //                     RunGuards::check is tested directly with a NaN velocity at one node.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -272,6 +273,35 @@ TEST(RunGuards, InfiniteAccelerationAtTheLastNodeNamesTheNode) {
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("non-finite value at step 3, t = ", 0), 0u) << *reason;
   EXPECT_NE(reason->find("node 44 (i=8, j=4)"), std::string::npos) << *reason;
+}
+
+// On a grid the team shares (80 x 60 = 4800 elements, above SoilModel's parallel threshold) and
+// two threads, each member scans the node rows of its band: a NaN or an infinity is found in the
+// first node, in the rows of either band and in the last node.
+TEST(RunGuards, TheScanOfTheTeamCoversEveryBand) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+  SoilModel soil(make_rectangular_mesh(2.0, 1.5, 81, 61, 0.0, 0.0),
+                 std::make_unique<LinearElastic>(LinearElasticParameters{1e7, 0.3}), SoilSettings{},
+                 BoundaryConditions{});
+  SoilSystem system(soil);
+  const std::unique_ptr<Integrator> integrator = make_integrator(IntegratorKind::central_difference, TimeStepControl{});
+  integrator->initialize(system, 0.0);
+  integrator->step(system);  // the team of two, and its bands
+  EXPECT_TRUE(soil.nodes_finite());
+  const std::size_t row = 81;
+  for (const std::size_t node : {std::size_t(0), 10 * row + 40, 30 * row, 45 * row + 80, soil.node_count() - 1}) {
+    for (std::vector<double>* v : {&soil.nodes().ux, &soil.nodes().vy, &soil.nodes().ax}) {
+      const double kept = (*v)[node];
+      (*v)[node] = std::numeric_limits<double>::quiet_NaN();
+      EXPECT_FALSE(soil.nodes_finite()) << "NaN at node " << node;
+      (*v)[node] = -std::numeric_limits<double>::infinity();
+      EXPECT_FALSE(soil.nodes_finite()) << "infinity at node " << node;
+      (*v)[node] = kept;
+    }
+  }
+  EXPECT_TRUE(soil.nodes_finite());
+  omp_set_num_threads(threads);
 }
 
 TEST(RunGuards, EnergyGrowthFromACraftedHistoryRow) {
