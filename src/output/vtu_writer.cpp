@@ -129,21 +129,23 @@ CellArrays cell_arrays(const StructuredMesh& mesh) {
   return c;
 }
 
-// raw: the blocks of the connectivity, the offsets and the types, one after the other.
-std::string raw_cell_blocks(const StructuredMesh& mesh) {
-  const CellArrays c = cell_arrays(mesh);
-  std::string out;
-  append_raw_block(out, c.connectivity);
-  append_raw_block(out, c.offsets);
-  append_raw_block(out, c.types);
-  return out;
-}
-
 // raw: the byte sizes of the three blocks of raw_cell_blocks(mesh), counts included.
 std::array<std::uint64_t, 3> raw_cell_block_sizes(const StructuredMesh& mesh) {
   const std::uint64_t ne = mesh.element_count(), count = sizeof(std::uint64_t);
   return {count + 4 * ne * sizeof(std::int64_t), count + ne * sizeof(std::int64_t),
           count + ne * sizeof(std::uint8_t)};
+}
+
+// raw: the blocks of the connectivity, the offsets and the types, one after the other.
+std::string raw_cell_blocks(const StructuredMesh& mesh) {
+  const CellArrays c = cell_arrays(mesh);
+  const std::array<std::uint64_t, 3> sizes = raw_cell_block_sizes(mesh);
+  std::string out;
+  out.reserve(std::size_t(sizes[0] + sizes[1] + sizes[2]));
+  append_raw_block(out, c.connectivity);
+  append_raw_block(out, c.offsets);
+  append_raw_block(out, c.types);
+  return out;
 }
 
 // raw: the element of an array whose block starts `offset` bytes into the appended data.
