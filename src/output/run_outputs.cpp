@@ -10,17 +10,15 @@ namespace {
 std::vector<double> snapshot_schedule(const OutputParameters& o, double end_time) {
   std::vector<double> times = o.snapshot_times;
   if (o.snapshot_every)
-    for (double ts = *o.snapshot_every; ts <= end_time * (1.0 + 1e-12); ts += *o.snapshot_every)
-      times.push_back(ts);
+    for (double ts = *o.snapshot_every; ts <= end_time * (1.0 + 1e-12); ts += *o.snapshot_every) times.push_back(ts);
   std::sort(times.begin(), times.end());
   return times;
 }
 
 }  // namespace
 
-RunOutputs::RunOutputs(const std::filesystem::path& dir, const OutputParameters& o, double end_time,
-                       double time, const SoilSystem& system, const SoilContactInterface* contact,
-                       const OutputPositions* restart)
+RunOutputs::RunOutputs(const std::filesystem::path& dir, const OutputParameters& o, double end_time, double time,
+                       const SoilSystem& system, const SoilContactInterface* contact, const OutputPositions* restart)
     : output_(o),
       system_(system),
       contact_(contact),
@@ -31,12 +29,10 @@ RunOutputs::RunOutputs(const std::filesystem::path& dir, const OutputParameters&
   probes_.open(dir / "probes.csv", start.probes);
   make_history_record(time, system_, record_);
   history_.open(dir / "history.csv", history_header(record_),
-                contact_ ? dir / "contacts.csv" : std::filesystem::path(), start.history,
-                start.contacts);
+                contact_ ? dir / "contacts.csv" : std::filesystem::path(), start.history, start.contacts);
   if (o.vtk) {
-    fields_.emplace(dir, o.vtk_encoding == OutputParameters::VtkEncoding::base64
-                             ? VtuEncoding::binary
-                             : VtuEncoding::raw);
+    const bool base64 = o.vtk_encoding == OutputParameters::VtkEncoding::base64;
+    fields_.emplace(dir, base64 ? VtuEncoding::binary : VtuEncoding::raw);
     fields_->restore(start.field_entries);
   }
 }
@@ -54,8 +50,7 @@ const HistoryRecord& RunOutputs::write_initial(double time) {
 }
 
 bool RunOutputs::snapshot_due(double time) const {
-  return next_snapshot_ < snapshot_times_.size() &&
-         time >= snapshot_times_[next_snapshot_] * (1.0 - 1e-12);
+  return next_snapshot_ < snapshot_times_.size() && time >= snapshot_times_[next_snapshot_] * (1.0 - 1e-12);
 }
 
 const HistoryRecord* RunOutputs::write_history(long long step, double time) {

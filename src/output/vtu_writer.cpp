@@ -81,6 +81,28 @@ void write_array(std::string& out, const VtuArray& a, VtuEncoding encoding, int 
   out += "        </DataArray>\n";
 }
 
+// The points (x, y, 0) of `mesh` into `xyz`, interleaved as VTK's Points array holds them.
+void interleave_points(const StructuredMesh& mesh, const std::vector<double>& x,
+                       const std::vector<double>& y, std::vector<double>& xyz) {
+  xyz.assign(3 * mesh.node_count(), 0.0);
+  for (std::size_t n = 0; n < mesh.node_count(); ++n) xyz[3 * n] = x[n], xyz[3 * n + 1] = y[n];
+}
+
+// The file's XML up to the opening of the point data, the same in every encoding.
+std::string piece_head(const StructuredMesh& mesh) {
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" +
+         std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
+         std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+}
+
+// Array k of the point arrays followed by the cell arrays.
+const VtuArray& array_at(const std::vector<VtuArray>& point_data,
+                         const std::vector<VtuArray>& cell_data, std::size_t k) {
+  return k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()];
+}
+
 // The points (x, y, 0); `points`: room for the binary values.
 void append_points(std::string& out, const StructuredMesh& mesh, const std::vector<double>& x,
                    const std::vector<double>& y, VtuEncoding encoding, int digits,
@@ -89,9 +111,7 @@ void append_points(std::string& out, const StructuredMesh& mesh, const std::vect
   out += format_name(encoding);
   out += "\">\n";
   if (encoding == VtuEncoding::binary) {
-    points.assign(3 * mesh.node_count(), 0.0);
-    for (std::size_t n = 0; n < mesh.node_count(); ++n)
-      points[3 * n] = x[n], points[3 * n + 1] = y[n];
+    interleave_points(mesh, x, y, points);
     append_binary(out, points);
   } else {
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {
@@ -253,27 +273,20 @@ void make_raw_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
   // The blocks: the point arrays, the cell arrays, then the points; the cells' come last.
   const std::size_t arrays = point_data.size() + cell_data.size();
   text.arrays_.resize(arrays);
-  text.xyz_.assign(3 * mesh.node_count(), 0.0);
-  for (std::size_t n = 0; n < mesh.node_count(); ++n)
-    text.xyz_[3 * n] = x[n], text.xyz_[3 * n + 1] = y[n];
+  interleave_points(mesh, x, y, text.xyz_);
   text.blocks_.clear();
   for (std::size_t k = 0; k < arrays; ++k)
-    text.blocks_.push_back(raw_values(
-        k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()], text.arrays_[k]));
+    text.blocks_.push_back(raw_values(array_at(point_data, cell_data, k), text.arrays_[k]));
   text.blocks_.emplace_back(reinterpret_cast<const char*>(text.xyz_.data()),
                             text.xyz_.size() * sizeof(double));
   text.counts_.resize(text.blocks_.size());
   // The XML, each array with the offset of its block.
   std::string& h = text.head_;
-  h = "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" +
-      std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
-      std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+  h = piece_head(mesh);
   std::uint64_t offset = 0;
   for (std::size_t k = 0; k < arrays; ++k) {
     if (k == point_data.size()) h += "      </PointData>\n      <CellData>\n";
-    const VtuArray& a = k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()];
+    const VtuArray& a = array_at(point_data, cell_data, k);
     append_appended_array(h, vtk_type_name(a.type), &a.name, a.components, offset);
     text.counts_[k] = text.blocks_[k].size();
     offset += sizeof(std::uint64_t) + text.counts_[k];
@@ -318,18 +331,9 @@ void make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
 #pragma omp parallel for schedule(dynamic) if (arrays > 1 && mesh.element_count() >= 4096)
   for (std::size_t k = 0; k < arrays; ++k) {
     text.arrays_[k].clear();  // keeps its capacity
-    write_array(text.arrays_[k],
-                k < point_data.size() ? point_data[k] : cell_data[k - point_data.size()], encoding,
-                digits);
+    write_array(text.arrays_[k], array_at(point_data, cell_data, k), encoding, digits);
   }
-  text.head_ =
-      "<?xml version=\"1.0\"?>\n"
-      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n"
-      "  <UnstructuredGrid>\n";
-  text.head_ += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.node_count()) +
-                "\" NumberOfCells=\"" + std::to_string(mesh.element_count()) +
-                "\">\n      <PointData>\n";
+  text.head_ = piece_head(mesh);
   text.between_ = "      </PointData>\n      <CellData>\n";
   text.points_ = "      </CellData>\n      <Points>\n";
   append_points(text.points_, mesh, x, y, encoding, digits, text.xyz_);
