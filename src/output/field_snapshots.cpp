@@ -5,6 +5,7 @@
 
 #include "material/plastic_state.hpp"
 #include "output/output_files.hpp"
+#include "output/raw_vtu_stream.hpp"
 #include "output/vtu_writer.hpp"
 
 namespace wheelsoil {
@@ -16,92 +17,106 @@ FieldSnapshotWriter::FieldSnapshotWriter(std::filesystem::path run_directory, Vt
 
 namespace {
 
-// The array `name` of `components` x `count` values, its values left to be filled: `arrays[k]`,
-// made at the first snapshot and reused (its values keep their capacity).
-std::vector<double>& reuse(std::vector<VtuArray>& arrays, std::size_t k, const char* name,
-                           int components, std::size_t count) {
-  if (arrays.size() <= k) arrays.resize(k + 1);
-  VtuArray& a = arrays[k];
-  a.name = name, a.components = components, a.type = VtuType::float64;
-  a.values.resize(std::size_t(components) * count);
-  return a.values;
+using Fill = std::function<void(std::size_t first, std::size_t count, double* out)>;
+
+// A vector array of two components (x, y) and a zero z, a tuple a node.
+Fill vector_of(const double* x, const double* y) {
+  return [x, y](std::size_t first, std::size_t count, double* out) {
+    for (std::size_t n = first; n < first + count; ++n, out += 3)
+      out[0] = x[n], out[1] = y[n], out[2] = 0.0;
+  };
+}
+
+// A symmetric tensor of the plane-strain components xx, yy, zz (zero when null) and xy, as VTK
+// orders six (xx yy zz xy yz xz), a tuple a cell.
+Fill tensor_of(const double* xx, const double* yy, const double* zz, const double* xy) {
+  return [xx, yy, zz, xy](std::size_t first, std::size_t count, double* out) {
+    for (std::size_t e = first; e < first + count; ++e, out += 6)
+      out[0] = xx[e], out[1] = yy[e], out[2] = zz ? zz[e] : 0.0, out[3] = xy[e], out[4] = 0.0,
+      out[5] = 0.0;
+  };
+}
+
+// A scalar array as it lies in memory.
+Fill scalar_of(const double* v) {
+  return [v](std::size_t first, std::size_t count, double* out) {
+    std::copy(v + first, v + first + count, out);
+  };
+}
+
+// The contact state of each node: 0 out of contact, 1 stick, 2 slip (surface nodes only).
+Fill contact_state_of(const StructuredMesh& mesh, const SoilContactInterface* contact) {
+  return [&mesh, contact](std::size_t first, std::size_t count, double* out) {
+    std::fill(out, out + count, 0.0);
+    if (!contact) return;
+    for (const ContactNodeReport& c : contact->contact_nodes())
+      if (const std::size_t n = mesh.node(c.i, 0); n >= first && n < first + count)
+        out[n - first] = c.state == ContactState::stick ? 1.0 : 2.0;
+  };
 }
 
 }  // namespace
 
-void FieldSnapshotWriter::fill_point_arrays(const SoilModel& soil,
-                                            const SoilContactInterface* contact) {
+void FieldSnapshotWriter::make_sources(const SoilModel& soil, const SoilContactInterface* contact) {
   const StructuredMesh& mesh = soil.mesh();
   const NodalState& s = soil.nodes();
-  const std::size_t nn = soil.node_count();
-  x_.resize(nn), y_.resize(nn);
-  double* disp = reuse(points_, 0, "displacement", 3, nn).data();
-  double* vel = reuse(points_, 1, "velocity", 3, nn).data();
-  double* acc = reuse(points_, 2, "acceleration", 3, nn).data();
-  double* initial = reuse(points_, 3, "initial_position", 3, nn).data();
-  std::vector<double>& state = reuse(points_, 4, "contact_state", 1, nn);
-  for (std::size_t n = 0; n < nn; ++n) {
-    x_[n] = soil.x(n), y_[n] = soil.y(n);
-    disp[3 * n] = s.ux[n], disp[3 * n + 1] = s.uy[n], disp[3 * n + 2] = 0.0;
-    vel[3 * n] = s.vx[n], vel[3 * n + 1] = s.vy[n], vel[3 * n + 2] = 0.0;
-    acc[3 * n] = s.ax[n], acc[3 * n + 1] = s.ay[n], acc[3 * n + 2] = 0.0;
-    initial[3 * n] = mesh.x[n], initial[3 * n + 1] = mesh.y[n], initial[3 * n + 2] = 0.0;
-  }
-  std::fill(state.begin(), state.end(), 0.0);
-  if (contact)
-    for (const ContactNodeReport& c : contact->contact_nodes())
-      state[mesh.node(c.i, 0)] = c.state == ContactState::stick ? 1.0 : 2.0;
-}
-
-void FieldSnapshotWriter::fill_cell_arrays(const SoilModel& soil) {
-  const std::size_t ne = soil.element_count();
-  double* stress = reuse(cells_data_, 0, "stress", 6, ne).data();
-  double* strain = reuse(cells_data_, 1, "strain", 6, ne).data();
-  std::vector<double>& density = reuse(cells_data_, 2, "density", 1, ne);
-  double* pressure = reuse(cells_data_, 3, "pressure", 1, ne).data();
-  const double *sxx = soil.sxx().data(), *syy = soil.syy().data(), *szz = soil.szz().data(),
-               *sxy = soil.sxy().data();
-  for (std::size_t e = 0; e < ne; ++e) {
-    double* t = stress + 6 * e;
-    t[0] = sxx[e], t[1] = syy[e], t[2] = szz[e], t[3] = sxy[e], t[4] = 0.0, t[5] = 0.0;
-    double* g = strain + 6 * e;
-    g[0] = soil.exx()[e], g[1] = soil.eyy()[e], g[2] = 0.0, g[3] = soil.exy()[e], g[4] = 0.0,
-    g[5] = 0.0;
-    pressure[e] = -(sxx[e] + syy[e] + szz[e]) / 3.0;
-  }
-  std::copy(soil.density().begin(), soil.density().end(), density.begin());
+  const std::size_t nn = soil.node_count(), ne = soil.element_count();
+  points_ = {"points", 3, nn, VtuType::float64,
+             [&soil](std::size_t first, std::size_t count, double* out) {
+               for (std::size_t n = first; n < first + count; ++n, out += 3)
+                 out[0] = soil.x(n), out[1] = soil.y(n), out[2] = 0.0;
+             }};
+  const auto f64 = VtuType::float64;
+  point_sources_ = {{"displacement", 3, nn, f64, vector_of(s.ux.data(), s.uy.data())},
+                    {"velocity", 3, nn, f64, vector_of(s.vx.data(), s.vy.data())},
+                    {"acceleration", 3, nn, f64, vector_of(s.ax.data(), s.ay.data())},
+                    {"initial_position", 3, nn, f64, vector_of(mesh.x.data(), mesh.y.data())},
+                    {"contact_state", 1, nn, f64, contact_state_of(mesh, contact)}};
+  const double *sxx = soil.sxx().data(), *syy = soil.syy().data(), *szz = soil.szz().data();
+  cell_sources_ = {
+      {"stress", 6, ne, f64, tensor_of(sxx, syy, szz, soil.sxy().data())},
+      {"strain", 6, ne, f64,
+       tensor_of(soil.exx().data(), soil.eyy().data(), nullptr, soil.exy().data())},
+      {"density", 1, ne, f64, scalar_of(soil.density().data())},
+      {"pressure", 1, ne, f64, [sxx, syy, szz](std::size_t first, std::size_t count, double* out) {
+         for (std::size_t e = first; e < first + count; ++e)
+           *out++ = -(sxx[e] + syy[e] + szz[e]) / 3.0;
+       }}};
   const PlasticState* plastic = soil.constitutive_model().plastic_state();
-  if (!plastic) {
-    cells_data_.resize(4);
-    return;
-  }
+  if (!plastic) return;
   // model.md 3.3: the plastic strain tensor (xx, yy, zz, xy), the equivalent plastic strain and
   // the yield flag of the last update.
-  double* ep = reuse(cells_data_, 4, "plastic_strain", 6, ne).data();
-  for (std::size_t e = 0; e < ne; ++e) {
-    double* t = ep + 6 * e;
-    t[0] = plastic->plastic_strain(0)[e], t[1] = plastic->plastic_strain(1)[e],
-    t[2] = plastic->plastic_strain(3)[e], t[3] = plastic->plastic_strain(2)[e], t[4] = 0.0,
-    t[5] = 0.0;
-  }
-  const double* eq = plastic->equivalent_plastic_strain();
-  const double* yielding = plastic->yielding();
-  std::vector<double>& eq_values = reuse(cells_data_, 5, "equivalent_plastic_strain", 1, ne);
-  std::copy(eq, eq + ne, eq_values.begin());
-  std::vector<double>& yield_values = reuse(cells_data_, 6, "yielding", 1, ne);
-  std::copy(yielding, yielding + ne, yield_values.begin());
+  cell_sources_.push_back({"plastic_strain", 6, ne, f64,
+                           tensor_of(plastic->plastic_strain(0), plastic->plastic_strain(1),
+                                     plastic->plastic_strain(3), plastic->plastic_strain(2))});
+  cell_sources_.push_back(
+      {"equivalent_plastic_strain", 1, ne, f64, scalar_of(plastic->equivalent_plastic_strain())});
+  cell_sources_.push_back({"yielding", 1, ne, f64, scalar_of(plastic->yielding())});
 }
 
 void FieldSnapshotWriter::write(double time, const SoilModel& soil,
                                 const SoilContactInterface* contact) {
-  fill_point_arrays(soil, contact);
-  fill_cell_arrays(soil);
+  make_sources(soil, contact);
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
   const StructuredMesh& mesh = soil.mesh();
-  if (cells_.empty()) cells_ = make_vtu_cells(mesh, encoding_);
-  make_vtu(mesh, x_, y_, points_, cells_data_, encoding_, 0, cells_, text_);
-  write_file_atomically(directory_ / name, text_.pieces());
+  if (encoding_ == VtuEncoding::raw) {
+    AtomicFileWriter file(directory_ / name);
+    stream_raw_vtu(mesh, points_, point_sources_, cell_sources_, room_,
+                   [&file](std::string_view bytes) { file.write(bytes); });
+    file.commit();
+  } else {
+    x_.resize(soil.node_count()), y_.resize(soil.node_count());
+    for (std::size_t n = 0; n < soil.node_count(); ++n) x_[n] = soil.x(n), y_[n] = soil.y(n);
+    point_arrays_.resize(point_sources_.size()), cell_arrays_.resize(cell_sources_.size());
+    for (std::size_t k = 0; k < point_sources_.size(); ++k)
+      fill_vtu_array(point_sources_[k], point_arrays_[k]);
+    for (std::size_t k = 0; k < cell_sources_.size(); ++k)
+      fill_vtu_array(cell_sources_[k], cell_arrays_[k]);
+    if (cells_.empty()) cells_ = make_vtu_cells(mesh, encoding_);
+    make_vtu(mesh, x_, y_, point_arrays_, cell_arrays_, encoding_, 0, cells_, text_);
+    write_file_atomically(directory_ / name, text_.pieces());
+  }
   entries_.emplace_back(time, name);
   write_file_atomically(directory_ / "fields.pvd", make_pvd(entries_));
 }

@@ -42,15 +42,35 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 
 void write_file_atomically(const std::filesystem::path& path,
                            std::span<const std::string_view> pieces) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    for (std::string_view p : pieces) out.write(p.data(), std::streamsize(p.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("error while writing " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  AtomicFileWriter file(path);
+  for (std::string_view p : pieces) file.write(p);
+  file.commit();
+}
+
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path path)
+    : path_(std::move(path)), temporary_(path_.string() + ".tmp") {
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot write " + temporary_.string());
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temporary_, ignored);
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
+  out_.write(bytes.data(), std::streamsize(bytes.size()));
+  if (!out_) throw std::runtime_error("error while writing " + temporary_.string());
+}
+
+void AtomicFileWriter::commit() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("error while writing " + temporary_.string());
+  out_.close();
+  std::filesystem::rename(temporary_, path_);
+  committed_ = true;
 }
 
 }  // namespace wheelsoil

@@ -1,5 +1,6 @@
 #include "output/vtu_writer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <charconv>
@@ -11,6 +12,7 @@
 
 #include "output/base64.hpp"
 #include "output/output_files.hpp"
+#include "output/raw_vtu_stream.hpp"
 
 namespace wheelsoil {
 
@@ -18,10 +20,6 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little,
               "binary .vtu files are written LittleEndian, in the machine's own order");
-
-const char* vtk_type_name(VtuType type) {
-  return type == VtuType::int32 ? "Int32" : "Float64";
-}
 
 // Appends v as printf's %.*g with `digits` significant digits (std::to_chars with a precision is
 // specified as that conversion), the text an ostream with precision(digits) writes, some ten
@@ -88,15 +86,6 @@ void interleave_points(const StructuredMesh& mesh, const std::vector<double>& x,
   for (std::size_t n = 0; n < mesh.node_count(); ++n) xyz[3 * n] = x[n], xyz[3 * n + 1] = y[n];
 }
 
-// The file's XML up to the opening of the point data, the same in every encoding.
-std::string piece_head(const StructuredMesh& mesh) {
-  return "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" +
-         std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
-         std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
-}
-
 // Array k of the point arrays followed by the cell arrays.
 const VtuArray& array_at(const std::vector<VtuArray>& point_data,
                          const std::vector<VtuArray>& cell_data, std::size_t k) {
@@ -124,14 +113,6 @@ void append_points(std::string& out, const StructuredMesh& mesh, const std::vect
   out += "        </DataArray>\n";
 }
 
-// raw: one block of the appended data, its UInt64 byte count and its values.
-template <class T>
-void append_raw_block(std::string& out, const std::vector<T>& values) {
-  const std::uint64_t bytes = values.size() * sizeof(T);
-  out.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-  out.append(reinterpret_cast<const char*>(values.data()), std::size_t(bytes));
-}
-
 // The connectivity (four nodes a cell), the offsets and the VTK_QUAD types of `mesh`.
 struct CellArrays {
   std::vector<std::int64_t> connectivity, offsets;
@@ -149,53 +130,58 @@ CellArrays cell_arrays(const StructuredMesh& mesh) {
   return c;
 }
 
-// raw: the byte sizes of the three blocks of raw_cell_blocks(mesh), counts included.
-std::array<std::uint64_t, 3> raw_cell_block_sizes(const StructuredMesh& mesh) {
-  const std::uint64_t ne = mesh.element_count(), count = sizeof(std::uint64_t);
-  return {count + 4 * ne * sizeof(std::int64_t), count + ne * sizeof(std::int64_t),
-          count + ne * sizeof(std::uint8_t)};
+// The source of the values of `a`.
+VtuArraySource source_of(const VtuArray& a) {
+  const std::size_t components = std::size_t(a.components);
+  return {a.name, a.components, a.values.size() / components, a.type,
+          [&a, components](std::size_t first, std::size_t count, double* out) {
+            std::copy_n(a.values.data() + first * components, count * components, out);
+          }};
 }
 
-// raw: the blocks of the connectivity, the offsets and the types, one after the other.
-std::string raw_cell_blocks(const StructuredMesh& mesh) {
-  const CellArrays c = cell_arrays(mesh);
-  const std::array<std::uint64_t, 3> sizes = raw_cell_block_sizes(mesh);
-  std::string out;
-  out.reserve(std::size_t(sizes[0] + sizes[1] + sizes[2]));
-  append_raw_block(out, c.connectivity);
-  append_raw_block(out, c.offsets);
-  append_raw_block(out, c.types);
-  return out;
-}
-
-// raw: the element of an array whose block starts `offset` bytes into the appended data.
-void append_appended_array(std::string& out, const char* type, const std::string* name,
-                           int components, std::uint64_t offset) {
-  out += "        <DataArray type=\"";
-  out += type;
-  out += '"';
-  if (name) out += " Name=\"" + *name + '"';
-  if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + '"';
-  out += " format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
-}
-
-// raw: the values of `a` as bytes, as they lie in memory (Float64) or converted into `room`.
-std::string_view raw_values(const VtuArray& a, std::string& room) {
-  if (a.type == VtuType::float64)
-    return {reinterpret_cast<const char*>(a.values.data()), a.values.size() * sizeof(double)};
-  room.resize(a.values.size() * sizeof(std::int32_t));
-  for (std::size_t k = 0; k < a.values.size(); ++k) {
-    const auto v = static_cast<std::int32_t>(a.values[k]);
-    std::memcpy(room.data() + k * sizeof v, &v, sizeof v);
-  }
-  return room;
+// The raw file: the stream of the arrays' sources into a string.
+std::string make_raw_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
+                         const std::vector<double>& y, const std::vector<VtuArray>& point_data,
+                         const std::vector<VtuArray>& cell_data) {
+  std::vector<VtuArraySource> point_sources, cell_sources;
+  for (const VtuArray& a : point_data) point_sources.push_back(source_of(a));
+  for (const VtuArray& a : cell_data) cell_sources.push_back(source_of(a));
+  const VtuArraySource points{"points", 3, mesh.node_count(), VtuType::float64,
+                              [&x, &y](std::size_t first, std::size_t count, double* out) {
+                                for (std::size_t n = first; n < first + count; ++n, out += 3)
+                                  out[0] = x[n], out[1] = y[n], out[2] = 0.0;
+                              }};
+  RawVtuRoom room;
+  std::string file;
+  stream_raw_vtu(mesh, points, point_sources, cell_sources, room,
+                 [&file](std::string_view bytes) { file += bytes; });
+  return file;
 }
 
 }  // namespace
 
+std::string vtu_piece_head(const StructuredMesh& mesh) {
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" +
+         std::to_string(mesh.node_count()) + "\" NumberOfCells=\"" +
+         std::to_string(mesh.element_count()) + "\">\n      <PointData>\n";
+}
+
+const char* vtk_type_name(VtuType type) {
+  return type == VtuType::int32 ? "Int32" : "Float64";
+}
+
+void fill_vtu_array(const VtuArraySource& a, VtuArray& values) {
+  values.name = a.name, values.components = a.components, values.type = a.type;
+  values.values.resize(a.tuples * std::size_t(a.components));
+  a.fill(0, a.tuples, values.values.data());
+}
+
 std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding) {
   const std::size_t ne = mesh.element_count();
-  if (encoding == VtuEncoding::raw) return raw_cell_blocks(mesh);
+  if (encoding == VtuEncoding::raw)
+    throw std::logic_error("make_vtu_cells: a raw file's cells are streamed with it");
   std::string out = "      <Cells>\n";
   const char* format = format_name(encoding);
   out += std::string("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"") + format +
@@ -242,6 +228,7 @@ std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding) {
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits) {
+  if (encoding == VtuEncoding::raw) return make_raw_vtu(mesh, x, y, point_data, cell_data);
   return make_vtu(mesh, x, y, point_data, cell_data, encoding, digits,
                   make_vtu_cells(mesh, encoding));
 }
@@ -264,65 +251,12 @@ std::string VtuText::joined() const {
   return out;
 }
 
-void make_raw_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
-                  const std::vector<double>& y, const std::vector<VtuArray>& point_data,
-                  const std::vector<VtuArray>& cell_data, const std::string& cells, VtuText& text) {
-  const std::array<std::uint64_t, 3> cell_blocks = raw_cell_block_sizes(mesh);
-  if (cells.size() != cell_blocks[0] + cell_blocks[1] + cell_blocks[2])
-    throw std::logic_error("make_vtu: raw needs the cells of make_vtu_cells(mesh, raw)");
-  // The blocks: the point arrays, the cell arrays, then the points; the cells' come last.
-  const std::size_t arrays = point_data.size() + cell_data.size();
-  text.arrays_.resize(arrays);
-  interleave_points(mesh, x, y, text.xyz_);
-  text.blocks_.clear();
-  for (std::size_t k = 0; k < arrays; ++k)
-    text.blocks_.push_back(raw_values(array_at(point_data, cell_data, k), text.arrays_[k]));
-  text.blocks_.emplace_back(reinterpret_cast<const char*>(text.xyz_.data()),
-                            text.xyz_.size() * sizeof(double));
-  text.counts_.resize(text.blocks_.size());
-  // The XML, each array with the offset of its block.
-  std::string& h = text.head_;
-  h = piece_head(mesh);
-  std::uint64_t offset = 0;
-  for (std::size_t k = 0; k < arrays; ++k) {
-    if (k == point_data.size()) h += "      </PointData>\n      <CellData>\n";
-    const VtuArray& a = array_at(point_data, cell_data, k);
-    append_appended_array(h, vtk_type_name(a.type), &a.name, a.components, offset);
-    text.counts_[k] = text.blocks_[k].size();
-    offset += sizeof(std::uint64_t) + text.counts_[k];
-  }
-  if (point_data.size() == arrays) h += "      </PointData>\n      <CellData>\n";
-  h += "      </CellData>\n      <Points>\n";
-  append_appended_array(h, "Float64", nullptr, 3, offset);
-  text.counts_[arrays] = text.blocks_[arrays].size();
-  offset += sizeof(std::uint64_t) + text.counts_[arrays];
-  h += "      </Points>\n      <Cells>\n";
-  const std::string names[] = {"connectivity", "offsets", "types"};
-  const char* types[] = {"Int64", "Int64", "UInt8"};
-  for (int c = 0; c < 3; ++c) {
-    append_appended_array(h, types[c], &names[c], 1, offset);
-    offset += cell_blocks[std::size_t(c)];
-  }
-  h += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   "
-       "_";
-  text.tail_ = "\n  </AppendedData>\n</VTKFile>\n";
-  std::vector<std::string_view>& p = text.pieces_;
-  p.clear();
-  p.push_back(text.head_);
-  for (std::size_t b = 0; b < text.blocks_.size(); ++b) {
-    p.emplace_back(reinterpret_cast<const char*>(&text.counts_[b]), sizeof(std::uint64_t));
-    p.push_back(text.blocks_[b]);
-  }
-  p.push_back(cells);
-  p.push_back(text.tail_);
-}
-
 void make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
               const std::vector<double>& y, const std::vector<VtuArray>& point_data,
               const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits,
               const std::string& cells, VtuText& text) {
   if (encoding == VtuEncoding::raw)
-    return make_raw_vtu(mesh, x, y, point_data, cell_data, cells, text);
+    throw std::logic_error("make_vtu: a raw file is streamed (stream_raw_vtu), not made in pieces");
   // The data arrays are formatted apart, on the threads of the run (the text of a fine mesh's
   // snapshot is millions of numbers), each into its own string: the same file for any number
   // of threads.
@@ -333,7 +267,7 @@ void make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
     text.arrays_[k].clear();  // keeps its capacity
     write_array(text.arrays_[k], array_at(point_data, cell_data, k), encoding, digits);
   }
-  text.head_ = piece_head(mesh);
+  text.head_ = vtu_piece_head(mesh);
   text.between_ = "      </PointData>\n      <CellData>\n";
   text.points_ = "      </CellData>\n      <Points>\n";
   append_points(text.points_, mesh, x, y, encoding, digits, text.xyz_);

@@ -4,6 +4,7 @@
 // and the grid of `wheelsoil grid` (text).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,6 +23,22 @@ struct VtuArray {
   std::vector<double> values;  // components * count values
   VtuType type = VtuType::float64;
 };
+
+// A data array given by the function that makes its values rather than by the values:
+// fill(first, count, out) writes the `components` values of each of the tuples first ..
+// first + count - 1 to out, tuple after tuple. A field snapshot's arrays are the soil's own
+// arrays, interleaved or combined (the stress's six components from four arrays, the pressure
+// from three): as sources, a raw file streams them (raw_vtu_stream.hpp) with no copy of the whole.
+struct VtuArraySource {
+  std::string name;
+  int components = 1;
+  std::size_t tuples = 0;  // nodes or cells
+  VtuType type = VtuType::float64;
+  std::function<void(std::size_t first, std::size_t count, double* out)> fill;
+};
+
+// `a`'s values into `values` (its capacity reused): the array `a` stands for.
+void fill_vtu_array(const VtuArraySource& a, VtuArray& values);
 
 // How a .vtu file holds its numbers.
 //  - text (format="ascii") with `digits` significant digits. A grid written by `wheelsoil grid`
@@ -46,10 +63,15 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
                      const std::vector<VtuArray>& cell_data, VtuEncoding encoding, int digits = 0);
 
-// The <Cells> section of a .vtu file of `mesh` (connectivity, offsets, VTK_QUAD types); for raw,
-// the three blocks of the appended data that the section's arrays refer to. It is the same in
-// every snapshot of a run: a writer of many files makes it once and passes it to the overloads
-// below, which give the same file as the one above.
+// "Int32" or "Float64".
+const char* vtk_type_name(VtuType type);
+// The file's XML up to the opening of the point data, the same in every encoding.
+std::string vtu_piece_head(const StructuredMesh& mesh);
+
+// The <Cells> section of a text or binary .vtu file of `mesh` (connectivity, offsets, VTK_QUAD
+// types). It is the same in every snapshot of a run: a writer of many files makes it once and
+// passes it to the overloads below, which give the same file as the one above. A raw file has
+// no such section to make: its cells are streamed with it (std::logic_error).
 std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding);
 std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
                      const std::vector<double>& y, const std::vector<VtuArray>& point_data,
@@ -60,8 +82,8 @@ std::string make_vtu(const StructuredMesh& mesh, const std::vector<double>& x,
 // fine mesh is megabytes; its pieces are written to the file as they are (write_file_atomically),
 // not joined into one more copy first, and a writer of many files keeps one VtuText, whose
 // strings keep their capacity from one file to the next (no allocation, no fresh pages).
-// Its pieces refer to its own strings, to the cells passed to make_vtu and, raw, to the values of
-// the arrays passed to it: it is neither copied nor moved.
+// Its pieces refer to its own strings and to the cells passed to make_vtu: it is neither copied
+// nor moved. Text and binary only (std::logic_error for raw, which is streamed).
 class VtuText {
  public:
   VtuText() = default;
@@ -75,14 +97,9 @@ class VtuText {
                        const std::vector<double>&, const std::vector<VtuArray>&,
                        const std::vector<VtuArray>&, VtuEncoding, int, const std::string&,
                        VtuText&);
-  friend void make_raw_vtu(const StructuredMesh&, const std::vector<double>&,
-                           const std::vector<double>&, const std::vector<VtuArray>&,
-                           const std::vector<VtuArray>&, const std::string&, VtuText&);
   std::string head_, between_, points_, tail_;
-  std::vector<std::string> arrays_;    // point arrays, then cell arrays (raw: of Int32 arrays only)
-  std::vector<double> xyz_;            // the points (x, y, 0), before they are encoded
-  std::vector<std::uint64_t> counts_;  // raw: the byte count of each block
-  std::vector<std::string_view> blocks_;  // raw: the values of each block
+  std::vector<std::string> arrays_;  // point arrays, then cell arrays
+  std::vector<double> xyz_;          // the points (x, y, 0), before they are encoded
   std::vector<std::string_view> pieces_;
 };
 // The file of make_vtu(..., cells) into `text`; its pieces refer to `cells`, which must outlive

@@ -4,7 +4,8 @@
 //  - binary: base64 of the UInt64 byte count and the raw values, decoded here back to the same
 //    doubles bit for bit;
 //  - raw (the field snapshots' default): the same blocks appended after the XML as they are, each
-//    array's bytes the same as binary's, one block after the other to the file's end;
+//    array's bytes the same as binary's, one block after the other to the file's end; a raw file
+//    is streamed (test_raw_vtu_stream.cpp), not made in pieces;
 //  - arrays formatted on several threads join into the same file as on one;
 //  - a VtuText used again for another file (the snapshots of a run) gives that file, as a fresh
 //    one does: nothing of the earlier file is left in it.
@@ -132,7 +133,8 @@ TEST(VtuText, RawArraysHoldTheBytesOfTheBinaryOnes) {
   const std::string types = "Name=\"types\" format=\"appended\" offset=\"";
   const std::size_t offset = std::stoull(raw.substr(raw.find(types) + types.size()));
   EXPECT_EQ(data + offset + sizeof(std::uint64_t) + mesh.element_count(), raw.size() - tail.size());
-  // The cells of another encoding are refused.
+  // A raw file is streamed (raw_vtu_stream.hpp), not made in pieces around a cells section.
+  EXPECT_THROW(make_vtu_cells(mesh, VtuEncoding::raw), std::logic_error);
   EXPECT_THROW(make_vtu(mesh, mesh.x, mesh.y, {p}, {c}, VtuEncoding::raw, 0,
                         make_vtu_cells(mesh, VtuEncoding::binary)),
                std::logic_error);
@@ -181,7 +183,8 @@ TEST(VtuText, TextUsedAgainGivesTheFileOfAFreshOne) {
     return a;
   };
   VtuText text;
-  for (const VtuEncoding encoding : {VtuEncoding::binary, VtuEncoding::text, VtuEncoding::raw}) {
+  // (A raw file is streamed, its room used again: RawVtuStream.ARoomUsedAgainGivesTheFileOfAFreshOne.)
+  for (const VtuEncoding encoding : {VtuEncoding::binary, VtuEncoding::text}) {
     const std::string large_cells = make_vtu_cells(large, encoding);
     const std::vector<VtuArray> large_arrays = arrays(large, 3, 1.5);
     make_vtu(large, large.x, large.y, large_arrays, large_arrays, encoding, 10, large_cells, text);

@@ -1,21 +1,27 @@
 // No heap allocation inside the time loop: the global operator new of the test program
 // counts its calls, and a landing (soil, wheel in contact, hour-glass control, transmitting
 // boundaries) is stepped with the counter watched. Every buffer of the solver and of the contact
-// is sized before the first step.
+// is sized before the first step. The counter also adds up the bytes asked for: a raw field
+// snapshot streams the soil's arrays through a fixed room (output/raw_vtu_stream.hpp) and
+// allocates a small part of its file, not a copy of its arrays.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 
+#include "output/field_snapshots.hpp"
 #include "run/simulation.hpp"
 
 namespace {
 std::atomic<long long> g_allocations{0};
+std::atomic<long long> g_allocated_bytes{0};
 }  // namespace
 
 void* operator new(std::size_t size) {
   ++g_allocations;
+  g_allocated_bytes += (long long)size;
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
@@ -44,6 +50,30 @@ TEST(NoAllocation, CentralDifferenceLandingStepsWithoutHeapAllocation) {
 
 TEST(NoAllocation, PredictorCorrectorUpdatedLagrangianStepsWithoutHeapAllocation) {
   expect_no_allocation_while_stepping({"solver.integrator=\"predictor-corrector\"", "solver.kinematics=\"updated-lagrangian\""});
+}
+
+// A 360 x 80 landing's raw snapshot is 8.2 MB. Its writer's room is 384 KiB (256 KiB of values,
+// 128 of bytes) whatever the mesh, and a snapshot's XML and sources a few kilobytes: the writer and
+// its first two snapshots allocate less than 1/8 of a file (the room 2.7 times over), and a later
+// snapshot less than 1 % of it. A writer that copied its arrays whole, as before, allocated
+// more than a file at its first snapshot.
+TEST(NoAllocation, ARawSnapshotAllocatesASmallPartOfItsFile) {
+  const Simulation sim(load_scenario(
+      std::nullopt, {"output.vtk=false", "domain.packing_y=0", "domain.nodes_x=361", "domain.nodes_y=81"}));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wheelsoil_raw_snapshot_allocation";
+  std::filesystem::remove_all(dir);
+  const long long start = g_allocated_bytes.load();
+  FieldSnapshotWriter writer(dir, VtuEncoding::raw);
+  writer.write(0.0, sim.soil(), sim.contact());
+  writer.write(1e-4, sim.soil(), sim.contact());
+  const long long two = g_allocated_bytes.load() - start;
+  writer.write(2e-4, sim.soil(), sim.contact());
+  const long long third = g_allocated_bytes.load() - start - two;
+  const auto file = (long long)std::filesystem::file_size(dir / "fields" / "field_0002.vtu");
+  EXPECT_GT(file, 8'000'000);
+  EXPECT_LT(two, file / 8) << "bytes allocated by the writer and its first two snapshots";
+  EXPECT_LT(third, file / 100) << "bytes allocated by the third snapshot";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
