@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "output/number_text.hpp"
+
 namespace wheelsoil {
 
 namespace {
@@ -98,21 +100,33 @@ long HistoryWriter::contacts_position() { return position_of(contacts_); }
 
 void HistoryWriter::write(const HistoryRecord& r) {
   if (!history_) return;
-  std::fprintf(history_, "%.9g", r.time());
+  row_.clear();  // keeps its capacity
+  append_number(row_, r.time(), 9);
   for (const HistoryColumn& c : r.columns()) {
-    if (c.integer) std::fprintf(history_, ",%d", int(c.value));
-    else std::fprintf(history_, ",%.9g", c.value);
+    row_ += ',';
+    if (c.integer) append_number(row_, (long long)int(c.value));
+    else append_number(row_, c.value, 9);
   }
-  std::fputc('\n', history_);
+  row_ += '\n';
+  std::fwrite(row_.data(), 1, row_.size(), history_);
 }
 
 void HistoryWriter::write_contacts(double time, const SoilContactInterface& contact) {
   if (!contacts_) return;
   const double load = contact.wheel().reference_load_per_width();
-  for (const ContactNodeReport& c : contact.contact_nodes())
-    std::fprintf(contacts_, "%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%s\n", time, c.i, c.x, c.y, c.angle_deg,
-                 c.normal_force, c.tangential_force, c.normal_force / load, c.tangential_force / load,
-                 c.state == ContactState::stick ? "stick" : "slip");
+  row_.clear();
+  for (const ContactNodeReport& c : contact.contact_nodes()) {
+    append_number(row_, time, 9);
+    row_ += ',';
+    append_number(row_, c.i);
+    for (double v : {c.x, c.y, c.angle_deg, c.normal_force, c.tangential_force, c.normal_force / load,
+                     c.tangential_force / load}) {
+      row_ += ',';
+      append_number(row_, v, 9);
+    }
+    row_ += c.state == ContactState::stick ? ",stick\n" : ",slip\n";
+  }
+  std::fwrite(row_.data(), 1, row_.size(), contacts_);
 }
 
 void HistoryWriter::flush() {

@@ -47,6 +47,7 @@ class HistoryWriter {
  private:
   std::FILE* history_ = nullptr;
   std::FILE* contacts_ = nullptr;
+  std::string row_;  // the text of a row (of the contacts of a snapshot), made before it is written
 };
 
 // Opens a CSV file: new with `header`, or (offset >= 0) truncated to `offset` bytes for appending.

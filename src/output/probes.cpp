@@ -1,6 +1,7 @@
 #include "output/probes.hpp"
 
 #include "output/history.hpp"
+#include "output/number_text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -70,12 +71,20 @@ long ProbeWriter::position() {
 void ProbeWriter::write(const SoilModel& soil, double time) {
   if (!file_) return;
   const NodalState& s = soil.nodes();
+  row_.clear();  // keeps its capacity
   for (std::size_t p = 0; p < probes_.size(); ++p) {
     const Probe& q = probes_[p];
-    std::fprintf(file_, "%.9g,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", time, p, q.x, q.y,
-                 s.ux[q.node], s.uy[q.node], s.vx[q.node], s.vy[q.node], soil.sxx()[q.element],
-                 soil.syy()[q.element], soil.sxy()[q.element]);
+    append_number(row_, time, 9);
+    row_ += ',';
+    append_number(row_, (long long)p);
+    for (double v : {q.x, q.y, s.ux[q.node], s.uy[q.node], s.vx[q.node], s.vy[q.node], soil.sxx()[q.element],
+                     soil.syy()[q.element], soil.sxy()[q.element]}) {
+      row_ += ',';
+      append_number(row_, v, 9);
+    }
+    row_ += '\n';
   }
+  std::fwrite(row_.data(), 1, row_.size(), file_);
 }
 
 void ProbeWriter::flush() {

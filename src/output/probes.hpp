@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "solver/soil_model.hpp"
@@ -32,6 +33,7 @@ class ProbeWriter {
   };
   std::vector<Probe> probes_;
   std::FILE* file_ = nullptr;
+  std::string row_;  // the text of a step's rows, made before they are written
 };
 
 // Index of the element of the initial mesh that contains (x, y), or the one with the nearest

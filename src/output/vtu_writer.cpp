@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <span>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "output/base64.hpp"
+#include "output/number_text.hpp"
 #include "output/output_files.hpp"
 #include "output/raw_vtu_stream.hpp"
 
@@ -20,22 +20,6 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little,
               "binary .vtu files are written LittleEndian, in the machine's own order");
-
-// Appends v as printf's %.*g with `digits` significant digits (std::to_chars with a precision is
-// specified as that conversion), the text an ostream with precision(digits) writes, some ten
-// times faster.
-void append(std::string& out, double v, int digits) {
-  char buffer[64];
-  const auto r =
-      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits);
-  out.append(buffer, r.ptr);
-}
-
-void append(std::string& out, long long v) {
-  char buffer[24];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  out.append(buffer, r.ptr);
-}
 
 // One binary data block: base64 of the UInt64 byte count followed by the values.
 template <class T>
@@ -70,9 +54,9 @@ void write_array(std::string& out, const VtuArray& a, VtuEncoding encoding, int 
   } else {
     for (std::size_t k = 0; k < a.values.size(); ++k) {
       if (a.type == VtuType::int32)
-        append(out, static_cast<long long>(a.values[k]));
+        append_number(out, static_cast<long long>(a.values[k]));
       else
-        append(out, a.values[k], digits);
+        append_number(out, a.values[k], digits);
       out += (k + 1) % std::size_t(a.components) == 0 ? '\n' : ' ';
     }
   }
@@ -104,9 +88,9 @@ void append_points(std::string& out, const StructuredMesh& mesh, const std::vect
     append_binary(out, points);
   } else {
     for (std::size_t n = 0; n < mesh.node_count(); ++n) {
-      append(out, x[n], digits);
+      append_number(out, x[n], digits);
       out += ' ';
-      append(out, y[n], digits);
+      append_number(out, y[n], digits);
       out += " 0\n";
     }
   }
@@ -203,7 +187,7 @@ std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding) {
     for (std::size_t e = 0; e < ne; ++e) {
       const auto nd = mesh.element_nodes(e);
       for (int q = 0; q < 4; ++q) {
-        append(out, static_cast<long long>(nd[std::size_t(q)]));
+        append_number(out, static_cast<long long>(nd[std::size_t(q)]));
         out += q < 3 ? ' ' : '\n';
       }
     }
@@ -212,7 +196,7 @@ std::string make_vtu_cells(const StructuredMesh& mesh, VtuEncoding encoding) {
                "format=\"") +
            format + "\">\n";
     for (std::size_t e = 0; e < ne; ++e) {
-      append(out, static_cast<long long>(4 * (e + 1)));
+      append_number(out, static_cast<long long>(4 * (e + 1)));
       out += '\n';
     }
     out += std::string(
