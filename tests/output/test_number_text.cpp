@@ -1,8 +1,8 @@
 // Numbers as text (output/number_text.hpp): append_number gives the characters of printf's "%.9g"
 // (and "%.17g", "%d") for every double: the csv files of a run are byte for byte those that
 // fprintf wrote. The standard specifies std::to_chars with a precision as printf's conversion in
-// the "C" locale; this checks the library at hand does what it says, over the special values and a
-// million doubles of random bit patterns (every exponent, subnormals included).
+// the "C" locale; this checks the library at hand does what it says, over the special values and
+// 200 000 doubles of random bit patterns (every exponent, subnormals included).
 #include <gtest/gtest.h>
 
 #include <cmath>
