@@ -1,8 +1,9 @@
 #pragma once
 // Numbers as text, for the csv files and the text .vtu files. std::to_chars with a precision is
 // specified as printf's conversion in the "C" locale ("%.*g"): the same characters as
-// fprintf(f, "%.9g", v), some ten times faster. A history row of 32 columns in every step took
-// 10-15 us with fprintf, as long as a tenth of a two-thread step of a 360 x 80 grid.
+// fprintf(f, "%.9g", v), several times faster. The landing's history row of 32 columns, made and
+// written in every step, took 6.3-7.0 us with fprintf and takes 2.9-3.7 (docs/performance.md,
+// seventh pass).
 #include <charconv>
 #include <string>
 
