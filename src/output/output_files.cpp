@@ -67,8 +67,8 @@ void AtomicFileWriter::write(std::string_view bytes) {
 
 void AtomicFileWriter::commit() {
   out_.flush();
-  if (!out_) throw std::runtime_error("error while writing " + temporary_.string());
   out_.close();
+  if (!out_) throw std::runtime_error("error while writing " + temporary_.string());
   std::filesystem::rename(temporary_, path_);
   committed_ = true;
 }
