@@ -111,6 +111,9 @@ void stream_cells(const StructuredMesh& mesh, std::vector<char>& bytes, const Wr
 }
 
 void check_tuples(const VtuArraySource& a, std::size_t tuples, const char* of) {
+  if (a.components < 1)
+    throw std::logic_error("stream_raw_vtu: the array '" + a.name + "' has " +
+                           std::to_string(a.components) + " components");
   if (a.tuples != tuples)
     throw std::logic_error("stream_raw_vtu: the array '" + a.name + "' has " +
                            std::to_string(a.tuples) + " tuples; the mesh has " +

@@ -38,7 +38,7 @@ class RawVtuRoom {
 // Streams the raw .vtu file of `mesh` to `write`, piece after piece: the points (`points`, three
 // components a node), the point arrays (a tuple a node) and the cell arrays (a tuple a cell), and
 // the VTK_QUAD cells of the mesh; make_vtu(..., VtuEncoding::raw) is this stream into a string.
-// Throws std::logic_error for a source with the wrong number of tuples.
+// Throws std::logic_error for a source with the wrong number of tuples, or with no components.
 void stream_raw_vtu(const StructuredMesh& mesh, const VtuArraySource& points,
                     const std::vector<VtuArraySource>& point_data,
                     const std::vector<VtuArraySource>& cell_data, RawVtuRoom& room,

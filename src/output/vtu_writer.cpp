@@ -116,7 +116,7 @@ CellArrays cell_arrays(const StructuredMesh& mesh) {
 
 // The source of the values of `a`.
 VtuArraySource source_of(const VtuArray& a) {
-  const std::size_t components = std::size_t(a.components);
+  const std::size_t components = std::size_t(std::max(a.components, 1));  // 0: refused below
   return {a.name, a.components, a.values.size() / components, a.type,
           [&a, components](std::size_t first, std::size_t count, double* out) {
             std::copy_n(a.values.data() + first * components, count * components, out);

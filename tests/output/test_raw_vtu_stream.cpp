@@ -6,7 +6,7 @@
 //    binary file of the same values;
 //  - a source is asked for whole tuples, each exactly once and in order, never more than the
 //    room holds;
-//  - a source with the wrong number of tuples is refused;
+//  - a source with the wrong number of tuples, or with no components, is refused;
 //  - a file not committed (an exception while it was written) leaves the previous file as it was
 //    and no temporary file behind.
 #include <gtest/gtest.h>
@@ -160,6 +160,11 @@ TEST(RawVtuStream, ASourceOfTheWrongSizeIsRefused) {
                std::logic_error);
   // A cell array given as point data.
   EXPECT_THROW(stream_raw_vtu(c.mesh, points_of(c.mesh), cells, {}, room, write), std::logic_error);
+  // An array of no components.
+  std::vector<VtuArraySource> no_components = sources_of(c.point_arrays, asked);
+  no_components[0].components = 0;
+  EXPECT_THROW(stream_raw_vtu(c.mesh, points_of(c.mesh), no_components, cells, room, write),
+               std::logic_error);
 }
 
 std::string contents(const std::filesystem::path& path) {
