@@ -52,9 +52,10 @@ void store(char* bytes, std::size_t k, T v) {
 void stream_block(const VtuArraySource& a, std::vector<double>& values, std::vector<char>& bytes,
                   const Write& write) {
   const std::size_t components = std::size_t(a.components);
-  if (values.size() < components)
-    values.resize(components),
-        bytes.resize(std::max(bytes.size(), sizeof(std::int32_t) * components));
+  if (values.size() < components) {  // a room smaller than a tuple grows to hold one
+    values.resize(components);
+    bytes.resize(std::max(bytes.size(), sizeof(std::int32_t) * components));
+  }
   write_count(write, block_bytes(a) - sizeof(std::uint64_t));
   const std::size_t per_chunk = values.size() / components;
   for (std::size_t first = 0; first < a.tuples; first += per_chunk) {
