@@ -19,14 +19,6 @@ namespace {
 
 using Fill = std::function<void(std::size_t first, std::size_t count, double* out)>;
 
-// A vector array of two components (x, y) and a zero z, a tuple a node.
-Fill vector_of(const double* x, const double* y) {
-  return [x, y](std::size_t first, std::size_t count, double* out) {
-    for (std::size_t n = first; n < first + count; ++n, out += 3)
-      out[0] = x[n], out[1] = y[n], out[2] = 0.0;
-  };
-}
-
 // A symmetric tensor of the plane-strain components xx, yy, zz (zero when null) and xy, as VTK
 // orders six (xx yy zz xy yz xz), a tuple a cell.
 Fill tensor_of(const double* xx, const double* yy, const double* zz, const double* xy) {
@@ -67,10 +59,10 @@ void FieldSnapshotWriter::make_sources(const SoilModel& soil, const SoilContactI
                  out[0] = soil.x(n), out[1] = soil.y(n), out[2] = 0.0;
              }};
   const auto f64 = VtuType::float64;
-  point_sources_ = {{"displacement", 3, nn, f64, vector_of(s.ux.data(), s.uy.data())},
-                    {"velocity", 3, nn, f64, vector_of(s.vx.data(), s.vy.data())},
-                    {"acceleration", 3, nn, f64, vector_of(s.ax.data(), s.ay.data())},
-                    {"initial_position", 3, nn, f64, vector_of(mesh.x.data(), mesh.y.data())},
+  point_sources_ = {{"displacement", 3, nn, f64, vtu_vector_of(s.ux.data(), s.uy.data())},
+                    {"velocity", 3, nn, f64, vtu_vector_of(s.vx.data(), s.vy.data())},
+                    {"acceleration", 3, nn, f64, vtu_vector_of(s.ax.data(), s.ay.data())},
+                    {"initial_position", 3, nn, f64, vtu_vector_of(mesh.x.data(), mesh.y.data())},
                     {"contact_state", 1, nn, f64, contact_state_of(mesh, contact)}};
   const double *sxx = soil.sxx().data(), *syy = soil.syy().data(), *szz = soil.szz().data();
   cell_sources_ = {

@@ -66,8 +66,8 @@ void write_array(std::string& out, const VtuArray& a, VtuEncoding encoding, int 
 // The points (x, y, 0) of `mesh` into `xyz`, interleaved as VTK's Points array holds them.
 void interleave_points(const StructuredMesh& mesh, const std::vector<double>& x,
                        const std::vector<double>& y, std::vector<double>& xyz) {
-  xyz.assign(3 * mesh.node_count(), 0.0);
-  for (std::size_t n = 0; n < mesh.node_count(); ++n) xyz[3 * n] = x[n], xyz[3 * n + 1] = y[n];
+  xyz.resize(3 * mesh.node_count());
+  vtu_vector_of(x.data(), y.data())(0, mesh.node_count(), xyz.data());
 }
 
 // Array k of the point arrays followed by the cell arrays.
@@ -131,10 +131,7 @@ std::string make_raw_vtu(const StructuredMesh& mesh, const std::vector<double>& 
   for (const VtuArray& a : point_data) point_sources.push_back(source_of(a));
   for (const VtuArray& a : cell_data) cell_sources.push_back(source_of(a));
   const VtuArraySource points{"points", 3, mesh.node_count(), VtuType::float64,
-                              [&x, &y](std::size_t first, std::size_t count, double* out) {
-                                for (std::size_t n = first; n < first + count; ++n, out += 3)
-                                  out[0] = x[n], out[1] = y[n], out[2] = 0.0;
-                              }};
+                              vtu_vector_of(x.data(), y.data())};
   RawVtuRoom room;
   std::string file;
   stream_raw_vtu(mesh, points, point_sources, cell_sources, room,
@@ -154,6 +151,14 @@ std::string vtu_piece_head(const StructuredMesh& mesh) {
 
 const char* vtk_type_name(VtuType type) {
   return type == VtuType::int32 ? "Int32" : "Float64";
+}
+
+std::function<void(std::size_t, std::size_t, double*)> vtu_vector_of(const double* x,
+                                                                     const double* y) {
+  return [x, y](std::size_t first, std::size_t count, double* out) {
+    for (std::size_t n = first; n < first + count; ++n, out += 3)
+      out[0] = x[n], out[1] = y[n], out[2] = 0.0;
+  };
 }
 
 void fill_vtu_array(const VtuArraySource& a, VtuArray& values) {

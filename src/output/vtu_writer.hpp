@@ -37,6 +37,11 @@ struct VtuArraySource {
   std::function<void(std::size_t first, std::size_t count, double* out)> fill;
 };
 
+// The fill of a vector array (x[n], y[n], 0) from two arrays of a value a tuple: the points, a
+// displacement, a velocity.
+std::function<void(std::size_t first, std::size_t count, double* out)> vtu_vector_of(
+    const double* x, const double* y);
+
 // `a`'s values into `values` (its capacity reused): the array `a` stands for.
 void fill_vtu_array(const VtuArraySource& a, VtuArray& values);
 

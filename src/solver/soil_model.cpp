@@ -629,13 +629,12 @@ void SoilModel::boundary_edge_terms(double t, std::size_t n_begin, std::size_t n
     // Diagonal of the derivative of the linear part with respect to the node's own velocity,
     // rho l 3/8 (c_d n n^T + c_s t t^T) (from (3.108)); accelerations_from_forces treats it
     // implicitly.
-    const double length = std::hypot(x2 - x1, y2 - y1);
     transmitting_terms_[k] = {ef.f1x,
                               ef.f1y,
                               ef.f2x,
                               ef.f2y,
-                              0.375 * rho * length * (cd * nx * nx + cs * ny * ny),
-                              0.375 * rho * length * (cd * ny * ny + cs * nx * nx)};
+                              0.375 * rho * edge_length * (cd * nx * nx + cs * ny * ny),
+                              0.375 * rho * edge_length * (cd * ny * ny + cs * nx * nx)};
   }
   // Surface load (4.2, model.md 12): uniform pressure on the part of each half edge (the CV
   // boundary segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the
