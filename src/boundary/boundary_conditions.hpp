@@ -1,6 +1,7 @@
 #pragma once
 // Boundary conditions of the four sides of the soil domain (model.md 4).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,11 @@ struct BoundaryConditions {
                                    BoundaryType::transmitting, BoundaryType::transmitting};
   TransmittingForm transmitting = TransmittingForm::second_order;
   SurfaceLoad surface_load;
+  // Depth below y = 0 of a firm stratum under a transmitting bottom, m (model.md 4.5): the
+  // bottom's dashpots act in parallel with the static stiffness of the soil layer between the
+  // bottom and the stratum (boundary/firm_base.hpp). Nothing: the source's pure dashpot (the
+  // kernel's default; a scenario that names none gets kDefaultFirmBaseDepth).
+  std::optional<double> firm_base_depth;
   BoundaryType& operator[](BoundarySide s) { return type[std::size_t(s)]; }
   BoundaryType operator[](BoundarySide s) const { return type[std::size_t(s)]; }
 };

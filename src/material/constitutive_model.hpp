@@ -59,6 +59,11 @@ class ConstitutiveModel {
   virtual double constrained_modulus() const = 0;
   // Shear modulus G, Pa: gives c_s for the transmitting boundaries.
   virtual double shear_modulus() const = 0;
+  // Long-term (relaxed) constrained and shear moduli, Pa: the stiffness of the soil under a
+  // sustained load, for the springs of the firm base (model.md 4.5). The instantaneous ones for
+  // a model that does not relax.
+  virtual double long_term_constrained_modulus() const { return constrained_modulus(); }
+  virtual double long_term_shear_modulus() const { return shear_modulus(); }
   virtual double poisson_ratio() const = 0;
   // Quantities of the model worth reporting in the summary's `derived` (name, SI value).
   virtual std::vector<std::pair<std::string, double>> derived_quantities() const { return {}; }

@@ -31,6 +31,7 @@ SlsMohrCoulomb::SlsMohrCoulomb(const StandardLinearSolidParameters& p, const Moh
       instantaneous_return_(s, moduli_) {
   const StandardLinearSolid checked(p);  // the viscoelastic part's own checks
   relaxation_time_ = checked.relaxation_time();
+  relaxed_fraction_ = checked.relaxed_fraction();
 }
 
 void SlsMohrCoulomb::allocate_history(std::size_t element_count) {

@@ -33,6 +33,11 @@ class SlsMohrCoulomb final : public ConstitutiveModel {
   void update_stress(const StrainIncrementBlock& block, ElementFields& fields) override;
   double constrained_modulus() const override { return moduli_.bulk + 4.0 * moduli_.shear / 3.0; }
   double shear_modulus() const override { return moduli_.shear; }
+  // The deviatoric part relaxes to E1/(E1+E2) of itself (as in `sls`), the bulk part stays.
+  double long_term_constrained_modulus() const override {
+    return moduli_.bulk + 4.0 / 3.0 * moduli_.shear * relaxed_fraction_;
+  }
+  double long_term_shear_modulus() const override { return moduli_.shear * relaxed_fraction_; }
   double poisson_ratio() const override { return nu_; }
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
@@ -41,7 +46,7 @@ class SlsMohrCoulomb final : public ConstitutiveModel {
   std::vector<std::pair<std::string, double>> derived_quantities() const override;
 
  private:
-  double nu_, e2_over_eta1_, unloading_ratio_, relaxation_time_;
+  double nu_, e2_over_eta1_, unloading_ratio_, relaxation_time_, relaxed_fraction_;
   IsotropicModuli moduli_;
   MohrCoulombSurface surface_;
   MohrCoulombReturn instantaneous_return_;  // with the moduli K, G: initial stress, checks

@@ -47,6 +47,15 @@ class StandardLinearSolid final : public ConstitutiveModel {
   void update_stress(const StrainIncrementBlock& block, ElementFields& fields) override;
   double constrained_modulus() const override { return c11_; }
   double shear_modulus() const override { return g_; }
+  // Under a constant strain the hereditary integral tends to E2/(E1+E2) eps, so the deviatoric
+  // part of every modulus relaxes to the fraction E1/(E1+E2) and the volumetric part stays:
+  // C11 -> K + 4/3 G_n E1/(E1+E2), with K = C11 - 4/3 G_n, G_n = C11 (1-2nu)/(2(1-nu)) the
+  // shear modulus of the normal terms; G -> G E1/(E1+E2).
+  double long_term_constrained_modulus() const override {
+    const double gn = c11_ * (1.0 - 2.0 * nu_) / (2.0 * (1.0 - nu_));
+    return c11_ - 4.0 / 3.0 * gn * (1.0 - relaxed_fraction());
+  }
+  double long_term_shear_modulus() const override { return g_ * relaxed_fraction(); }
   double poisson_ratio() const override { return nu_; }
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
@@ -54,6 +63,8 @@ class StandardLinearSolid final : public ConstitutiveModel {
   double relaxation_time() const { return relaxation_time_; }  // T, s
   // Long-term Young's modulus E1 E2/(E1+E2), Pa.
   double relaxed_modulus() const { return e2_ * e1_ / (e1_ + e2_); }
+  // E1 / (E1 + E2): the long-term fraction of the deviatoric stiffness.
+  double relaxed_fraction() const { return e1_ / (e1_ + e2_); }
   std::vector<std::pair<std::string, double>> derived_quantities() const override {
     return {{"relaxation_time", relaxation_time()}, {"relaxed_modulus", relaxed_modulus()}};
   }

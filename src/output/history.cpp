@@ -17,6 +17,7 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
     case HistorySection::internal:
       // The stress work less what plastic flow dissipated (model.md 12): stored and viscous.
       r.add("strain_energy", e.internal_work - soil.plastic_dissipation(), ColumnRole::internal);
+      if (soil.has_firm_base()) r.add("energy_base", e.base, ColumnRole::internal);
       break;
     case HistorySection::losses:
       r.add("energy_boundary", e.boundary, ColumnRole::dissipated);

@@ -11,9 +11,11 @@
 namespace wheelsoil {
 
 namespace {
-// Format 2: the central difference's half-step velocities are stored after the kick of the step to
-// come (solver/integrator.hpp), not before it as in format 1.
-constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-2";
+// Format 3: the soil's energies hold the firm base's stored energy (model.md 4.5) and the run's
+// progress the bottom's settlement history. Format 2: the central difference's half-step
+// velocities are stored after the kick of the step to come (solver/integrator.hpp), not before it
+// as in format 1.
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-3";
 constexpr char kFormerMagicPrefix[] = "wheelsoil-checkpoint-";
 }  // namespace
 

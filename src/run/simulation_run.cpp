@@ -2,9 +2,11 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 
+#include "output/bottom_settlement.hpp"
 #include "output/output_files.hpp"
 #include "output/run_outputs.hpp"
 #include "output/summary.hpp"
@@ -46,6 +48,10 @@ struct Simulation::Run {
   std::optional<RunGuards> guards;
   std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
   std::uint64_t updates_start = 0;
+  // The bottom's settlement under the wheel's path, from the wheel's x at t = 0, one sample a
+  // history row; the wheel's peak sinkage (output/bottom_settlement.hpp).
+  double x_start = 0.0, peak_sinkage = 0.0;
+  BottomSettlementHistory bottom;
 
   Run(Simulation& s, const RunOptions& o) : sim(s), options(o) {}
 
@@ -58,6 +64,10 @@ struct Simulation::Run {
     a.value("run.contacts_offset", restart_positions.contacts);
     a.value("run.probes_offset", restart_positions.probes);
     a.value("run.next_snapshot", restart_positions.next_snapshot);
+    a.value("run.x_start", x_start);
+    a.value("run.peak_sinkage", peak_sinkage);
+    a.array("run.bottom_time", bottom.time, true);
+    a.array("run.bottom_settlement", bottom.settlement, true);
     nlohmann::json entries = restart_positions.field_entries;
     std::string text = entries.dump();
     a.text("run.field_entries", text);
@@ -123,7 +133,10 @@ struct Simulation::Run {
     out.status = "completed";
     if (!options.restart) {
       initial_kinetic = sim.kinetic_energy();
-      results.add(outputs->write_initial(sim.time()));
+      const HistoryRecord& first = outputs->write_initial(sim.time());
+      results.add(first);
+      if (sim.contact_) x_start = first.value("x_w");
+      track_bottom(first);
     }
     guards.emplace(GuardLimits{}, sim.initial_stable_dt_, initial_kinetic);
   }
@@ -133,6 +146,7 @@ struct Simulation::Run {
     const double t = sim.time();
     if (const HistoryRecord* row = outputs->write_history(sim.steps_, t)) {
       results.add(*row);
+      track_bottom(*row);
       if (const auto reason = guards->check(sim.steps_, *row, *sim.soil_, *sim.integrator_, sim.contact_.get())) {
         out.status = "stopped: " + *reason;
         out.end_reason = "stopped by a run guard";
@@ -182,6 +196,24 @@ struct Simulation::Run {
     progress.finish();
   }
 
+  // A wheel's run: the bottom's settlement under the path so far and the peak sinkage.
+  void track_bottom(const HistoryRecord& row) {
+    if (!sim.contact_) return;
+    bottom.add(row.time(), bottom_settlement(*sim.soil_, x_start, row.value("x_w")));
+    if (const double sinkage = row.value("sinkage"); std::isfinite(sinkage)) peak_sinkage = std::max(peak_sinkage, sinkage);
+  }
+
+  // results.bottom_settlement at the end, and the warning of a bottom still sinking.
+  void add_bottom_settlement(nlohmann::json& peaks) {
+    if (!sim.contact_) return;
+    peaks["bottom_settlement"] = bottom_settlement(*sim.soil_, x_start, outputs->last_record().value("x_w"));
+    const std::optional<double> rate = bottom.final_rate();
+    peaks["bottom_settlement_rate"] = rate ? nlohmann::json(*rate) : nlohmann::json(nullptr);
+    if (!rate) return;
+    const std::string w = bottom_drift_warning(*rate, sim.time(), peak_sinkage, sim.soil_->has_firm_base());
+    if (!w.empty()) out.warnings.push_back(w);
+  }
+
   // surface.csv, and results.rut_depth of a wheel that touched down (output/surface_rut.hpp).
   void add_surface_and_rut(nlohmann::json& peaks) {
     const std::vector<SurfaceNodeState> surface = surface_state(*sim.soil_);
@@ -208,6 +240,7 @@ struct Simulation::Run {
     parts.derived = sim.derived();
     parts.peaks = results.to_json();
     add_surface_and_rut(parts.peaks);
+    add_bottom_settlement(parts.peaks);
     if (const SoilContactInterface* c = sim.contact_.get())
       // projection_work: work of keeping contact nodes on the rim against the soil forces
       // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "boundary/firm_base.hpp"
 #include "grid/grid_spec.hpp"
 #include "mesh/mesh_refinement.hpp"
 #include "scenario/component_keys_reader.hpp"
@@ -162,11 +163,43 @@ BoundaryType read_side(TableReader& r, const char* key, BoundaryType fallback) {
   return parse_boundary_type(r.word(key, to_string(fallback), boundary_types().names()));
 }
 
+// boundaries.firm_base_depth (model.md 4.5): a length below y = 0, or "none" (the source's pure
+// dashpot); only with a transmitting bottom, which takes the default stratum when the key is absent.
+void read_firm_base(TableReader& r, Scenario& s) {
+  BoundaryConditions& b = s.boundaries;
+  const char* key = "firm_base_depth";
+  const bool transmitting = b[BoundarySide::bottom] == BoundaryType::transmitting;
+  if (r.has(key) && !transmitting)
+    r.fail(key, "a transmitting bottom (boundaries.bottom = \"transmitting\"), whose dashpots the firm base's "
+                "springs act beside; remove the key for a fixed or roller bottom",
+           std::string("boundaries.bottom = \"") + to_string(b[BoundarySide::bottom]) + "\"");
+  if (r.optional_string_if(key) == "none") {
+    r.mark_known(key);
+    r.echo_value(key, "none");
+    b.firm_base_depth.reset();
+    return;
+  }
+  if (!transmitting) return;
+  const bool given = r.has(key);
+  b.firm_base_depth = r.quantity(key, D::length, kDefaultFirmBaseDepth, Range::positive());
+  // A rectangle's bottom is at domain.depth; a grid file's bottom is checked when the soil is built.
+  if (s.domain.grid_file || *b.firm_base_depth > s.domain.depth) return;
+  const std::string depth = short_number(s.domain.depth) + " m";
+  if (given)
+    r.fail(key, "a stratum below the domain's bottom (domain.depth = " + depth + "), or \"none\" for the pure dashpot",
+           short_number(*b.firm_base_depth) + " m");
+  throw InputError(r.where_table() + ": the default firm stratum of a transmitting bottom, " +
+                   short_number(kDefaultFirmBaseDepth) + " m down (boundaries.firm_base_depth), is not below the "
+                   "domain's bottom (domain.depth = " + depth + "): set boundaries.firm_base_depth below " + depth +
+                   ", or \"none\" for the source's pure dashpot, or make the bottom fixed");
+}
+
 void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
   BoundaryConditions& b = s.boundaries;
   for (BoundarySide side : kAllSides) b[side] = read_side(r, boundary_side_name(side), b[side]);
   b.transmitting = parse_transmitting_form(
       r.word("transmitting", to_string(b.transmitting), transmitting_forms().names()));
+  read_firm_base(r, s);
   if (const toml::table* t = r.sub_table("surface_load")) {
     TableReader lr(t, "boundaries.surface_load", r.file(), echo["surface_load"]);
     SurfaceLoad& l = b.surface_load;

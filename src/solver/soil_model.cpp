@@ -150,7 +150,8 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   for (auto* v : {&nodes_.ux, &nodes_.uy, &nodes_.vx,   &nodes_.vy, &nodes_.ax, &nodes_.ay,
                   &nodes_.fx, &nodes_.fy, &nodes_.mass, &fres_x_,   &fres_y_,   &fbnd_x_,
                   &fbnd_y_,   &ux_prev_,  &uy_prev_,    &fint_x_,   &fint_y_,   &fload_x_,
-                  &fload_y_,  &dash_x_,   &dash_y_,     &fhg_x_,    &fhg_y_,    &fconst_y_})
+                  &fload_y_,  &dash_x_,   &dash_y_,     &fhg_x_,    &fhg_y_,    &fconst_y_,
+                  &fbase_x_,  &fbase_y_})
     v->assign(nn, 0.0);
   nodes_.fixed_x.assign(nn, 0);
   nodes_.fixed_y.assign(nn, 0);
@@ -198,6 +199,7 @@ void SoilModel::compute_initial_state() {
   prescribe_fixed_and_roller_sides();
   collect_boundary_edges();
   for (std::size_t n = 0; n < node_count(); ++n) inv_mass_[n] = 1.0 / nodes_.mass[n];
+  make_firm_base();
   const_force_y_from_gravity_and_residual();  // without the residual force, for its evaluation
   if (settings_.residual_force) compute_residual_force();
   const_force_y_from_gravity_and_residual();
@@ -293,6 +295,43 @@ void SoilModel::collect_boundary_edges() {
   surface_terms_.assign(surface_edges_.size(), BoundaryEdgeTerms{});
 }
 
+void SoilModel::make_firm_base() {
+  // model.md 4.5: a spring on each transmitting bottom edge, from the initial geometry and the
+  // soil's long-term moduli; the normal points away from the adjacent element's centroid.
+  if (!boundaries_.firm_base_depth) return;
+  if (boundaries_[BoundarySide::bottom] != BoundaryType::transmitting)
+    throw std::invalid_argument("boundaries.firm_base_depth needs a transmitting bottom (the springs act "
+                                "in parallel with its dashpots); the bottom is " +
+                                std::string(to_string(boundaries_[BoundarySide::bottom])));
+  const double depth = *boundaries_.firm_base_depth;
+  const double m_long = model_->long_term_constrained_modulus(), g_long = model_->long_term_shear_modulus();
+  base_springs_.assign(transmitting_edges_.size(), FirmBaseSpring{});
+  std::vector<double> node_stiffness(node_count(), 0.0);
+  for (std::size_t k = 0; k < transmitting_edges_.size(); ++k) {
+    const BoundaryEdge& edge = transmitting_edges_[k];
+    if (edge.side != BoundarySide::bottom) continue;
+    const double x1 = mesh_.x[edge.n1], y1 = mesh_.y[edge.n1], x2 = mesh_.x[edge.n2], y2 = mesh_.y[edge.n2];
+    if (!(depth > std::max(y1, y2)))
+      throw std::invalid_argument("boundaries.firm_base_depth = " + std::to_string(depth) +
+                                  " m is not below the domain's bottom (" + std::to_string(std::max(y1, y2)) +
+                                  " m deep at x = " + std::to_string(0.5 * (x1 + x2)) +
+                                  " m): give a deeper stratum, or \"none\" for the pure dashpot");
+    const double length = std::hypot(x2 - x1, y2 - y1);
+    double nx = -(y2 - y1) / length, ny = (x2 - x1) / length;
+    const auto nd = mesh_.element_nodes(edge.element);
+    double xc = 0.0, yc = 0.0;
+    for (std::size_t n : nd) xc += 0.25 * mesh_.x[n], yc += 0.25 * mesh_.y[n];
+    if (nx * (0.5 * (x1 + x2) - xc) + ny * (0.5 * (y1 + y2) - yc) < 0.0) nx = -nx, ny = -ny;
+    base_springs_[k] = firm_base_spring(x1, y1, x2, y2, nx, ny, depth, m_long, g_long);
+    const double bound = firm_base_node_stiffness_bound(base_springs_[k]);
+    node_stiffness[edge.n1] += bound, node_stiffness[edge.n2] += bound;
+  }
+  // A node on a spring K alone is stable for dt < 2 sqrt(m/K); with its elements, whose limit is
+  // dt_e, 1/dt^2 = 1/dt_e^2 + K/(4m) bounds the node's highest frequency (model.md 2.6).
+  for (std::size_t n = 0; n < node_count(); ++n)
+    base_inverse_dt2_ = std::max(base_inverse_dt2_, node_stiffness[n] / (4.0 * nodes_.mass[n]));
+}
+
 void SoilModel::compute_residual_force() {
   // Residual force (3.18): the discrete right-hand side of the initial state at rest, without
   // damping (the element pass gathers the forces of most nodes already).
@@ -302,7 +341,8 @@ void SoilModel::compute_residual_force() {
   settings_.damping = 0.0;
   interior_accelerated_ = false;  // the forces of every node are needed
   element_pass(0.0, nullptr);
-  for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_}) std::fill(v->begin(), v->end(), 0.0);
+  for (auto* v : {&fbnd_x_, &fbnd_y_, &fload_x_, &fload_y_, &fbase_x_, &fbase_y_})
+    std::fill(v->begin(), v->end(), 0.0);
   node_pass(std::nullopt);
   settings_.damping = damping;
   for (std::size_t n = 0; n < node_count(); ++n) {
@@ -332,6 +372,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last, const SoilDrif
   node_pass(t);
   first_evaluation_ = false;
   element_updates_ += element_count();
+  if (base_inverse_dt2_ > 0.0) return 1.0 / std::sqrt(1.0 / min_dt2 + base_inverse_dt2_);
   return std::sqrt(min_dt2);
 }
 
@@ -629,12 +670,19 @@ void SoilModel::boundary_edge_terms(double t, std::size_t n_begin, std::size_t n
     // Diagonal of the derivative of the linear part with respect to the node's own velocity,
     // rho l 3/8 (c_d n n^T + c_s t t^T) (from (3.108)); accelerations_from_forces treats it
     // implicitly.
-    transmitting_terms_[k] = {ef.f1x,
-                              ef.f1y,
-                              ef.f2x,
-                              ef.f2y,
-                              0.375 * rho * edge_length * (cd * nx * nx + cs * ny * ny),
-                              0.375 * rho * edge_length * (cd * ny * ny + cs * nx * nx)};
+    BoundaryEdgeTerms& terms = transmitting_terms_[k];
+    terms = {ef.f1x,
+             ef.f1y,
+             ef.f2x,
+             ef.f2y,
+             0.375 * rho * edge_length * (cd * nx * nx + cs * ny * ny),
+             0.375 * rho * edge_length * (cd * ny * ny + cs * nx * nx)};
+    // The firm base's spring (4.5), from the displacement of the evaluation.
+    if (has_firm_base() && base_springs_[k].length > 0.0) {
+      const EdgeForces sf = firm_base_edge_forces(base_springs_[k], nodes_.ux[edge.n1], nodes_.uy[edge.n1],
+                                                  nodes_.ux[edge.n2], nodes_.uy[edge.n2]);
+      terms.s1x = sf.f1x, terms.s1y = sf.f1y, terms.s2x = sf.f2x, terms.s2y = sf.f2y;
+    }
   }
   // Surface load (4.2, model.md 12): uniform pressure on the part of each half edge (the CV
   // boundary segment of its node) whose initial x lies inside [x_min, x_max]; it pushes along the
@@ -666,17 +714,18 @@ void SoilModel::boundary_edge_terms(double t, std::size_t n_begin, std::size_t n
 void SoilModel::add_boundary_edge_terms(double t, std::size_t n_begin, std::size_t n_end) {
   for (auto n = std::lower_bound(boundary_nodes_.begin(), boundary_nodes_.end(), n_begin);
        n != boundary_nodes_.end() && *n < n_end; ++n)
-    fbnd_x_[*n] = fbnd_y_[*n] = fload_x_[*n] = fload_y_[*n] = dash_x_[*n] = dash_y_[*n] = 0.0;
+    fbnd_x_[*n] = fbnd_y_[*n] = fload_x_[*n] = fload_y_[*n] = dash_x_[*n] = dash_y_[*n] = fbase_x_[*n] =
+        fbase_y_[*n] = 0.0;
   auto mine = [&](std::size_t n) { return n >= n_begin && n < n_end; };
   for (std::size_t k = 0; k < transmitting_edges_.size(); ++k) {
     const BoundaryEdge& edge = transmitting_edges_[k];
     const BoundaryEdgeTerms& e = transmitting_terms_[k];
     if (mine(edge.n1))
       fbnd_x_[edge.n1] += e.f1x, fbnd_y_[edge.n1] += e.f1y, dash_x_[edge.n1] += e.kx,
-          dash_y_[edge.n1] += e.ky;
+          dash_y_[edge.n1] += e.ky, fbase_x_[edge.n1] += e.s1x, fbase_y_[edge.n1] += e.s1y;
     if (mine(edge.n2))
       fbnd_x_[edge.n2] += e.f2x, fbnd_y_[edge.n2] += e.f2y, dash_x_[edge.n2] += e.kx,
-          dash_y_[edge.n2] += e.ky;
+          dash_y_[edge.n2] += e.ky, fbase_x_[edge.n2] += e.s2x, fbase_y_[edge.n2] += e.s2y;
   }
   if (boundaries_.surface_load.pressure_at(t) == 0.0) return;
   for (std::size_t k = 0; k < surface_edges_.size(); ++k) {
@@ -730,8 +779,8 @@ void SoilModel::side_node_force(int i, int j) {
   }
   const double m = nodes_.mass[n];
   const double vx = nodes_.vx[n], vy = nodes_.vy[n];
-  fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] - c * m * vx;
-  fy += fconst_y_[n] + fbnd_y_[n] + fload_y_[n] - c * m * vy;
+  fx += fres_x_[n] + fbnd_x_[n] + fload_x_[n] + fbase_x_[n] - c * m * vx;
+  fy += fconst_y_[n] + fbnd_y_[n] + fload_y_[n] + fbase_y_[n] - c * m * vy;
   nodes_.fx[n] = fx;
   nodes_.fy[n] = fy;
 }
@@ -844,7 +893,10 @@ void SoilModel::any_node_acceleration(int i, int j, double kick_dt, const double
   nodes_.ay[n] = ay;
   const double vcx = vbx[n] + 0.5 * kick_dt * ax, vcy = vby[n] + 0.5 * kick_dt * ay;
   if (c > 0.0) r.damping += c * m * (ex * vcx + ey * vcy) * kick_dt;
-  if (on_boundary) r.load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+  if (on_boundary) {
+    r.load += (fload_x_[n] * vcx + fload_y_[n] * vcy) * kick_dt;
+    r.base -= (fbase_x_[n] * vcx + fbase_y_[n] * vcy) * kick_dt;  // stored in the springs
+  }
   r.internal -= (fint_x_[n] * vcx + fint_y_[n] * vcy) * kick_dt;
   if (hourglass_forces) r.hourglass -= (fhg_x_[n] * vcx + fhg_y_[n] * vcy) * kick_dt;
   r.constant += (fres_x_[n] * vcx + fconst_y_[n] * vcy) * kick_dt;
@@ -924,7 +976,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
     }
     double* terms = &row_energy_[kEnergyTerms * std::size_t(j)];
     terms[0] = r.boundary, terms[1] = r.damping, terms[2] = r.load, terms[3] = r.internal,
-    terms[4] = r.constant, terms[5] = r.kinetic, terms[6] = r.hourglass;
+    terms[4] = r.constant, terms[5] = r.kinetic, terms[6] = r.hourglass, terms[7] = r.base;
   };
   ThreadTeam& team = thread_team();
   auto rows = [&](std::size_t t) {
@@ -932,7 +984,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
     for (std::size_t j = j0; j < j1; ++j) row(int(j));
   };
   team.run(rows);
-  double total[kEnergyTerms] = {0, 0, 0, 0, 0, 0, 0};
+  double total[kEnergyTerms] = {0, 0, 0, 0, 0, 0, 0, 0};
   for (int j = 0; j <= jmax; ++j)  // in row order: the same sums for any thread count
     for (std::size_t k = 0; k < kEnergyTerms; ++k)
       total[k] += row_energy_[kEnergyTerms * std::size_t(j) + k];
@@ -943,6 +995,7 @@ void SoilModel::accelerations_from_forces(double kick_dt, const double* vbx, con
   energies_.constant_force_work += total[4];
   kinetic_after_update_ = total[5];
   energies_.hourglass += total[6];
+  energies_.base += total[7];
 }
 
 void SoilModel::interior_kick_and_work(int j, double kick_dt, const AccelerationArrays& arrays,

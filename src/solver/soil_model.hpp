@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "boundary/boundary_conditions.hpp"
+#include "boundary/firm_base.hpp"
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
 #include "solver/element_kernels.hpp"
@@ -102,6 +103,7 @@ struct SoilEnergies {
   double boundary = 0.0;             // absorbed by transmitting boundaries
   double damping = 0.0;              // mass-proportional damping
   double hourglass = 0.0;            // removed by hour-glass control (kinetic energy or work)
+  double base = 0.0;                 // stored in the springs of the firm base (4.5), booked work
   double surface_load_work = 0.0;    // work of the surface load
   double constant_force_work = 0.0;  // work of gravity and of the residual force
 };
@@ -181,6 +183,8 @@ class SoilModel {
   // Current nodal position.
   double x(std::size_t n) const { return mesh_.x[n] + nodes_.ux[n]; }
   double y(std::size_t n) const { return mesh_.y[n] + nodes_.uy[n]; }
+  // Whether the bottom has the springs of a firm base (model.md 4.5).
+  bool has_firm_base() const { return !base_springs_.empty(); }
   // Wave speeds of the undeformed soil, m/s.
   double dilatational_wave_speed() const;
   double shear_wave_speed() const;
@@ -213,6 +217,9 @@ class SoilModel {
   void initialize_elements();
   void prescribe_fixed_and_roller_sides();
   void collect_boundary_edges();
+  // The springs of the firm base on the bottom's transmitting edges and their stable-step term
+  // (model.md 4.5); throws std::invalid_argument for a stratum not below the bottom.
+  void make_firm_base();
   void compute_residual_force();
   void const_force_y_from_gravity_and_residual();
   // Step 1 above, chunk by chunk (element_kernels.hpp): kinematics, constitutive update, element
@@ -260,7 +267,7 @@ class SoilModel {
   // Energy terms of one grid row, booked by accelerations_from_forces.
   struct RowEnergy {
     double boundary = 0.0, damping = 0.0, load = 0.0, internal = 0.0, constant = 0.0, kinetic = 0.0;
-    double hourglass = 0.0;
+    double hourglass = 0.0, base = 0.0;
   };
   AccelerationArrays acceleration_arrays(const double* vbx, const double* vby, double* kicked_x,
                                          double* kicked_y);
@@ -298,6 +305,7 @@ class SoilModel {
   std::vector<double> fconst_y_;           // m g + fres_y, the constant vertical force
   std::vector<double> fbnd_x_, fbnd_y_;    // transmitting-boundary forces
   std::vector<double> fload_x_, fload_y_;  // surface-load forces
+  std::vector<double> fbase_x_, fbase_y_;  // forces of the firm base's springs (4.5)
   std::vector<double> fhg_x_, fhg_y_;      // hour-glass forces (flanagan-belytschko*)
   std::vector<double> dash_x_, dash_y_;    // diagonal dashpot coefficients of boundary nodes
   std::vector<std::uint8_t> coupled_;      // nodes in the equations of a coupling
@@ -306,10 +314,16 @@ class SoilModel {
   std::vector<double> ux_prev_, uy_prev_;  // displacement of the previous evaluation (UL)
   std::vector<BoundaryEdge> transmitting_edges_, surface_edges_;
   // What an edge adds at its nodes: the forces at its first and its second node and (transmitting
-  // edges) the dashpot coefficient at both.
+  // edges) the dashpot coefficient at both, and the forces of the firm base's spring (s1, s2).
   struct BoundaryEdgeTerms {
     double f1x, f1y, f2x, f2y, kx, ky;
+    double s1x = 0.0, s1y = 0.0, s2x = 0.0, s2y = 0.0;
   };
+  // Per transmitting edge, its spring of the firm base (length 0 on the sides); empty without a
+  // firm base.
+  std::vector<FirmBaseSpring> base_springs_;
+  // The springs' term of the stable step: the largest K_n / (4 m_n) over the bottom's nodes, 1/s^2.
+  double base_inverse_dt2_ = 0.0;
   std::vector<BoundaryEdgeTerms> transmitting_terms_, surface_terms_;  // per edge, of the pass
   std::vector<std::size_t> boundary_nodes_;
 
@@ -321,7 +335,7 @@ class SoilModel {
   std::vector<std::uint8_t> interior_row_done_;  // node rows whose interior the element pass did
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
-  static constexpr std::size_t kEnergyTerms = 7;  // booked per row by accelerations_from_forces
+  static constexpr std::size_t kEnergyTerms = 8;  // booked per row by accelerations_from_forces
   std::vector<double> row_sums_, row_energy_;     // per grid row j partial sums of the node passes
   static double sum_rows(const std::vector<double>& rows);
   std::vector<double> fint_x_, fint_y_;  // element forces gathered at the nodes (internal work)

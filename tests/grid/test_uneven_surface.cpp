@@ -24,6 +24,8 @@ from = [0.0, 0.0]
 to = [10.0, 0.0]
 amplitude = 0.3
 waves = 2
+[boundaries]
+firm_base_depth = 6.0   # below the 4 m bottom (the default stratum, 3 m down, is not)
 [wheel]
 enabled = false
 )";

@@ -74,8 +74,11 @@ TEST(HourglassEnergy, TheSourcesControlOnTheReferenceLandingIsWarnedAbout) {
   const double ratio = r.summary["results"]["hourglass_energy_ratio"].get<double>();
   EXPECT_GT(ratio, 1.0);  // measured 1.31
   EXPECT_NE(r.result.output.find("wheelsoil: warning: hour-glass energy is"), std::string::npos) << r.result.output;
-  ASSERT_EQ(r.summary["run"]["warnings"].size(), 1u);
-  EXPECT_NE(r.summary["run"]["warnings"][0].get<std::string>().find("last-harkness"), std::string::npos);
+  // Two warnings: the hour-glass energy, and the source's bottom of pure dashpots, which sinks
+  // under the wheel (model.md 4.5).
+  ASSERT_EQ(r.summary["run"]["warnings"].size(), 2u);
+  EXPECT_NE(r.summary["run"]["warnings"][0].get<std::string>().find("bottom is still sinking"), std::string::npos);
+  EXPECT_NE(r.summary["run"]["warnings"][1].get<std::string>().find("last-harkness"), std::string::npos);
   EXPECT_NE(r.report.find("<h2>Warnings</h2>"), std::string::npos);  // and the report says it
   EXPECT_NE(r.report.find("hour-glass energy is"), std::string::npos);
 }

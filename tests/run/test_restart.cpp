@@ -261,17 +261,17 @@ TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "summary.json") == summary);
 
-  // A checkpoint of the former format 1 (the half-step velocities stored before the kick; the
-  // magic patched in place, the same length): refused with both formats named, not resumed.
+  // A checkpoint of the former format 2 (before the firm base's energy; the magic patched in
+  // place, the same length): refused with both formats named, not resumed.
   checkpoint = original;
-  const std::size_t magic_at = checkpoint.find("wheelsoil-checkpoint-2");
+  const std::size_t magic_at = checkpoint.find("wheelsoil-checkpoint-3");
   ASSERT_NE(magic_at, std::string::npos);
-  checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-1");
+  checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-2");
   write_checkpoint(checkpoint);
   const Result former = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(former.status, 2);
-  EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-1\"; this wheelsoil reads "
-                               "\"wheelsoil-checkpoint-2\")"),
+  EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-2\"; this wheelsoil reads "
+                               "\"wheelsoil-checkpoint-3\")"),
             std::string::npos)
       << former.output;
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);

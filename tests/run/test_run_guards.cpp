@@ -161,7 +161,10 @@ TEST(RunGuards, StripLoadOnSoftSoilInvertsAnElement) {
       "inverted",
       "--set wheel.enabled=false --set soil.E2=\"100 psi\" --set soil.shear_modulus=\"20 psi\" "
       "--set boundaries.surface_load.pressure=\"50 psi\" --set boundaries.surface_load.x_min=1.5 "
-      "--set boundaries.surface_load.x_max=2.0 --set solver.end_time=0.3");
+      "--set boundaries.surface_load.x_max=2.0 --set solver.end_time=0.3 "
+      // The source's bottom: on the default firm base the collapse of the same element (step 111) is
+      // caught one step earlier by the energy guard, as its kinetic energy runs away.
+      "--set boundaries.firm_base_depth=none");
   const long long step = expect_stopped(r, "is inverted");
   const nlohmann::json summary = nlohmann::json::parse(read_text(r.dir / "summary.json"));
   const std::string status = summary["run"]["status"].get<std::string>();

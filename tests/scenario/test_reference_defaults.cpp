@@ -3,8 +3,8 @@
 // (every value in SI, as `wheelsoil info` prints them), value for value and bit for bit, apart from
 // the title and the keys whose default differs from the file on purpose: the hour-glass control
 // (solver.hourglass* and solver.kinematics: the file names the thesis's methods, the defaults are
-// others that converge under refinement) and the
-// touch-down point (wheel.touchdown_node / touchdown_x: the default is a position).
+// others that converge under refinement), the firm base (boundaries.firm_base_depth: the file
+// names the source's pure dashpot, the default is a stratum 3 m down) and the touch-down point (wheel.touchdown_node / touchdown_x: the default is a position).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -33,7 +33,7 @@ void flatten(const nlohmann::json& j, const std::string& prefix,
 
 bool differs_on_purpose(const std::string& key) {
   return key == "meta.title" || key.rfind("solver.hourglass", 0) == 0 || key == "solver.kinematics" ||
-         key == "wheel.touchdown_node" || key == "wheel.touchdown_x";
+         key == "wheel.touchdown_node" || key == "wheel.touchdown_x" || key == "boundaries.firm_base_depth";
 }
 
 TEST(ReferenceDefaults, EmptyScenarioEqualsTheShippedReferenceFile) {
