@@ -75,6 +75,9 @@ gtest_discover_tests(wheelsoil_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
 # VTK's own reader (ParaView's) reads the field snapshots of a run, raw and base64.
 add_test(NAME VtkReader.ReadsTheSnapshotsOfARun
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/output/vtk_reads_snapshots.py $<TARGET_FILE:wheelsoil>)
+# The firm base's table of docs/model.md 4.5 is what scripts/firm_base_study.py makes (six runs, 1 s).
+add_test(NAME DocsNumbers.FirmBaseStudy
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/firm_base_study.py --check --program $<TARGET_FILE:wheelsoil>)
 
 if(WHEELSOIL_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -164,21 +164,22 @@ BoundaryType read_side(TableReader& r, const char* key, BoundaryType fallback) {
 }
 
 // boundaries.firm_base_depth (model.md 4.5): a length below y = 0, or "none" (the source's pure
-// dashpot); only with a transmitting bottom, which takes the default stratum when the key is absent.
+// dashpot); a length only with a transmitting bottom, which takes the default stratum when the key
+// is absent.
 void read_firm_base(TableReader& r, Scenario& s) {
   BoundaryConditions& b = s.boundaries;
   const char* key = "firm_base_depth";
   const bool transmitting = b[BoundarySide::bottom] == BoundaryType::transmitting;
-  if (r.has(key) && !transmitting)
-    r.fail(key, "a transmitting bottom (boundaries.bottom = \"transmitting\"), whose dashpots the firm base's "
-                "springs act beside; remove the key for a fixed or roller bottom",
-           std::string("boundaries.bottom = \"") + to_string(b[BoundarySide::bottom]) + "\"");
-  if (r.optional_string_if(key) == "none") {
+  if (r.optional_string_if(key) == "none") {  // with any bottom: no springs
     r.mark_known(key);
     r.echo_value(key, "none");
     b.firm_base_depth.reset();
     return;
   }
+  if (r.has(key) && !transmitting)
+    r.fail(key, "a transmitting bottom (boundaries.bottom = \"transmitting\"), whose dashpots the firm base's "
+                "springs act beside, or \"none\"; remove the key for a fixed, roller or free bottom",
+           std::string("boundaries.bottom = \"") + to_string(b[BoundarySide::bottom]) + "\"");
   if (!transmitting) return;
   const bool given = r.has(key);
   b.firm_base_depth = r.quantity(key, D::length, kDefaultFirmBaseDepth, Range::positive());
