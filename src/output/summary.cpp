@@ -63,6 +63,7 @@ nlohmann::json make_summary(const SummaryParts& p) {
                     {"threads", p.run.threads},
                     {"element_updates_per_second", p.run.element_updates_per_second},
                     {"status", p.run.status},
+                    {"mesh_quality", p.run.mesh_quality},
                     {"directory", p.run.directory},
                     {"warnings", p.run.warnings}};
   return summary;

@@ -21,6 +21,7 @@ struct RunReport {
   double element_updates_per_second = 0.0;
   nlohmann::json warnings = nlohmann::json::array();
   std::string directory;  // the run directory the outputs were written to, absolute
+  std::string mesh_quality = "good";  // or "degraded" (model.md 2.9)
 };
 
 struct SummaryParts {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 
 #include "output/bottom_settlement.hpp"
@@ -12,6 +13,7 @@
 #include "output/summary.hpp"
 #include "output/surface_rut.hpp"
 #include "run/interrupt.hpp"
+#include "run/mesh_quality_tracker.hpp"
 #include "run/progress_line.hpp"
 #include "run/results_tracker.hpp"
 #include "run/run_guards.hpp"
@@ -52,6 +54,7 @@ struct Simulation::Run {
   // history row; the wheel's peak sinkage (output/bottom_settlement.hpp).
   double x_start = 0.0, peak_sinkage = 0.0;
   BottomSettlementHistory bottom;
+  MeshQualityTracker quality;
 
   Run(Simulation& s, const RunOptions& o) : sim(s), options(o) {}
 
@@ -68,6 +71,7 @@ struct Simulation::Run {
     a.value("run.peak_sinkage", peak_sinkage);
     a.array("run.bottom_time", bottom.time, true);
     a.array("run.bottom_settlement", bottom.settlement, true);
+    quality.visit(a);
     nlohmann::json entries = restart_positions.field_entries;
     std::string text = entries.dump();
     a.text("run.field_entries", text);
@@ -188,16 +192,33 @@ struct Simulation::Run {
       }
     } catch (const InvertedElementError& e) {
       out.status = "stopped: " + std::string(e.what()) + " at step " + std::to_string(sim.steps_ + 1) + ", t = " +
-                   std::to_string(sim.time()) +
-                   " s; likely cause: a mesh too coarse for the deformation under the wheel or a surface load, "
-                   "or a time step too large (reduce solver.safety)";
+                   std::to_string(sim.time()) + " s" + wheel_relative_to(e) +
+                   "; likely cause: a deformation larger than a mesh that moves with the soil can follow "
+                   "(under a wheel's shear neither a finer mesh nor a smaller time step was found to help, "
+                   "docs/model.md 11; a surface load that crushes the top row: a load or a soil out of the "
+                   "model's range)";
       out.end_reason = "stopped by an inverted element";
     }
     progress.finish();
   }
 
-  // A wheel's run: the bottom's settlement under the path so far and the peak sinkage.
+  // ", the wheel's centre 0.12 m ahead of it (x = 1.93 m)": where the wheel was, for a run with one.
+  std::string wheel_relative_to(const InvertedElementError& e) const {
+    if (!sim.wheel_) return "";
+    const double xc = 0.25 * (e.corners.x[0] + e.corners.x[1] + e.corners.x[2] + e.corners.x[3]);
+    const double yc = 0.25 * (e.corners.y[0] + e.corners.y[1] + e.corners.y[2] + e.corners.y[3]);
+    const double dx = sim.wheel_->x() - xc, dy = yc - (sim.wheel_->y() + sim.wheel_->radius());
+    char text[200];
+    std::snprintf(text, sizeof text, ", the wheel's centre %.3g m %s the element's centroid and its lowest point %.3g m %s it",
+                  std::abs(dx), dx >= 0.0 ? "ahead of" : "behind", std::abs(dy), dy >= 0.0 ? "above" : "below");
+    return text;
+  }
+
+  // A wheel's run: the bottom's settlement under the path so far and the peak sinkage; any run:
+  // the mesh's shape quality (model.md 2.9).
   void track_bottom(const HistoryRecord& row) {
+    quality.observe(row.time(), *sim.soil_,
+                    sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
     if (!sim.contact_) return;
     bottom.add(row.time(), bottom_settlement(*sim.soil_, x_start, row.value("x_w")));
     if (const double sinkage = row.value("sinkage"); std::isfinite(sinkage)) peak_sinkage = std::max(peak_sinkage, sinkage);
@@ -231,6 +252,7 @@ struct Simulation::Run {
 
   void finish() {
     if (const HistoryRecord* row = outputs->finish(sim.time())) results.add(*row);
+    quality.observe(sim.time(), *sim.soil_, sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
     out.steps = sim.steps_;
     out.end_time = sim.time();
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -252,6 +274,8 @@ struct Simulation::Run {
     const std::string hourglass = hourglass_warning(
         hourglass_energy_ratio(outputs->last_record(), results.max_strain_energy), sim.scenario_.inputs);
     if (!hourglass.empty()) out.warnings.push_back(hourglass);
+    if (const std::string degraded = quality.warning(); !degraded.empty()) out.warnings.push_back(degraded);
+    quality.add_results(parts.peaks);
     nlohmann::json warnings = sim.scenario_.warnings;
     for (const auto& w : out.warnings) warnings.push_back(w);
     parts.run = {
@@ -263,7 +287,8 @@ struct Simulation::Run {
         threads,
         double(sim.soil_->element_updates() - updates_start) / std::max(out.wall_seconds, 1e-9),
         warnings,
-        std::filesystem::absolute(out.directory).lexically_normal().string()};
+        std::filesystem::absolute(out.directory).lexically_normal().string(),
+        quality.degraded() ? "degraded" : "good"};
     write_summary(out.directory, make_summary(parts));
   }
 };

@@ -6,6 +6,7 @@
 
 #include "material/incremental_rotation.hpp"
 #include "solver/element_geometry.hpp"
+#include "solver/element_quality.hpp"
 #include "solver/flanagan_belytschko.hpp"
 #include "solver/multiversion.hpp"
 
@@ -143,6 +144,7 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
     const double rho = v.rho0 * v.area0[k] / ar;  // mass conservation (2.24)
     v.density[k] = rho;
     s.length2_density[k] = g.shortest_distance2() * rho;
+    s.min_jacobian[k] = min_corner_jacobian(g);  // model.md 2.9
     s.dy42[k] = g.y[3] - g.y[1], s.dx42[k] = g.x[3] - g.x[1];
     s.dy13[k] = g.y[0] - g.y[2], s.dx13[k] = g.x[0] - g.x[2];
     if constexpr (kUpdatedLagrangian)
@@ -150,6 +152,24 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
     else
       small_strain<kHourglass>(v, k, ux, uy, s);
     if constexpr (kHourglass == ElementHourglass::viscous) viscous_hourglass(v, k, g, ar, rho, s);
+  }
+}
+
+// The shape quality of the chunk's elements on the current geometry (model.md 2.9), into the
+// scratch arrays.
+[[gnu::always_inline]] inline void shape_quality(const ElementPassArrays& a, const ElementFields& f,
+                                                 const ElementChunk& c, ElementChunkScratch& s) {
+  const ChunkView v(a, f, c);
+  WHEELSOIL_INDEPENDENT_ITERATIONS
+  for (std::size_t k = 0; k < c.count; ++k) {
+    double ux[4], uy[4], x0[4], y0[4];
+    load_corners(v.ux_top, v.ux_bottom, k, ux), load_corners(v.uy_top, v.uy_bottom, k, uy);
+    load_corners(v.x_top, v.x_bottom, k, x0), load_corners(v.y_top, v.y_bottom, k, y0);
+    ElementGeometry g;
+    for (int q = 0; q < 4; ++q) g.x[q] = x0[q] + ux[q], g.y[q] = y0[q] + uy[q];
+    const ElementQuality q = element_quality(g);
+    s.min_sine[k] = q.min_sine, s.max_cosine[k] = q.max_cosine;
+    s.min_cosine[k] = q.min_cosine, s.aspect_ratio[k] = q.aspect_ratio;
   }
 }
 
@@ -178,15 +198,26 @@ ChunkStability element_kinematics_chunk(bool updated_lagrangian, ElementHourglas
     kinematics_of_form<true>(hourglass, a, f, c, s);
   else
     kinematics_of_form<false>(hourglass, a, f, c, s);
-  const double* area = a.area + c.e0;
   double min_length2_density = std::numeric_limits<double>::infinity();
   std::size_t not_positive = 0;
 #pragma omp simd reduction(min : min_length2_density) reduction(+ : not_positive)
   for (std::size_t k = 0; k < c.count; ++k) {
     min_length2_density = std::min(min_length2_density, s.length2_density[k]);
-    not_positive += area[k] > 0.0 ? 0 : 1;
+    not_positive += s.min_jacobian[k] > 0.0 ? 0 : 1;
   }
-  return {min_length2_density / a.c11, not_positive};
+  ChunkStability r{min_length2_density / a.c11, not_positive};
+  if (!a.measure_quality) return r;
+  shape_quality(a, f, c, s);
+  double min_sine = r.min_sine, max_cosine = r.max_cosine, min_cosine = r.min_cosine, max_aspect = r.max_aspect;
+#pragma omp simd reduction(min : min_sine, min_cosine) reduction(max : max_cosine, max_aspect)
+  for (std::size_t k = 0; k < c.count; ++k) {
+    min_sine = std::min(min_sine, s.min_sine[k]);
+    max_cosine = std::max(max_cosine, s.max_cosine[k]);
+    min_cosine = std::min(min_cosine, s.min_cosine[k]);
+    max_aspect = std::max(max_aspect, s.aspect_ratio[k]);
+  }
+  r.min_sine = min_sine, r.max_cosine = max_cosine, r.min_cosine = min_cosine, r.max_aspect = max_aspect;
+  return r;
 }
 
 WHEELSOIL_MULTIVERSION

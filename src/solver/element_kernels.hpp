@@ -52,6 +52,9 @@ struct ElementPassArrays {
   double rho0 = 0.0;  // initial density
   double c11 = 0.0;   // constrained modulus of the stable step and the hour-glass form
   double hourglass_strength = 0.0;  // s of the Flanagan-Belytschko forms
+  // Whether this pass measures the elements' shape quality beside their corner Jacobians
+  // (model.md 2.9): every SoilModel::kQualityEvery-th evaluation.
+  bool measure_quality = true;
 };
 
 // Per-chunk results of step 1 for steps 2 and 3, indexed by the element's place in the chunk.
@@ -65,6 +68,10 @@ struct ElementChunkScratch {
   double dy42[kElementChunk], dx42[kElementChunk], dy13[kElementChunk], dx13[kElementChunk];
   // Hour-glass shape of the current geometry (updated-Lagrangian stiffness and viscous forms).
   double c13[kElementChunk], c24[kElementChunk];
+  // Shape quality of the current geometry (solver/element_quality.hpp, model.md 2.9): the
+  // smallest corner Jacobian of every pass, the rest when the pass measures it.
+  double min_jacobian[kElementChunk], min_sine[kElementChunk], max_cosine[kElementChunk];
+  double min_cosine[kElementChunk], aspect_ratio[kElementChunk];
 };
 
 // Where step 3 puts the chunk's results, each pointer at the chunk's first element: the nodal
@@ -76,10 +83,14 @@ struct ElementRowOutputs {
 };
 
 // What step 1 finds of the chunk as a whole: its smallest squared stable step (model.md 2.6),
-// s^2, and how many of its elements have no positive area (inverted or degenerate).
+// s^2; how many of its elements have a corner Jacobian that is not positive (inverted or
+// degenerate corners, model.md 2.9); and the extremes of their shape quality
+// (solver/element_quality.hpp): the smallest scaled Jacobian, the largest and the smallest corner
+// cosine, the largest aspect ratio.
 struct ChunkStability {
   double min_dt2 = 0.0;
   std::size_t not_positive = 0;
+  double min_sine = 1e300, max_cosine = -1e300, min_cosine = 1e300, max_aspect = 0.0;
 };
 
 // Step 1 for the chunk; `f` holds the whole-mesh strain and stress (rotated and incremented in

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <iomanip>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,18 +17,45 @@
 #include "material/plastic_state.hpp"
 #include "solver/dof_updates.hpp"
 #include "solver/element_geometry.hpp"
+#include "solver/element_quality.hpp"
 #include "solver/flanagan_belytschko.hpp"
 #include "solver/node_kernels.hpp"
 
 namespace wheelsoil {
 
-InvertedElementError::InvertedElementError(std::size_t e, int ei, int ej, double a)
-    : std::runtime_error("element " + std::to_string(e) + " (i=" + std::to_string(ei) + ", j=" +
-                         std::to_string(ej) + ") is inverted (area " + std::to_string(a) + " m^2)"),
+namespace {
+
+std::array<double, 4> corner_jacobians(const ElementGeometry& g) {
+  std::array<double, 4> j{};
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3, km = (k + 3) & 3;
+    j[std::size_t(k)] = (g.x[kp] - g.x[k]) * (g.y[km] - g.y[k]) - (g.x[km] - g.x[k]) * (g.y[kp] - g.y[k]);
+  }
+  return j;
+}
+
+std::string inverted_text(std::size_t e, int ei, int ej, double a, const ElementGeometry& g) {
+  const std::array<double, 4> jac = corner_jacobians(g);
+  std::ostringstream s;
+  s << std::setprecision(4) << "element " << e << " (i=" << ei << ", j=" << ej << ") is inverted (area " << a
+    << " m^2; corner Jacobians";
+  for (int k = 0; k < 4; ++k) s << (k ? ", " : " ") << "J" << k + 1 << " = " << jac[std::size_t(k)];
+  s << " m^2 at the corners";
+  for (int k = 0; k < 4; ++k) s << (k ? ", " : " ") << "(" << g.x[k] << ", " << g.y[k] << ")";
+  s << " m)";
+  return s.str();
+}
+
+}  // namespace
+
+InvertedElementError::InvertedElementError(std::size_t e, int ei, int ej, double a, const ElementGeometry& g)
+    : std::runtime_error(inverted_text(e, ei, ej, a, g)),
       element(e),
       i(ei),
       j(ej),
-      area(a) {}
+      area(a),
+      corners(g),
+      corner_jacobian(corner_jacobians(g)) {}
 
 namespace {
 
@@ -167,6 +195,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   const std::size_t blocks = chunks_.size();
   block_min_dt2_.assign(blocks, 0.0);
   block_inverted_.assign(blocks, -1);
+  block_quality_.assign(blocks, ChunkStability{});
   row_sums_.assign(std::size_t(mesh_.jmax + 1), 0.0);
   row_energy_.assign(kEnergyTerms * std::size_t(mesh_.jmax + 1), 0.0);
   row_work_.assign(std::size_t(mesh_.jmax + 1), NodeWorkCoefficients{});
@@ -222,9 +251,9 @@ void SoilModel::initialize_elements() {
     ElementGeometry g;
     for (int k = 0; k < 4; ++k) g.x[k] = mesh_.x[nd[k]], g.y[k] = mesh_.y[nd[k]];
     const double a = g.area();
-    if (!(a > 0.0)) {
+    if (!(min_corner_jacobian(g) > 0.0)) {  // a reflex or degenerate corner (model.md 2.9)
       throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)),
-                                 int(e / std::size_t(mesh_.imax)), a);
+                                 int(e / std::size_t(mesh_.imax)), a, g);
     }
     area0_[e] = area_[e] = a;
     density_[e] = rho0;
@@ -362,7 +391,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last, const SoilDrif
     if (block_inverted_[b] >= 0) {
       const std::size_t e = std::size_t(block_inverted_[b]);
       throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)),
-                                 int(e / std::size_t(mesh_.imax)), area_[e]);
+                                 int(e / std::size_t(mesh_.imax)), area_[e], current_geometry(e));
     }
   }
   double min_dt2 = std::numeric_limits<double>::infinity();
@@ -370,6 +399,7 @@ double SoilModel::evaluate_forces(double t, double dt_since_last, const SoilDrif
     if (block_min_dt2_[b] < min_dt2) min_dt2 = block_min_dt2_[b], critical_chunk_ = b;
   }
   node_pass(t);
+  if (measures_quality_now()) measure_mesh_quality();
   first_evaluation_ = false;
   element_updates_ += element_count();
   if (base_inverse_dt2_ > 0.0) return 1.0 / std::sqrt(1.0 / min_dt2 + base_inverse_dt2_);
@@ -499,7 +529,8 @@ ElementPassArrays SoilModel::element_pass_arrays() {
           .hg_qy = hg_qy_.data(),
           .rho0 = settings_.density,
           .c11 = model_->constrained_modulus(),
-          .hourglass_strength = settings_.hourglass_strength};
+          .hourglass_strength = settings_.hourglass_strength,
+          .measure_quality = measures_quality_now()};
 }
 
 ElementHourglass SoilModel::element_hourglass() const {
@@ -610,18 +641,19 @@ void SoilModel::element_chunk_pass(std::size_t b, bool updated_lagrangian,
                                  .dt = dt};
   model_->update_stress(inc, f);
   element_forces_chunk(f, chunk, scratch, out);
-  // The chunk's first inverted element, if the kinematics counted any. The element that has the
-  // smallest step is found when asked (critical_element).
-  const double* area = area_.data() + chunk.e0;
+  // The chunk's first inverted element (a corner Jacobian not positive, model.md 2.9), if the
+  // kinematics counted any. The element that has the smallest step is found when asked
+  // (critical_element), and so is the worst-shaped one (mesh_quality).
   std::int64_t inverted = -1;
   for (std::size_t k = 0; stability.not_positive > 0 && k < chunk.count; ++k) {
-    if (!(area[k] > 0.0)) {
+    if (!(element_quality(current_geometry(chunk.e0 + k)).min_jacobian > 0.0)) {
       inverted = std::int64_t(chunk.e0 + k);
       break;
     }
   }
   block_min_dt2_[b] = stability.min_dt2;
   block_inverted_[b] = inverted;
+  if (arrays.measure_quality) block_quality_[b] = stability;
 }
 
 bool SoilModel::hourglass_forces_active() const {
@@ -1154,6 +1186,49 @@ std::size_t SoilModel::critical_element() const {
     if (g.shortest_distance2() * density_[e] / c11 == block_min_dt2_[critical_chunk_]) return e;
   }
   return chunk.e0;
+}
+
+ElementGeometry SoilModel::current_geometry(std::size_t e) const {
+  const auto nd = mesh_.element_nodes(e);
+  ElementGeometry g;
+  for (int q = 0; q < 4; ++q) g.x[q] = x(nd[std::size_t(q)]), g.y[q] = y(nd[std::size_t(q)]);
+  return g;
+}
+
+void SoilModel::measure_mesh_quality() {
+  // The chunks' extremes, then the element of the smallest scaled Jacobian in its chunk, found as
+  // the kernel found it (element_quality.hpp), on the geometry of the evaluation.
+  MeshQuality& m = quality_;
+  m = MeshQuality{};
+  double min_sine = 1e300, max_cosine = -1e300, min_cosine = 1e300;
+  std::size_t worst_chunk = 0;
+  for (std::size_t b = 0; b < block_quality_.size(); ++b) {
+    const ChunkStability& q = block_quality_[b];
+    if (q.min_sine < min_sine) min_sine = q.min_sine, worst_chunk = b;
+    max_cosine = std::max(max_cosine, q.max_cosine);
+    min_cosine = std::min(min_cosine, q.min_cosine);
+    m.max_aspect_ratio = std::max(m.max_aspect_ratio, q.max_aspect);
+  }
+  constexpr double deg = 180.0 / 3.14159265358979323846;
+  m.min_scaled_jacobian = min_sine;
+  m.min_corner_angle_deg = std::acos(std::clamp(max_cosine, -1.0, 1.0)) * deg;
+  m.max_corner_angle_deg = std::acos(std::clamp(min_cosine, -1.0, 1.0)) * deg;
+  const ElementChunk& chunk = chunks_[worst_chunk];
+  m.worst_element = chunk.e0;
+  for (std::size_t e = chunk.e0; e < chunk.e0 + chunk.count; ++e)
+    if (element_quality(current_geometry(e)).min_sine == min_sine) {
+      m.worst_element = e;
+      break;
+    }
+  const ElementGeometry g = current_geometry(m.worst_element);
+  double worst = 2.0;
+  m.worst_centroid_x = 0.25 * (g.x[0] + g.x[1] + g.x[2] + g.x[3]);
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3, km = (k + 3) & 3;
+    const double ax = g.x[kp] - g.x[k], ay = g.y[kp] - g.y[k], bx = g.x[km] - g.x[k], by = g.y[km] - g.y[k];
+    const double cross = ax * by - bx * ay, sine = cross / std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+    if (sine < worst) worst = sine, m.worst_corner_angle_deg = std::atan2(cross, ax * bx + ay * by) * deg;
+  }
 }
 
 double SoilModel::sum_rows(const std::vector<double>& rows) {

@@ -39,6 +39,7 @@
 #include "boundary/firm_base.hpp"
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "solver/element_geometry.hpp"
 #include "solver/element_kernels.hpp"
 #include "solver/node_kernels.hpp"
 #include "solver/row_balance.hpp"
@@ -192,6 +193,28 @@ class SoilModel {
   std::uint64_t element_updates() const { return element_updates_; }
   // Element with the smallest stable time step at the last evaluation (the critical element).
   std::size_t critical_element() const;
+  // The shape quality of the mesh at the last evaluation (model.md 2.9): the extremes over the
+  // elements, and the element with the smallest scaled Jacobian.
+  struct MeshQuality {
+    double min_scaled_jacobian = 1.0;      // smallest sin(theta_k) over all corners
+    double min_corner_angle_deg = 90.0;    // smallest corner angle
+    double max_corner_angle_deg = 90.0;    // largest corner angle
+    double max_aspect_ratio = 1.0;         // largest l_max^2 / A
+    std::size_t worst_element = 0;         // the element of the smallest scaled Jacobian
+    double worst_corner_angle_deg = 90.0;  // the angle of that corner (near 0 or near 180 deg)
+    double worst_centroid_x = 0.0;         // that element's centroid x, m
+  };
+  // The measurement of the last evaluation that measured (quality_measurements()).
+  const MeshQuality& mesh_quality() const { return quality_; }
+  // The shape quality is measured at every kQualityEvery-th evaluation (the first included; the
+  // corner Jacobians' signs at every one); quality_measurements() counts the evaluations that
+  // measured it, so that a caller reads mesh_quality() once per measurement.
+  static constexpr std::uint64_t kQualityEvery = 8;
+  std::uint64_t quality_measurements() const {
+    return element_updates_ == 0 ? 0 : (element_updates_ / element_count() - 1) / kQualityEvery + 1;
+  }
+  // The current corners of element e.
+  ElementGeometry current_geometry(std::size_t e) const;
   // Whether every node's displacement, velocity and acceleration are finite (the run's guard
   // against divergence, every step): each member of the team scans the node rows of its band.
   bool nodes_finite() const;
@@ -209,6 +232,8 @@ class SoilModel {
   static constexpr std::size_t kParallelThreshold = 4096;
 
   ElementFields fields_view();
+  // Whether the coming evaluation measures the shape quality (kQualityEvery).
+  bool measures_quality_now() const { return (element_updates_ / element_count()) % kQualityEvery == 0; }
   // The arrays a checkpoint holds (everything that influences later steps), in a fixed order.
   std::vector<std::vector<double>*> state_arrays();
   // Construction, in this order: element geometry, CV masses, mean-gradient coefficients and
@@ -335,6 +360,9 @@ class SoilModel {
   std::vector<std::uint8_t> interior_row_done_;  // node rows whose interior the element pass did
   std::vector<double> block_min_dt2_;
   std::vector<std::int64_t> block_inverted_;
+  std::vector<ChunkStability> block_quality_;  // per chunk: its shape quality (model.md 2.9)
+  MeshQuality quality_;
+  void measure_mesh_quality();
   static constexpr std::size_t kEnergyTerms = 8;  // booked per row by accelerations_from_forces
   std::vector<double> row_sums_, row_energy_;     // per grid row j partial sums of the node passes
   static double sum_rows(const std::vector<double>& rows);
@@ -370,11 +398,15 @@ class SoilModel {
 
 // Thrown by SoilModel::evaluate_forces for an element whose area is not positive (model.md 2.2,
 // 11).
+// An element is inverted when one of its corner Jacobians is not positive (model.md 2.9); the
+// error names its corners (current coordinates) and their Jacobians.
 struct InvertedElementError : std::runtime_error {
-  InvertedElementError(std::size_t e, int i, int j, double a);
+  InvertedElementError(std::size_t e, int i, int j, double a, const ElementGeometry& corners);
   std::size_t element;
   int i, j;
   double area;
+  ElementGeometry corners;
+  std::array<double, 4> corner_jacobian;
 };
 
 }  // namespace wheelsoil
