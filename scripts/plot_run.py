@@ -767,6 +767,8 @@ UNITS = {
     "wheel.omega": "rad/s", "wheel.torque": "N m", "peak_strut_force": "N", "peak_stroke": "m",
     "t_peak_strut_force": "s", "t_peak_stroke": "s", "spin_up_time": "s", "gear.sprung_mass": "kg", "contact.adhesion": "Pa", "domain.length": "m",
     "domain.depth": "m", "solver.end_time": "s", "solver.dt": "s", "solver.gravity": "m/s²", "wall_seconds": "s",
+    "rut_depth": "m", "bottom_settlement": "m", "bottom_settlement_rate": "m/s", "boundaries.firm_base_depth": "m",
+    "min_corner_angle": "deg", "max_corner_angle": "deg", "max_aspect_ratio": "-", "min_scaled_jacobian": "-",
 }
 
 KEY_INPUTS = [
@@ -775,7 +777,7 @@ KEY_INPUTS = [
     "wheel.mass", "wheel.inertia", "wheel.load", "wheel.speed", "wheel.angle", "wheel.omega", "wheel.motion",
     "contact.friction", "contact.adhesion", "contact.law", "contact.centripetal", "domain.length", "domain.depth",
     "domain.nodes_x", "domain.nodes_y", "domain.packing_y", "boundaries.surface", "boundaries.bottom",
-    "boundaries.rear", "boundaries.front", "boundaries.transmitting", "solver.integrator", "solver.safety",
+    "boundaries.rear", "boundaries.front", "boundaries.transmitting", "boundaries.firm_base_depth", "solver.integrator", "solver.safety",
     "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass", "gear.sprung_mass", "gear.lift_factor",
 ]
 

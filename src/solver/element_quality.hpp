@@ -33,7 +33,7 @@ struct ElementQuality {
                                               ElementQuality& q, double& longest2) {
   const double ax = g.x[kp] - g.x[k], ay = g.y[kp] - g.y[k];
   const double bx = g.x[km] - g.x[k], by = g.y[km] - g.y[k];
-  const double jacobian = ax * by - bx * ay, dot = ax * bx + ay * by;  // as min_corner_jacobian
+  const double jacobian = ax * by - bx * ay, dot = ax * bx + ay * by;
   const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
   const double inverse = 1.0 / std::sqrt(a2 * b2);
   const double sine = jacobian * inverse, cosine = dot * inverse;
@@ -44,13 +44,15 @@ struct ElementQuality {
   longest2 = a2 > longest2 ? a2 : longest2;
 }
 
-// The smallest corner Jacobian alone (four cross products: cheap enough for every step).
+// The smallest corner Jacobian alone, cheap enough for every step: J_1 and J_2 as cross products,
+// J_3 = 2A - J_1 and J_4 = 2A - J_2 from the shoelace area (exact in exact arithmetic; in floating
+// point they differ from the cross products by round-off of 2A, which decides a sign only for a
+// corner within round-off of degenerate).
 [[gnu::always_inline]] inline double min_corner_jacobian(const ElementGeometry& g) {
-  auto jacobian = [&](int k, int kp, int km) {
-    return (g.x[kp] - g.x[k]) * (g.y[km] - g.y[k]) - (g.x[km] - g.x[k]) * (g.y[kp] - g.y[k]);
-  };
-  const double j01 = jacobian(0, 1, 3), j12 = jacobian(1, 2, 0), j23 = jacobian(2, 3, 1), j30 = jacobian(3, 0, 2);
-  const double a = j01 < j12 ? j01 : j12, b = j23 < j30 ? j23 : j30;
+  const double j1 = (g.x[1] - g.x[0]) * (g.y[3] - g.y[0]) - (g.x[3] - g.x[0]) * (g.y[1] - g.y[0]);
+  const double j2 = (g.x[2] - g.x[1]) * (g.y[0] - g.y[1]) - (g.x[0] - g.x[1]) * (g.y[2] - g.y[1]);
+  const double twice_area = 2.0 * g.area(), j3 = twice_area - j1, j4 = twice_area - j2;
+  const double a = j1 < j2 ? j1 : j2, b = j3 < j4 ? j3 : j4;
   return a < b ? a : b;
 }
 
@@ -62,6 +64,7 @@ struct ElementQuality {
   add_corner(g, 2, 3, 1, q, longest2);
   add_corner(g, 3, 0, 2, q, longest2);
   q.aspect_ratio = longest2 / g.area();
+  q.min_jacobian = min_corner_jacobian(g);  // the every-step check's number
   return q;
 }
 
