@@ -30,38 +30,34 @@ def load(run):
 
 
 def metrics(run):
+    """The study's quantities of one run, as the summary defines them (docs/model.md 10.1)."""
     h, s = load(run)
-    t, inputs, res = h["time"], s["inputs"], s["results"]
-    gear = "strut_stroke" in h.dtype.names
-    contact = np.nonzero(h["n_contact"] > 0)[0]
-    t0 = t[contact[0]] if len(contact) else 0.0
-    w = t >= t0 + 0.01
-    width = inputs["wheel"]["width"]
-    drag = np.trapz(h["drag"][w], t[w])
-    if gear:
-        vertical = np.trapz(h["vertical_force"][w], t[w])
-        share = (inputs["gear"]["sprung_mass"] + inputs["wheel"]["mass"]) * inputs["solver"]["gravity"]
-        load_factor = float(np.nanmax(h["vertical_force"] * width / share))
-    else:
-        vertical = inputs["wheel"]["load"][1] / width * (t[w][-1] - t[w][0])
-        load_factor = float("nan")
+    inputs, res = s["inputs"], s["results"]
+    value = lambda key: float("nan") if res.get(key) is None else res[key]  # noqa: E731
     return {
-        "case": run.name, "status": s["run"]["status"], "speed": inputs["wheel"]["speed"],
+        "case": run.name, "status": s["run"]["status"], "mesh_quality": s["run"].get("mesh_quality"),
+        "speed": inputs["wheel"]["speed"],
         "sink_rate": inputs["wheel"]["speed"] * math.sin(inputs["wheel"]["angle"]),
-        "mean_drag_ratio": drag / vertical if vertical else float("nan"),
+        "mean_drag_ratio": value("mean_drag_ratio"),
         "peak_sinkage_mm": 1000.0 * float(np.nanmax(h["sinkage"])),
-        "spin_up_ms": 1000.0 * res["spin_up_time"] if res.get("spin_up_time") is not None else float("nan"),
-        "peak_stroke_mm": 1000.0 * res.get("peak_stroke", float("nan")),
-        "peak_strut_force_kN": res.get("peak_strut_force", float("nan")) / 1000.0,
-        "peak_load_factor": load_factor, "end_time": res["end_time"],
+        "bottom_settlement_mm": 1000.0 * value("bottom_settlement"),
+        "spin_up_ms": 1000.0 * value("spin_up_time"),
+        "peak_stroke_mm": 1000.0 * value("peak_stroke"),
+        "peak_strut_force_kN": value("peak_strut_force_filtered") / 1000.0,
+        "peak_load_factor": value("peak_load_factor"),
+        "peak_load_factor_filtered": value("peak_load_factor_filtered"),
+        "end_time": res["end_time"],
         "energy_balance_error": res["energy_balance_error"],
         "hourglass_energy_ratio": res.get("hourglass_energy_ratio"),
     }
 
 
 COLUMNS = [("mean_drag_ratio", "mean drag ratio", "{:.3f}"), ("peak_sinkage_mm", "peak sinkage (mm)", "{:.1f}"),
+           ("bottom_settlement_mm", "bottom settlement (mm)", "{:.1f}"),
            ("spin_up_ms", "spin-up (ms)", "{:.0f}"), ("peak_stroke_mm", "peak stroke (mm)", "{:.0f}"),
-           ("peak_strut_force_kN", "peak strut force (kN)", "{:.0f}"), ("peak_load_factor", "peak load factor", "{:.2f}")]
+           ("peak_strut_force_kN", "peak strut force, 5 ms (kN)", "{:.0f}"),
+           ("peak_load_factor_filtered", "peak load factor, 5 ms", "{:.2f}"),
+           ("peak_load_factor", "raw peak load factor", "{:.2f}")]
 
 
 def table(rows, label):

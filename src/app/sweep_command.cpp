@@ -355,7 +355,9 @@ void run_variants(const SweepOptions& o, std::vector<Variant>& variants,
   sigaction(SIGTERM, &old_term, nullptr);
 }
 
-const char* const kResultColumns[] = {"peak_drag_ratio",
+const char* const kResultColumns[] = {"mean_drag_ratio",
+                                      "peak_drag_ratio_filtered",
+                                      "peak_drag_ratio",
                                       "t_peak_drag",
                                       "peak_sinkage_ratio",
                                       "t_peak_sinkage",

@@ -37,6 +37,16 @@ void MeshQualityTracker::observe(double time, const SoilModel& soil, std::option
 
 bool MeshQualityTracker::degraded() const { return first_degraded_time_ >= 0.0; }
 
+void MeshQualityTracker::inverted(double time, std::size_t element, int i, int j, double element_x,
+                                  std::optional<double> wheel_x) {
+  if (first_degraded_time_ < 0.0) first_degraded_time_ = time;
+  min_sine_ = std::min(min_sine_, 0.0);
+  worst_element_ = std::int64_t(element), worst_i_ = i, worst_j_ = j, worst_time_ = time;
+  worst_angle_ = 180.0;  // a reflex corner: J_k <= 0
+  worst_has_wheel_ = wheel_x.has_value();
+  worst_offset_ = wheel_x ? element_x - *wheel_x : 0.0;
+}
+
 void MeshQualityTracker::add_results(nlohmann::json& results) const {
   if (seen_ == 0) return;
   results["min_corner_angle"] = min_angle_;
@@ -51,15 +61,18 @@ std::string MeshQualityTracker::warning() const {
   if (worst_has_wheel_)
     std::snprintf(where, sizeof where, ", %.3g m %s the wheel's centre", std::abs(worst_offset_),
                   worst_offset_ < 0.0 ? "behind" : "ahead of");
+  char angle[64];
+  std::snprintf(angle, sizeof angle, "%.3g deg", worst_angle_);
+  const std::string corner = min_sine_ <= 0.0 ? std::string("inverted (a corner Jacobian not positive)") : angle;
   char text[900];
   std::snprintf(text, sizeof text,
                 "the mesh degraded from t = %.4g s: corner angles reached %.3g deg and %.4g deg and an aspect ratio "
                 "of %.3g (thresholds: a corner below %.0f or above %.0f deg, an aspect ratio above %.0f); the worst "
-                "corner, %.3g deg, was in element %lld (i=%d, j=%d) at t = %.4g s%s. Forces and stresses there "
+                "corner, %s, was in element %lld (i=%d, j=%d) at t = %.4g s%s. Forces and stresses there "
                 "come from distorted elements, and the hour-glass forces of slivers can carry load "
                 "(docs/model.md 2.9)",
                 first_degraded_time_, min_angle_, max_angle_, max_aspect_, kDegradedCornerAngleDeg,
-                180.0 - kDegradedCornerAngleDeg, kDegradedAspectRatio, worst_angle_, (long long)worst_element_,
+                180.0 - kDegradedCornerAngleDeg, kDegradedAspectRatio, corner.c_str(), (long long)worst_element_,
                 worst_i_, worst_j_, worst_time_, where);
   return text;
 }

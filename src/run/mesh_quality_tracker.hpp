@@ -26,6 +26,8 @@ class MeshQualityTracker {
   // nothing) places the worst element relative to the wheel.
   void observe(double time, const SoilModel& soil, std::optional<double> wheel_x);
   bool degraded() const;
+  // An element inverted at `time` (the run stops): the mesh is degraded there, at its worst.
+  void inverted(double time, std::size_t element, int i, int j, double element_x, std::optional<double> wheel_x);
   // results.min_corner_angle, max_corner_angle, max_aspect_ratio, min_scaled_jacobian.
   void add_results(nlohmann::json& results) const;
   // The warning of a degraded mesh (empty when it is not): where, when, how bad.

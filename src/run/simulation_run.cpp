@@ -9,6 +9,7 @@
 
 #include "output/bottom_settlement.hpp"
 #include "output/output_files.hpp"
+#include "output/wheel_measures.hpp"
 #include "output/run_outputs.hpp"
 #include "output/summary.hpp"
 #include "output/surface_rut.hpp"
@@ -55,8 +56,16 @@ struct Simulation::Run {
   double x_start = 0.0, peak_sinkage = 0.0;
   BottomSettlementHistory bottom;
   MeshQualityTracker quality;
+  std::optional<WheelMeasures> wheel_measures;  // a run with a wheel (output/wheel_measures.hpp)
 
-  Run(Simulation& s, const RunOptions& o) : sim(s), options(o) {}
+  Run(Simulation& s, const RunOptions& o) : sim(s), options(o) {
+    if (!sim.wheel_) return;
+    const Scenario& sc = sim.scenario_;
+    const double gear_weight = sc.wheel.motion == WheelMotion::gear
+                                   ? (sc.gear.sprung_mass + sc.wheel.mass) * sim.soil_->settings().gravity
+                                   : 0.0;
+    wheel_measures.emplace(sim.wheel_->load_y_per_width(), gear_weight, sim.wheel_->width());
+  }
 
   // Loop state beside the simulation's own, in checkpoint order.
   void visit_progress(Archive& a) {
@@ -72,6 +81,7 @@ struct Simulation::Run {
     a.array("run.bottom_time", bottom.time, true);
     a.array("run.bottom_settlement", bottom.settlement, true);
     quality.visit(a);
+    if (wheel_measures) wheel_measures->visit(a);
     nlohmann::json entries = restart_positions.field_entries;
     std::string text = entries.dump();
     a.text("run.field_entries", text);
@@ -198,6 +208,9 @@ struct Simulation::Run {
                    "docs/model.md 11; a surface load that crushes the top row: a load or a soil out of the "
                    "model's range)";
       out.end_reason = "stopped by an inverted element";
+      const double xc = 0.25 * (e.corners.x[0] + e.corners.x[1] + e.corners.x[2] + e.corners.x[3]);
+      quality.inverted(sim.time(), e.element, e.i, e.j, xc,
+                       sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
     }
     progress.finish();
   }
@@ -220,6 +233,7 @@ struct Simulation::Run {
     quality.observe(row.time(), *sim.soil_,
                     sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
     if (!sim.contact_) return;
+    if (wheel_measures) wheel_measures->add(row);
     bottom.add(row.time(), bottom_settlement(*sim.soil_, x_start, row.value("x_w")));
     if (const double sinkage = row.value("sinkage"); std::isfinite(sinkage)) peak_sinkage = std::max(peak_sinkage, sinkage);
   }
@@ -251,7 +265,10 @@ struct Simulation::Run {
   }
 
   void finish() {
-    if (const HistoryRecord* row = outputs->finish(sim.time())) results.add(*row);
+    if (const HistoryRecord* row = outputs->finish(sim.time())) {
+      results.add(*row);
+      if (wheel_measures) wheel_measures->add(*row);
+    }
     quality.observe(sim.time(), *sim.soil_, sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
     out.steps = sim.steps_;
     out.end_time = sim.time();
@@ -263,6 +280,7 @@ struct Simulation::Run {
     parts.peaks = results.to_json();
     add_surface_and_rut(parts.peaks);
     add_bottom_settlement(parts.peaks);
+    if (wheel_measures) wheel_measures->add_results(parts.peaks);
     if (const SoilContactInterface* c = sim.contact_.get())
       // projection_work: work of keeping contact nodes on the rim against the soil forces
       // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.

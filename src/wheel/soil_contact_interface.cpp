@@ -342,7 +342,7 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
   r.add("drag", obs_.drag);
   r.add("drag_total", obs_.drag * wheel_.width());
   r.add("drag_ratio", load != 0.0 ? obs_.drag / load : HistoryRecord::nan);
-  if (gear) r.add("vertical_force", obs_.vertical_force);
+  r.add("vertical_force", obs_.vertical_force);
   r.add("sinkage", obs_.sinkage);
   r.add("sinkage_ratio", obs_.sinkage / wheel_.radius());
   r.add("thrust", obs_.thrust);

@@ -48,7 +48,8 @@ TEST(SweepCommand, TwoVariantsGiveOneRowEach) {
   ASSERT_EQ(csv.size(), 3u);  // header + one row per variant
   EXPECT_EQ(
       csv[0].rfind(
-          "variant,wheel.radius,wheel.radius_si,peak_drag_ratio,t_peak_drag,peak_sinkage_ratio,"
+          "variant,wheel.radius,wheel.radius_si,mean_drag_ratio,peak_drag_ratio_filtered,peak_drag_ratio,"
+          "t_peak_drag,peak_sinkage_ratio,"
           "t_peak_sinkage,max_contact_nodes,energy_balance_error,hourglass_energy_ratio,steps,status",
           0),
       0u)
