@@ -5,10 +5,9 @@ Usage: /usr/bin/python3 scripts/plot_plastic_study.py STUDY_DIR FIGURE_DIR
 
 STUDY_DIR holds the runs of scripts/plastic_study.sh. Per run: the status (summary.json; a run that
 reached its end time with the wheel deeper than its radius is reported as "fell through": the wheel
-left the mesh), the end time, the mean drag ratio over the second half of the run (the time
-integral of the drag over that of the axle load P_y, both per unit width, from history.csv;
-the
-peak drag ratio (drag / the soil's vertical force, summary.json), the peak and the final sinkage
+left the mesh), the end time, the mean drag ratio (summary.json results.mean_drag_ratio, docs/model.md
+10.1: the time integral of the drag over that of the wheel's vertical load, from 10 ms after the
+first contact to the end), the peak drag ratio (drag / the soil's vertical force, summary.json), the peak and the final sinkage
 and the rut depth (summary.json results.rut_depth: the mean settlement of the surface the wheel has
 left). Writes STUDY_DIR/study.csv, prints Markdown tables and draws FIGURE_DIR/plastic-*.png.
 """
@@ -46,13 +45,8 @@ def metrics(run):
             "stopped: inverted element" if "inverted" in status else "stopped: " + res["end_reason"].replace("stopped by ", ""))
     elif fell:
         status = "fell through"
-    w = t >= 0.5 * t[-1]
-    load_y = inputs["wheel"]["load"][1] / inputs["wheel"]["width"]
-    span = t[w][-1] - t[w][0]
-    if "vertical_force" in h.dtype.names:  # a landing gear: over the soil's vertical force
-        mean = float(np.trapz(h["drag"][w], t[w]) / np.trapz(h["vertical_force"][w], t[w]))
-    else:
-        mean = float(np.trapz(h["drag"][w], t[w]) / (load_y * span)) if span > 0 else NAN
+    mean = res.get("mean_drag_ratio")  # docs/model.md 10.1: from 10 ms after the first contact
+    mean = NAN if mean is None else mean
     rut = res.get("rut_depth")
     return {
         "case": run.name, "status": status, "speed": inputs["wheel"]["speed"],
@@ -69,7 +63,7 @@ def ok(m):
 
 
 COLUMNS = [("status", "status", "{}"), ("end_time", "end time (s)", "{:.3f}"),
-           ("mean_drag_ratio", "mean drag ratio, 2nd half", "{:.3f}"), ("peak_drag_ratio", "peak drag ratio", "{:.2f}"),
+           ("mean_drag_ratio", "mean drag ratio", "{:.3f}"), ("peak_drag_ratio", "peak drag ratio", "{:.2f}"),
            ("peak_sinkage_mm", "peak sinkage (mm)", "{:.1f}"), ("final_sinkage_mm", "final sinkage (mm)", "{:.1f}"),
            ("rut_depth_mm", "rut depth (mm)", "{:.1f}"), ("hourglass_energy_ratio", "hour-glass ratio", "{:.2f}")]
 
@@ -112,7 +106,7 @@ def speed_sweep(by, figdir, c_r):
         ax.axvline(c_r, color="gray", ls=":", label=f"Rayleigh speed of soil A {c_r:.1f} m/s")
         ax.axvline(20 * 0.5144, color="k", ls="-.", lw=0.8, label="20 kn (drag minimum, TN D-6813)")
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("mean drag / P, 2nd half of the run (-)")
+    axes[0].set_ylabel("mean drag ratio (-)")
     axes[1].set_ylabel("rut depth (mm)")
     axes[1].set_xlabel("towing speed (m/s)")
     axes[0].set_title("Towed rigid 29 x 11.0-10 tire, P = 5000 lbf, 3 m of travel")
