@@ -364,6 +364,8 @@ const char* const kResultColumns[] = {"mean_drag_ratio",
                                       "max_contact_nodes",
                                       "energy_balance_error",
                                       "hourglass_energy_ratio",
+                                      "hourglass_work_ratio",
+                                      "peak_hourglass_load_share_filtered",
                                       "steps"};
 
 std::string csv_field(const std::string& s) {

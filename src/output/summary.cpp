@@ -55,6 +55,10 @@ nlohmann::json make_summary(const SummaryParts& p) {
   res["final"] = final_state;
   const double ratio = hourglass_energy_ratio(row, p.max_strain_energy);
   res["hourglass_energy_ratio"] = std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr);
+  // The hour-glass energy over the energy supplied (external work and KE(0)): a ratio that has no
+  // small denominator near touch-down (model.md 2.7).
+  const double hourglass = row.has("energy_hourglass") ? row.value("energy_hourglass") : 0.0;
+  res["hourglass_work_ratio"] = supplied != 0.0 ? nlohmann::json(hourglass / std::abs(supplied)) : nlohmann::json(nullptr);
   res["max_strain_energy"] = p.max_strain_energy;
   if (p.contact.is_object())
     for (const auto& [key, value] : p.contact.items()) res[key] = value;

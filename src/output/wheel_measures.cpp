@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace wheelsoil {
 
@@ -50,6 +51,20 @@ std::optional<FilteredPeak> filtered_peak(const std::vector<double>& t, const st
   return best;
 }
 
+std::string hourglass_load_warning(const nlohmann::json& results) {
+  const auto peak = results.find("peak_hourglass_load_share_filtered");
+  if (peak == results.end() || !peak->is_number() || !(peak->get<double>() > kHourglassLoadShareLimit)) return "";
+  const auto mean = results.find("mean_hourglass_load_share");
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "the hour-glass forces of the contact nodes carry %.0f %% of the wheel's load at their peak (5 ms "
+                "mean; %.0f %% over the mean drag's window), above %.0f %%: the wheel rides partly on the spurious "
+                "stiffness of the hour-glass control, not on the soil (docs/model.md 2.7, 2.9)",
+                100 * peak->get<double>(), mean != results.end() && mean->is_number() ? 100 * mean->get<double>() : 0.0,
+                100 * kHourglassLoadShareLimit);
+  return text;
+}
+
 void WheelMeasures::add(const HistoryRecord& row) {
   const double t = row.time(), vertical = row.value("vertical_force");
   const bool contact = row.value("n_contact") > 0;
@@ -62,6 +77,8 @@ void WheelMeasures::add(const HistoryRecord& row) {
   load_.push_back(gear_weight_ > 0.0 ? (contact ? vertical : 0.0) : load_per_width_);
   vertical_.push_back(vertical);
   strut_.push_back(gear_weight_ > 0.0 ? row.value("strut_force") : 0.0);
+  const double share = row.value("hourglass_load_share");
+  hourglass_.push_back(std::isfinite(share) ? share * vertical : 0.0);
 }
 
 void WheelMeasures::add_results(nlohmann::json& results) const {
@@ -71,6 +88,11 @@ void WheelMeasures::add_results(nlohmann::json& results) const {
   const double load = from < to ? integral_between(t_, load_, from, to) : 0.0;
   results["mean_drag_ratio"] =
       load != 0.0 ? nlohmann::json(integral_between(t_, drag_, from, to) / load) : nlohmann::json(nullptr);
+  const double vertical = from < to ? integral_between(t_, vertical_, from, to) : 0.0;
+  results["mean_hourglass_load_share"] =
+      vertical != 0.0 ? nlohmann::json(integral_between(t_, hourglass_, from, to) / vertical) : nlohmann::json(nullptr);
+  const std::optional<FilteredPeak> share = filtered_peak(t_, hourglass_, &vertical_, kPeakFilterWidth);
+  results["peak_hourglass_load_share_filtered"] = share ? nlohmann::json(share->value) : nlohmann::json(nullptr);
   const std::optional<FilteredPeak> drag = filtered_peak(t_, drag_, &load_, kPeakFilterWidth);
   results["peak_drag_ratio_filtered"] = drag ? nlohmann::json(drag->value) : nlohmann::json(nullptr);
   results["t_peak_drag_filtered"] = drag ? nlohmann::json(drag->time) : nlohmann::json(nullptr);
@@ -92,7 +114,8 @@ void WheelMeasures::add_results(nlohmann::json& results) const {
 }
 
 void WheelMeasures::visit(Archive& a) {
-  for (std::vector<double>* v : {&t_, &drag_, &load_, &vertical_, &strut_}) a.array("wheel_measures.series", *v, true);
+  for (std::vector<double>* v : {&t_, &drag_, &load_, &vertical_, &strut_, &hourglass_})
+    a.array("wheel_measures.series", *v, true);
   a.value("wheel_measures.t_contact", t_contact_);
   a.value("wheel_measures.t_arrest", t_arrest_);
   a.value("wheel_measures.t_before_contact", t_before_contact_);

@@ -7,12 +7,17 @@
 //  - filtered peaks: the largest centred moving mean over kPeakFilterWidth of the drag ratio (the
 //    ratio of the window's integrals, as the mean), and of a landing gear's load factor and
 //    strut force; the raw single-row peaks stay beside them (peak_drag_ratio, ...);
+//  - the hour-glass forces' share of the wheel's load: the time integral of the vertical force that
+//    the hour-glass forces of the contact nodes hold over that of the soil's vertical force, over
+//    the mean drag's window (mean_hourglass_load_share) and the largest over a 5 ms window
+//    (peak_hourglass_load_share_filtered);
 //  - the touch-down impulse: the time integral of the soil's vertical force on the wheel from the
 //    last row before the first contact (where that force is zero) to the first row at which the
 //    wheel no longer descends (vy_w <= 0), and the duration from the first contact to that row.
 // The integrals are the trapezoidal rule over the history rows: exact for the piecewise-linear
 // history the rows describe.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +39,11 @@ struct FilteredPeak {
 std::optional<FilteredPeak> filtered_peak(const std::vector<double>& t, const std::vector<double>& numerator,
                                           const std::vector<double>* denominator, double width);
 
+// The warning of a wheel that rides on hour-glass forces: their 5 ms peak share of its load above
+// kHourglassLoadShareLimit (the 10 % of the hour-glass energy rule, applied to the load), or "".
+inline constexpr double kHourglassLoadShareLimit = 0.10;
+std::string hourglass_load_warning(const nlohmann::json& results);
+
 class WheelMeasures {
  public:
   // `load_per_width`: the axle load P_y per unit width (the drag ratio's denominator of a wheel
@@ -49,7 +59,7 @@ class WheelMeasures {
 
  private:
   double load_per_width_, gear_weight_, width_;
-  std::vector<double> t_, drag_, load_, vertical_, strut_;
+  std::vector<double> t_, drag_, load_, vertical_, strut_, hourglass_;
   double t_contact_ = -1.0, t_arrest_ = -1.0, t_before_contact_ = -1.0;
 };
 

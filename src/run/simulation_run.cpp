@@ -280,7 +280,10 @@ struct Simulation::Run {
     parts.peaks = results.to_json();
     add_surface_and_rut(parts.peaks);
     add_bottom_settlement(parts.peaks);
-    if (wheel_measures) wheel_measures->add_results(parts.peaks);
+    if (wheel_measures) {
+      wheel_measures->add_results(parts.peaks);
+      if (const std::string w = hourglass_load_warning(parts.peaks); !w.empty()) out.warnings.push_back(w);
+    }
     if (const SoilContactInterface* c = sim.contact_.get())
       // projection_work: work of keeping contact nodes on the rim against the soil forces
       // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.

@@ -184,6 +184,10 @@ class SoilModel {
   // Current nodal position.
   double x(std::size_t n) const { return mesh_.x[n] + nodes_.ux[n]; }
   double y(std::size_t n) const { return mesh_.y[n] + nodes_.uy[n]; }
+  // The Flanagan-Belytschko hour-glass force on node n at the last evaluation, N/m (x, y; 0 with
+  // another control). Kept for the nodes on the grid's sides, the surface among them.
+  double hourglass_force_x(std::size_t n) const { return hourglass_forces_active() ? fhg_x_[n] : 0.0; }
+  double hourglass_force_y(std::size_t n) const { return hourglass_forces_active() ? fhg_y_[n] : 0.0; }
   // Whether the bottom has the springs of a firm base (model.md 4.5).
   bool has_firm_base() const { return !base_springs_.empty(); }
   // Wave speeds of the undeformed soil, m/s.

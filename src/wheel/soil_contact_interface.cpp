@@ -228,7 +228,7 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
   const double* wv = v.wheel;
   const double r = wheel_.radius();
   const double wvx1 = wv[0] + dt * wheel_.ax(), wvy1 = wv[1] + dt * wheel_.ay(), om1 = wv[2] + dt * wheel_.alpha();
-  obs_.drag = obs_.thrust = obs_.rolling_resistance = obs_.vertical_force = 0.0;
+  obs_.drag = obs_.thrust = obs_.rolling_resistance = obs_.vertical_force = obs_.hourglass_vertical_force = 0.0;
   obs_.n_contact = int(equations_.size());
   obs_.n_stick = obs_.n_slip = 0;
   report_.clear();
@@ -256,6 +256,7 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
     s.fy[n] += py;
     obs_.drag += px;
     obs_.vertical_force += py;
+    obs_.hourglass_vertical_force -= soil.hourglass_force_y(n);
     if (px > 0.0) obs_.rolling_resistance += px;
     else obs_.thrust -= px;
     if (e.state == ContactState::stick) ++obs_.n_stick;
@@ -343,6 +344,11 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
   r.add("drag_total", obs_.drag * wheel_.width());
   r.add("drag_ratio", load != 0.0 ? obs_.drag / load : HistoryRecord::nan);
   r.add("vertical_force", obs_.vertical_force);
+  // The share of the wheel's load that the hour-glass forces of the contact nodes carry (a wheel
+  // riding on hour-glass springs, model.md 2.7.2); empty out of contact.
+  r.add("hourglass_load_share",
+        obs_.n_contact > 0 && obs_.vertical_force != 0.0 ? obs_.hourglass_vertical_force / obs_.vertical_force
+                                                          : HistoryRecord::nan);
   r.add("sinkage", obs_.sinkage);
   r.add("sinkage_ratio", obs_.sinkage / wheel_.radius());
   r.add("thrust", obs_.thrust);

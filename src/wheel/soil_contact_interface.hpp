@@ -41,6 +41,8 @@ struct ContactNodeReport {
 struct ContactObservables {
   double drag = 0.0;                // D = x-resultant of the soil on the wheel, + opposite to travel, N/m
   double vertical_force = 0.0;      // y-resultant of the soil on the wheel, + up (carrying it), N/m
+  // The part of it the hour-glass forces at the contact nodes hold (-sum f_hg,y, model.md 2.7.2), N/m.
+  double hourglass_vertical_force = 0.0;
   double thrust = 0.0;              // H, N/m
   double rolling_resistance = 0.0;  // R, N/m
   double sinkage = 0.0;             // depth of the lowest point below the undisturbed surface, m

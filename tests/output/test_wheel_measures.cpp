@@ -54,6 +54,7 @@ HistoryRecord row(double t, int contact, double drag, double vertical, double vy
   r.add("drag", drag);
   r.add("vertical_force", vertical);
   r.add_integer("n_contact", contact);
+  r.add("hourglass_load_share", contact ? 0.25 : HistoryRecord::nan);
   return r;
 }
 
@@ -71,6 +72,10 @@ TEST(WheelMeasures, TheMeanDragRatioIsTheRatioOfTheIntegralsAfterTheDelay) {
   m.add_results(r);
   EXPECT_NEAR(r["mean_drag_window"][0].get<double>(), 0.012, 1e-15);
   EXPECT_NEAR(r["mean_drag_ratio"].get<double>(), 0.4, 1e-12);
+  // A quarter of the load on the hour-glass forces at every row in contact: 0.25, mean and peak.
+  EXPECT_NEAR(r["mean_hourglass_load_share"].get<double>(), 0.25, 1e-12);
+  EXPECT_NEAR(r["peak_hourglass_load_share_filtered"].get<double>(), 0.25, 1e-12);
+  EXPECT_NE(hourglass_load_warning(r).find("carry 25 % of the wheel's load"), std::string::npos);  // above 10 %
   // The touch-down: from 2 ms to the first row with vy <= 0 (20 ms) at a vertical force `load`,
   // and the ramp from the row before the contact (zero force) to it, half a row's interval.
   const double impulse = load * (0.018 + 0.5e-4);

@@ -5,7 +5,9 @@
 //    folds its top row: from about 0.021 s corners pass 170 deg (an element inverts at 0.025 s).
 //    Stopped at 0.024 s the run completes, and its summary must say "degraded" and warn, naming
 //    an element of the top row (j = 0) near the wheel. Only the sign of the verdict is asserted:
-//    the tangle's time moves with the numerics.
+//    the tangle's time moves with the numerics. The hour-glass forces of the folding elements
+//    carry more than 10 % of the tire's load (results.peak_hourglass_load_share_filtered), which
+//    the run warns about; on the reference landing they carry none.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -50,6 +52,9 @@ TEST(MeshQualityRun, TheReferenceLandingKeepsAGoodMesh) {
   EXPECT_LT(r["max_aspect_ratio"].get<double>(), 100.0);
   // sin of the smallest angle or of the largest, whichever is nearer 0 or 180 deg.
   EXPECT_GT(r["min_scaled_jacobian"].get<double>(), std::sin(10.0 * 3.14159265358979 / 180.0));
+  // The free wheel does not ride on hour-glass forces (the source's Last-Harkness control has none:
+  // its share is 0).
+  EXPECT_LT(r["peak_hourglass_load_share_filtered"].get<double>(), 0.1);
 }
 
 TEST(MeshQualityRun, AFoldingTopRowIsReportedAsDegraded) {
@@ -63,6 +68,13 @@ TEST(MeshQualityRun, AFoldingTopRowIsReportedAsDegraded) {
   ASSERT_TRUE(warns_about_the_mesh(s));
   const double largest = s["results"]["max_corner_angle"].get<double>(), smallest = s["results"]["min_corner_angle"].get<double>();
   EXPECT_TRUE(largest > 170.0 || smallest < 10.0) << smallest << " " << largest;
+  // The folding slivers' hour-glass forces carry a part of the tire's load that the summary shows
+  // and warns about (measured 0.29 at the peak, 0.15 on average).
+  EXPECT_GT(s["results"]["peak_hourglass_load_share_filtered"].get<double>(), 0.1);
+  bool warned = false;
+  for (const auto& w : s["run"]["warnings"])
+    warned = warned || w.get<std::string>().find("hour-glass forces of the contact nodes carry") != std::string::npos;
+  EXPECT_TRUE(warned);
   for (const auto& w : s["run"]["warnings"]) {
     const std::string text = w.get<std::string>();
     std::smatch m;
