@@ -124,6 +124,17 @@ template <ElementHourglass kHourglass>
   v.qy[k] = damping * hourglass_amplitude(shape, vy);
 }
 
+// The current corners x + u of element k of the chunk, and its corner displacements u.
+[[gnu::always_inline]] inline ElementGeometry current_corners(const ChunkView& v, std::size_t k, double* ux,
+                                                              double* uy) {
+  double x0[4], y0[4];
+  load_corners(v.ux_top, v.ux_bottom, k, ux), load_corners(v.uy_top, v.uy_bottom, k, uy);
+  load_corners(v.x_top, v.x_bottom, k, x0), load_corners(v.y_top, v.y_bottom, k, y0);
+  ElementGeometry g;
+  for (int q = 0; q < 4; ++q) g.x[q] = x0[q] + ux[q], g.y[q] = y0[q] + uy[q];
+  return g;
+}
+
 // Step 1 for one combination of kinematics and hour-glass form. The body of the loop is the
 // scalar formula of each element; WHEELSOIL_INDEPENDENT_ITERATIONS states that the elements of a
 // chunk are independent (the arrays of ElementFields and ElementPassArrays do not overlap), and
@@ -134,11 +145,8 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
   const ChunkView v(a, f, c);
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < c.count; ++k) {
-    double ux[4], uy[4], x0[4], y0[4];
-    load_corners(v.ux_top, v.ux_bottom, k, ux), load_corners(v.uy_top, v.uy_bottom, k, uy);
-    load_corners(v.x_top, v.x_bottom, k, x0), load_corners(v.y_top, v.y_bottom, k, y0);
-    ElementGeometry g;
-    for (int q = 0; q < 4; ++q) g.x[q] = x0[q] + ux[q], g.y[q] = y0[q] + uy[q];
+    double ux[4], uy[4];
+    const ElementGeometry g = current_corners(v, k, ux, uy);
     const double ar = g.area();
     v.area[k] = ar;
     const double rho = v.rho0 * v.area0[k] / ar;  // mass conservation (2.24)
@@ -162,12 +170,8 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
   const ChunkView v(a, f, c);
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < c.count; ++k) {
-    double ux[4], uy[4], x0[4], y0[4];
-    load_corners(v.ux_top, v.ux_bottom, k, ux), load_corners(v.uy_top, v.uy_bottom, k, uy);
-    load_corners(v.x_top, v.x_bottom, k, x0), load_corners(v.y_top, v.y_bottom, k, y0);
-    ElementGeometry g;
-    for (int q = 0; q < 4; ++q) g.x[q] = x0[q] + ux[q], g.y[q] = y0[q] + uy[q];
-    const ElementQuality q = element_quality(g);
+    double ux[4], uy[4];
+    const ElementQuality q = element_quality(current_corners(v, k, ux, uy));
     s.min_sine[k] = q.min_sine, s.max_cosine[k] = q.max_cosine;
     s.min_cosine[k] = q.min_cosine, s.aspect_ratio[k] = q.aspect_ratio;
   }
