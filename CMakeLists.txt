@@ -78,6 +78,10 @@ add_test(NAME VtkReader.ReadsTheSnapshotsOfARun
 # The firm base's table of docs/model.md 4.5 is what scripts/firm_base_study.py makes (six runs, 1 s).
 add_test(NAME DocsNumbers.FirmBaseStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/firm_base_study.py --check --program $<TARGET_FILE:wheelsoil>)
+# The tables of the landing-gear and plastic-soil pages are what their study scripts make now (the
+# release program; about 3 s and 7 s).
+add_test(NAME DocsNumbers.GearStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py gear)
+add_test(NAME DocsNumbers.PlasticStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py plastic)
 
 if(WHEELSOIL_BENCHMARKS)
   find_package(benchmark REQUIRED)
