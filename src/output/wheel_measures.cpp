@@ -96,12 +96,16 @@ void WheelMeasures::add_results(nlohmann::json& results) const {
   const std::optional<FilteredPeak> drag = filtered_peak(t_, drag_, &load_, kPeakFilterWidth);
   results["peak_drag_ratio_filtered"] = drag ? nlohmann::json(drag->value) : nlohmann::json(nullptr);
   results["t_peak_drag_filtered"] = drag ? nlohmann::json(drag->time) : nlohmann::json(nullptr);
+  const bool window = t_contact_ + kTouchdownWindow <= to;
+  const double drag_impulse = window ? integral_between(t_, drag_, t_contact_, t_contact_ + kTouchdownWindow) : 0.0;
+  results["touchdown_impulse"] = window ? nlohmann::json(drag_impulse) : nlohmann::json(nullptr);
+  results["touchdown_impulse_total"] = window ? nlohmann::json(drag_impulse * width_) : nlohmann::json(nullptr);
   const bool arrested = t_arrest_ >= 0.0;
   // From the last row before the contact, where the soil's force is zero: the first step's force
   // counts whole, as the update that used it.
   const double impulse = arrested ? integral_between(t_, vertical_, t_before_contact_, t_arrest_) : 0.0;
-  results["touchdown_impulse"] = arrested ? nlohmann::json(impulse) : nlohmann::json(nullptr);
-  results["touchdown_impulse_total"] = arrested ? nlohmann::json(impulse * width_) : nlohmann::json(nullptr);
+  results["touchdown_vertical_impulse"] = arrested ? nlohmann::json(impulse) : nlohmann::json(nullptr);
+  results["touchdown_vertical_impulse_total"] = arrested ? nlohmann::json(impulse * width_) : nlohmann::json(nullptr);
   results["touchdown_duration"] = arrested ? nlohmann::json(t_arrest_ - t_contact_) : nlohmann::json(nullptr);
   if (!(gear_weight_ > 0.0)) return;
   std::vector<double> load_factor(t_.size());

@@ -11,9 +11,13 @@
 //    the hour-glass forces of the contact nodes hold over that of the soil's vertical force, over
 //    the mean drag's window (mean_hourglass_load_share) and the largest over a 5 ms window
 //    (peak_hourglass_load_share_filtered);
-//  - the touch-down impulse: the time integral of the soil's vertical force on the wheel from the
-//    last row before the first contact (where that force is zero) to the first row at which the
-//    wheel no longer descends (vy_w <= 0), and the duration from the first contact to that row.
+//  - the touch-down impulse: the time integral of the drag over the first kTouchdownWindow after
+//    the first contact (the converging measure of the impact, where the raw peak drag depends on
+//    the time step: docs/reference-landing.md);
+//  - the touch-down vertical impulse: the time integral of the soil's vertical force on the wheel
+//    from the last row before the first contact (where that force is zero) to the first row at
+//    which the wheel no longer descends (vy_w <= 0), and the duration from the first contact to
+//    that row.
 // The integrals are the trapezoidal rule over the history rows: exact for the piecewise-linear
 // history the rows describe.
 #include <optional>
@@ -29,6 +33,7 @@ namespace wheelsoil {
 
 inline constexpr double kMeanDragDelay = 0.010;    // s after the first contact
 inline constexpr double kPeakFilterWidth = 0.005;  // s, centred moving mean
+inline constexpr double kTouchdownWindow = 0.005;  // s after the first contact
 
 // The mean of a piecewise-linear series over [t - width/2, t + width/2] at each sample whose
 // window lies inside the series (none fits: nothing), as the integral of `numerator` over that of

@@ -4,9 +4,10 @@
 //  - A rectangular pulse of height H lasting d < w: the raw peak is H, the filtered one H d / w
 //    (the pulse's whole impulse inside one window), to round-off when the pulse's edges are samples.
 //  - The mean drag ratio of rows with drag = 0.4 P_y after a start-up is 0.4 exactly; the window
-//    starts 10 ms after the first contact. The touch-down impulse of a constant force is that force
-//    times the duration, and the ramp from the row before the contact.
-//  - The touch-down impulse of the reference landing (the free 10 lb wheel under 9300 lbf) is the
+//    starts 10 ms after the first contact. The touch-down vertical impulse of a constant force is
+//    that force times the duration, and the ramp from the row before the contact; the touch-down
+//    impulse is the drag's over 5 ms.
+//  - The touch-down vertical impulse of the reference landing (the free 10 lb wheel under 9300 lbf) is the
 //    wheel's momentum balance in y from the first contact to the arrest: with y down,
 //    m dv/dt = P_y + m g - F_v, so int F_v dt = m (v_0 - v_1) + (P_y + m g) T. The discrete
 //    update takes each step's force over the step (central difference); the trapezoidal rule over
@@ -80,8 +81,11 @@ TEST(WheelMeasures, TheMeanDragRatioIsTheRatioOfTheIntegralsAfterTheDelay) {
   // and the ramp from the row before the contact (zero force) to it, half a row's interval.
   const double impulse = load * (0.018 + 0.5e-4);
   EXPECT_NEAR(r["touchdown_duration"].get<double>(), 0.018, 1e-12);
-  EXPECT_NEAR(r["touchdown_impulse"].get<double>(), impulse, 1e-9);
-  EXPECT_NEAR(r["touchdown_impulse_total"].get<double>(), 0.4 * impulse, 1e-9);
+  EXPECT_NEAR(r["touchdown_vertical_impulse"].get<double>(), impulse, 1e-9);
+  EXPECT_NEAR(r["touchdown_vertical_impulse_total"].get<double>(), 0.4 * impulse, 1e-9);
+  // The drag's impulse over the first 5 ms after the contact (at 2 ms): drag = load up to the last
+  // row interval, which ramps to 0.4 load at 7 ms (the trapezoid of the rows).
+  EXPECT_NEAR(r["touchdown_impulse"].get<double>(), load * (0.0049 + 0.5 * (1.0 + 0.4) * 1e-4), 1e-9);
 }
 
 TEST(WheelMeasures, TheTouchdownImpulseIsTheWheelsMomentumBalance) {
@@ -104,7 +108,7 @@ TEST(WheelMeasures, TheTouchdownImpulseIsTheWheelsMomentumBalance) {
   ASSERT_GT(t1, 0.0) << "the wheel did not stop descending";
   nlohmann::json r;
   m.add_results(r);
-  const double impulse = r["touchdown_impulse"].get<double>();
+  const double impulse = r["touchdown_vertical_impulse"].get<double>();
   const double balance = mass * (v0 - v1) + (load + mass * g) * (t1 - t0);
   std::printf("  touch-down %.4g s: impulse %.6g N s/m, momentum balance %.6g N s/m, one step's impulse %.3g\n",
               t1 - t0, impulse, balance, largest_step_impulse);
