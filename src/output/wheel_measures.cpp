@@ -65,11 +65,29 @@ std::string hourglass_load_warning(const nlohmann::json& results) {
   return text;
 }
 
+std::string edge_penetration_warning(const nlohmann::json& results) {
+  const auto depth = results.find("max_edge_penetration"), sinkage = results.find("peak_sinkage");
+  if (depth == results.end() || !depth->is_number()) return "";
+  const double d = depth->get<double>(), z = sinkage != results.end() && sinkage->is_number() ? sinkage->get<double>() : 0.0;
+  if (!(d > std::max(kEdgePenetrationFraction * z, kEdgePenetrationFloor))) return "";
+  char text[480];
+  std::snprintf(text, sizeof text,
+                "a surface edge passed %.3g mm into the rim between its nodes at t = %.4g s (%.0f %% of the peak "
+                "sinkage, %.3g mm): the contact holds the soil's nodes on the rim, not its edges, so there the load "
+                "was carried by too few nodes, or none, and the rim cut into the soil between them "
+                "(docs/model.md 5.2); a finer surface row (domain.refine) shortens the edges",
+                1e3 * d, results.value("t_max_edge_penetration", 0.0), z > 0.0 ? 100.0 * d / z : 0.0, 1e3 * z);
+  return text;
+}
+
 void WheelMeasures::add(const HistoryRecord& row) {
   const double t = row.time(), vertical = row.value("vertical_force");
   const bool contact = row.value("n_contact") > 0;
   if (t_contact_ < 0.0 && contact) t_contact_ = t, t_before_contact_ = t_.empty() ? t : t_.back();
   if (t_contact_ >= 0.0 && t_arrest_ < 0.0 && t > t_contact_ && row.value("vy_w") <= 0.0) t_arrest_ = t;
+  if (const double d = row.value("edge_penetration"); d > max_edge_penetration_)
+    max_edge_penetration_ = d, t_max_edge_penetration_ = t;
+  if (const double z = row.value("sinkage"); z > peak_sinkage_) peak_sinkage_ = z;
   t_.push_back(t);
   drag_.push_back(row.value("drag"));
   // The drag ratio's denominator (soil_contact_interface.cpp): a gear's vertical force in contact
@@ -82,6 +100,9 @@ void WheelMeasures::add(const HistoryRecord& row) {
 }
 
 void WheelMeasures::add_results(nlohmann::json& results) const {
+  results["max_edge_penetration"] = max_edge_penetration_;  // with or without a contact node
+  results["t_max_edge_penetration"] = t_max_edge_penetration_;
+  results["peak_sinkage"] = peak_sinkage_;
   if (t_contact_ < 0.0 || t_.size() < 2) return;
   const double from = t_contact_ + kMeanDragDelay, to = t_.back();
   results["mean_drag_window"] = {from, to};
@@ -123,6 +144,7 @@ void WheelMeasures::visit(Archive& a) {
   a.value("wheel_measures.t_contact", t_contact_);
   a.value("wheel_measures.t_arrest", t_arrest_);
   a.value("wheel_measures.t_before_contact", t_before_contact_);
+  for (double* v : {&max_edge_penetration_, &t_max_edge_penetration_, &peak_sinkage_}) a.value("wheel_measures.value", *v);
 }
 
 }  // namespace wheelsoil

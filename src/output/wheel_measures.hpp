@@ -11,6 +11,8 @@
 //    the hour-glass forces of the contact nodes hold over that of the soil's vertical force, over
 //    the mean drag's window (mean_hourglass_load_share) and the largest over a 5 ms window
 //    (peak_hourglass_load_share_filtered);
+//  - the largest depth to which a surface edge passes through the rim between its nodes
+//    (max_edge_penetration, with its time);
 //  - the touch-down impulse: the time integral of the drag over the first kTouchdownWindow after
 //    the first contact (the converging measure of the impact, where the raw peak drag depends on
 //    the time step: docs/reference-landing.md);
@@ -44,6 +46,13 @@ struct FilteredPeak {
 std::optional<FilteredPeak> filtered_peak(const std::vector<double>& t, const std::vector<double>& numerator,
                                           const std::vector<double>* denominator, double width);
 
+// The warning of a surface edge that passes through the rim between its nodes (the contact is node
+// to rim, model.md 5.2): the largest such depth of the run above kEdgePenetrationFraction of the
+// wheel's peak sinkage and above kEdgePenetrationFloor, or "".
+inline constexpr double kEdgePenetrationFraction = 0.10;
+inline constexpr double kEdgePenetrationFloor = 1e-3;  // m
+std::string edge_penetration_warning(const nlohmann::json& results);
+
 // The warning of a wheel that rides on hour-glass forces: their 5 ms peak share of its load above
 // kHourglassLoadShareLimit (the 10 % of the hour-glass energy rule, applied to the load), or "".
 inline constexpr double kHourglassLoadShareLimit = 0.10;
@@ -58,7 +67,8 @@ class WheelMeasures {
       : load_per_width_(load_per_width), gear_weight_(gear_weight), width_(width) {}
   // Takes a history row of a run with a wheel.
   void add(const HistoryRecord& row);
-  // The results above (nothing before the first contact).
+  // The results above (the edge penetration and the peak sinkage always; the rest not before the
+  // first contact).
   void add_results(nlohmann::json& results) const;
   void visit(Archive& a);
 
@@ -66,6 +76,7 @@ class WheelMeasures {
   double load_per_width_, gear_weight_, width_;
   std::vector<double> t_, drag_, load_, vertical_, strut_, hourglass_;
   double t_contact_ = -1.0, t_arrest_ = -1.0, t_before_contact_ = -1.0;
+  double max_edge_penetration_ = 0.0, t_max_edge_penetration_ = 0.0, peak_sinkage_ = 0.0;
 };
 
 }  // namespace wheelsoil

@@ -283,6 +283,7 @@ struct Simulation::Run {
     if (wheel_measures) {
       wheel_measures->add_results(parts.peaks);
       if (const std::string w = hourglass_load_warning(parts.peaks); !w.empty()) out.warnings.push_back(w);
+      if (const std::string w = edge_penetration_warning(parts.peaks); !w.empty()) out.warnings.push_back(w);
     }
     if (const SoilContactInterface* c = sim.contact_.get())
       // projection_work: work of keeping contact nodes on the rim against the soil forces

@@ -23,6 +23,9 @@ class BodySurface {
   virtual double radius_of_curvature(double x, double y) const = 0;
   // The point of the surface deepest in the soil (largest y: y points down).
   virtual SurfacePoint lowest_point() const = 0;
+  // How deep the straight segment from a to b reaches into the body: the largest depth of any of
+  // its points (0 when it stays outside), m.
+  virtual double segment_depth(SurfacePoint a, SurfacePoint b) const = 0;
 };
 
 }  // namespace wheelsoil

@@ -217,6 +217,7 @@ void SoilContactInterface::couple(SoilModel& soil, double, double kick_dt, const
   wheel_.accept_accelerations({solution_.ax, solution_.ay, solution_.alpha}, obs_.constraint, v.wheel, kick_dt);
   apply_contact_forces(soil, v, kick_dt);
   update_contact_range();
+  measure_edge_penetration(soil);
   const SurfacePoint lowest = wheel_.surface().lowest_point();
   obs_.sinkage = lowest.y - surface_.y_at(lowest.x);
 }
@@ -263,6 +264,27 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
     else ++obs_.n_slip;
     const double angle = std::atan2(e.ny, e.nx) * 180.0 / M_PI;
     report_.push_back({i, soil.x(n), soil.y(n), angle, pn, pt, e.state});
+  }
+}
+
+void SoilContactInterface::measure_edge_penetration(const SoilModel& soil) {
+  // Every surface edge; an edge between two contact nodes is a chord of the rim, inside it by
+  // l^2 / (8 R) (R its radius of curvature) by construction, which is not counted.
+  const StructuredMesh& mesh = soil.mesh();
+  const BodySurface& body = wheel_.surface();
+  obs_.edge_penetration = 0.0;
+  const double x_from = wheel_.x() - wheel_.radius(), x_to = wheel_.x() + wheel_.radius();
+  for (int i = 0; i < imax_; ++i) {
+    const std::size_t n1 = mesh.node(i, 0), n2 = mesh.node(i + 1, 0);
+    const SurfacePoint a{soil.x(n1), soil.y(n1)}, b{soil.x(n2), soil.y(n2)};
+    if (std::max(a.x, b.x) < x_from || std::min(a.x, b.x) > x_to) continue;  // not under the rim
+    double depth = body.segment_depth(a, b);
+    if (depth == 0.0) continue;
+    if (in_contact_[std::size_t(i)] && in_contact_[std::size_t(i + 1)]) {
+      const double l2 = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+      depth -= l2 / (8.0 * body.radius_of_curvature(0.5 * (a.x + b.x), 0.5 * (a.y + b.y)));
+    }
+    obs_.edge_penetration = std::max(obs_.edge_penetration, depth);
   }
 }
 
@@ -351,6 +373,7 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
                                                           : HistoryRecord::nan);
   r.add("sinkage", obs_.sinkage);
   r.add("sinkage_ratio", obs_.sinkage / wheel_.radius());
+  r.add("edge_penetration", obs_.edge_penetration);
   r.add("thrust", obs_.thrust);
   r.add("rolling_resistance", obs_.rolling_resistance);
   // DBP = -P_x (docs/model.md 5.1): the applied axle force plus, in towed or driven motion, the

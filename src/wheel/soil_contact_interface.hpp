@@ -53,6 +53,10 @@ struct ContactObservables {
   int stick_slip_iterations = 0;
   bool stick_slip_settled = true;
   double max_projection = 0.0;      // largest correction of a contact node onto the surface this step, m
+  // How far a surface edge reaches into the body between its nodes, beyond the chord's own depth
+  // l^2/(8 r) where both its nodes are in contact (model.md 5.2): the contact is node to surface,
+  // so an edge can pass through the rim unseen by it, m.
+  double edge_penetration = 0.0;
 };
 
 struct ContactEnergies {
@@ -97,6 +101,7 @@ class SoilContactInterface final : public Coupling {
   bool update_stick_slip_states(const SoilModel& soil, const Velocities& v, double dt);
   void apply_contact_forces(SoilModel& soil, const Velocities& v, double dt);
   void update_contact_range();
+  void measure_edge_penetration(const SoilModel& soil);
 
   RigidWheel& wheel_;
   std::unique_ptr<FrictionLaw> law_;

@@ -51,7 +51,7 @@ TEST(EndToEnd, ShortReferenceRunWritesEveryOutput) {
   // CSV headers: the names of model.md 12.
   EXPECT_EQ(first_line(dir / "history.csv"),
             "time,x_w,y_w,vx_w,vy_w,omega,alpha,drag,drag_total,drag_ratio,vertical_force,hourglass_load_share,"
-            "sinkage,sinkage_ratio,thrust,"
+            "sinkage,sinkage_ratio,edge_penetration,thrust,"
             "rolling_resistance,drawbar_pull,slip,contact_first,contact_last,angle_first,angle_last,n_contact,"
             "n_stick,n_slip,ke_soil,ke_wheel,strain_energy,energy_base,work_external,energy_boundary,"
             "energy_damping,energy_friction,energy_impact,energy_hourglass");
