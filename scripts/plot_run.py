@@ -769,6 +769,12 @@ UNITS = {
     "domain.depth": "m", "solver.end_time": "s", "solver.dt": "s", "solver.gravity": "m/s²", "wall_seconds": "s",
     "rut_depth": "m", "bottom_settlement": "m", "bottom_settlement_rate": "m/s", "boundaries.firm_base_depth": "m",
     "min_corner_angle": "deg", "max_corner_angle": "deg", "max_aspect_ratio": "-", "min_scaled_jacobian": "-",
+    "max_edge_penetration": "m", "t_max_edge_penetration": "s", "peak_sinkage": "m", "mean_drag_ratio": "-",
+    "mean_drag_window": "s", "peak_drag_ratio_filtered": "-", "t_peak_drag_filtered": "s",
+    "touchdown_impulse": "N s/m", "touchdown_impulse_total": "N s", "touchdown_vertical_impulse": "N s/m",
+    "touchdown_vertical_impulse_total": "N s", "touchdown_duration": "s", "hourglass_energy_ratio": "-",
+    "hourglass_work_ratio": "-", "mean_hourglass_load_share": "-", "peak_hourglass_load_share_filtered": "-",
+    "peak_load_factor": "-", "peak_load_factor_filtered": "-", "peak_strut_force_filtered": "N",
 }
 
 KEY_INPUTS = [
@@ -783,8 +789,9 @@ KEY_INPUTS = [
 
 
 def table(rows, caption):
-    body = "\n".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(fmt(v))}</td><td>{html.escape(u)}</td></tr>"
-                     for k, v, u in rows)
+    # A word ("none") has no unit.
+    body = "\n".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(fmt(v))}</td>"
+                     f"<td>{html.escape('' if isinstance(v, str) else u)}</td></tr>" for k, v, u in rows)
     return (f"<table><caption>{html.escape(caption)}</caption>\n<tr><th>quantity</th><th>value</th><th>unit</th></tr>\n"
             f"{body}\n</table>")
 
