@@ -80,6 +80,8 @@ add_test(NAME DocsNumbers.FirmBaseStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/firm_base_study.py --check --program $<TARGET_FILE:wheelsoil>)
 # The tables of the landing-gear and plastic-soil pages are what their study scripts make now (the
 # release program; about 3 s and 7 s).
+add_test(NAME DocsNumbers.HourglassBookingStudy
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/hourglass_booking_study.py --check --program $<TARGET_FILE:wheelsoil>)
 add_test(NAME DocsNumbers.GearStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py gear)
 add_test(NAME DocsNumbers.PlasticStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py plastic)
 

@@ -25,7 +25,12 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
       if (soil.constitutive_model().plastic_state())
         r.add("energy_plastic", soil.plastic_dissipation(), ColumnRole::dissipated);
       break;
-    case HistorySection::late_losses: r.add("energy_hourglass", e.hourglass, ColumnRole::dissipated); break;
+    case HistorySection::late_losses:
+      r.add("energy_hourglass", e.hourglass, ColumnRole::dissipated);
+      // What the stiffness form's springs hold of it at the last measurement (every
+      // SoilModel::kQualityEvery-th evaluation, model.md 2.7.2); not part of the balance.
+      if (soil.hourglass_springs()) r.add("hourglass_spring_energy", soil.mesh_quality().hourglass_stored);
+      break;
   }
 }
 

@@ -163,17 +163,29 @@ template <bool kUpdatedLagrangian, ElementHourglass kHourglass>
   }
 }
 
-// The shape quality of the chunk's elements on the current geometry (model.md 2.9), into the
-// scratch arrays.
+// The shape quality of the chunk's elements on the current geometry (model.md 2.9), and the
+// energy held by the stiffness form's hour-glass springs, (Qx^2 + Qy^2) / (2 k_hg) with k_hg of the
+// current geometry (updated Lagrangian) or the initial one (small strain) (model.md 2.7.2), into
+// the scratch arrays.
+template <bool kUpdatedLagrangian, bool kStiffness>
 [[gnu::always_inline]] inline void shape_quality(const ElementPassArrays& a, const ElementFields& f,
                                                  const ElementChunk& c, ElementChunkScratch& s) {
   const ChunkView v(a, f, c);
   WHEELSOIL_INDEPENDENT_ITERATIONS
   for (std::size_t k = 0; k < c.count; ++k) {
     double ux[4], uy[4];
-    const ElementQuality q = element_quality(current_corners(v, k, ux, uy));
+    const ElementGeometry g = current_corners(v, k, ux, uy);
+    const ElementQuality q = element_quality(g);
     s.min_sine[k] = q.min_sine, s.max_cosine[k] = q.max_cosine;
     s.min_cosine[k] = q.min_cosine, s.aspect_ratio[k] = q.aspect_ratio;
+    if constexpr (kStiffness) {
+      double stiffness = 0.0;
+      if constexpr (kUpdatedLagrangian)
+        stiffness = v.strength * v.c11 * hourglass_beta(g.mean_gradient(), g.area());
+      else
+        stiffness = v.hg_stiffness0[k];
+      s.hourglass_energy[k] = 0.5 * (v.qx[k] * v.qx[k] + v.qy[k] * v.qy[k]) / stiffness;
+    }
   }
 }
 
@@ -211,7 +223,13 @@ ChunkStability element_kinematics_chunk(bool updated_lagrangian, ElementHourglas
   }
   ChunkStability r{min_length2_density / a.c11, not_positive};
   if (!a.measure_quality) return r;
-  shape_quality(a, f, c, s);
+  const bool stiffness = hourglass == ElementHourglass::stiffness;
+  if (updated_lagrangian)
+    stiffness ? shape_quality<true, true>(a, f, c, s) : shape_quality<true, false>(a, f, c, s);
+  else
+    stiffness ? shape_quality<false, true>(a, f, c, s) : shape_quality<false, false>(a, f, c, s);
+  // In element order, one element after the other: the same sum on every clone.
+  for (std::size_t k = 0; stiffness && k < c.count; ++k) r.hourglass_stored += s.hourglass_energy[k];
   double min_sine = r.min_sine, max_cosine = r.max_cosine, min_cosine = r.min_cosine, max_aspect = r.max_aspect;
 #pragma omp simd reduction(min : min_sine, min_cosine) reduction(max : max_cosine, max_aspect)
   for (std::size_t k = 0; k < c.count; ++k) {

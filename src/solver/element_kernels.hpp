@@ -72,6 +72,7 @@ struct ElementChunkScratch {
   // smallest corner Jacobian of every pass, the rest when the pass measures it.
   double min_jacobian[kElementChunk], min_sine[kElementChunk], max_cosine[kElementChunk];
   double min_cosine[kElementChunk], aspect_ratio[kElementChunk];
+  double hourglass_energy[kElementChunk];  // per element, with the shape quality
 };
 
 // Where step 3 puts the chunk's results, each pointer at the chunk's first element: the nodal
@@ -91,6 +92,7 @@ struct ChunkStability {
   double min_dt2 = 0.0;
   std::size_t not_positive = 0;
   double min_sine = 1e300, max_cosine = -1e300, min_cosine = 1e300, max_aspect = 0.0;
+  double hourglass_stored = 0.0;  // J/m held by the stiffness form's hour-glass springs (2.7.2)
 };
 
 // Step 1 for the chunk; `f` holds the whole-mesh strain and stress (rotated and incremented in

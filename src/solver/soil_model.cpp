@@ -1156,6 +1156,12 @@ void SoilModel::visit(Archive& a) {
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
   a.value("soil.kinetic_after_update", kinetic_after_update_);
+  // The last shape and hour-glass measurement (2.9), which the history reports until the next.
+  for (double* v : {&quality_.min_scaled_jacobian, &quality_.min_corner_angle_deg, &quality_.max_corner_angle_deg,
+                    &quality_.max_aspect_ratio, &quality_.worst_corner_angle_deg, &quality_.worst_centroid_x,
+                    &quality_.hourglass_stored})
+    a.value("soil.quality", *v);
+  a.value("soil.quality.worst_element", quality_.worst_element);
 }
 
 bool SoilModel::nodes_finite() const {
@@ -1208,6 +1214,7 @@ void SoilModel::measure_mesh_quality() {
     max_cosine = std::max(max_cosine, q.max_cosine);
     min_cosine = std::min(min_cosine, q.min_cosine);
     m.max_aspect_ratio = std::max(m.max_aspect_ratio, q.max_aspect);
+    m.hourglass_stored += q.hourglass_stored;  // in chunk order
   }
   constexpr double deg = 180.0 / 3.14159265358979323846;
   m.min_scaled_jacobian = min_sine;

@@ -188,6 +188,10 @@ class SoilModel {
   // another control). Kept for the nodes on the grid's sides, the surface among them.
   double hourglass_force_x(std::size_t n) const { return hourglass_forces_active() ? fhg_x_[n] : 0.0; }
   double hourglass_force_y(std::size_t n) const { return hourglass_forces_active() ? fhg_y_[n] : 0.0; }
+  // Whether the hour-glass control is the stiffness form, whose springs hold energy (2.7.2).
+  bool hourglass_springs() const {
+    return hourglass_forces_active() && settings_.hourglass == HourglassControl::flanagan_belytschko;
+  }
   // Whether the bottom has the springs of a firm base (model.md 4.5).
   bool has_firm_base() const { return !base_springs_.empty(); }
   // Wave speeds of the undeformed soil, m/s.
@@ -207,6 +211,9 @@ class SoilModel {
     std::size_t worst_element = 0;         // the element of the smallest scaled Jacobian
     double worst_corner_angle_deg = 90.0;  // the angle of that corner (near 0 or near 180 deg)
     double worst_centroid_x = 0.0;         // that element's centroid x, m
+    // The energy held by the stiffness form's hour-glass springs (model.md 2.7.2), J/m; 0 for the
+    // other controls.
+    double hourglass_stored = 0.0;
   };
   // The measurement of the last evaluation that measured (quality_measurements()).
   const MeshQuality& mesh_quality() const { return quality_; }
