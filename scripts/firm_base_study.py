@@ -10,15 +10,13 @@ warning. Each run takes well under a second.
   /usr/bin/python3 scripts/firm_base_study.py [--program build/release/wheelsoil]
   /usr/bin/python3 scripts/firm_base_study.py --check    # the table in docs/model.md is this one
 """
-import argparse
-import json
 import pathlib
-import subprocess
 import sys
 import tempfile
 
+from doc_table import main, run_wheelsoil
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DOC = ROOT / "docs" / "model.md"
 BEGIN = "<!-- begin firm-base-study: scripts/firm_base_study.py -->"
 END = "<!-- end firm-base-study -->"
 
@@ -35,15 +33,6 @@ BOTTOMS = [
 ]
 
 
-def run(program, scenario, sets, directory):
-    command = [str(program), "run"] + ([str(scenario)] if scenario else [])
-    for s in sets + ["output.figures=false", "output.vtk=false"]:
-        command += ["--set", s]
-    command += ["-o", str(directory), "--overwrite", "--quiet"]
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return json.loads((directory / "summary.json").read_text())
-
-
 def mm(value):
     return "-" if value is None else f"{1e3 * value:.1f}"
 
@@ -54,7 +43,7 @@ def table(program):
     with tempfile.TemporaryDirectory() as tmp:
         for k, (case, scenario, sets) in enumerate(CASES):
             for b, (bottom, bottom_sets) in enumerate(BOTTOMS):
-                s = run(program, scenario, sets + bottom_sets, pathlib.Path(tmp) / f"run{k}{b}")
+                s = run_wheelsoil(program, scenario, sets + bottom_sets, pathlib.Path(tmp) / f"run{k}{b}")
                 r = s["results"]
                 radius = s["inputs"]["wheel"]["radius"]
                 drifting = any("bottom is still sinking" in w for w in s["run"]["warnings"])
@@ -63,27 +52,5 @@ def table(program):
     return "\n".join(rows)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--program", default=str(ROOT / "build" / "release" / "wheelsoil"))
-    parser.add_argument("--check", action="store_true", help="compare with the table in docs/model.md")
-    args = parser.parse_args()
-    made = table(args.program)
-    if not args.check:
-        print(made)
-        return 0
-    text = DOC.read_text()
-    if BEGIN not in text or END not in text:
-        print(f"{DOC}: the markers {BEGIN!r} and {END!r} are missing", file=sys.stderr)
-        return 1
-    documented = text.split(BEGIN, 1)[1].split(END, 1)[0].strip()
-    if documented != made:
-        print(f"{DOC} 4.5: the firm base's table differs from what scripts/firm_base_study.py makes now:\n"
-              f"documented:\n{documented}\nmade:\n{made}", file=sys.stderr)
-        return 1
-    print("docs/model.md 4.5: the firm base's table is reproduced")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(__doc__.splitlines()[0], table, "docs/model.md", BEGIN, END, "4.5"))

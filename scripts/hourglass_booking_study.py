@@ -7,16 +7,14 @@ kinematics. Each run takes a few seconds.
   /usr/bin/python3 scripts/hourglass_booking_study.py [--program build/release/wheelsoil]
   /usr/bin/python3 scripts/hourglass_booking_study.py --check    # the table in docs/model.md is this one
 """
-import argparse
 import csv
-import json
 import pathlib
-import subprocess
 import sys
 import tempfile
 
+from doc_table import main, run_wheelsoil
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DOC = ROOT / "docs" / "model.md"
 BEGIN = "<!-- begin hourglass-booking: scripts/hourglass_booking_study.py -->"
 END = "<!-- end hourglass-booking -->"
 TOWED = ["wheel.motion=towed", "wheel.inertia=20", "wheel.angle=1", "wheel.speed=80", "wheel.omega=137",
@@ -25,13 +23,8 @@ CASES = [("updated-lagrangian", 1), ("updated-lagrangian", 2), ("small-strain", 
 
 
 def run(program, sets, directory):
-    command = [str(program), "run"]
-    for s in sets + ["output.figures=false", "output.vtk=false"]:
-        command += ["--set", s]
-    command += ["-o", str(directory), "--overwrite", "--quiet"]
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    last = list(csv.DictReader(open(directory / "history.csv")))[-1]
-    return json.loads((directory / "summary.json").read_text()), last
+    summary = run_wheelsoil(program, None, sets, directory)
+    return summary, list(csv.DictReader(open(directory / "history.csv")))[-1]
 
 
 def table(program):
@@ -50,24 +43,5 @@ def table(program):
     return "\n".join(rows)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--program", default=str(ROOT / "build" / "release" / "wheelsoil"))
-    parser.add_argument("--check", action="store_true", help="compare with the table in docs/model.md")
-    args = parser.parse_args()
-    made = table(args.program)
-    if not args.check:
-        print(made)
-        return 0
-    text = DOC.read_text()
-    documented = text.split(BEGIN, 1)[1].split(END, 1)[0].strip() if BEGIN in text and END in text else None
-    if documented != made:
-        print(f"{DOC} 2.7.2: the hour-glass booking table differs from what the script makes now:\n"
-              f"documented:\n{documented}\nmade:\n{made}", file=sys.stderr)
-        return 1
-    print("docs/model.md 2.7.2: the hour-glass booking table is reproduced")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(__doc__.splitlines()[0], table, "docs/model.md", BEGIN, END, "2.7.2"))
