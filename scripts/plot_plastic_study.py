@@ -90,7 +90,7 @@ def speed_sweep(by, figdir, c_r):
               ("towed-b-plastic", "plastic soil B (s_u = 55.2 kPa)", "^-", "C2"),
               ("towed-c-plastic", "plastic soil C (s_u = 73.5 kPa)", "v-", "C4"),
               ("towed-a-sls", "viscoelastic soil A (no yield)", "s--", "C1"))
-    failed_label = "run failed (wheel fell through the mesh), plotted at 0"
+    failed_label = "run stopped (inverted element: its values up to the stop; a wheel through the mesh: at 0)"
     for prefix, label, style, color in styles:
         pts = series(by, prefix)
         good = [(v, m) for v, m in pts if ok(m)]
