@@ -6,7 +6,8 @@
 //   sigma_n = -k_n u_n ,  sigma_t = -k_t u_t ,   k_n = M / (H - D),  k_t = G / (H - D)
 // with u the displacement of the edge, M the constrained and G the shear modulus of the layer
 // (the soil's long-term moduli). Lysmer and Kuhlemeyer's (1969) dashpots with a spring in
-// parallel: the lumped form of the layer's static stiffness (Kausel 1988; Wolf 1988).
+// parallel, as the spring-dashpot boundaries of Deeks and Randolph (1994) and Kellezi (2000), with
+// the spring the static stiffness of the layer down to the stratum.
 #include "boundary/transmitting_boundary.hpp"
 
 namespace wheelsoil {

@@ -71,6 +71,8 @@ class WheelMeasures {
   // first contact).
   void add_results(nlohmann::json& results) const;
   void visit(Archive& a);
+  // The largest sinkage of the rows so far, m.
+  double peak_sinkage() const { return peak_sinkage_; }
 
  private:
   double load_per_width_, gear_weight_, width_;

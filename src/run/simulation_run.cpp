@@ -53,7 +53,7 @@ struct Simulation::Run {
   std::uint64_t updates_start = 0;
   // The bottom's settlement under the wheel's path, from the wheel's x at t = 0, one sample a
   // history row; the wheel's peak sinkage (output/bottom_settlement.hpp).
-  double x_start = 0.0, peak_sinkage = 0.0;
+  double x_start = 0.0;
   BottomSettlementHistory bottom;
   MeshQualityTracker quality;
   std::optional<WheelMeasures> wheel_measures;  // a run with a wheel (output/wheel_measures.hpp)
@@ -77,7 +77,6 @@ struct Simulation::Run {
     a.value("run.probes_offset", restart_positions.probes);
     a.value("run.next_snapshot", restart_positions.next_snapshot);
     a.value("run.x_start", x_start);
-    a.value("run.peak_sinkage", peak_sinkage);
     a.array("run.bottom_time", bottom.time, true);
     a.array("run.bottom_settlement", bottom.settlement, true);
     quality.visit(a);
@@ -150,7 +149,7 @@ struct Simulation::Run {
       const HistoryRecord& first = outputs->write_initial(sim.time());
       results.add(first);
       if (sim.contact_) x_start = first.value("x_w");
-      track_bottom(first);
+      track_row(first);
     }
     guards.emplace(GuardLimits{}, sim.initial_stable_dt_, initial_kinetic);
   }
@@ -160,7 +159,7 @@ struct Simulation::Run {
     const double t = sim.time();
     if (const HistoryRecord* row = outputs->write_history(sim.steps_, t)) {
       results.add(*row);
-      track_bottom(*row);
+      track_row(*row);
       if (const auto reason = guards->check(sim.steps_, *row, *sim.soil_, *sim.integrator_, sim.contact_.get())) {
         out.status = "stopped: " + *reason;
         out.end_reason = "stopped by a run guard";
@@ -209,8 +208,7 @@ struct Simulation::Run {
                    "model's range)";
       out.end_reason = "stopped by an inverted element";
       const double xc = 0.25 * (e.corners.x[0] + e.corners.x[1] + e.corners.x[2] + e.corners.x[3]);
-      quality.inverted(sim.time(), e.element, e.i, e.j, xc,
-                       sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
+      quality.inverted(sim.time(), e.element, e.i, e.j, xc, wheel_x());
     }
     progress.finish();
   }
@@ -227,15 +225,18 @@ struct Simulation::Run {
     return text;
   }
 
-  // A wheel's run: the bottom's settlement under the path so far and the peak sinkage; any run:
-  // the mesh's shape quality (model.md 2.9).
-  void track_bottom(const HistoryRecord& row) {
-    quality.observe(row.time(), *sim.soil_,
-                    sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
-    if (!sim.contact_) return;
-    if (wheel_measures) wheel_measures->add(row);
+  // The wheel centre's x, for a run with a wheel.
+  std::optional<double> wheel_x() const {
+    return sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt;
+  }
+
+  // What a history row adds to the run's measures: any run, the mesh's shape quality (model.md
+  // 2.9); a wheel's, its measures (10.1) and the bottom's settlement under the path so far.
+  void track_row(const HistoryRecord& row) {
+    quality.observe(row.time(), *sim.soil_, wheel_x());
+    if (!wheel_measures) return;
+    wheel_measures->add(row);
     bottom.add(row.time(), bottom_settlement(*sim.soil_, x_start, row.value("x_w")));
-    if (const double sinkage = row.value("sinkage"); std::isfinite(sinkage)) peak_sinkage = std::max(peak_sinkage, sinkage);
   }
 
   // results.bottom_settlement at the end, and the warning of a bottom still sinking.
@@ -245,7 +246,8 @@ struct Simulation::Run {
     const std::optional<double> rate = bottom.final_rate();
     peaks["bottom_settlement_rate"] = rate ? nlohmann::json(*rate) : nlohmann::json(nullptr);
     if (!rate) return;
-    const std::string w = bottom_drift_warning(*rate, sim.time(), peak_sinkage, sim.soil_->has_firm_base());
+    const std::string w =
+        bottom_drift_warning(*rate, sim.time(), wheel_measures->peak_sinkage(), sim.soil_->has_firm_base());
     if (!w.empty()) out.warnings.push_back(w);
   }
 
@@ -267,9 +269,8 @@ struct Simulation::Run {
   void finish() {
     if (const HistoryRecord* row = outputs->finish(sim.time())) {
       results.add(*row);
-      if (wheel_measures) wheel_measures->add(*row);
+      track_row(*row);
     }
-    quality.observe(sim.time(), *sim.soil_, sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt);
     out.steps = sim.steps_;
     out.end_time = sim.time();
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -13,6 +13,7 @@
 // longest side): b/a for an a x b rectangle, and large for a flattened element of equal sides.
 //
 // Inline on values, to vectorise in the element pass's loops.
+#include <array>
 #include <cmath>
 
 #include "solver/element_geometry.hpp"
@@ -42,6 +43,29 @@ struct ElementQuality {
   q.max_cosine = cosine > q.max_cosine ? cosine : q.max_cosine;
   q.min_cosine = cosine < q.min_cosine ? cosine : q.min_cosine;
   longest2 = a2 > longest2 ? a2 : longest2;
+}
+
+// The four corner Jacobians J_1..J_4, each as the cross product of its edges (for messages and
+// reports; the passes use the forms below).
+inline std::array<double, 4> corner_jacobians(const ElementGeometry& g) {
+  std::array<double, 4> j{};
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3, km = (k + 3) & 3;
+    j[std::size_t(k)] = (g.x[kp] - g.x[k]) * (g.y[km] - g.y[k]) - (g.x[km] - g.x[k]) * (g.y[kp] - g.y[k]);
+  }
+  return j;
+}
+
+// The angle, deg, of the corner with the smallest scaled Jacobian: the one nearest 0 or 180 deg.
+inline double worst_corner_angle_deg(const ElementGeometry& g) {
+  double worst = 2.0, angle = 90.0;
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) & 3, km = (k + 3) & 3;
+    const double ax = g.x[kp] - g.x[k], ay = g.y[kp] - g.y[k], bx = g.x[km] - g.x[k], by = g.y[km] - g.y[k];
+    const double cross = ax * by - bx * ay, sine = cross / std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
+    if (sine < worst) worst = sine, angle = std::atan2(cross, ax * bx + ay * by) * (180.0 / 3.14159265358979323846);
+  }
+  return angle;
 }
 
 // The smallest corner Jacobian alone, cheap enough for every step: J_1 and J_2 as cross products,

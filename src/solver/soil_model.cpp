@@ -25,13 +25,13 @@ namespace wheelsoil {
 
 namespace {
 
-std::array<double, 4> corner_jacobians(const ElementGeometry& g) {
-  std::array<double, 4> j{};
-  for (int k = 0; k < 4; ++k) {
-    const int kp = (k + 1) & 3, km = (k + 3) & 3;
-    j[std::size_t(k)] = (g.x[kp] - g.x[k]) * (g.y[km] - g.y[k]) - (g.x[km] - g.x[k]) * (g.y[kp] - g.y[k]);
-  }
-  return j;
+// The unit normal of a boundary edge from (x1, y1) to (x2, y2) of length `length`, pointing away
+// from the centroid (xc, yc) of its element (model.md 4.4).
+std::array<double, 2> outward_unit_normal(double x1, double y1, double x2, double y2, double length, double xc,
+                                          double yc) {
+  double nx = -(y2 - y1) / length, ny = (x2 - x1) / length;
+  if (nx * (0.5 * (x1 + x2) - xc) + ny * (0.5 * (y1 + y2) - yc) < 0.0) nx = -nx, ny = -ny;
+  return {nx, ny};
 }
 
 std::string inverted_text(std::size_t e, int ei, int ej, double a, const ElementGeometry& g) {
@@ -345,12 +345,9 @@ void SoilModel::make_firm_base() {
                                   " m is not below the domain's bottom (" + std::to_string(std::max(y1, y2)) +
                                   " m deep at x = " + std::to_string(0.5 * (x1 + x2)) +
                                   " m): give a deeper stratum, or \"none\" for the pure dashpot");
-    const double length = std::hypot(x2 - x1, y2 - y1);
-    double nx = -(y2 - y1) / length, ny = (x2 - x1) / length;
-    const auto nd = mesh_.element_nodes(edge.element);
     double xc = 0.0, yc = 0.0;
-    for (std::size_t n : nd) xc += 0.25 * mesh_.x[n], yc += 0.25 * mesh_.y[n];
-    if (nx * (0.5 * (x1 + x2) - xc) + ny * (0.5 * (y1 + y2) - yc) < 0.0) nx = -nx, ny = -ny;
+    for (std::size_t n : mesh_.element_nodes(edge.element)) xc += 0.25 * mesh_.x[n], yc += 0.25 * mesh_.y[n];
+    const auto [nx, ny] = outward_unit_normal(x1, y1, x2, y2, std::hypot(x2 - x1, y2 - y1), xc, yc);
     base_springs_[k] = firm_base_spring(x1, y1, x2, y2, nx, ny, depth, m_long, g_long);
     const double bound = firm_base_node_stiffness_bound(base_springs_[k]);
     node_stiffness[edge.n1] += bound, node_stiffness[edge.n2] += bound;
@@ -689,11 +686,9 @@ void SoilModel::boundary_edge_terms(double t, std::size_t n_begin, std::size_t n
     if (!mine(edge)) continue;
     const double x1 = x(edge.n1), y1 = y(edge.n1), x2 = x(edge.n2), y2 = y(edge.n2);
     const double edge_length = std::hypot(x2 - x1, y2 - y1);
-    double nx = -(y2 - y1) / edge_length, ny = (x2 - x1) / edge_length;
-    const auto nd = mesh_.element_nodes(edge.element);
     double xc = 0.0, yc = 0.0;
-    for (std::size_t n : nd) xc += 0.25 * x(n), yc += 0.25 * y(n);
-    if (nx * (0.5 * (x1 + x2) - xc) + ny * (0.5 * (y1 + y2) - yc) < 0.0) nx = -nx, ny = -ny;
+    for (std::size_t n : mesh_.element_nodes(edge.element)) xc += 0.25 * x(n), yc += 0.25 * y(n);
+    const auto [nx, ny] = outward_unit_normal(x1, y1, x2, y2, edge_length, xc, yc);
     const double rho = density_[edge.element];
     const double cd = std::sqrt(c11 / rho), cs = std::sqrt(g / rho);
     const EdgeForces ef =
@@ -1228,14 +1223,8 @@ void SoilModel::measure_mesh_quality() {
       break;
     }
   const ElementGeometry g = current_geometry(m.worst_element);
-  double worst = 2.0;
   m.worst_centroid_x = 0.25 * (g.x[0] + g.x[1] + g.x[2] + g.x[3]);
-  for (int k = 0; k < 4; ++k) {
-    const int kp = (k + 1) & 3, km = (k + 3) & 3;
-    const double ax = g.x[kp] - g.x[k], ay = g.y[kp] - g.y[k], bx = g.x[km] - g.x[k], by = g.y[km] - g.y[k];
-    const double cross = ax * by - bx * ay, sine = cross / std::sqrt((ax * ax + ay * ay) * (bx * bx + by * by));
-    if (sine < worst) worst = sine, m.worst_corner_angle_deg = std::atan2(cross, ax * bx + ay * by) * deg;
-  }
+  m.worst_corner_angle_deg = worst_corner_angle_deg(g);
 }
 
 double SoilModel::sum_rows(const std::vector<double>& rows) {
