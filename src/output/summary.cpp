@@ -59,8 +59,8 @@ nlohmann::json make_summary(const SummaryParts& p) {
   // small denominator near touch-down (model.md 2.7).
   const double hourglass = row.has("energy_hourglass") ? row.value("energy_hourglass") : 0.0;
   res["hourglass_work_ratio"] = supplied != 0.0 ? nlohmann::json(hourglass / std::abs(supplied)) : nlohmann::json(nullptr);
-  // The part of the hour-glass energy that the stiffness form's springs hold at the end (the rest
-  // was lost by the form, model.md 2.7.2); only with that form.
+  // What the stiffness form's springs hold at the end over the work of its forces: 1 when they
+  // hold what was put in, to the lag of the measurement (model.md 2.7.2); only with that form.
   if (row.has("hourglass_spring_energy"))
     res["hourglass_stored_fraction"] =
         hourglass > 0.0 ? nlohmann::json(row.value("hourglass_spring_energy") / hourglass) : nlohmann::json(nullptr);
