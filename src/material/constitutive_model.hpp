@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "material/state_variable.hpp"
+
 namespace wheelsoil {
 
 // Per-element fields shared by the kinematics and the models: one array per component
@@ -82,12 +84,22 @@ class ConstitutiveModel {
   // yield surface, before the residual force is formed (model.md 2.4, 3.3); returns the number
   // of elements it moved. Nothing to do for a model that does not yield.
   virtual std::size_t admit_initial_stress(ElementFields& /*f*/, std::size_t /*count*/) { return 0; }
-  // The recoverable elastic energy of elements [0, count) in their current state, J per unit
+  // Returns the stresses of elements [0, count) that lie outside the yield surface to it, without
+  // booking plastic strain (the remap of an ALE soil, model.md 2.10, whose averaging of a field on
+  // the surface can leave it outside); the number of elements moved.
+  // Elements [begin, end).
+  virtual std::size_t return_to_yield_surface(ElementFields& /*f*/, std::size_t /*begin*/, std::size_t /*end*/) {
+    return 0;
+  }
+  // The recoverable elastic energy of elements [begin, end) in their current state, J per unit
   // width (material/stored_energy.hpp): by default the isotropic spring of the model's moduli
   // (constrained_modulus, poisson_ratio, shear_modulus) at the elastic strain C^-1 (sigma -
   // sigma_0); a model with more springs adds theirs. `area`: the elements' current areas.
   virtual double stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                               std::size_t count) const;
+                               std::size_t begin, std::size_t end) const;
+  // The history as named per-element variables (material/state_variable.hpp), for the remap of an
+  // ALE soil: every array of history_data(), each with how it moves with the material.
+  virtual std::vector<StateVariable> state_variables() { return {}; }
   // History variables, for checkpoints: size and raw access.
   virtual std::size_t history_size() const = 0;
   virtual double* history_data() = 0;

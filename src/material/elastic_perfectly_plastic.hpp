@@ -38,6 +38,7 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
   double constrained_modulus() const override { return law_.c11; }
   double shear_modulus() const override { return law_.g; }
   double poisson_ratio() const override { return law_.nu; }
+  std::vector<StateVariable> state_variables() override { return plastic_.variables(); }
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
   const PlasticState* plastic_state() const override { return &plastic_; }
@@ -46,6 +47,11 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
     for (std::size_t e = 0; e < count; ++e)
       initially_yielded_ += PlasticState::admit(surface_, f, e) ? 1 : 0;
     return initially_yielded_;
+  }
+  std::size_t return_to_yield_surface(ElementFields& f, std::size_t begin, std::size_t end) override {
+    std::size_t moved = 0;
+    for (std::size_t e = begin; e < end; ++e) moved += PlasticState::admit(surface_, f, e) ? 1 : 0;
+    return moved;
   }
   std::vector<std::pair<std::string, double>> derived_quantities() const override {
     std::vector<std::pair<std::string, double>> q;

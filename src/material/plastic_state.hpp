@@ -13,11 +13,13 @@
 //   plastic dissipation        dW_p = sigma : d(eps_p) A   (J per unit width; backward Euler).
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "material/constitutive_model.hpp"
 #include "material/incremental_rotation.hpp"
 #include "material/principal_return.hpp"
 #include "material/principal_stress.hpp"
+#include "material/state_variable.hpp"
 
 namespace wheelsoil {
 
@@ -34,6 +36,18 @@ class PlasticState {
   const double* yielding() const { return data_ + 5 * n_; }
   // Cumulative plastic dissipation of each element, J per unit width.
   const double* dissipation() const { return data_ + 6 * n_; }
+  // The state as named variables (material/state_variable.hpp): the plastic strain and the
+  // equivalent plastic strain per volume, the dissipation as each element's total, the yield flag
+  // kept (the next update sets it).
+  std::vector<StateVariable> variables() {
+    return {{"plastic_strain_xx", data_, RemapKind::per_volume},
+            {"plastic_strain_yy", data_ + n_, RemapKind::per_volume},
+            {"plastic_strain_xy", data_ + 2 * n_, RemapKind::per_volume},
+            {"plastic_strain_zz", data_ + 3 * n_, RemapKind::per_volume},
+            {"equivalent_plastic_strain", data_ + 4 * n_, RemapKind::per_volume},
+            {"yielding", data_ + 5 * n_, RemapKind::kept},
+            {"plastic_dissipation", data_ + 6 * n_, RemapKind::extensive}};
+  }
   double total_dissipation() const {
     double sum = 0.0;  // in element order: the same for any thread count
     for (std::size_t e = 0; e < n_; ++e) sum += data_[6 * n_ + e];

@@ -42,13 +42,13 @@ void SlsMohrCoulomb::allocate_history(std::size_t element_count) {
 }
 
 double SlsMohrCoulomb::stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                                    std::size_t count) const {
+                                    std::size_t begin, std::size_t end) const {
   const double kelvin = relaxed_fraction_ / (1.0 - relaxed_fraction_);  // E1 / E2
   const double* i = history_.data();
   // K and G as the law takes them (a numeric shear_modulus is not E2's and nu's).
   const double g = moduli_.shear;
-  return elastic_stored_energy(f, s0, area, count, {moduli_.bulk - 2.0 * g / 3.0, g, g}) +
-         kelvin_spring_energy(i, i + n_, i + 2 * n_, i + 3 * n_, area, count, kelvin * moduli_.shear,
+  return elastic_stored_energy(f, s0, area, begin, end, {moduli_.bulk - 2.0 * g / 3.0, g, g}) +
+         kelvin_spring_energy(i, i + n_, i + 2 * n_, i + 3 * n_, area, begin, end, kelvin * moduli_.shear,
                               kelvin * moduli_.shear);
 }
 
@@ -94,6 +94,12 @@ std::size_t SlsMohrCoulomb::admit_initial_stress(ElementFields& f, std::size_t c
   return initially_yielded_;
 }
 
+std::size_t SlsMohrCoulomb::return_to_yield_surface(ElementFields& f, std::size_t begin, std::size_t end) {
+  std::size_t moved = 0;
+  for (std::size_t e = begin; e < end; ++e) moved += PlasticState::admit(instantaneous_return_, f, e) ? 1 : 0;
+  return moved;
+}
+
 std::vector<std::pair<std::string, double>> SlsMohrCoulomb::derived_quantities() const {
   std::vector<std::pair<std::string, double>> q{{"relaxation_time", relaxation_time_}};
   if (instantaneous_return_.has_apex())
@@ -128,5 +134,15 @@ const ConstitutiveModelRegistrar registrar{
      .make = make_sls_mohr_coulomb}};
 
 }  // namespace
+
+std::vector<StateVariable> SlsMohrCoulomb::state_variables() {
+  // The hereditary integrals I (model.md 3.2) per volume, then the plastic state.
+  std::vector<StateVariable> v{{"hereditary_xx", history_.data(), RemapKind::per_volume},
+                               {"hereditary_yy", history_.data() + n_, RemapKind::per_volume},
+                               {"hereditary_xy", history_.data() + 2 * n_, RemapKind::per_volume},
+                               {"hereditary_zz", history_.data() + 3 * n_, RemapKind::per_volume}};
+  for (const StateVariable& p : plastic_.variables()) v.push_back(p);
+  return v;
+}
 
 }  // namespace wheelsoil

@@ -42,11 +42,13 @@ class SlsMohrCoulomb final : public ConstitutiveModel {
   // The spring E2 at the elastic strain of the stress, and the Kelvin spring E1 at dev(I), with
   // E1/E2 of E2's shear modulus (model.md 3.6).
   double stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                       std::size_t count) const override;
+                       std::size_t begin, std::size_t end) const override;
+  std::vector<StateVariable> state_variables() override;
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
   const PlasticState* plastic_state() const override { return &plastic_; }
   std::size_t admit_initial_stress(ElementFields& f, std::size_t count) override;
+  std::size_t return_to_yield_surface(ElementFields& f, std::size_t begin, std::size_t end) override;
   std::vector<std::pair<std::string, double>> derived_quantities() const override;
 
  private:

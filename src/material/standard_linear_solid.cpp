@@ -108,11 +108,11 @@ void StandardLinearSolid::update_stress(const StrainIncrementBlock& b, ElementFi
 }
 
 double StandardLinearSolid::stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                                         std::size_t count) const {
+                                         std::size_t begin, std::size_t end) const {
   const double g_normal = c11_ * (1.0 - 2.0 * nu_) / (2.0 * (1.0 - nu_)), kelvin = e1_ / e2_;
   const double* i = history_.data();
-  return ConstitutiveModel::stored_energy(f, s0, area, count) +
-         kelvin_spring_energy(i, i + n_, i + 2 * n_, nullptr, area, count, kelvin * g_normal, kelvin * g_);
+  return ConstitutiveModel::stored_energy(f, s0, area, begin, end) +
+         kelvin_spring_energy(i, i + n_, i + 2 * n_, nullptr, area, begin, end, kelvin * g_normal, kelvin * g_);
 }
 
 namespace {

@@ -60,7 +60,13 @@ class StandardLinearSolid final : public ConstitutiveModel {
   // The spring E2 at the elastic strain of the stress, and the Kelvin spring E1 at dev(I): its
   // moduli are E1/E2 of E2's (model.md 3.6).
   double stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                       std::size_t count) const override;
+                       std::size_t begin, std::size_t end) const override;
+  // The hereditary integrals I (model.md 3.1), per volume.
+  std::vector<StateVariable> state_variables() override {
+    return {{"hereditary_xx", history_.data(), RemapKind::per_volume},
+            {"hereditary_yy", history_.data() + n_, RemapKind::per_volume},
+            {"hereditary_xy", history_.data() + 2 * n_, RemapKind::per_volume}};
+  }
   std::size_t history_size() const override { return history_.size(); }
   double* history_data() override { return history_.data(); }
 

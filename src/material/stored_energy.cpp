@@ -3,13 +3,13 @@
 namespace wheelsoil {
 
 double elastic_stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                             std::size_t count, const ElasticModuli& m) {
+                             std::size_t begin, std::size_t end, const ElasticModuli& m) {
   // Young's modulus and Poisson's ratio of the normal part.
   const double g = m.g_normal;
   const double young = g * (3.0 * m.lambda + 2.0 * g) / (m.lambda + g);
   const double nu = m.lambda / (2.0 * (m.lambda + g));
   double total = 0.0;
-  for (std::size_t e = 0; e < count; ++e) {
+  for (std::size_t e = begin; e < end; ++e) {
     const double dxx = f.sxx[e] - s0.sxx[e], dyy = f.syy[e] - s0.syy[e];
     const double dzz = f.szz[e] - s0.szz[e], dxy = f.sxy[e] - s0.sxy[e];
     const double exx = (dxx - nu * (dyy + dzz)) / young;
@@ -24,9 +24,9 @@ double elastic_stored_energy(const ElementFields& f, const InitialStressFields& 
 }
 
 double kelvin_spring_energy(const double* ixx, const double* iyy, const double* ixy, const double* izz,
-                            const double* area, std::size_t count, double g, double g_shear) {
+                            const double* area, std::size_t begin, std::size_t end, double g, double g_shear) {
   double total = 0.0;
-  for (std::size_t e = 0; e < count; ++e) {
+  for (std::size_t e = begin; e < end; ++e) {
     const double zz = izz ? izz[e] : 0.0;
     const double mean = (ixx[e] + iyy[e] + zz) / 3.0;
     const double dxx = ixx[e] - mean, dyy = iyy[e] - mean, dzz = zz - mean;
@@ -36,8 +36,8 @@ double kelvin_spring_energy(const double* ixx, const double* iyy, const double* 
 }
 
 double ConstitutiveModel::stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                                       std::size_t count) const {
-  return elastic_stored_energy(f, s0, area, count,
+                                       std::size_t begin, std::size_t end) const {
+  return elastic_stored_energy(f, s0, area, begin, end,
                                ElasticModuli::of(constrained_modulus(), poisson_ratio(), shear_modulus()));
 }
 

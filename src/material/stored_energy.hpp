@@ -26,14 +26,14 @@ struct ElasticModuli {
   }
 };
 
-// sum over elements [0, count) of area * w (above), J per unit width.
+// sum over elements [begin, end) of area * w (above), J per unit width.
 double elastic_stored_energy(const ElementFields& f, const InitialStressFields& s0, const double* area,
-                             std::size_t count, const ElasticModuli& moduli);
+                             std::size_t begin, std::size_t end, const ElasticModuli& moduli);
 
 // The energy of a Kelvin spring of shear modulus g (normal deviatoric parts) and g_shear (shear) at
 // the deviatoric strain dev(I) of a hereditary integral I: g (d_xx^2 + d_yy^2 + d_zz^2) +
-// 2 g_shear I_xy^2 per unit volume, summed with the areas. `izz` may be nullptr (I_zz = 0).
+// 2 g_shear I_xy^2 per unit volume, summed with the areas over elements [begin, end). `izz` may be nullptr (I_zz = 0).
 double kelvin_spring_energy(const double* ixx, const double* iyy, const double* ixy, const double* izz,
-                            const double* area, std::size_t count, double g, double g_shear);
+                            const double* area, std::size_t begin, std::size_t end, double g, double g_shear);
 
 }  // namespace wheelsoil

@@ -27,6 +27,8 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
       r.add("energy_damping", e.damping, ColumnRole::dissipated);
       if (soil.constitutive_model().plastic_state())
         r.add("energy_plastic", soil.plastic_dissipation(), ColumnRole::dissipated);
+      // What the remaps of an ALE soil took from the stored energies (model.md 2.10).
+      if (soil.settings().mesh_motion == MeshMotion::ale) r.add("energy_remap", e.remap, ColumnRole::dissipated);
       break;
     case HistorySection::late_losses:
       r.add("energy_hourglass", e.hourglass, ColumnRole::dissipated);

@@ -16,7 +16,7 @@ namespace {
 // progress the bottom's settlement history. Format 2: the central difference's half-step
 // velocities are stored after the kick of the step to come (solver/integrator.hpp), not before it
 // as in format 1.
-constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-4";
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-5";
 constexpr char kFormerMagicPrefix[] = "wheelsoil-checkpoint-";
 }  // namespace
 

@@ -49,6 +49,13 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
   integrator_ = make_integrator(p.integrator, p.time_step, p.beta, p.gamma);
   integrator_->initialize(*system_, 0.0);
   initial_stable_dt_ = integrator_->stable_dt();
+  if (scenario_.soil.mesh_motion == MeshMotion::ale) {
+    ale_ = std::make_unique<AleRemapper>(*soil_, p.ale);
+    const DofLayout layout(system_->dof_blocks());
+    const std::vector<double*> v = integrator_->carried_velocities();
+    if (v.empty()) throw InputError("solver.mesh_motion = \"ale\" needs solver.integrator = \"central-difference\"");
+    ale_vx_ = v[layout.index("soil.x")], ale_vy_ = v[layout.index("soil.y")];
+  }
   if (p.time_step.fixed_dt && *p.time_step.fixed_dt > initial_stable_dt_)
     throw InputError("key 'solver.dt': expected a time step at most the stability limit " +
                      std::to_string(initial_stable_dt_) + " s (docs/model.md 2.6); found " +
@@ -85,6 +92,7 @@ void Simulation::attach_landing_gear() {
 void Simulation::step() {
   integrator_->step(*system_);
   ++steps_;
+  if (ale_) ale_->after_step(steps_, *soil_, contact_.get(), ale_vx_, ale_vy_);
 }
 
 std::optional<std::string> Simulation::stop_reason() const {
@@ -156,6 +164,13 @@ nlohmann::json Simulation::derived() const {
   for (double mk : soil_->nodes().mass) mass += mk;
   d["soil_mass_per_width"] = mass;
   for (const auto& [name, value] : soil_->constitutive_model().derived_quantities()) d[name] = value;
+  if (ale_) {  // model.md 2.10
+    const AleRecord& r = ale_->record();
+    d["ale_remaps"] = r.remaps;
+    d["ale_triggered_remaps"] = r.triggered;
+    d["ale_returned_to_yield"] = r.returned_to_yield;
+    d["ale_max_courant"] = r.max_courant;
+  }
   return d;
 }
 
@@ -169,6 +184,7 @@ void Simulation::visit(Archive& a) {
   a.value("simulation.steps", steps_);
   integrator_->visit(a);
   soil_->visit(a);
+  if (ale_) ale_->visit(a);
   for (Body* b : system_->bodies()) b->visit(a);
   for (Coupling* c : system_->couplings()) c->visit(a);
 }

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/ale_remapper.hpp"
 #include "run/checkpoint.hpp"
 #include "scenario/scenario.hpp"
 #include "solver/history_record.hpp"
@@ -83,6 +84,8 @@ class Simulation {
   // The landing gear of wheel.motion = "gear" (null otherwise).
   const SprungMass* sprung_mass() const { return sprung_.get(); }
   const StrutCoupling* strut() const { return strut_.get(); }
+  // What the remaps of an ALE soil did (null for a Lagrangian soil).
+  const AleRecord* ale_record() const { return ale_ ? &ale_->record() : nullptr; }
   Integrator& integrator() { return *integrator_; }
   const Integrator& integrator() const { return *integrator_; }
   SoilSystem& system() { return *system_; }
@@ -109,6 +112,9 @@ class Simulation {
   std::unique_ptr<StrutCoupling> strut_;
   std::unique_ptr<SoilSystem> system_;
   std::unique_ptr<Integrator> integrator_;
+  // The remaps of an ALE soil (solver.mesh_motion = "ale"); null for a Lagrangian one.
+  std::unique_ptr<AleRemapper> ale_;
+  double *ale_vx_ = nullptr, *ale_vy_ = nullptr;  // the integrator's half-step velocities of the soil
   double initial_stable_dt_ = 0.0;
   std::optional<std::string> domain_end_reason() const;
   std::string no_step_message(const std::string& reason) const;

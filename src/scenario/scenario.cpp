@@ -335,6 +335,40 @@ void read_contact(TableReader& r, Scenario& s) {
   r.finish();
 }
 
+// solver.mesh_motion and [solver.ale] (model.md 2.10).
+void read_mesh_motion(TableReader& r, Scenario& s) {
+  SoilSettings& st = s.soil;
+  const std::string motion = r.word("mesh_motion", "lagrangian", {"lagrangian", "ale"});
+  st.mesh_motion = motion == "ale" ? MeshMotion::ale : MeshMotion::lagrangian;
+  if (st.mesh_motion == MeshMotion::lagrangian) {
+    if (r.has("ale"))
+      throw InputError(r.where("ale") + " is read only with solver.mesh_motion = \"ale\"; found \"lagrangian\"");
+    return;
+  }
+  // The remap moves the stress of the current configuration and the mesh with it: a strain measured
+  // from the initial mesh (small strain) would count the mesh's motion as strain.
+  if (st.kinematics != Kinematics::updated_lagrangian)
+    r.fail("mesh_motion", "\"lagrangian\" with solver.kinematics = \"small-strain\" (\"ale\" needs "
+           "\"updated-lagrangian\": the small strain is measured from the initial mesh, which the remap leaves)",
+           "\"ale\"");
+  // The remap moves the velocities an integrator carries; the predictor-corrector carries its
+  // accelerations as well.
+  if (s.solver.integrator != IntegratorKind::central_difference)
+    r.fail("mesh_motion", "\"lagrangian\" with solver.integrator = \"" + std::string(to_string(s.solver.integrator)) +
+           "\" (\"ale\" needs \"central-difference\": the remap moves the half-step velocities it carries)", "\"ale\"");
+  AleSettings& a = s.solver.ale;
+  TableReader ar(r.sub_table("ale"), "solver.ale", r.file(), s.inputs["solver"]["ale"]);
+  a.every = int(ar.integer("every", a.every, 0, 1'000'000'000));
+  a.trigger_move = ar.quantity("trigger_move", D::dimensionless, a.trigger_move, Range::closed(0.0, 1.0));
+  constexpr double kDeg = M_PI / 180.0;
+  a.trigger_angle_deg =
+      ar.quantity("trigger_angle", D::angle, a.trigger_angle_deg * kDeg, Range::closed(0.0, M_PI / 2), "deg", kDeg) / kDeg;
+  a.max_move = ar.quantity("max_move", D::dimensionless, a.max_move, Range{0.0, 0.5, false, true});
+  a.smoother = ar.word("smoother", "laplacian", {"laplacian", "columns"}) == "columns" ? AleSmoother::columns
+                                                                                      : AleSmoother::laplacian;
+  ar.finish();
+}
+
 void read_solver(TableReader& r, Scenario& s) {
   SolverParameters& p = s.solver;
   SoilSettings& st = s.soil;
@@ -378,6 +412,7 @@ void read_solver(TableReader& r, Scenario& s) {
   st.hourglass_strength = r.quantity("hourglass_strength", D::dimensionless,
                                      default_hourglass_strength(st.hourglass), Range::closed(0.0, 1.0));
   st.residual_force = r.boolean("residual_force", st.residual_force);
+  read_mesh_motion(r, s);
   r.finish();
 }
 

@@ -42,6 +42,7 @@ struct SolverParameters {
   TimeStepControl time_step;
   double end_time = 0.06;  // s; the thesis's results run to about 0.06 s
   long long max_steps = 10'000'000;
+  AleSettings ale;  // [solver.ale], read with solver.mesh_motion = "ale" (model.md 2.10)
 };
 
 struct OutputParameters {

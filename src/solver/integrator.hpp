@@ -32,6 +32,10 @@ class Integrator {
   double next_dt() const { return next_dt_; }      // the step the next call will take, s
   // The state of the integrator (checkpoints; after initialize on the same system).
   virtual void visit(Archive& a);
+  // The velocities the integrator carries from one step to the next, one array per DofBlock (the
+  // central difference's half-step velocities); empty for an integrator whose state holds more
+  // than velocities (the predictor-corrector's accelerations), which a remap cannot move.
+  virtual std::vector<double*> carried_velocities() { return {}; }
 
  protected:
   double choose_dt(double stable) const;
@@ -53,6 +57,7 @@ class CentralDifference final : public Integrator {
   void initialize(ExplicitSystem& system, double t0) override;
   void step(ExplicitSystem& system) override;
   void visit(Archive& a) override;
+  std::vector<double*> carried_velocities() override { return v_half_ptr_; }
 
  private:
   std::vector<DofBlock> blocks_;

@@ -172,6 +172,8 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   if (!(settings_.density > 0.0)) throw std::invalid_argument("soil density must be positive");
   if (!(settings_.hourglass_strength >= 0.0 && settings_.hourglass_strength <= 1.0))
     throw std::invalid_argument("hourglass_strength must lie in [0, 1]");
+  if (settings_.mesh_motion == MeshMotion::ale && settings_.kinematics != Kinematics::updated_lagrangian)
+    throw std::invalid_argument("an ALE soil needs updated-Lagrangian kinematics");
   for (BoundarySide s : kAllSides)
     if (boundaries_[s] == BoundaryType::roller) require_axis_aligned_roller(mesh_, s);
   const std::size_t nn = mesh_.node_count(), ne = mesh_.element_count();
@@ -203,6 +205,7 @@ SoilModel::SoilModel(StructuredMesh mesh, std::unique_ptr<ConstitutiveModel> mod
   on_boundary_.assign(nn, 0);
   inv_mass_.assign(nn, 0.0);
   model_->allocate_history(ne);
+  state_variables_ = model_->state_variables();
   compute_initial_state();
 }
 
@@ -1145,7 +1148,10 @@ std::vector<std::vector<double>*> SoilModel::state_arrays() {
   return {&nodes_.ux, &nodes_.uy, &nodes_.vx, &nodes_.vy, &nodes_.ax, &nodes_.ay,
           &nodes_.fx, &nodes_.fy, &ux_prev_,  &uy_prev_,  &exx_,      &eyy_,
           &exy_,      &sxx_,      &syy_,      &sxy_,      &szz_,      &area_,
-          &density_,  &hg_qx_,    &hg_qy_,    &fhg_x_,    &fhg_y_};
+          &density_,  &hg_qx_,    &hg_qy_,    &fhg_x_,    &fhg_y_,
+          // What the remap of an ALE soil changes (model.md 2.10), constant otherwise.
+          &area0_, &mk_[0], &mk_[1], &mk_[2], &mk_[3], &nodes_.mass, &inv_mass_, &fres_x_, &fres_y_,
+          &fconst_y_, &sxx0_, &syy0_, &sxy0_, &szz0_};
 }
 
 void SoilModel::visit(Archive& a) {
@@ -1155,6 +1161,7 @@ void SoilModel::visit(Archive& a) {
   a.value("soil.first_evaluation", first_evaluation_);
   a.value("soil.element_updates", element_updates_);
   a.value("soil.kinetic_after_update", kinetic_after_update_);
+  a.value("soil.remaps", remaps_);
   // The last shape and hour-glass measurement (2.9), which the history reports until the next.
   for (double* v : {&quality_.min_scaled_jacobian, &quality_.min_corner_angle_deg, &quality_.max_corner_angle_deg,
                     &quality_.max_aspect_ratio, &quality_.worst_corner_angle_deg, &quality_.worst_centroid_x,
@@ -1230,7 +1237,7 @@ void SoilModel::measure_mesh_quality() {
   m.worst_centroid_x = 0.25 * (g.x[0] + g.x[1] + g.x[2] + g.x[3]);
   m.worst_corner_angle_deg = worst_corner_angle_deg(g);
   m.elastic_stored = model_->stored_energy(fields_view(), {sxx0_.data(), syy0_.data(), sxy0_.data(), szz0_.data()},
-                                           area_.data(), element_count());
+                                           area_.data(), 0, element_count());
 }
 
 double SoilModel::sum_rows(const std::vector<double>& rows) {

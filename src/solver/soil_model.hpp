@@ -39,11 +39,13 @@
 #include "boundary/firm_base.hpp"
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "solver/ale_mesh_motion.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/element_kernels.hpp"
 #include "solver/node_kernels.hpp"
 #include "solver/row_balance.hpp"
 #include "solver/state_archive.hpp"
+#include "solver/swept_remap.hpp"
 #include "solver/thread_team.hpp"
 
 namespace wheelsoil {
@@ -86,6 +88,9 @@ struct SoilSettings {
   // Flanagan-Belytschko stiffness form (scenario.cpp, docs/scenario.md).
   HourglassControl hourglass = HourglassControl::last_harkness;
   double hourglass_strength = 1.0;  // kappa (last-harkness) or s (flanagan-belytschko*), in [0, 1]
+  // An ALE soil is remapped onto a moved mesh now and then (model.md 2.10): updated-Lagrangian
+  // kinematics only.
+  MeshMotion mesh_motion = MeshMotion::lagrangian;
 };
 
 // Nodal arrays (structure of arrays), index n = j*(imax+1) + i.
@@ -110,6 +115,7 @@ struct SoilEnergies {
   double base = 0.0;                 // stored in the springs of the firm base (4.5), booked work
   double surface_load_work = 0.0;    // work of the surface load
   double constant_force_work = 0.0;  // work of gravity and of the residual force
+  double remap = 0.0;                // removed by the remaps of an ALE soil (model.md 2.10)
 };
 
 class SoilModel {
@@ -238,6 +244,27 @@ class SoilModel {
   // against divergence, every step): each member of the team scans the node rows of its band.
   bool nodes_finite() const;
 
+  // The remap of an ALE soil (model.md 2.10; solver/soil_remap.cpp): moves the nodes to (x_new,
+  // y_new) (every node: those that stay give their place) and remaps onto the moved mesh every
+  // element field, the model's history (ConstitutiveModel::state_variables) and the nodal
+  // velocities (vx, vy: the integrator's; the evaluation velocities and accelerations of
+  // NodalState too); rebuilds the masses, the residual force and the constant forces, and
+  // returns stresses that the averaging left outside the yield surface to it. What the stored
+  // energies lose is booked in energies().remap. Updated-Lagrangian kinematics only (throws
+  // std::logic_error otherwise).
+  struct RemapOutcome {
+    double energy_removed = 0.0;         // stored elastic, hour-glass springs and kinetic, J/m
+    std::size_t returned_to_yield = 0;   // elements whose stress was returned to the surface
+    double courant = 0.0;                // the largest swept area over its element's area
+  };
+  RemapOutcome remap_to(const double* x_new, const double* y_new, double* vx, double* vy);
+  std::uint64_t remaps() const { return remaps_; }
+  // The energy the stiffness form's hour-glass springs of elements [begin, end) hold now (model.md
+  // 2.7.2), J/m; 0 for the other controls.
+  double hourglass_spring_energy(std::size_t begin, std::size_t end) const;
+  // 1/2 sum m |v|^2 of the nodal velocities (vx, vy), J/m.
+  double kinetic_energy_of(const double* vx, const double* vy) const;
+
   // Checkpoints: every state variable that influences later steps.
   void visit(Archive& a);
 
@@ -265,6 +292,19 @@ class SoilModel {
   // (model.md 4.5); throws std::invalid_argument for a stratum not below the bottom.
   void make_firm_base();
   void compute_residual_force();
+  // The remap's parts (solver/soil_remap.cpp): F_int(sigma_0) + m g on the current mesh; the
+  // corner and nodal masses of the current mesh and densities; the element means of a nodal
+  // field, remapped; the change of those means given back to the nodes.
+  void static_imbalance(double* fx, double* fy) const;
+  void rebuild_corner_masses();
+  void element_means(const double* vx, const double* vy);
+  void distribute_mean_change(const double* mean_x, const double* mean_y, double* vx, double* vy);
+  struct StoredEnergies {
+    double elastic = 0.0, springs = 0.0;
+  };
+  StoredEnergies remap_stored_energies() const;
+  double remap_kinetic_energy(const double* vx, const double* vy) const;
+  void collect_remap_nodes();
   void const_force_y_from_gravity_and_residual();
   // Step 1 above, chunk by chunk (element_kernels.hpp): kinematics, constitutive update, element
   // nodal forces.
@@ -413,6 +453,16 @@ class SoilModel {
   TeamSlice node_rows_of(std::size_t member) const;
   std::size_t critical_chunk_ = 0;  // the first chunk with the smallest stable step
   std::uint64_t element_updates_ = 0;
+  // The remap of an ALE soil and its scratch (sized at the first remap).
+  SweptRemap remap_;
+  std::vector<double> remap_x_old_, remap_y_old_, remap_dx_, remap_dy_, remap_ex_, remap_ey_, remap_fx_,
+      remap_fy_, remap_mean_x_, remap_mean_y_, remap_vx_, remap_vy_, remap_wx_, remap_wy_, remap_axm_,
+      remap_aym_;
+  std::vector<StateVariable> state_variables_;  // the model's, once its history is allocated
+  std::vector<std::size_t> remap_nodes_;  // the nodes of the remap's active elements
+  std::vector<std::uint32_t> remap_node_stamp_;
+  std::uint32_t remap_stamp_ = 0;
+  std::uint64_t remaps_ = 0;
 };
 
 // Thrown by SoilModel::evaluate_forces for an element whose area is not positive (model.md 2.2,

@@ -98,6 +98,8 @@ class SoilContactInterface final : public Coupling {
   const std::vector<ContactNodeReport>& contact_nodes() const { return report_; }
   std::uint64_t unsettled_steps() const { return unsettled_steps_; }
   bool in_contact(int i) const { return in_contact_[std::size_t(i)] != 0; }
+  // Whether the surface edge (i, i + 1) is held by the body at an edge point.
+  bool edge_held(int i) const { return edge_in_contact_[std::size_t(i)] != 0; }
 
  private:
   // Velocities before the coming update, by block.

@@ -46,7 +46,7 @@ TEST(StoredEnergy, SpringFormulaIsTheEnergyOfTheLinearLawFromThePrestress) {
     ElementFields f{&strain[0], &strain[1], &strain[2], &sxx, &syy, &sxy, &szz};
     const InitialStressFields initial{&s0[0], &s0[1], &s0[2], &s0[3]};
     const double area = 0.37;
-    const double w = elastic_stored_energy(f, initial, &area, 1, ElasticModuli::of(c11, nu, g));
+    const double w = elastic_stored_energy(f, initial, &area, 0, 1, ElasticModuli::of(c11, nu, g));
     const double expected = area * spring_energy(c11, c12, g, s0, exx, eyy, exy);
     EXPECT_NEAR(w, expected, 1e-12 * std::abs(expected)) << "g = " << g;
   }
@@ -60,7 +60,7 @@ TEST(StoredEnergy, OutOfPlaneElasticStrainIsCounted) {
   double zero = 0.0, szz = s;
   const double none[4] = {0, 0, 0, 0};
   ElementFields f{&zero, &zero, &zero, &zero, &zero, &zero, &szz};
-  EXPECT_NEAR(elastic_stored_energy(f, {&none[0], &none[1], &none[2], &none[3]}, &area, 1, m), s * s / (2 * e),
+  EXPECT_NEAR(elastic_stored_energy(f, {&none[0], &none[1], &none[2], &none[3]}, &area, 0, 1, m), s * s / (2 * e),
               1e-12 * s * s / e);
 }
 
@@ -81,12 +81,12 @@ Held hold_strain(ConstitutiveModel& model, double exx, double eyy, double exy, d
   double d[3] = {exx, eyy, exy};
   StrainIncrementBlock b{0, 1, &d[0], &d[1], &d[2], nullptr, &area, dt};
   model.update_stress(b, f);
-  Held h{model.stored_energy(f, s0, &area, 1), 0.0};
+  Held h{model.stored_energy(f, s0, &area, 0, 1), 0.0};
   d[0] = d[1] = d[2] = 0.0;
   double last = h.first;
   for (int step = 0; step < 30000; ++step) {  // 30 relaxation times
     model.update_stress(b, f);
-    const double w = model.stored_energy(f, s0, &area, 1);
+    const double w = model.stored_energy(f, s0, &area, 0, 1);
     h.monotone = h.monotone && w <= last * (1.0 + 1e-14);
     last = w;
   }

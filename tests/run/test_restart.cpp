@@ -285,17 +285,17 @@ TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "summary.json") == summary);
 
-  // A checkpoint of the former format 3 (contact nodes, not points; the magic patched in
-  // place, the same length): refused with both formats named, not resumed.
+  // A checkpoint of the former format 4 (without the arrays an ALE remap changes; the magic
+  // patched in place, the same length): refused with both formats named, not resumed.
   checkpoint = original;
-  const std::size_t magic_at = checkpoint.find("wheelsoil-checkpoint-4");
+  const std::size_t magic_at = checkpoint.find("wheelsoil-checkpoint-5");
   ASSERT_NE(magic_at, std::string::npos);
-  checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-3");
+  checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-4");
   write_checkpoint(checkpoint);
   const Result former = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(former.status, 2);
-  EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-3\"; this wheelsoil reads "
-                               "\"wheelsoil-checkpoint-4\")"),
+  EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-4\"; this wheelsoil reads "
+                               "\"wheelsoil-checkpoint-5\")"),
             std::string::npos)
       << former.output;
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);

@@ -1,0 +1,101 @@
+#pragma once
+// The mesh motion of an ALE soil (model.md 2.10): where the nodes go at a remap.
+//
+// - Surface nodes (j = 0) slide along the material surface toward the place that divides the arc
+//   length between their two neighbours in the initial grid's proportion (a smoothing of their
+//   spacing along the surface, steep or not), each along the chord of its two neighbours, one
+//   after the other from the rear: a move along that chord leaves
+//   the shoelace area under the surface polygon unchanged, so the relocation keeps the enclosed
+//   area (and with it the density and the rut) to round-off. A surface node on a body (in contact)
+//   is moved along the chord and then put back onto the body's surface (SurfaceProjection), so
+//   that it stays on the rim; a held node (an end of an edge held by the body) stays.
+// - Interior nodes go toward the target of the smoother (AleSmoother), from the positions after
+//   the surface's relocation; one Jacobi sweep per remap, so that the mesh relaxes over remaps.
+// - The nodes of the sides and the bottom and the two end nodes of the surface stay (they move
+//   with the material: Lagrangian).
+// Every node moves at most `max_move` of the shortest edge of its elements per remap, so that the
+// swept regions stay small against the elements (solver/swept_remap.hpp).
+#include <cstdint>
+#include <vector>
+
+#include "mesh/structured_mesh.hpp"
+#include "solver/state_archive.hpp"
+
+namespace wheelsoil {
+
+enum class MeshMotion { lagrangian, ale };
+
+// The interior's smoother: a Laplacian in the initial grid's parametric coordinates (each node
+// toward the average of its four neighbours weighted by the inverse initial distances, of which
+// the initial grid is the fixed point), or the straight columns between surface and bottom at the
+// initial grid's mean depth fractions.
+enum class AleSmoother { laplacian, columns };
+
+struct AleSettings {
+  int every = 10;                 // steps between remaps; 0: none by count
+  // A remap at once when a node has moved this fraction of the shortest edge of its elements
+  // since the last remap (checked every step); 0: never.
+  double trigger_move = 0.1;
+  // A remap at once when the smallest corner angle falls below this (measured every
+  // SoilModel::kQualityEvery-th evaluation), deg; 0: never.
+  double trigger_angle_deg = 20;
+  double max_move = 0.25;  // the largest move per remap, of the shortest edge of a node's elements
+  AleSmoother smoother = AleSmoother::laplacian;
+};
+
+// The surface of a body that surface nodes in contact stay on.
+class SurfaceProjection {
+ public:
+  virtual ~SurfaceProjection() = default;
+  // Moves (x, y) onto the surface (its nearest point).
+  virtual void onto_surface(double& x, double& y) const = 0;
+};
+
+// How each surface node i (0..imax) may move at a remap.
+struct SurfaceNodeRule {
+  enum class Kind : std::uint8_t { free, on_body, held } kind = Kind::free;
+  const SurfaceProjection* body = nullptr;  // Kind::on_body
+};
+
+class AleMeshMotion {
+ public:
+  // `initial`: the initial grid (its rows' mean depth fractions are the interior's target).
+  AleMeshMotion(const StructuredMesh& initial, AleSettings settings);
+  const AleSettings& settings() const { return settings_; }
+  // The relocated node coordinates: (x, y) hold the current ones on entry (StructuredMesh
+  // numbering) and the new ones on return; `surface`: one rule per surface node (imax + 1).
+  void relocate(const std::vector<SurfaceNodeRule>& surface, std::vector<double>& x,
+                std::vector<double>& y);
+  // Whether a node of (x, y) has moved more than trigger_move of its shortest edge since the
+  // positions of the last remap (the initial ones before the first); mark_remapped keeps (x, y)
+  // as those.
+  bool moved_beyond_trigger(const double* x, const double* y) const;
+  void mark_remapped(const std::vector<double>& x, const std::vector<double>& y);
+  void visit(Archive& a) {  // checkpoints: the positions of the last remap
+    a.array("ale.last_x", last_x_);
+    a.array("ale.last_y", last_y_);
+    if (a.loading()) mark_remapped(std::vector<double>(last_x_), std::vector<double>(last_y_));
+  }
+
+ private:
+  void relocate_surface(const std::vector<SurfaceNodeRule>& surface, std::vector<double>& x,
+                        std::vector<double>& y) const;
+  int imax_, jmax_;
+  std::vector<double> x0_;        // initial x of the surface nodes
+  std::vector<double> fraction_;  // per row j: the mean depth fraction of the initial grid
+  std::vector<double> cap_;       // per node: the largest move of this remap, m
+  struct Weights {
+    double left = 0.0, right = 0.0, up = 0.0, down = 0.0;
+  };
+  std::vector<Weights> weights_;    // per interior node: the Laplacian's
+  std::vector<double> tx_, ty_;     // the interior's targets
+  // An interior node whose target is closer than this fraction of its shortest edge stays: the
+  // remap then leaves its elements' state bit for bit.
+  static constexpr double kSmallestMove = 1e-3;
+  void shortest_edges(const std::vector<double>& x, const std::vector<double>& y);
+  std::vector<double> shortest_;  // per node: the shortest edge of its elements, m
+  std::vector<double> last_x_, last_y_, trigger2_;  // positions of the last remap; (trigger_move l)^2
+  AleSettings settings_;
+};
+
+}  // namespace wheelsoil
