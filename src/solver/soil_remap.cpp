@@ -106,9 +106,10 @@ void SoilModel::rebuild_corner_masses() {
 }
 
 void SoilModel::element_means(const double* vx, const double* vy) {
-  // Each active element's mass-weighted mean of the nodal field, with the corner masses before the
-  // move, then remapped.
-  for (std::size_t e : remap_.active_elements()) {
+  // The mass-weighted mean of the nodal field, with the corner masses before the move, of every
+  // element the remap reads (the active ones and their neighbours, whose values enter the
+  // gradients), then remapped.
+  for (std::size_t e : remap_.read_elements()) {
     const auto nd = mesh_.element_nodes(e);
     double px = 0.0, py = 0.0, m = 0.0;
     for (int k = 0; k < 4; ++k) {

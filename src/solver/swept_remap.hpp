@@ -58,6 +58,9 @@ class SweptRemap {
 
   // The elements with a node that moved, ascending: the others keep every value.
   const std::vector<std::size_t>& active_elements() const { return active_; }
+  // The active elements and their face neighbours, ascending: the elements whose values a remap
+  // reads (a field must be current there).
+  const std::vector<std::size_t>& read_elements() const { return geometry_; }
   const std::vector<double>& old_area() const { return area_old_; }
   const std::vector<double>& new_area() const { return area_new_; }
   // Element masses before and after the density's remap, kg per unit width.

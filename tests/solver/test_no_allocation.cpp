@@ -14,6 +14,10 @@
 #include "output/field_snapshots.hpp"
 #include "run/simulation.hpp"
 
+// The replacements pair malloc with free throughout; GCC 12 sees an inlined std::allocator call
+// that ends in the replaced operator delete and takes it for a mismatch.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long long> g_allocations{0};
 std::atomic<long long> g_allocated_bytes{0};
@@ -50,6 +54,18 @@ TEST(NoAllocation, CentralDifferenceLandingStepsWithoutHeapAllocation) {
 
 TEST(NoAllocation, PredictorCorrectorUpdatedLagrangianStepsWithoutHeapAllocation) {
   expect_no_allocation_while_stepping({"solver.integrator=\"predictor-corrector\"", "solver.kinematics=\"updated-lagrangian\""});
+}
+
+// An ALE soil remapped at every step: the mesh motion and the remap's scratch are sized at the
+// first remap (during the touch-down steps), and nothing is allocated after it.
+TEST(NoAllocation, AnAleLandingRemapsWithoutHeapAllocation) {
+  Simulation sim(load_scenario(std::nullopt, {"output.vtk=false", "solver.mesh_motion=\"ale\"", "solver.ale.every=1"}));
+  for (int s = 0; s < 20; ++s) sim.step();
+  ASSERT_GT(sim.contact()->observables().n_contact, 0);
+  ASSERT_GT(sim.ale_record()->remaps, 10u);
+  const long long before = g_allocations.load();
+  for (int s = 0; s < 100; ++s) sim.step();
+  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 100 steps with remaps";
 }
 
 // A 360 x 80 landing's raw snapshot is 8.2 MB. Its writer's room is 384 KiB (256 KiB of values,
