@@ -1,14 +1,8 @@
 #include "run/ale_remapper.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace wheelsoil {
-
-void AleRemapper::WheelProjection::onto_surface(double& x, double& y) const {
-  const SurfaceProximity p = surface->proximity(x, y);
-  x += p.to_surface_x, y += p.to_surface_y;
-}
 
 AleRemapper::AleRemapper(const SoilModel& soil, AleSettings settings)
     : motion_(soil.mesh(), settings),
@@ -29,15 +23,12 @@ void AleRemapper::after_step(long long steps, SoilModel& soil, const SoilContact
   if (!counted && !triggered) triggered = motion_.moved_beyond_trigger(x_.data(), y_.data());
   if (!counted && !triggered) return;
   const int imax = soil.mesh().imax;
-  for (int i = 0; i <= imax; ++i) rules_[std::size_t(i)] = SurfaceNodeRule{};
-  if (contact) {
-    wheel_projection_.surface = &contact->wheel().surface();
-    for (int i = 0; i <= imax; ++i) {
-      if (contact->in_contact(i)) rules_[std::size_t(i)] = {SurfaceNodeRule::Kind::on_body, &wheel_projection_};
-      if (i < imax && contact->edge_held(i))
-        rules_[std::size_t(i)].kind = rules_[std::size_t(i) + 1].kind = SurfaceNodeRule::Kind::held;
-    }
-  }
+  // The ends of the edges the wheel holds at an edge point stay; every other surface node slides
+  // (solver/ale_mesh_motion.hpp).
+  for (int i = 0; i <= imax; ++i) rules_[std::size_t(i)] = SurfaceNodeRule::free;
+  if (contact)
+    for (int i = 0; i < imax; ++i)
+      if (contact->edge_held(i)) rules_[std::size_t(i)] = rules_[std::size_t(i) + 1] = SurfaceNodeRule::held;
   motion_.relocate(rules_, x_, y_);
   const SoilModel::RemapOutcome out = soil.remap_to(x_.data(), y_.data(), vx, vy);
   motion_.mark_remapped(x_, y_);

@@ -1,7 +1,7 @@
 #pragma once
 // When and how a run remaps its ALE soil (model.md 2.10): every `every` steps, or at once when the
 // mesh's smallest corner angle falls below the trigger; the mesh motion of
-// solver/ale_mesh_motion.hpp with the contact's nodes on the wheel's surface, then the soil's remap
+// solver/ale_mesh_motion.hpp (the ends of edges the wheel holds stay), then the soil's remap
 // (SoilModel::remap_to) with the integrator's velocities. Keeps what the remaps did for the
 // summary.
 #include <cstdint>
@@ -35,14 +35,7 @@ class AleRemapper {
   }
 
  private:
-  // The contact's nodes slide on the wheel's circle; the ends of held edges stay.
-  class WheelProjection final : public SurfaceProjection {
-   public:
-    void onto_surface(double& x, double& y) const override;
-    const BodySurface* surface = nullptr;
-  };
   AleMeshMotion motion_;
-  WheelProjection wheel_projection_;
   std::vector<SurfaceNodeRule> rules_;
   std::vector<double> x_, y_;
   std::uint64_t quality_seen_ = 0;

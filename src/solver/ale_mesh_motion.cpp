@@ -42,11 +42,13 @@ void AleMeshMotion::shortest_edges(const std::vector<double>& x, const std::vect
     for (int i = 0; i < imax_; ++i) {
       const std::size_t n[4] = {std::size_t(j) * row + std::size_t(i), std::size_t(j) * row + std::size_t(i) + 1,
                                 std::size_t(j + 1) * row + std::size_t(i) + 1, std::size_t(j + 1) * row + std::size_t(i)};
-      double shortest = 1e300;
+      double shortest2 = 1e300;
       for (int k = 0; k < 4; ++k) {
         const std::size_t a = n[k], b = n[(k + 1) % 4];
-        shortest = std::min(shortest, std::hypot(x[b] - x[a], y[b] - y[a]));
+        const double dx = x[b] - x[a], dy = y[b] - y[a];
+        shortest2 = std::min(shortest2, dx * dx + dy * dy);
       }
+      const double shortest = std::sqrt(shortest2);
       for (std::size_t a : n) shortest_[a] = std::min(shortest_[a], shortest);
     }
 }
@@ -75,8 +77,7 @@ void AleMeshMotion::relocate_surface(const std::vector<SurfaceNodeRule>& surface
   // One after the other, each along the chord of its neighbours as they are by then: the area
   // under the polygon, linear in one node's coordinates, does not change along that chord.
   for (int i = 1; i < imax_; ++i) {
-    const SurfaceNodeRule& rule = surface[std::size_t(i)];
-    if (rule.kind == SurfaceNodeRule::Kind::held) continue;
+    if (surface[std::size_t(i)] == SurfaceNodeRule::held) continue;
     const std::size_t n = std::size_t(i);
     const double dx = x[n + 1] - x[n - 1], dy = y[n + 1] - y[n - 1];
     const double chord = std::hypot(dx, dy);
@@ -87,12 +88,7 @@ void AleMeshMotion::relocate_surface(const std::vector<SurfaceNodeRule>& surface
     const double front = std::hypot(x[n + 1] - x[n], y[n + 1] - y[n]);
     const double w = (x0_[n] - x0_[n - 1]) / (x0_[n + 1] - x0_[n - 1]);
     const double t = std::clamp(w * (rear + front) - rear, -cap_[n], cap_[n]);  // along the unit chord
-    double nx = x[n] + t * dx / chord, ny = y[n] + t * dy / chord;
-    if (rule.kind == SurfaceNodeRule::Kind::on_body) {
-      rule.body->onto_surface(nx, ny);
-      if (std::hypot(nx - x[n], ny - y[n]) > 2.0 * cap_[n]) continue;  // the body is elsewhere
-    }
-    x[n] = nx, y[n] = ny;
+    x[n] += t * dx / chord, y[n] += t * dy / chord;
   }
 }
 
@@ -121,7 +117,7 @@ void AleMeshMotion::relocate(const std::vector<SurfaceNodeRule>& surface, std::v
   for (int j = 1; j < jmax_; ++j)
     for (int i = 1; i < imax_; ++i) {
       const std::size_t n = std::size_t(j) * row + std::size_t(i);
-      const double dx = tx_[n] - x[n], dy = ty_[n] - y[n], d = std::hypot(dx, dy);
+      const double dx = tx_[n] - x[n], dy = ty_[n] - y[n], d = std::sqrt(dx * dx + dy * dy);
       if (d < kSmallestMove * shortest_[n]) continue;  // close enough: the elements stay as they are
       const double scale = d > cap_[n] ? cap_[n] / d : 1.0;
       x[n] += scale * dx, y[n] += scale * dy;

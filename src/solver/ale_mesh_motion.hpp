@@ -6,9 +6,11 @@
 //   spacing along the surface, steep or not), each along the chord of its two neighbours, one
 //   after the other from the rear: a move along that chord leaves
 //   the shoelace area under the surface polygon unchanged, so the relocation keeps the enclosed
-//   area (and with it the density and the rut) to round-off. A surface node on a body (in contact)
-//   is moved along the chord and then put back onto the body's surface (SurfaceProjection), so
-//   that it stays on the rim; a held node (an end of an edge held by the body) stays.
+//   area (and with it the mass and the rut) to round-off. A node in contact moves so too: a move
+//   along the chord of two nodes on the rim ends at most the sagitta h^2 / (8 R) inside the rim,
+//   which the contact's projection (model.md 5.2) takes back as a displacement of the material,
+//   at no cost in mass; putting it onto the rim in the mesh motion would change the enclosed
+//   area. The ends of an edge that the body holds at an edge point stay.
 // - Interior nodes go toward the target of the smoother (AleSmoother), from the positions after
 //   the surface's relocation; one Jacobi sweep per remap, so that the mesh relaxes over remaps.
 // - The nodes of the sides and the bottom and the two end nodes of the surface stay (they move
@@ -43,19 +45,8 @@ struct AleSettings {
   AleSmoother smoother = AleSmoother::laplacian;
 };
 
-// The surface of a body that surface nodes in contact stay on.
-class SurfaceProjection {
- public:
-  virtual ~SurfaceProjection() = default;
-  // Moves (x, y) onto the surface (its nearest point).
-  virtual void onto_surface(double& x, double& y) const = 0;
-};
-
-// How each surface node i (0..imax) may move at a remap.
-struct SurfaceNodeRule {
-  enum class Kind : std::uint8_t { free, on_body, held } kind = Kind::free;
-  const SurfaceProjection* body = nullptr;  // Kind::on_body
-};
+// How each surface node i (0..imax) may move at a remap: along the surface, or not at all.
+enum class SurfaceNodeRule : std::uint8_t { free, held };
 
 class AleMeshMotion {
  public:

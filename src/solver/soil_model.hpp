@@ -296,9 +296,10 @@ class SoilModel {
   // corner and nodal masses of the current mesh and densities; the element means of a nodal
   // field, remapped; the change of those means given back to the nodes.
   void static_imbalance(double* fx, double* fy) const;
-  void rebuild_corner_masses();
-  void element_means(const double* vx, const double* vy);
-  void distribute_mean_change(const double* mean_x, const double* mean_y, double* vx, double* vy);
+  void subcell_grid(const double* x, const double* y, std::vector<double>& sx, std::vector<double>& sy) const;
+  void remap_corner_masses_and_momentum(double* vx, double* vy);
+  void nodal_gradients(const double* v, double* gx, double* gy) const;
+  void remap_hourglass_state(const double* x_new, const double* y_new);
   struct StoredEnergies {
     double elastic = 0.0, springs = 0.0;
   };
@@ -453,11 +454,15 @@ class SoilModel {
   TeamSlice node_rows_of(std::size_t member) const;
   std::size_t critical_chunk_ = 0;  // the first chunk with the smallest stable step
   std::uint64_t element_updates_ = 0;
-  // The remap of an ALE soil and its scratch (sized at the first remap).
-  SweptRemap remap_;
+  // The remap of an ALE soil and its scratch (sized at the first remap): the element grid's, and
+  // the subcell grid's of the corner masses and the nodal momenta.
+  SweptRemap remap_, sub_remap_;
+  std::vector<double> sub_x_old_, sub_y_old_, sub_x_new_, sub_y_new_, sub_density_;
+  // Per node: d(vx)/dx, d(vy)/dx, d(vx)/dy, d(vy)/dy, and the momenta of the remap.
+  std::vector<double> node_gx_, node_gy_, node_wx_, node_wy_, node_px_, node_py_;
+  std::vector<double> hg_ax_, hg_ay_;  // the hour-glass amplitudes K^-1 Q of the remap
   std::vector<double> remap_x_old_, remap_y_old_, remap_dx_, remap_dy_, remap_ex_, remap_ey_, remap_fx_,
-      remap_fy_, remap_mean_x_, remap_mean_y_, remap_vx_, remap_vy_, remap_wx_, remap_wy_, remap_axm_,
-      remap_aym_;
+      remap_fy_;
   std::vector<StateVariable> state_variables_;  // the model's, once its history is allocated
   std::vector<std::size_t> remap_nodes_;  // the nodes of the remap's active elements
   std::vector<std::uint32_t> remap_node_stamp_;

@@ -61,24 +61,39 @@ void SweptRemap::element_geometry(std::size_t e, const double* x_old, const doub
   }
 }
 
-void SweptRemap::least_squares(std::size_t e) {
-  // The normal matrix of the face neighbours' centroids, inverted (a grid of one row or one column
-  // has collinear neighbours: the fit along them, the pseudo-inverse N / trace(N)^2).
+void SweptRemap::least_squares(std::size_t e, Stencil& st) {
+  // The least-squares fit to the face neighbours' centroids, g = N^-1 sum_k d_k (q_k - q_e), as
+  // one weight vector N^-1 d_k per neighbour (a grid of one row or one column has collinear
+  // neighbours: the fit along them, the pseudo-inverse N / trace(N)^2). A missing neighbour is
+  // the element itself, with weight 0. Then the offsets of the face midpoints from the centroid
+  // that the limiter checks (0 for the grid's outer faces, whose fluxes carry the element's own
+  // value).
   const int i = int(e % std::size_t(imax_)), j = int(e / std::size_t(imax_));
-  double nxx = 0.0, nxy = 0.0, nyy = 0.0;
   const int ni[4] = {i - 1, i + 1, i, i}, nj[4] = {j, j, j - 1, j + 1};
+  double nxx = 0.0, nxy = 0.0, nyy = 0.0, dx[4] = {}, dy[4] = {};
   for (int k = 0; k < 4; ++k) {
+    st.neighbour[k] = e;
     if (ni[k] < 0 || ni[k] >= imax_ || nj[k] < 0 || nj[k] >= jmax_) continue;
     const std::size_t n = std::size_t(nj[k]) * std::size_t(imax_) + std::size_t(ni[k]);
-    const double dx = cx_[n] - cx_[e], dy = cy_[n] - cy_[e];
-    nxx += dx * dx, nxy += dx * dy, nyy += dy * dy;
+    st.neighbour[k] = n;
+    dx[k] = cx_[n] - cx_[e], dy[k] = cy_[n] - cy_[e];
+    nxx += dx[k] * dx[k], nxy += dx[k] * dy[k], nyy += dy[k] * dy[k];
   }
   const double trace = nxx + nyy, det = nxx * nyy - nxy * nxy;
-  ls_xx_[e] = ls_xy_[e] = ls_yy_[e] = 0.0;
+  double axx = 0.0, axy = 0.0, ayy = 0.0;
   if (det > 1e-12 * trace * trace) {
-    ls_xx_[e] = nyy / det, ls_xy_[e] = -nxy / det, ls_yy_[e] = nxx / det;
+    axx = nyy / det, axy = -nxy / det, ayy = nxx / det;
   } else if (trace > 0.0) {
-    ls_xx_[e] = 1.0 / trace, ls_yy_[e] = 1.0 / trace;
+    axx = ayy = 1.0 / trace;
+  }
+  for (int k = 0; k < 4; ++k) {
+    st.wx[k] = axx * dx[k] + axy * dy[k];
+    st.wy[k] = axy * dx[k] + ayy * dy[k];
+  }
+  const bool outer[4] = {j == 0, i == imax_ - 1, j == jmax_ - 1, i == 0};  // top, right, bottom, left
+  for (int k = 0; k < 4; ++k) {
+    st.rx[k] = outer[k] ? 0.0 : mid_x_[4 * e + std::size_t(k)] - cx_[e];
+    st.ry[k] = outer[k] ? 0.0 : mid_y_[4 * e + std::size_t(k)] - cy_[e];
   }
 }
 
@@ -88,14 +103,14 @@ void SweptRemap::prepare(int imax, int jmax, const double* x_old, const double* 
   const std::size_t row = std::size_t(imax + 1), nn = row * std::size_t(jmax + 1);
   if (imax != imax_ || jmax != jmax_ || area_old_.size() != ne) {
     imax_ = imax, jmax_ = jmax;
-    for (auto* v : {&area_old_, &area_new_, &cx_, &cy_, &ls_xx_, &ls_xy_, &ls_yy_, &gx_, &gy_,
+    for (auto* v : {&area_old_, &area_new_, &cx_, &cy_, &gx_, &gy_,
                     &total_, &mass_old_, &mass_new_, &per_volume_})
       v->assign(ne, 0.0);
     mid_x_.assign(4 * ne, 0.0), mid_y_.assign(4 * ne, 0.0);
     element_stamp_.assign(ne, 0), geometry_stamp_.assign(ne, 0);
     face_stamp_.assign(std::size_t(imax) * std::size_t(jmax + 1) + row * std::size_t(jmax), 0);
     stamp_ = 0;
-    active_.reserve(ne), geometry_.reserve(ne);
+    active_.reserve(ne), geometry_.reserve(ne), stencils_.reserve(ne);
     faces_.reserve(face_stamp_.size());
   }
   ++stamp_;
@@ -126,7 +141,8 @@ void SweptRemap::prepare(int imax, int jmax, const double* x_old, const double* 
   }
   std::sort(geometry_.begin(), geometry_.end());
   for (std::size_t e : geometry_) element_geometry(e, x_old, y_old, x_new, y_new);
-  for (std::size_t e : active_) least_squares(e);
+  stencils_.resize(active_.size());
+  for (std::size_t k = 0; k < active_.size(); ++k) least_squares(active_[k], stencils_[k]);
   // The faces of the active elements: horizontal (i, j)-(i+1, j) between element (i, j-1) above
   // and (i, j) below, which goes along it in its own order 1 -> 2 and gains what the face sweeps;
   // vertical (i, j)-(i, j+1) between (i-1, j), which goes along it 2 -> 3, and (i, j).
@@ -157,32 +173,25 @@ void SweptRemap::prepare(int imax, int jmax, const double* x_old, const double* 
 }
 
 void SweptRemap::limited_gradients(const double* q) {
-  for (std::size_t e : active_) {
-    const int i = int(e % std::size_t(imax_)), j = int(e / std::size_t(imax_));
-    {
-      double bx = 0.0, by = 0.0, lo = q[e], hi = q[e];
-      const int ni[4] = {i - 1, i + 1, i, i}, nj[4] = {j, j, j - 1, j + 1};
-      for (int k = 0; k < 4; ++k) {
-        if (ni[k] < 0 || ni[k] >= imax_ || nj[k] < 0 || nj[k] >= jmax_) continue;
-        const std::size_t n = std::size_t(nj[k]) * std::size_t(imax_) + std::size_t(ni[k]);
-        const double dq = q[n] - q[e];
-        bx += (cx_[n] - cx_[e]) * dq, by += (cy_[n] - cy_[e]) * dq;
-        lo = std::min(lo, q[n]), hi = std::max(hi, q[n]);
-      }
-      double gx = ls_xx_[e] * bx + ls_xy_[e] * by, gy = ls_xy_[e] * bx + ls_yy_[e] * by;
-      // Barth-Jespersen: the largest fraction of the gradient that keeps the face midpoints'
-      // values within [lo, hi] (midpoints 0..3: top, right, bottom, left).
-      // (Not at the grid's outer faces, whose fluxes carry the element's own value.)
-      const bool outer[4] = {j == 0, i == imax_ - 1, j == jmax_ - 1, i == 0};
-      double phi = 1.0;
-      for (std::size_t k = 0; k < 4; ++k) {
-        if (outer[k]) continue;
-        const double d = gx * (mid_x_[4 * e + k] - cx_[e]) + gy * (mid_y_[4 * e + k] - cy_[e]);
-        if (d > 0.0 && q[e] + d > hi) phi = std::min(phi, (hi - q[e]) / d);
-        if (d < 0.0 && q[e] + d < lo) phi = std::min(phi, (lo - q[e]) / d);
-      }
-      gx_[e] = phi * gx, gy_[e] = phi * gy;
+  for (std::size_t a = 0; a < active_.size(); ++a) {
+    const std::size_t e = active_[a];
+    const Stencil& st = stencils_[a];
+    const double qe = q[e];
+    double gx = 0.0, gy = 0.0, lo = qe, hi = qe;
+    for (int k = 0; k < 4; ++k) {
+      const double qn = q[st.neighbour[k]], dq = qn - qe;
+      gx += st.wx[k] * dq, gy += st.wy[k] * dq;
+      lo = qn < lo ? qn : lo, hi = qn > hi ? qn : hi;
     }
+    // Barth-Jespersen: the largest fraction of the gradient that keeps the face midpoints' values
+    // within [lo, hi].
+    double phi = 1.0;
+    for (int k = 0; k < 4; ++k) {
+      const double d = gx * st.rx[k] + gy * st.ry[k];
+      if (d > 0.0 && qe + d > hi) phi = std::min(phi, (hi - qe) / d);
+      if (d < 0.0 && qe + d < lo) phi = std::min(phi, (lo - qe) / d);
+    }
+    gx_[e] = phi * gx, gy_[e] = phi * gy;
   }
 }
 
@@ -207,8 +216,17 @@ double SweptRemap::swept_value(const Face& f, const double* q) const {
 void SweptRemap::remap_density(double* density) {
   limited_gradients(density);
   for (std::size_t e : active_) mass_old_[e] = total_[e] = density[e] * area_old_[e];
+  // The outer faces carry one density, the mean of their elements' weighted by |G|: a relocation
+  // that keeps the enclosed area (sum of G = 0) then keeps the mass to round-off.
+  double weighted = 0.0, weights = 0.0;
+  for (const Face& f : faces_)
+    if (f.plus < 0 || f.minus < 0) {
+      weighted += std::abs(f.g) * density[std::size_t(f.plus >= 0 ? f.plus : f.minus)];
+      weights += std::abs(f.g);
+    }
+  const double outer_density = weights > 0.0 ? weighted / weights : 0.0;
   for (Face& f : faces_) {
-    f.mass = swept_integral(f, density);
+    f.mass = f.plus < 0 || f.minus < 0 ? f.g * outer_density : swept_integral(f, density);
     if (f.plus >= 0) total_[std::size_t(f.plus)] += f.mass;
     if (f.minus >= 0) total_[std::size_t(f.minus)] -= f.mass;
   }

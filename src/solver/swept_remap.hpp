@@ -19,8 +19,10 @@
 //
 // The outer faces of the grid (the surface, the sides, the bottom) carry the element's own value,
 // unreconstructed: where the surface's nodes slide along it, the slivers between the old and new
-// chords are the element's own material (their areas sum to zero over an area-preserving
-// relocation, model.md 2.10), so that a field keeps its value there.
+// chords are the element's own material, so that a field keeps its value there. Their mass
+// carries one density for all of them (the mean of their elements', weighted by the slivers'
+// areas): the slivers' areas sum to zero over an area-preserving relocation (model.md 2.10), and
+// so do their masses.
 //
 // How a field is remapped (RemapKind):
 //   per_volume: an intensive value per unit volume (stress, strain, hereditary integrals): the
@@ -66,6 +68,14 @@ class SweptRemap {
   // Element masses before and after the density's remap, kg per unit width.
   const std::vector<double>& old_mass() const { return mass_old_; }
   const std::vector<double>& new_mass() const { return mass_new_; }
+  // Calls f(plus, minus, G, Mx, My, mass) for every face that moved: the element that gains G
+  // (-1 outside), the one that loses it, the swept region's signed area and first moment, and the
+  // mass flux of remap_density (gained by `plus`). For a remap of another field's own
+  // reconstruction over the same swept regions (the nodal momenta on the subcell grid).
+  template <class F>
+  void for_each_face(F&& f) const {
+    for (const Face& face : faces_) f(face.plus, face.minus, face.g, face.mx, face.my, face.mass);
+  }
   // The largest |G| / A over the faces and their elements: the remap's Courant number.
   double courant() const { return courant_; }
 
@@ -88,7 +98,6 @@ class SweptRemap {
 
   int imax_ = 0, jmax_ = 0;
   std::vector<double> area_old_, area_new_, cx_, cy_;
-  std::vector<double> ls_xx_, ls_xy_, ls_yy_;  // inverse of the least-squares normal matrix
   std::vector<double> gx_, gy_, total_;
   std::vector<double> mass_old_, mass_new_, per_volume_;
   // The elements with a node that moved (active_), those and their face neighbours (geometry_),
@@ -99,7 +108,14 @@ class SweptRemap {
   std::uint32_t stamp_ = 0;
   void element_geometry(std::size_t e, const double* x_old, const double* y_old, const double* x_new,
                         const double* y_new);
-  void least_squares(std::size_t e);
+  // Per active element: its face neighbours (left, right, above, below; itself where there is
+  // none), the least-squares weights of their differences, and the limiter's face-midpoint offsets.
+  struct Stencil {
+    std::size_t neighbour[4];
+    double wx[4], wy[4], rx[4], ry[4];
+  };
+  std::vector<Stencil> stencils_;
+  void least_squares(std::size_t e, Stencil& st);
   // The face midpoints of each element (old positions), for the limiter.
   std::vector<double> mid_x_, mid_y_;  // 4 per element: top, right, bottom, left
   double courant_ = 0.0;
