@@ -281,8 +281,9 @@ void SoilModel::collect_remap_nodes() {
   remap_nodes_.clear();
   for (std::size_t e : remap_.active_elements())
     for (std::size_t n : mesh_.element_nodes(e))
-      if (remap_node_stamp_[n] != remap_stamp_) remap_node_stamp_[n] = remap_stamp_, remap_nodes_.push_back(n);
-  std::sort(remap_nodes_.begin(), remap_nodes_.end());
+      remap_node_stamp_[n] = remap_stamp_;
+  for (std::size_t n = 0; n < nn; ++n)  // ascending
+    if (remap_node_stamp_[n] == remap_stamp_) remap_nodes_.push_back(n);
 }
 
 SoilModel::RemapOutcome SoilModel::remap_to(const double* x_new, const double* y_new, double* vx,

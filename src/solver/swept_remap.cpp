@@ -126,20 +126,22 @@ void SweptRemap::prepare(int imax, int jmax, const double* x_old, const double* 
         const int ei = i + di, ej = j + dj;
         if (ei < 0 || ei >= imax || ej < 0 || ej >= jmax) continue;
         const std::size_t e = std::size_t(ej) * std::size_t(imax) + std::size_t(ei);
-        if (element_stamp_[e] != stamp_) element_stamp_[e] = stamp_, active_.push_back(e);
+        element_stamp_[e] = stamp_;
       }
   }
-  std::sort(active_.begin(), active_.end());
+  for (std::size_t e = 0; e < ne; ++e)  // ascending (a scan of the marks costs less than a sort)
+    if (element_stamp_[e] == stamp_) active_.push_back(e);
   for (std::size_t e : active_) {
     const int i = int(e % std::size_t(imax)), j = int(e / std::size_t(imax));
     const int ni[5] = {i, i - 1, i + 1, i, i}, nj[5] = {j, j, j, j - 1, j + 1};
     for (int k = 0; k < 5; ++k) {
       if (ni[k] < 0 || ni[k] >= imax || nj[k] < 0 || nj[k] >= jmax) continue;
       const std::size_t m = std::size_t(nj[k]) * std::size_t(imax) + std::size_t(ni[k]);
-      if (geometry_stamp_[m] != stamp_) geometry_stamp_[m] = stamp_, geometry_.push_back(m);
+      geometry_stamp_[m] = stamp_;
     }
   }
-  std::sort(geometry_.begin(), geometry_.end());
+  for (std::size_t e = 0; e < ne; ++e)
+    if (geometry_stamp_[e] == stamp_) geometry_.push_back(e);
   for (std::size_t e : geometry_) element_geometry(e, x_old, y_old, x_new, y_new);
   stencils_.resize(active_.size());
   for (std::size_t k = 0; k < active_.size(); ++k) least_squares(active_[k], stencils_[k]);
