@@ -188,10 +188,14 @@ struct Simulation::Run {
     } catch (const InvertedElementError& e) {
       out.status = "stopped: " + std::string(e.what()) + " at step " + std::to_string(sim.steps_ + 1) + ", t = " +
                    std::to_string(sim.time()) + " s" + wheel_relative_to(e) +
-                   "; likely cause: a deformation larger than a mesh that moves with the soil can follow "
-                   "(under a wheel's shear neither a finer mesh nor a smaller time step was found to help, "
-                   "docs/model.md 11; a surface load that crushes the top row: a load or a soil out of the "
-                   "model's range)";
+                   (sim.ale_ ? "; likely cause: a deformation larger than the ALE mesh's motion can follow (the crest "
+                               "of a bow wave one element wide, docs/large-deformation.md; a surface load that "
+                               "crushes the top row: a load or a soil out of the model's range)"
+                             : "; likely cause: a deformation larger than a mesh that moves with the soil can follow "
+                               "(under a wheel's shear neither a finer mesh nor a smaller time step was found to "
+                               "help, docs/model.md 11: solver.mesh_motion = \"ale\" carries larger ones, "
+                               "docs/large-deformation.md; a surface load that crushes the top row: a load or a soil "
+                               "out of the model's range)");
       out.end_reason = "stopped by an inverted element";
       const double xc = 0.25 * (e.corners.x[0] + e.corners.x[1] + e.corners.x[2] + e.corners.x[3]);
       quality.inverted(sim.time(), e.element, e.i, e.j, xc, wheel_x());
