@@ -300,6 +300,7 @@ class SoilModel {
   void remap_corner_masses_and_momentum(double* vx, double* vy);
   void nodal_gradients(const double* v, double* gx, double* gy) const;
   void remap_hourglass_state(const double* x_new, const double* y_new);
+  void move_mesh_to(const double* x_new, const double* y_new);
   struct StoredEnergies {
     double elastic = 0.0, springs = 0.0;
   };

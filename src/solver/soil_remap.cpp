@@ -286,6 +286,21 @@ void SoilModel::collect_remap_nodes() {
     if (remap_node_stamp_[n] == remap_stamp_) remap_nodes_.push_back(n);
 }
 
+void SoilModel::move_mesh_to(const double* x_new, const double* y_new) {
+  // The moved mesh: displacements (the strain increment of the next evaluation starts here),
+  // areas, and each element's mass, the sum of its corners' (rho = rho_0 A_0 / A, 2.24).
+  for (std::size_t n : remap_nodes_) {
+    nodes_.ux[n] = x_new[n] - mesh_.x[n], nodes_.uy[n] = y_new[n] - mesh_.y[n];
+    ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
+  }
+  for (std::size_t e : remap_.active_elements()) {
+    const double m = mk_[0][e] + mk_[1][e] + mk_[2][e] + mk_[3][e];
+    area_[e] = remap_.new_area()[e];
+    area0_[e] = m / settings_.density;
+    density_[e] = m / area_[e];
+  }
+}
+
 SoilModel::RemapOutcome SoilModel::remap_to(const double* x_new, const double* y_new, double* vx,
                                             double* vy) {
   if (settings_.kinematics != Kinematics::updated_lagrangian)
@@ -325,18 +340,7 @@ SoilModel::RemapOutcome SoilModel::remap_to(const double* x_new, const double* y
     nodes_.vx[n] = nodes_.fixed_x[n] ? 0.0 : nodes_.vx[n] + remap_dx_[n];
     nodes_.vy[n] = nodes_.fixed_y[n] ? 0.0 : nodes_.vy[n] + remap_dy_[n];
   }
-  // The moved mesh: displacements (the strain increment of the next evaluation starts here),
-  // areas, and each element's mass, the sum of its corners' (rho = rho_0 A_0 / A, 2.24).
-  for (std::size_t n : remap_nodes_) {
-    nodes_.ux[n] = x_new[n] - mesh_.x[n], nodes_.uy[n] = y_new[n] - mesh_.y[n];
-    ux_prev_[n] = nodes_.ux[n], uy_prev_[n] = nodes_.uy[n];
-  }
-  for (std::size_t e : remap_.active_elements()) {
-    const double m = mk_[0][e] + mk_[1][e] + mk_[2][e] + mk_[3][e];
-    area_[e] = remap_.new_area()[e];
-    area0_[e] = m / settings_.density;
-    density_[e] = m / area_[e];
-  }
+  move_mesh_to(x_new, y_new);
   // The residual force keeps balancing the discretisation error of the initial stress: it changes
   // by what the move changes of F_int(sigma_0) + m g.
   if (settings_.residual_force) {
