@@ -80,14 +80,7 @@ struct Wave {
 Wave confined_wave(bool shuffled) {
   const int deep = 160;
   const double depth = 10.0, probe_depth = 5.0, pressure = 1e3, h = depth / deep, rho = 2000.0;
-  BoundaryConditions bc;
-  bc[BoundarySide::surface] = BoundaryType::free;
-  bc[BoundarySide::bottom] = BoundaryType::transmitting;
-  bc[BoundarySide::rear] = BoundaryType::roller;
-  bc[BoundarySide::front] = BoundaryType::roller;
-  bc.transmitting = TransmittingForm::linear;
-  bc.surface_load.enabled = true;
-  bc.surface_load.pressure = pressure;
+  const BoundaryConditions bc = testing::confined_column(pressure);
   SoilSettings settings = testing::weightless(rho);
   settings.kinematics = Kinematics::updated_lagrangian;
   settings.mesh_motion = MeshMotion::ale;

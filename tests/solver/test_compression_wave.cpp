@@ -41,14 +41,7 @@ WaveErrors compression_wave(int elements_deep) {
   const double depth = 10.0, probe_depth = 5.0, pressure = 1e3;  // strain p/C11 = 7e-5
   const double h = depth / elements_deep;
   const double rho = 2000.0;
-  BoundaryConditions bc;
-  bc[BoundarySide::surface] = BoundaryType::free;
-  bc[BoundarySide::bottom] = BoundaryType::transmitting;
-  bc[BoundarySide::rear] = BoundaryType::roller;
-  bc[BoundarySide::front] = BoundaryType::roller;
-  bc.transmitting = TransmittingForm::linear;
-  bc.surface_load.enabled = true;
-  bc.surface_load.pressure = pressure;
+  const BoundaryConditions bc = testing::confined_column(pressure);
   SoilSettings settings = testing::weightless(rho);  // hour-glass control on (last-harkness)
   SoilModel soil(make_rectangular_mesh(2.0 * h, depth, 3, elements_deep + 1, 0.0, 0.0),
                  testing::elastic(1e7, 0.3), settings, bc);

@@ -60,6 +60,21 @@ std::vector<std::array<double, 2>> centroids(const Grid& g) {
   return c;
 }
 
+// An n x n unit grid with its interior shuffled by `before` of the spacing, and the same grid
+// shuffled again by `move`: the remap between them, prepared.
+struct Remapped {
+  Grid a, b;
+  SweptRemap r;
+};
+Remapped shuffled_pair(int n, double before, double move, unsigned seed) {
+  Remapped p{square_grid(n), {}, {}};
+  shuffle_interior(p.a, before, 1.0 / n, seed);
+  p.b = p.a;
+  shuffle_interior(p.b, move, 1.0 / n, seed + 1);
+  p.r.prepare(p.a.imax, p.a.jmax, p.a.x.data(), p.a.y.data(), p.b.x.data(), p.b.y.data());
+  return p;
+}
+
 double sum_of(const std::vector<double>& q, const std::vector<double>& area) {
   double s = 0.0;
   for (std::size_t e = 0; e < q.size(); ++e) s += q[e] * area[e];
@@ -69,13 +84,9 @@ double sum_of(const std::vector<double>& q, const std::vector<double>& area) {
 TEST(SweptRemap, NewAreasAreTheOldOnesPlusTheSweptAreas) {
   // Geometric conservation: a constant density 1 remaps to 1 on the new areas exactly when the
   // swept areas add up to the change of every element's area.
-  Grid a = square_grid(12);
-  shuffle_interior(a, 0.3, 1.0 / 12, 1);
-  Grid b = a;
-  shuffle_interior(b, 0.2, 1.0 / 12, 2);
-  SweptRemap r;
-  r.prepare(a.imax, a.jmax, a.x.data(), a.y.data(), b.x.data(), b.y.data());
-  std::vector<double> rho(std::size_t(a.imax * a.jmax), 1.0);
+  Remapped p = shuffled_pair(12, 0.3, 0.2, 1);
+  SweptRemap& r = p.r;
+  std::vector<double> rho(std::size_t(p.a.imax * p.a.jmax), 1.0);
   r.remap_density(rho.data());
   for (double v : rho) EXPECT_NEAR(v, 1.0, 1e-12);
   EXPECT_GT(r.active_elements().size(), 100u);
@@ -83,13 +94,10 @@ TEST(SweptRemap, NewAreasAreTheOldOnesPlusTheSweptAreas) {
 }
 
 TEST(SweptRemap, ConstantAndLinearFieldsArePreservedOnADistortedGrid) {
-  Grid a = square_grid(16);
-  shuffle_interior(a, 0.3, 1.0 / 16, 3);
-  Grid b = a;
-  shuffle_interior(b, 0.15, 1.0 / 16, 4);
-  SweptRemap r;
-  r.prepare(a.imax, a.jmax, a.x.data(), a.y.data(), b.x.data(), b.y.data());
-  const auto c0 = centroids(a), c1 = centroids(b);
+  Remapped p = shuffled_pair(16, 0.3, 0.15, 3);
+  const Grid& a = p.a;
+  SweptRemap& r = p.r;
+  const auto c0 = centroids(p.a), c1 = centroids(p.b);
   const std::size_t ne = c0.size();
   std::vector<double> constant(ne, 3.5), linear(ne), per_mass(ne), rho(ne, 1800.0);
   auto field = [](double x, double y) { return 2.0 + 3.0 * x - 1.5 * y; };

@@ -41,6 +41,20 @@ inline SoilSettings weightless(double density = 2000.0) {
   return s;
 }
 
+// A laterally confined column under a surface pressure step: rollers on the rear and front sides
+// (uniaxial strain), a free surface loaded with `pressure` from t = 0, a linear transmitting bottom.
+inline BoundaryConditions confined_column(double pressure) {
+  BoundaryConditions bc;
+  bc[BoundarySide::surface] = BoundaryType::free;
+  bc[BoundarySide::bottom] = BoundaryType::transmitting;
+  bc[BoundarySide::rear] = BoundaryType::roller;
+  bc[BoundarySide::front] = BoundaryType::roller;
+  bc.transmitting = TransmittingForm::linear;
+  bc.surface_load.enabled = true;
+  bc.surface_load.pressure = pressure;
+  return bc;
+}
+
 inline BoundaryConditions all_sides(BoundaryType type) {
   BoundaryConditions b;
   b.type = {type, type, type, type};
