@@ -86,6 +86,28 @@ const std::map<std::string, Quantity, std::less<>>& unit_table() {
   return table;
 }
 
+// The symbol a user most likely meant by an unknown unit: the spelled-out names of the table's
+// units, and any symbol of the table that differs only in case ("KPA" for "kPa"); empty when none.
+std::string suggested_unit(std::string_view unknown) {
+  static const std::map<std::string_view, std::string_view> spelled{
+      {"inch", "\"in\""}, {"inches", "\"in\""}, {"foot", "\"ft\""}, {"feet", "\"ft\""}, {"meter", "\"m\""}, {"meters", "\"m\""},
+      {"metre", "\"m\""}, {"metres", "\"m\""}, {"millimeter", "\"mm\""}, {"millimetre", "\"mm\""}, {"centimeter", "\"cm\""},
+      {"centimetre", "\"cm\""}, {"second", "\"s\""}, {"seconds", "\"s\""}, {"sec", "\"s\""}, {"kilogram", "\"kg\""},
+      {"kilograms", "\"kg\""}, {"pound", "\"lb\" (mass) or \"lbf\" (force)"}, {"pounds", "\"lb\" (mass) or \"lbf\" (force)"},
+      {"newton", "\"N\""}, {"newtons", "\"N\""}, {"knot", "\"kn\""}, {"knots", "\"kn\""}, {"kt", "\"kn\""}, {"kts", "\"kn\""},
+      {"degree", "\"deg\""}, {"degrees", "\"deg\""}, {"radian", "\"rad\""}, {"radians", "\"rad\""}, {"liter", "\"L\""},
+      {"litre", "\"L\""}, {"pascal", "\"Pa\""}, {"tonne", "\"t\""}, {"hour", "\"h\""}, {"minute", "\"min\""}};
+  if (const auto it = spelled.find(unknown); it != spelled.end()) return std::string(it->second);
+  auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  for (const auto& [symbol, quantity] : unit_table())
+    if (lower(symbol) == lower(unknown)) return "\"" + symbol + "\"";
+  return "";
+}
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
@@ -130,8 +152,11 @@ Quantity parse_unit(std::string_view unit) {
       continue;
     }
     const auto it = unit_table().find(factor);
-    if (it == unit_table().end())
-      throw std::invalid_argument("unknown unit \"" + std::string(factor) + "\" in \"" + std::string(unit) + "\"");
+    if (it == unit_table().end()) {
+      const std::string suggestion = suggested_unit(factor);
+      throw std::invalid_argument("unknown unit \"" + std::string(factor) + "\" in \"" + std::string(unit) + "\"" +
+                                  (suggestion.empty() ? "" : " (did you mean " + suggestion + "?)"));
+    }
     q.value_si *= std::pow(it->second.value_si, sign * power);
     q.dimension = q.dimension * it->second.dimension.power(sign * power);
     // The exponents of a long product ("m^12*m^12*...") could overflow int; each factor adds at

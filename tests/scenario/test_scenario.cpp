@@ -177,7 +177,11 @@ TEST(ScenarioErrors, WrongUnitDimension) {
   expect_contains(m, "'wheel.radius'");
   expect_contains(m, "expected a length");
   expect_contains(m, "\"23 kg\", which is a mass");
-  expect_contains(error_of("[wheel]\nradius = \"23 inch\"\n"), "unknown unit \"inch\"");
+  // A spelled-out or miscased unit is named with the symbol meant.
+  expect_contains(error_of("[wheel]\nradius = \"23 inch\"\n"), "unknown unit \"inch\" in \"inch\" (did you mean \"in\"?)");
+  expect_contains(error_of("[wheel]\nmass = \"80 pounds\"\n"), "(did you mean \"lb\" (mass) or \"lbf\" (force)?)");
+  expect_contains(error_of("[soil]\nE2 = \"11 MPA\"\n"), "(did you mean \"MPa\"?)");
+  expect_contains(error_of("[wheel]\nradius = \"23 furlong\"\n"), "unknown unit \"furlong\" in \"furlong\"");
 }
 
 TEST(ScenarioErrors, MissingFile) {
