@@ -96,15 +96,17 @@ def make_tables(program):
         rows = {name: last_row(pathlib.Path(tmp) / name) for name in cases}
     out = []
     for soil in SOILS:
-        t = [f"| plastic soil {soil}, towed | Lagrangian | ALE: status | end time (s) | smallest corner (deg) | rut depth (mm) "
-             "| peak sinkage (mm) | mean drag ratio | energy_remap / supplied |", "|---|---|---|---|---|---|---|---|---|"]
+        t = [f"| plastic soil {soil}, towed | Lagrangian | ALE: status | end time (s) | corners (deg) | rut depth (mm) "
+             "| peak sinkage (mm) | mean drag ratio | energy_remap / supplied | hour-glass ratio |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
         for v in SPEEDS:
             lag, ale = summaries[f"towed-{soil}-{v}-lagrangian"], summaries[f"towed-{soil}-{v}-ale"]
             lr, ar = lag["results"], ale["results"]
             lag_cell = "completed" if status(lag) == "completed" else f"stopped at {lr['end_time']:.3f} s"
-            t.append(f"| {v} m/s | {lag_cell} | {status(ale)} | {ar['end_time']:.3f} | {ar['min_corner_angle']:.1f} | "
+            t.append(f"| {v} m/s | {lag_cell} | {status(ale)} | {ar['end_time']:.3f} | "
+                     f"{ar['min_corner_angle']:.0f}-{ar['max_corner_angle']:.0f} | "
                      f"{mm(ar.get('rut_depth'))} | {mm(ar['peak_sinkage'])} | {ar['mean_drag_ratio']:.3f} | "
-                     f"{remap_share(ar, rows[f'towed-{soil}-{v}-ale']):.3f} |")
+                     f"{remap_share(ar, rows[f'towed-{soil}-{v}-ale']):.3f} | {ar['hourglass_energy_ratio']:.2f} |")
         out.append("\n".join(t))
     t = ["| gear landing | mesh | status | end time (s) | smallest corner (deg) | peak sinkage (mm) | rut depth (mm) "
          "| mean drag ratio | hour-glass load share, peak (5 ms) | mean |", "|---|---|---|---|---|---|---|---|---|---|"]
