@@ -91,6 +91,7 @@ add_test(NAME DocsNumbers.GearStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}
 add_test(NAME DocsNumbers.PlasticStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py plastic)
 add_test(NAME DocsNumbers.LargeDeformationStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/large_deformation_study.py --check --program $<TARGET_FILE:wheelsoil>)
+add_test(NAME Report.UnitsAndKeyResults COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/output/test_report.py)
 
 if(WHEELSOIL_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -1,10 +1,10 @@
 # wheelsoil: the two commands of the README, and a few more.
-#   make demo   install dependencies, build, run the reference landing on soil A (outputs, figures, report)
+#   make demo   install dependencies, build, run the 707-class gear landing on soil A (outputs, figures, report)
 #   make test   install dependencies, build, run the test suite
-.PHONY: all deps configure build program demo test test-sanitize bench clean
+.PHONY: all deps configure build program demo reproduce test test-sanitize bench clean
 
 JOBS ?= $(shell nproc)
-DEMO_DIR ?= out/demo-landing-soil-a
+DEMO_DIR ?= out/demo-landing-gear
 
 all: build
 
@@ -24,8 +24,13 @@ program: configure
 
 # The demo directory is the demo's own: each `make demo` replaces the previous demo's outputs.
 demo: program
-	@./build/release/wheelsoil run scenarios/landing-soil-a.toml -o $(DEMO_DIR) --overwrite
+	@./build/release/wheelsoil run scenarios/landing-gear-367-80.toml -o $(DEMO_DIR) --overwrite
 	@echo "Report: $(DEMO_DIR)/report.html (figures in $(DEMO_DIR)/figures, ParaView: $(DEMO_DIR)/fields.pvd)"
+
+# The source's reference landings (scenarios/thesis/) and their study (docs/reference-landing.md)
+# into out/study.
+reproduce: program
+	@bash scripts/reference_study.sh out/study
 
 test: build
 	@ctest --preset release -j $(JOBS)

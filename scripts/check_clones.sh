@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build/release}
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
-ARGS=(run scenarios/landing-soil-a.toml --overwrite -q --threads 2 --set output.figures=false
+ARGS=(run scenarios/thesis/landing-soil-a.toml --overwrite -q --threads 2 --set output.figures=false
   --set output.vtk=false --set domain.packing_y=0 --set domain.nodes_x=121 --set domain.nodes_y=41
   --set solver.end_time=0.02 --set solver.hourglass=flanagan-belytschko
   --set solver.kinematics=updated-lagrangian)

@@ -2,7 +2,7 @@
 """The firm base's study of docs/model.md 4.5: what the bottom of the soil does under a load that stays.
 
 Runs the towed wheel of the issue that found the drift (soil A, 10 m/s, 0.6 s, a 12 m domain) and the
-reference landing (scenarios/landing-soil-a.toml, 0.06 s) with the source's pure dashpot
+reference landing (scenarios/thesis/landing-soil-a.toml, 0.06 s) with the source's pure dashpot
 (firm_base_depth = "none"), the default firm base (3 m) and a fixed bottom, and prints the table that
 model.md 4.5 shows: the bottom's settlement under the wheel's path, the rut, the final sinkage and the
 warning. Each run takes well under a second.
@@ -24,7 +24,7 @@ TOWED = ["wheel.motion=towed", "wheel.inertia=20", "wheel.angle=1", "wheel.speed
          "domain.length=12", "domain.nodes_x=145", "solver.end_time=0.6"]
 CASES = [
     ("towed, 10 m/s, 0.6 s", None, TOWED),
-    ("reference landing, 0.06 s", ROOT / "scenarios" / "landing-soil-a.toml", []),
+    ("reference landing, 0.06 s", ROOT / "scenarios" / "thesis/landing-soil-a.toml", []),
 ]
 BOTTOMS = [
     ('pure dashpot (`"none"`)', ['boundaries.firm_base_depth="none"']),

@@ -13,15 +13,17 @@ bin=build/release/wheelsoil
 mkdir -p "$out"
 scenario=scenarios/landing-gear-367-80.toml
 
-run() {  # name, then wheelsoil run arguments
-  local name=$1; shift
+run() {  # name, then wheelsoil run arguments; the run's warnings are printed with its case's name
+  local name=$1 status=0; shift
   "$bin" run "$@" -o "$out/$name" --overwrite --quiet --set output.figures=false --set output.vtk=false \
-    || echo "case $name: run failed (status $?)" >&2
+    2>"$out/$name.log" || status=$?
+  sed "s/^/case $name: /" "$out/$name.log" >&2
+  if ((status != 0)); then echo "case $name: run failed (status $status)" >&2; fi
 }
 angle() {  # path angle (deg) of a sink rate $1 (m/s) at a speed $2 (m/s)
   /usr/bin/python3 -c "import math; print(f'{math.degrees(math.asin($1 / $2)):.6f}')"
 }
-# Soils B and C of scenarios/landing-soil-{b,c}.toml (Table 6.2 of the thesis)
+# Soils B and C of scenarios/thesis/landing-soil-{b,c}.toml (Table 6.2 of the thesis)
 soil_b=(--set 'soil.E2="2500 psi"' --set soil.poisson=0.186 --set 'soil.E2_over_eta1="0.7 1/s"'
         --set 'soil.density="1357 kg/m^3"')
 soil_c=(--set 'soil.E2="4800 psi"' --set soil.poisson=0.187 --set 'soil.E2_over_eta1="0.8 1/s"'

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The plastic-soil study of docs/plastic-soil.md: the reference landing (landing-soil-{a,b,c}.toml)
+# The plastic-soil study of docs/plastic-soil.md: the reference landing (thesis/landing-soil-{a,b,c}.toml)
 # on the viscoelastic soils A, B, C and on their plastic versions (plastic-soil-{a,b,c}.toml); a
 # towed 29 x 11.0-10 tire (plastic-speed-sweep.toml) at 5-80 m/s on plastic soils A, B, C and on
 # viscoelastic soil A; the soil-bin wheel on LETE sand and on a clayey soil (plastic-lete-sand.toml,
@@ -33,16 +33,19 @@ elastic_only() {  # plastic scenario -> the same soil without yield: sls-mohr-co
   echo "$dst"
 }
 
-# Soils B and C (Table 6.2 of the thesis) (soil keys of scenarios/landing-soil-{b,c}.toml).
+# Soils B and C (Table 6.2 of the thesis) (soil keys of scenarios/thesis/landing-soil-{b,c}.toml).
 soil_b=(--set 'soil.E2="2500 psi"' --set soil.poisson=0.186 --set 'soil.E2_over_eta1="0.7 1/s"'
         --set 'soil.density="1357 kg/m^3"')
 soil_c=(--set 'soil.E2="4800 psi"' --set soil.poisson=0.187 --set 'soil.E2_over_eta1="0.8 1/s"'
         --set 'soil.density="1475 kg/m^3"')
 
-# 1. Free landings of the reference tire (95 mph, 13.9 deg) on the viscoelastic and the plastic soils.
+# 1. Free landings of the reference tire (95 mph, 13.9 deg) on the viscoelastic and the plastic soils,
+# both under the thesis's numerics of scenarios/thesis/ (the shipped plastic-soil-*.toml name the
+# default numerics on an ALE mesh): the soils compared alone.
+thesis_numerics=(--set solver.kinematics=small-strain --set solver.hourglass=last-harkness --set solver.mesh_motion=lagrangian)
 for s in a b c; do
-  run "landing-$s-sls" "scenarios/landing-soil-$s.toml"
-  run "landing-$s-plastic" "scenarios/plastic-soil-$s.toml"
+  run "landing-$s-sls" "scenarios/thesis/landing-soil-$s.toml"
+  run "landing-$s-plastic" "scenarios/plastic-soil-$s.toml" "${thesis_numerics[@]}"
 done
 
 # 1b. The 707-class gear landing of scenarios/landing-gear-367-80.toml (docs/landing-gear.md) on

@@ -18,6 +18,12 @@ residual of summary.json's terms; probes versus time when probes.csv exists.
 A soil-only run (wheel columns NaN) gets the energies, field and probe figures.
 y points down (model.md 1): every x-y plot is drawn with down as down.
 
+The report opens with "What to read first", the measures of model.md 10.1 in the units an
+engineer reads (mm, kN, ms), then the run's warnings and the full tables of summary.json with a
+unit for every number (SI, 4 significant digits) and, for a null, the reason it is null.
+Unless --quiet, a line on stderr names each figure before it is drawn; a --time (or
+output.plot_time) outside the run is warned about on stderr and in the report.
+
 Exit status: 0 every figure drawn (those whose files are missing are skipped and listed in the
 report), 2 RUN_DIR lacks a readable summary.json or history.csv, 1 a figure failed.
 """
@@ -225,7 +231,9 @@ class Run:
         return [(t, p) for t, p in read_pvd(pvd) if p.is_file()] if pvd.is_file() else []
 
     def figure_time(self):
-        """(time, why): the time the contact-force and field figures show the snapshot nearest to.
+        """(time, phrase): the time whose nearest snapshot the contact-force and field figures show,
+        and where it comes from, as a phrase that ends "the snapshot ..." in a sentence ("nearest t =
+        0.003 s (requested with --time)", "after t = 0 nearest the middle of the run (t = 0.03 s)").
 
         --time, else output.plot_time of the scenario (summary.json inputs), else the snapshot
         nearest the middle of the run among those after t = 0: the t = 0 snapshot is the soil at
@@ -233,18 +241,47 @@ class Run:
         if self._figure_time is None:
             plot_time = self.summary.get("inputs", {}).get("output", {}).get("plot_time")
             if self.requested_time is not None:
-                self._figure_time = (self.requested_time, "requested with --time")
+                t = self.requested_time
+                self._figure_time = (t, f"nearest t = {t:.4g} s (requested with --time)", "--time")
             elif isinstance(plot_time, (int, float)) and not isinstance(plot_time, bool):
-                self._figure_time = (float(plot_time), "output.plot_time")
+                t = float(plot_time)
+                self._figure_time = (t, f"nearest t = {t:.4g} s (output.plot_time)", "output.plot_time")
             else:
                 middle = 0.5 * float(self.t[-1]) if self.t.size else 0.0
                 moving = [t for t, _ in self.snapshot_entries() if t > 0.0]
-                if moving:
-                    t = min(moving, key=lambda t: abs(t - middle))
-                    self._figure_time = (t, f"the snapshot after t = 0 nearest the middle of the run, {middle:.4g} s")
-                else:
-                    self._figure_time = (middle, "the middle of the run")
-        return self._figure_time
+                t = min(moving, key=lambda t: abs(t - middle)) if moving else middle
+                after = "after t = 0 " if moving else ""
+                self._figure_time = (t, f"{after}nearest the middle of the run (t = {middle:.4g} s)", None)
+        return self._figure_time[:2]
+
+    def figure_time_source(self):
+        """What set the figure time, as a user would name it: "--time", "output.plot_time" or None."""
+        self.figure_time()
+        return self._figure_time[2]
+
+    def snapshot_time(self):
+        """The time of the field snapshot nearest to the figure time; None without snapshots."""
+        entries = self.snapshot_entries()
+        target = self.figure_time()[0]
+        return min((t for t, _ in entries), key=lambda t: abs(t - target)) if entries else None
+
+    def time_outside_run(self):
+        """A warning, one sentence without its full stop, when the figure time that --time or
+        output.plot_time asks for lies after the run's end or before its start; None otherwise."""
+        source = self.figure_time_source()
+        if source is None or not self.t.size:
+            return None
+        t = self.figure_time()[0]
+        end = self.summary.get("results", {}).get("end_time")
+        end = float(end) if isinstance(end, (int, float)) and not isinstance(end, bool) else float(self.t[-1])
+        start = float(self.t[0])
+        if start <= t <= end:
+            return None
+        side, edge, edge_t, which = ("after", "end", end, "last") if t > end else ("before", "start", start, "first")
+        snap = self.snapshot_time()
+        shown = (f"the figures show the {which} snapshot, t = {snap:.4g} s" if snap is not None
+                 else f"the figures show the time nearest to it, the run's {edge}")
+        return f"{source} {t:.4g} s is {side} the run's {edge} ({edge_t:.4g} s); {shown}"
 
     def snapshot(self):
         """(time, fields, path) of the field snapshot nearest to the figure time."""
@@ -260,8 +297,9 @@ class Run:
         return self._snapshot
 
     def figure_time_text(self):
-        t, why = self.figure_time()
-        return f"{t:.4g} s ({why})"
+        """Which snapshot the figures show, a phrase: "nearest t = 0.003 s (requested with --time)",
+        "after t = 0 nearest the middle of the run (t = 0.03007 s)"."""
+        return self.figure_time()[1]
 
     def time_plot(self, name, caption, series, ylabel, title, legend=True):
         fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
@@ -308,8 +346,9 @@ class Run:
         ax.legend(fontsize=8)
         self.save(fig, "drag_ratio.png")
         peak = int(np.nanargmax(d))
-        return (f"Drag ratio versus time (model.md 8, Figs 6.8-6.10), peak {d[peak]:.3g} at t = {t[peak]:.4g} s; "
-                f"the fluctuations come from stick-slip and from nodes entering and leaving contact.{fit_text}")
+        return (f"The drag ratio D/W (horizontal soil force over vertical load) is drawn against time (model.md 8, "
+                f"Figs 6.8-6.10); its single-row peak is {d[peak]:.4g} at t = {t[peak]:.4g} s. The fluctuations "
+                f"come from stick-slip and from nodes entering and leaving contact.{fit_text}")
 
     def fig_sinkage_ratio(self):
         self.require_wheel()
@@ -317,13 +356,14 @@ class Run:
         peak = int(np.nanargmax(s))
         return self.time_plot(
             "sinkage_ratio.png",
-            f"Sinkage ratio (sinkage / wheel radius) versus time (Fig 6.12); maximum {s[peak]:.3g} at t = {self.t[peak]:.4g} s.",
+            f"The sinkage ratio (sinkage over wheel radius) is drawn against time (Fig 6.12); its maximum is "
+            f"{s[peak]:.4g} at t = {self.t[peak]:.4g} s.",
             [("sinkage_ratio", "sinkage / radius", "-")], "sinkage ratio (-)", "Sinkage ratio", legend=False)
 
     def fig_velocity(self):
         self.require_wheel()
         return self.time_plot(
-            "velocity.png", "Translational velocity of the wheel centre versus time (Fig 6.13): "
+            "velocity.png", "The translational velocity of the wheel centre is drawn against time (Fig 6.13): "
             "horizontal v_x and vertical v_y (positive downward).",
             [("vx_w", "v_x (forward)", "-"), ("vy_w", "v_y (downward)", "-")], "velocity (m/s)",
             "Wheel translational velocity")
@@ -339,13 +379,14 @@ class Run:
         ax.set_title("Distance travelled by the wheel centre")
         ax.grid(alpha=0.3)
         self.save(fig, "distance.png")
-        return (f"Horizontal distance travelled by the wheel centre since touch-down versus time (Fig 6.14); "
-                f"{finite(x)[-1] - x0:.3g} m at the end.")
+        return (f"The horizontal distance travelled by the wheel centre since the start of the run is drawn against "
+                f"time (Fig 6.14); it is {finite(x)[-1] - x0:.4g} m at the end.")
 
     def fig_angular_velocity(self):
         self.require_wheel()
         return self.time_plot(
-            "angular_velocity.png", "Angular velocity of the wheel versus time (Fig 6.15); positive is forward rolling.",
+            "angular_velocity.png",
+            "The angular velocity of the wheel is drawn against time (Fig 6.15); positive is forward rolling.",
             [("omega", "omega", "-")], "angular velocity (rad/s)", "Wheel angular velocity", legend=False)
 
     def fig_contact_nodes(self):
@@ -370,15 +411,16 @@ class Run:
         a2.legend(fontsize=8)
         a2.grid(alpha=0.3)
         self.save(fig, "contact_nodes.png")
-        return ("Contact nodes versus time (Figs 6.16-6.18): top, the index of the first and last surface node "
-                "in contact (the contact region moves along the surface as nodes attach and detach); bottom, "
-                f"the number of nodes in contact, sticking and slipping (at most {int(np.nanmax(h['n_contact']))}).")
+        return ("The contact nodes are drawn against time (Figs 6.16-6.18). The top panel shows the index of the "
+                "first and last surface node in contact (the contact region moves along the surface as nodes "
+                "attach and detach); the bottom panel shows the number of nodes in contact, sticking and "
+                f"slipping (at most {int(np.nanmax(h['n_contact']))}).")
 
     def fig_contact_angles(self):
         self.require_wheel()
         return self.time_plot(
-            "contact_angles.png", "Angles of the first and last contact node versus time (Figs 6.19-6.21), "
-            "theta = atan2(n_y, n_x): 90 deg directly below the wheel centre, less than 90 deg ahead of it.",
+            "contact_angles.png", "The angles theta = atan2(n_y, n_x) of the first and last contact node are drawn "
+            "against time (Figs 6.19-6.21): 90 deg is directly below the wheel centre, less than 90 deg ahead of it.",
             [("angle_first", "first (rear) node", "-"), ("angle_last", "last (front) node", "-")],
             "contact angle (deg)", "Contact angles")
 
@@ -417,11 +459,11 @@ class Run:
         fig.legend(handles=handles, fontsize=8, ncol=4, loc="lower center")
         fig.savefig(self.figdir / "contact_forces.png")
         plt.close(fig)
-        return (f"Contact force distribution at t = {t:.4g} s (the contacts.csv time nearest to "
-                f"{self.figure_time_text()}; Figs 6.22-6.24): normal and tangential nodal force over the vertical "
-                "load, against the contact angle (left, drawn with the front to the right) and against the "
-                "position relative to the wheel's vertical centre line (right); filled circles stick, open "
-                f"triangles slip. {int(stick.sum())} stick and {int(slip.sum())} slip nodes.")
+        return (f"The contact force distribution (Figs 6.22-6.24) is that at t = {t:.4g} s, the contacts.csv "
+                f"time {self.figure_time_text()}. The normal and tangential nodal forces over the "
+                "vertical load are drawn against the contact angle (left, with the front to the right) and "
+                "against the position relative to the wheel's vertical centre line (right); filled circles "
+                f"stick and open triangles slip. {int(stick.sum())} nodes stick and {int(slip.sum())} slip.")
 
     # -- fields --------------------------------------------------------------------------------
     def field_geometry(self, fields, factor=1.0):
@@ -514,12 +556,14 @@ class Run:
             if ax.get_legend_handles_labels()[0]:
                 ax.legend(fontsize=8, loc="lower right")
         self.save(fig, "deformed_grid.png")
-        return (f"Deformed grid at t = {t:.4g} s (snapshot {path.name}, nearest to "
-                f"{self.figure_time_text()}; Figs 6.25-6.27). Top: the whole domain with the displacements "
-                f"multiplied by {factor:g} (grey: the initial grid); the largest displacement is {umax:.3g} m. "
-                + ("Bottom: the region under the wheel at true scale with the wheel at its position from "
-                   "history.csv; " if zoom else "")
-                + "contact nodes coloured by stick (green) and slip (red).")
+        # "Deformed grid at t = T s (snapshot NAME," is what tests/app/test_figure_truth.cpp reads.
+        return (f"Deformed grid at t = {t:.4g} s (snapshot {path.name}, the one "
+                f"{self.figure_time_text()}), drawn in black over the initial grid in grey (Figs 6.25-6.27). "
+                f"The top panel shows the whole domain with the displacements multiplied by {factor:g}; the "
+                f"largest displacement is {umax:.4g} m. "
+                + ("The bottom panel shows the region under the wheel at true scale, with the wheel at its "
+                   "position from history.csv. " if zoom else "")
+                + "Contact nodes are coloured by stick (green) and slip (red).")
 
     def velocity_components(self, fields):
         v = fields["point"].get("velocity")
@@ -553,8 +597,8 @@ class Run:
             ax.set_title(f"{name} at t = {t:.4g} s" + (" (positive downward)" if name == "v_y" else ""))
         axes[-1].set_xlabel("x (m)")
         self.save(fig, "velocity_contours.png")
-        return (f"Soil velocity at t = {t:.4g} s (snapshot {path.name}; Figs 6.28-6.36) as contour maps on the "
-                "deformed grid: horizontal v_x, vertical v_y (positive downward) and the speed |v|.")
+        return (f"The soil velocity at t = {t:.4g} s (snapshot {path.name}; Figs 6.28-6.36) is drawn as contour "
+                "maps on the deformed grid: horizontal v_x, vertical v_y (positive downward) and the speed |v|.")
 
     def fig_velocity_surfaces(self):
         t, fields, path = self.snapshot()
@@ -577,9 +621,9 @@ class Run:
         fig.subplots_adjust(left=0.0, right=0.97, bottom=0.02, top=0.93, wspace=0.08)
         fig.savefig(self.figdir / "velocity_surfaces.png")
         plt.close(fig)
-        return (f"Soil velocity at t = {t:.4g} s (snapshot {path.name}) as 3-D surfaces over the initial grid "
-                "(Figs 6.28-6.36): v_x, v_y (positive downward) and |v|; the surface y = 0 is at the back, depth "
-                "increases toward the viewer.")
+        return (f"The soil velocity at t = {t:.4g} s (snapshot {path.name}; Figs 6.28-6.36) is drawn as 3-D "
+                "surfaces over the initial grid: v_x, v_y (positive downward) and |v|. The surface y = 0 is at "
+                "the back, and depth increases toward the viewer.")
 
     # -- energies and probes -------------------------------------------------------------------
     def initial_kinetic_energy(self, names):
@@ -616,12 +660,13 @@ class Run:
             residual = supplied - accounted
             ax.plot(self.t, residual, "k--", lw=1.0, label="supplied - accounted")
             worst = float(np.max(np.abs(residual)))
-            relative = (f", {worst / abs(supplied[-1]):.3g} of the energy supplied by the end "
-                        f"({supplied[-1]:.6g} J/m)") if supplied[-1] != 0.0 else ""
-            extra = (" The dashed line is the balance residual, supplied (KE(0) + work_external) - accounted "
-                     f"(kinetic + strain + losses), with KE(0) = {ke0:.6g} J/m from {ke0_source}: "
-                     f"{residual[-1]:.3g} J/m at the end; balance residual max |supplied - accounted| = "
-                     f"{worst:.3g} J/m{relative}.")
+            relative = (f", {worst / abs(supplied[-1]):.4g} of the energy supplied by the end "
+                        f"({supplied[-1]:.4g} J/m)") if supplied[-1] != 0.0 else ""
+            # "max |supplied - accounted| = W J/m, R of" is what tests/app/test_figure_truth.cpp reads.
+            extra = (" The dashed line is the balance residual, supplied (KE(0) + work_external) less accounted "
+                     f"(kinetic + strain + losses), with KE(0) = {ke0:.4g} J/m from {ke0_source}; it is "
+                     f"{residual[-1]:.4g} J/m at the end, and the balance residual max |supplied - accounted| = "
+                     f"{worst:.4g} J/m{relative}.")
         ax.set_xlabel("time (s)")
         ax.set_ylabel("energy per unit width (J/m)")
         ax.set_title("Energies (cumulative from t = 0)")
@@ -629,11 +674,12 @@ class Run:
         ax.legend(fontsize=7, ncol=2)
         self.save(fig, "energy.png")
         err = self.summary.get("results", {}).get("energy_balance_error")
-        err_text = f" summary.json energy_balance_error = {err:.3g}." if isinstance(err, (int, float)) else ""
-        return ("Energies per unit width versus time (history.csv; terms that stay zero are left out): kinetic "
-                "energy of soil and wheel, strain energy (stored plus viscous), work of the external forces and "
-                "the energy absorbed by the transmitting boundaries, damping, friction, first-contact impacts "
-                "and hour-glass control." + extra + err_text)
+        err_text = (f" The summary's energy_balance_error is {err:.4g}." if isinstance(err, (int, float))
+                    and not isinstance(err, bool) else "")
+        return ("The energies per unit width are drawn against time (history.csv; terms that stay zero are left "
+                "out): the kinetic energy of soil and wheel, the strain energy (stored plus viscous), the work of "
+                "the external forces and the energy absorbed by the transmitting boundaries, damping, friction, "
+                "first-contact impacts and hour-glass control." + extra + err_text)
 
     def fig_probes(self):
         path = self.dir / "probes.csv"
@@ -663,9 +709,9 @@ class Run:
         axes[-1].set_xlabel("time (s)")
         axes[0].set_title("Probes")
         self.save(fig, "probes.png")
-        return (f"Probes (probes.csv) versus time, {len(ids)} gauge(s) at their initial positions: the nearest "
-                "node's displacement and velocity (solid y, dashed x; y positive downward) and the containing "
-                "element's stress (solid s_yy, dashed s_xx, dotted s_xy; tension positive).")
+        return (f"The probes of probes.csv, {len(ids)} gauge(s) at their initial positions, are drawn against "
+                "time: the nearest node's displacement and velocity (solid y, dashed x; y positive downward) and "
+                "the containing element's stress (solid s_yy, dashed s_xx, dotted s_xy; tension positive).")
 
 
     # -- landing gear (wheel.motion = "gear", model.md 5.5) --------------------------------------
@@ -695,9 +741,10 @@ class Run:
             a.grid(alpha=0.3)
         self.save(fig, "strut.png")
         k, j = int(np.nanargmax(stroke)), int(np.nanargmax(force))
-        return (f"Strut stroke and force of the tire's share (model.md 5.5): peak stroke {1000 * stroke[k]:.4g} mm at "
-                f"t = {self.t[k]:.4g} s, peak force {force[j] / 1000:.4g} kN at t = {self.t[j]:.4g} s. The strut "
-                "is locked (stroke at or below 0) until its force exceeds the preload A_a p_0.")
+        return (f"The strut stroke and force of the tire's share (model.md 5.5) are drawn against time: the peak "
+                f"stroke is {1000 * stroke[k]:.4g} mm at t = {self.t[k]:.4g} s and the peak force "
+                f"{force[j] / 1000:.4g} kN at t = {self.t[j]:.4g} s. The strut is locked (stroke at or below 0) "
+                "until its force exceeds the preload A_a p_0.")
 
     def fig_load_factor(self):
         self.require_gear()
@@ -705,9 +752,9 @@ class Run:
         ground = self.hist["vertical_force"] * width / share
         strut = self.hist["strut_force"] / sprung
         return self.time_plot("load_factor.png", (
-                f"Load factors: the soil's vertical force on the tire over the weight of its share "
-                f"((m_s + m_w) g = {share / 1000:.4g} kN), peak {np.nanmax(ground):.3g}, and the strut force over "
-                f"the sprung weight, peak {np.nanmax(strut):.3g}."),
+                f"Two load factors are drawn against time: the soil's vertical force on the tire over the weight "
+                f"of its share ((m_s + m_w) g = {share / 1000:.4g} kN), with a peak of {np.nanmax(ground):.4g}, "
+                f"and the strut force over the sprung weight, with a peak of {np.nanmax(strut):.4g}."),
             [(ground, "ground reaction / weight of the share", "-"), (strut, "strut force / sprung weight", "--")],
             "load factor (-)", "Load factor")
 
@@ -735,14 +782,31 @@ FIGURES = [
 # Report
 
 
+# Numbers, one rule for every table of the report: a float gets 4 significant digits (Python's
+# %.4g: 0.4763, 5516, and exponent form from 1e4 up and below 1e-4, e.g. 1.103e+07 Pa,
+# 0.0001854 s); a whole number is printed exactly, as an integer: a JSON integer (555 steps,
+# 10000000 max_steps) or a float without a fraction below 1e6 in magnitude (13600 kg, 3 m).
+# The values are SI, as summary.json has them; only "What to read first" scales to mm, kN and ms,
+# and shows its 4 significant figures with their trailing zeros (182.0 kN).
 def fmt(value):
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, float):
-        return f"{value:.6g}"
+        if math.isfinite(value) and value.is_integer() and abs(value) < 1e6:
+            return str(int(value))
+        return f"{value:.4g}"
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(fmt(v) for v in value) + "]"
     return str(value)
+
+
+def sig4(value):
+    """value with 4 significant figures, trailing zeros kept: 182.0, 0.4763, 62.94."""
+    return f"{value:#.4g}".rstrip(".")
+
+
+def is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def flatten(d, prefix=""):
@@ -756,91 +820,335 @@ def flatten(d, prefix=""):
     return out
 
 
+# The unit of every number of the summary, by its key in the report's tables (results and
+# derived without their section, inputs as section.key, run without "run."). "-": dimensionless;
+# "count": a number of things; words and booleans have none. A number whose key is not here is
+# shown with unit "?" (unit_of), so that a new key without its unit shows.
 UNITS = {
-    "peak_drag_ratio": "-", "t_peak_drag": "s", "peak_sinkage_ratio": "-", "t_peak_sinkage": "s",
-    "end_time": "s", "final.time": "s", "final.x_w": "m", "final.y_w": "m", "final.vx_w": "m/s",
-    "final.vy_w": "m/s", "final.omega": "rad/s", "projection_work": "J/m", "c_d": "m/s", "c_s": "m/s",
-    "dt": "s", "stable_dt": "s", "relaxation_time": "s", "relaxed_modulus": "Pa", "soil_mass_per_width": "kg/m",
-    "soil.E2": "Pa", "soil.E": "Pa", "soil.density": "kg/m³", "soil.shear_modulus": "Pa",
-    "soil.E2_over_eta1": "1/s", "wheel.radius": "m", "wheel.width": "m", "wheel.mass": "kg",
-    "wheel.inertia": "kg m²", "wheel.speed": "m/s", "wheel.angle": "rad", "wheel.load": "N",
-    "wheel.omega": "rad/s", "wheel.torque": "N m", "peak_strut_force": "N", "peak_stroke": "m",
-    "t_peak_strut_force": "s", "t_peak_stroke": "s", "spin_up_time": "s", "gear.sprung_mass": "kg", "contact.adhesion": "Pa", "domain.length": "m",
-    "domain.depth": "m", "solver.end_time": "s", "solver.dt": "s", "solver.gravity": "m/s²", "wall_seconds": "s",
-    "rut_depth": "m", "bottom_settlement": "m", "bottom_settlement_rate": "m/s", "boundaries.firm_base_depth": "m",
+    # results
+    "steps": "count", "end_time": "s", "peak_drag_ratio": "-", "t_peak_drag": "s", "peak_sinkage_ratio": "-",
+    "t_peak_sinkage": "s", "max_contact_nodes": "count", "final.time": "s", "final.x_w": "m", "final.y_w": "m",
+    "final.vx_w": "m/s", "final.vy_w": "m/s", "final.omega": "rad/s", "final.sinkage_ratio": "-",
+    "final.drag_ratio": "-", "initial_kinetic_energy": "J/m", "energy_balance_error": "-",
+    "max_strain_energy": "J/m", "max_stored_elastic_energy": "J/m", "hourglass_energy_ratio": "-",
+    "hourglass_work_ratio": "-", "hourglass_stored_ratio": "-", "hourglass_stored_fraction": "-",
+    "rut_depth": "m", "rut_stretch": "m", "unsettled_stick_slip_steps": "count", "projection_work": "J/m",
     "min_corner_angle": "deg", "max_corner_angle": "deg", "max_aspect_ratio": "-", "min_scaled_jacobian": "-",
-    "max_edge_penetration": "m", "t_max_edge_penetration": "s", "peak_sinkage": "m", "mean_drag_ratio": "-",
-    "mean_drag_window": "s", "peak_drag_ratio_filtered": "-", "t_peak_drag_filtered": "s",
-    "touchdown_impulse": "N s/m", "touchdown_impulse_total": "N s", "touchdown_vertical_impulse": "N s/m",
-    "touchdown_vertical_impulse_total": "N s", "touchdown_duration": "s", "hourglass_energy_ratio": "-",
-    "hourglass_work_ratio": "-", "hourglass_stored_ratio": "-", "max_stored_elastic_energy": "J/m",
-    "max_strain_energy": "J/m", "mean_hourglass_load_share": "-", "peak_hourglass_load_share_filtered": "-",
-    "peak_load_factor": "-", "peak_load_factor_filtered": "-", "peak_strut_force_filtered": "N",
+    "bottom_settlement": "m", "bottom_settlement_rate": "m/s", "max_edge_penetration": "m",
+    "t_max_edge_penetration": "s", "peak_sinkage": "m", "mean_drag_ratio": "-", "mean_drag_window": "s",
+    "peak_drag_ratio_filtered": "-", "t_peak_drag_filtered": "s", "touchdown_impulse": "N s/m",
+    "touchdown_impulse_total": "N s", "touchdown_vertical_impulse": "N s/m", "touchdown_vertical_impulse_total": "N s",
+    "touchdown_duration": "s", "mean_hourglass_load_share": "-", "peak_hourglass_load_share_filtered": "-",
+    "peak_load_factor": "-", "peak_load_factor_filtered": "-", "peak_strut_force": "N",
+    "peak_strut_force_filtered": "N", "t_peak_strut_force": "s", "peak_stroke": "m", "t_peak_stroke": "s",
+    "spin_up_time": "s",
+    # derived
+    "dt": "s", "stable_dt": "s", "c_d": "m/s", "c_s": "m/s", "elements": "count", "nodes": "count",
+    "soil_mass_per_width": "kg/m", "relaxation_time": "s", "relaxed_modulus": "Pa", "apex_stress": "Pa",
+    "initially_yielded_elements": "count", "ale_remaps": "count", "ale_triggered_remaps": "count",
+    "ale_returned_to_yield": "count", "ale_max_courant": "-",
+    # inputs (model.md 9, docs/scenario.md; angles in rad, as summary.json echoes them)
+    "soil.E2": "Pa", "soil.E": "Pa", "soil.poisson": "-", "soil.shear_modulus": "Pa", "soil.E2_over_E1": "-",
+    "soil.E2_over_eta1": "1/s", "soil.density": "kg/m³", "soil.damping": "1/s", "soil.k0": "-",
+    "soil.unloading_ratio": "-", "soil.cohesion": "Pa", "soil.friction_angle": "rad", "soil.dilation_angle": "rad",
+    "soil.tension_cutoff": "Pa", "wheel.radius": "m", "wheel.width": "m", "wheel.mass": "kg",
+    "wheel.inertia": "kg m²", "wheel.load": "N", "wheel.torque": "N m", "wheel.speed": "m/s", "wheel.angle": "rad",
+    "wheel.omega": "rad/s", "wheel.touchdown_x": "m", "wheel.touchdown_node": "-", "wheel.slip": "-",
+    "contact.friction": "-", "contact.adhesion": "Pa", "contact.max_iterations": "count", "contact.rate_A": "Pa",
+    "contact.rate_v0": "m/s", "domain.length": "m", "domain.depth": "m", "domain.nodes_x": "count",
+    "domain.nodes_y": "count", "domain.refine": "-", "domain.packing_x": "-", "domain.packing_y": "-",
+    "boundaries.firm_base_depth": "m", "boundaries.surface_load.pressure": "Pa", "boundaries.surface_load.x_min": "m",
+    "boundaries.surface_load.x_max": "m", "boundaries.surface_load.t_start": "s", "boundaries.surface_load.t_end": "s",
+    "solver.beta": "-", "solver.gamma": "-", "solver.safety": "-", "solver.dt": "s", "solver.end_time": "s",
+    "solver.max_steps": "count", "solver.gravity": "m/s²", "solver.hourglass_strength": "-",
+    "gear.sprung_mass": "kg", "gear.lift_factor": "-", "gear.horizontal_force": "N", "gear.strut.stroke": "m",
+    "gear.strut.piston_area": "m²", "gear.strut.air_pressure": "Pa", "gear.strut.air_volume": "m³",
+    "gear.strut.polytropic_exponent": "-", "gear.strut.orifice_area": "m²", "gear.strut.discharge_coefficient": "-",
+    "gear.strut.oil_density": "kg/m³", "gear.strut.hydraulic_area": "m²", "gear.strut.end_stop_stiffness": "N/m",
+    "output.history_every": "count", "output.snapshot_times": "s", "output.snapshot_every": "s",
+    "output.plot_time": "s", "output.probes": "m",
+    # run
+    "wall_seconds": "s", "threads": "count", "element_updates_per_second": "1/s",
 }
 
 KEY_INPUTS = [
     "soil.model", "soil.E2", "soil.E", "soil.poisson", "soil.shear_modulus", "soil.E2_over_E1", "soil.E2_over_eta1",
-    "soil.density", "soil.damping", "soil.initial_stress", "wheel.enabled", "wheel.radius", "wheel.width",
+    "soil.density", "soil.damping", "soil.initial_stress", "soil.cohesion", "soil.friction_angle",
+    "soil.dilation_angle", "soil.tension_cutoff", "wheel.enabled", "wheel.radius", "wheel.width",
     "wheel.mass", "wheel.inertia", "wheel.load", "wheel.speed", "wheel.angle", "wheel.omega", "wheel.motion",
     "contact.friction", "contact.adhesion", "contact.law", "contact.centripetal", "domain.length", "domain.depth",
     "domain.nodes_x", "domain.nodes_y", "domain.packing_y", "boundaries.surface", "boundaries.bottom",
-    "boundaries.rear", "boundaries.front", "boundaries.transmitting", "boundaries.firm_base_depth", "solver.integrator", "solver.safety",
+    "boundaries.rear", "boundaries.front", "boundaries.transmitting", "boundaries.firm_base_depth",
+    "boundaries.surface_load.pressure", "solver.integrator", "solver.safety",
     "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass", "gear.sprung_mass", "gear.lift_factor",
+    "gear.strut.stroke", "gear.strut.piston_area", "gear.strut.air_pressure", "gear.strut.air_volume",
+    "gear.strut.orifice_area", "output.directory",
+]
+
+# Why a result is null (JSON null), from docs/model.md 2.7, 10.1 and 12 and docs/scenario.md.
+# rut_depth's own reason is results.rut_depth_missing, when the program gives one.
+NULL_REASONS = {
+    "rut_depth": "no node in the stretch of surface behind the wheel (too short a roll to leave a rut "
+                 "clear of where the wheel came down and where it still presses)",
+    "hourglass_energy_ratio": "there is hour-glass energy but no strain energy",
+    "hourglass_stored_ratio": "no stored elastic energy in the run",
+    "hourglass_work_ratio": "no energy supplied (external work plus KE(0) is zero)",
+    "hourglass_stored_fraction": "no hour-glass energy",
+    "bottom_settlement_rate": "too few history rows over the last tenth of the run",
+    "spin_up_time": "the wheel did not spin up in the run (|slip| stayed at or above 5 %)",
+    "mean_drag_ratio": "no vertical load on the wheel over the window",
+    "mean_hourglass_load_share": "no vertical soil force on the wheel over the window",
+    "touchdown_impulse": "the run ends less than 5 ms after the first contact",
+    "touchdown_vertical_impulse": "the wheel still descends at the end of the run",
+    "touchdown_duration": "the wheel still descends at the end of the run",
+    "final.drag_ratio": "no load on the wheel at the end (in flight)",
+}
+for _key in ("peak_drag_ratio_filtered", "t_peak_drag_filtered", "peak_hourglass_load_share_filtered",
+             "peak_load_factor_filtered", "peak_strut_force_filtered"):
+    NULL_REASONS[_key] = "the run is shorter than the 5 ms window of the filter"
+NULL_REASONS["touchdown_impulse_total"] = NULL_REASONS["touchdown_impulse"]
+NULL_REASONS["touchdown_vertical_impulse_total"] = NULL_REASONS["touchdown_vertical_impulse"]
+UNKNOWN_NULL = "not computed in this run"
+
+
+def null_reason(key, results):
+    """Why results' `key` is null, a phrase."""
+    if key == "rut_depth" and isinstance(results.get("rut_depth_missing"), str):
+        return results["rut_depth_missing"]
+    if key.startswith("final.") and key not in NULL_REASONS:
+        return "no wheel in this run"
+    return NULL_REASONS.get(key, UNKNOWN_NULL)
+
+
+def unit_of(key, value):
+    """The unit of a table value: "" for words, booleans and lists of them, "?" for a number (or a
+    null, a number not computed) whose key UNITS does not know."""
+    items = value if isinstance(value, (list, tuple)) else [value]
+    flat = [v for item in items for v in (item if isinstance(item, (list, tuple)) else [item])]
+    if flat and not any(v is None or is_number(v) for v in flat):
+        return ""
+    return UNITS.get(key, "?")
+
+
+def value_cell(key, value, results):
+    if value is None:
+        return f"<td class=\"why\">{html.escape(null_reason(key, results))}</td>"
+    return f"<td>{html.escape(fmt(value))}</td>"
+
+
+def table(rows, caption, results=None):
+    """rows: (key, value[, label]); the unit from the key (unit_of), a null's reason from results."""
+    body = []
+    for key, value, *label in rows:
+        name = label[0] if label else key
+        unit = "" if value is None else unit_of(key, value)  # a reason has no unit
+        body.append(f"<tr><th>{html.escape(name)}</th>{value_cell(key, value, results or {})}"
+                    f"<td>{html.escape(unit)}</td></tr>")
+    return (f"<table><caption>{html.escape(caption)}</caption>\n<tr><th>quantity</th><th>value</th><th>unit</th></tr>\n"
+            + "\n".join(body) + "\n</table>")
+
+
+# ---------------------------------------------------------------------------------------------
+# "What to read first": the measures of model.md 10.1 a user reads before anything else.
+
+
+def at_time(results, key):
+    t = results.get(key)
+    return f"at t = {t:.4g} s" if is_number(t) else ""
+
+
+def mean_drag_detail(results, _inputs):
+    w = results.get("mean_drag_window")
+    if isinstance(w, list) and len(w) == 2 and all(is_number(v) for v in w):
+        return f"time mean from t = {w[0]:.4g} s (10 ms after the first contact) to {w[1]:.4g} s"
+    return "time mean from 10 ms after the first contact to the end"
+
+
+def drag_peak_detail(results, _inputs):
+    text = at_time(results, "t_peak_drag_filtered")
+    if is_number(results.get("peak_drag_ratio")):
+        text += f"; the single-row peak is {sig4(results['peak_drag_ratio'])} {at_time(results, 't_peak_drag')}"
+    return text.strip("; ")
+
+
+def rut_label(results):
+    kind = results.get("rut_kind")
+    if kind == "rut":
+        return "Rut depth (permanent: the soil yields)"
+    if kind == "residual depression":
+        return "Residual depression depth (elastic or viscoelastic soil: recovers with time)"
+    return f"{kind.capitalize()} depth" if isinstance(kind, str) and kind else "Rut depth (settlement behind the wheel)"
+
+
+def rut_detail(results, _inputs):
+    s = results.get("rut_stretch")
+    if isinstance(s, list) and len(s) == 2 and all(is_number(v) for v in s):
+        return f"mean settlement of the surface from x0 = {s[0]:.4g} m to {s[1]:.4g} m behind the wheel"
+    return "mean settlement of the surface the wheel has left"
+
+
+def stroke_detail(results, inputs):
+    text = at_time(results, "t_peak_stroke")
+    usable = inputs.get("gear", {}).get("strut", {}).get("stroke") if isinstance(inputs.get("gear"), dict) else None
+    if is_number(usable) and usable > 0:
+        text += f"; of {1000 * usable:.4g} mm usable"
+    return text
+
+
+def load_factor_detail(results, _inputs):
+    raw = results.get("peak_load_factor")
+    return f"soil's vertical force on the tire over the weight of its share; single-row peak {sig4(raw)}" \
+        if is_number(raw) else "soil's vertical force on the tire over the weight of its share"
+
+
+# (label, results key, scale to the unit shown, unit shown, details: a string or f(results, inputs))
+KEY_RESULTS = [
+    ("Mean drag ratio D/W", "mean_drag_ratio", 1.0, "-", mean_drag_detail),
+    ("Peak drag ratio D/W, filtered (5 ms mean)", "peak_drag_ratio_filtered", 1.0, "-", drag_peak_detail),
+    ("Peak sinkage", "peak_sinkage", 1000.0, "mm", "lowest point of the wheel below the initial surface"),
+    ("Peak sinkage ratio (sinkage / radius)", "peak_sinkage_ratio", 1.0, "-",
+     lambda r, _i: at_time(r, "t_peak_sinkage")),
+    (rut_label, "rut_depth", 1000.0, "mm", rut_detail),
+    ("Peak strut force, filtered (5 ms mean)", "peak_strut_force_filtered", 1e-3, "kN", "the whole strut share"),
+    ("Peak strut force, single row", "peak_strut_force", 1e-3, "kN", lambda r, _i: at_time(r, "t_peak_strut_force")),
+    ("Peak load factor, filtered (5 ms mean)", "peak_load_factor_filtered", 1.0, "-", load_factor_detail),
+    ("Peak strut stroke", "peak_stroke", 1000.0, "mm", stroke_detail),
+    ("Spin-up time", "spin_up_time", 1000.0, "ms", "from the first contact to |slip| < 5 %"),
 ]
 
 
-def table(rows, caption):
-    # A word ("none") has no unit.
-    body = "\n".join(f"<tr><th>{html.escape(k)}</th><td>{html.escape(fmt(v))}</td>"
-                     f"<td>{html.escape('' if isinstance(v, str) else u)}</td></tr>" for k, v, u in rows)
-    return (f"<table><caption>{html.escape(caption)}</caption>\n<tr><th>quantity</th><th>value</th><th>unit</th></tr>\n"
-            f"{body}\n</table>")
+def key_result_row(spec, results, inputs):
+    label, key, scale, unit, detail = spec
+    value = results[key]
+    label = label(results) if callable(label) else label
+    detail = detail(results, inputs) if callable(detail) else detail
+    if is_number(value):
+        cell, unit_cell = f"<td>{html.escape(sig4(scale * value))}</td>", unit
+    else:
+        cell, unit_cell = value_cell(key, None, results), ""
+    return (f"<tr><th>{html.escape(label)}</th>{cell}<td>{html.escape(unit_cell)}</td>"
+            f"<td>{html.escape(detail)}</td><td><code>results.{html.escape(key)}</code></td></tr>")
+
+
+def key_results_section(summary):
+    """The table "What to read first" (its rows those whose key the results have), or a line for a
+    run without a wheel."""
+    results = summary.get("results") if isinstance(summary.get("results"), dict) else {}
+    inputs = summary.get("inputs") if isinstance(summary.get("inputs"), dict) else {}
+    rows = [key_result_row(spec, results, inputs) for spec in KEY_RESULTS if spec[1] in results]
+    if not rows:
+        return ("<p class=\"note\"><b>What to read first:</b> a soil-only run (no wheel) has no drag, sinkage "
+                "or rut; its results are the energies, fields and probes below.</p>")
+    head = "<tr><th>quantity</th><th>value</th><th>unit</th><th>details</th><th>summary.json key</th></tr>"
+    return ("<h2>What to read first</h2><table class=\"key\"><caption>Key results (model.md 10.1), "
+            "4 significant figures</caption>\n" + head + "\n" + "\n".join(rows) + "\n</table>")
+
+
+# ---------------------------------------------------------------------------------------------
+# The report's parts
+
+
+STYLE = ("<style>body{font-family:sans-serif;max-width:70em;margin:1em auto;padding:0 1em;color:#222}"
+         "table{border-collapse:collapse;margin:0.5em 1em 1em 0;display:inline-table;vertical-align:top}"
+         "table.key{display:table}caption{font-weight:bold;text-align:left;padding:0.3em 0}"
+         "th,td{border:1px solid #ccc;padding:0.15em 0.5em;text-align:left;font-size:0.9em}"
+         "td{font-family:monospace}td.why{font-family:sans-serif;font-style:italic;color:#666;max-width:30em}"
+         "figure{margin:1.5em 0}img{max-width:100%;border:1px solid #eee}"
+         "figcaption{font-size:0.9em;color:#444;max-width:60em}.skip{color:#a60}.fail{color:#b00}</style>")
+
+
+def section(summary, name):
+    value = summary.get(name)
+    return value if isinstance(value, dict) else {}
+
+
+def run_directory(run):
+    """The directory the run wrote (summary.json run.directory), else the one read."""
+    written = section(run.summary, "run").get("directory")
+    return written if isinstance(written, str) and written else str(run.dir)
+
+
+def same_directory(a, b):
+    try:
+        return pathlib.Path(a).resolve() == pathlib.Path(b).resolve()
+    except (OSError, RuntimeError):
+        return a == b
+
+
+def intro_html(run):
+    s = run.summary
+    program = section(s, "program")
+    written = run_directory(run)
+    moved = "" if same_directory(written, run.dir) else \
+        f" (this report was drawn from <code>{html.escape(str(run.dir))}</code>, where it is now)"
+    snap = run.snapshot_time()
+    when = (f"The contact-force and field figures show the snapshot at t = {snap:.4g} s, the one "
+            f"{run.figure_time_text()}." if snap is not None else
+            f"The run has no field snapshots; the contact-force figure shows the time {run.figure_time_text()}.")
+    outside = run.time_outside_run()
+    warn = f" <span class=\"fail\">Warning: {html.escape(outside)}.</span>" if outside else ""
+    files = [("history.csv", ""), ("summary.json", ""), ("contacts.csv", ""), ("fields.pvd", " (ParaView)"),
+             ("probes.csv", "")]
+    links = ", ".join(f"<a href=\"{n}\">{n}</a>{extra}" for n, extra in files
+                      if n in ("history.csv", "summary.json") or (run.dir / n).is_file())
+    return (f"<p>This is the report of the run written to <code>{html.escape(written)}</code>{moved} by "
+            f"{html.escape(str(program.get('name', 'wheelsoil')))} {html.escape(str(program.get('version', '')))}. "
+            f"{html.escape(when)}{warn} Its outputs are {links}.</p>")
 
 
 def warnings_section(summary):
     """The run's warnings (summary.json run.warnings, e.g. the hour-glass energy ratio), or ""."""
-    run = summary.get("run", {}) if isinstance(summary.get("run"), dict) else {}
-    warnings_ = [w for w in run.get("warnings", []) if isinstance(w, str)]
+    warnings_ = [w for w in section(summary, "run").get("warnings", []) if isinstance(w, str)]
     if not warnings_:
         return ""
     items = "".join(f"<li class=\"fail\">{html.escape(w)}</li>" for w in warnings_)
     return f"<h2>Warnings</h2><ul>{items}</ul>"
 
 
-def write_report(run, drawn, skipped, failed):
+def input_rows(run):
+    """Key inputs: (key, value, label); output.directory says it is the scenario's default when
+    the run wrote elsewhere (-o); a soil-only run has no wheel or contact rows."""
+    inputs = dict(flatten(section(run.summary, "inputs")))
+    no_wheel = inputs.get("wheel.enabled") is False
+    rows = []
+    for k in KEY_INPUTS:
+        if k not in inputs or (no_wheel and k.startswith(("wheel.", "contact.")) and k != "wheel.enabled"):
+            continue  # a soil-only run: the wheel's and its contact's values are not used
+        label = k
+        if k == "output.directory" and not same_directory(inputs[k], run_directory(run)):
+            label = f"{k} (scenario's default; this run wrote {run_directory(run)})"
+        rows.append((k, inputs[k], label))
+    return rows
+
+
+def run_rows(summary):
+    """The run table, its warnings counted (the Warnings section lists them)."""
+    rows = []
+    for k, v in flatten(section(summary, "run")):
+        if k == "warnings" and isinstance(v, list):
+            v = f"{len(v)}, listed under Warnings" if v else "none"
+        rows.append((k, v))
+    return rows
+
+
+def summary_tables(run):
     s = run.summary
-    title = s.get("title") or s.get("inputs", {}).get("meta", {}).get("title") or run.dir.name
-    results = flatten(s.get("results", {})) if isinstance(s.get("results"), dict) else []
-    derived = flatten(s.get("derived", {})) if isinstance(s.get("derived"), dict) else []
-    inputs = dict(flatten(s.get("inputs", {}))) if isinstance(s.get("inputs"), dict) else {}
-    runinfo = flatten(s.get("run", {})) if isinstance(s.get("run"), dict) else []
-    program = s.get("program", {})
-    parts = [
-        "<!DOCTYPE html>", "<html lang=\"en\"><head><meta charset=\"utf-8\">",
-        f"<title>{html.escape(str(title))}</title>",
-        "<style>body{font-family:sans-serif;max-width:70em;margin:1em auto;padding:0 1em;color:#222}"
-        "table{border-collapse:collapse;margin:0.5em 1em 1em 0;display:inline-table;vertical-align:top}"
-        "caption{font-weight:bold;text-align:left;padding:0.3em 0}"
-        "th,td{border:1px solid #ccc;padding:0.15em 0.5em;text-align:left;font-size:0.9em}"
-        "td{font-family:monospace}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #eee}"
-        "figcaption{font-size:0.9em;color:#444;max-width:60em}.skip{color:#a60}.fail{color:#b00}</style>",
-        "</head><body>",
-        f"<h1>{html.escape(str(title))}</h1>",
-        f"<p>Run directory <code>{html.escape(str(run.dir))}</code>; "
-        f"{html.escape(str(program.get('name', 'wheelsoil')))} {html.escape(str(program.get('version', '')))}; "
-        f"contact-force and field figures at the snapshot nearest t = {run.figure_time_text()}. "
-        "Outputs: <a href=\"history.csv\">history.csv</a>, <a href=\"summary.json\">summary.json</a>"
-        + (", <a href=\"contacts.csv\">contacts.csv</a>" if (run.dir / "contacts.csv").is_file() else "")
-        + (", <a href=\"fields.pvd\">fields.pvd</a> (ParaView)" if (run.dir / "fields.pvd").is_file() else "")
-        + (", <a href=\"probes.csv\">probes.csv</a>" if (run.dir / "probes.csv").is_file() else "") + ".</p>",
-        warnings_section(s),
+    results = section(s, "results")
+    # rut_depth_missing is shown as rut_depth's value; a soil-only run's wheel state (final.x_w ...,
+    # null) is left out.
+    result_rows = [(k, v) for k, v in flatten(results)
+                   if k != "rut_depth_missing" and not (k.startswith("final.") and v is None and not run.wheel)]
+    return [
         "<h2>Summary</h2>",
-        table([(k, v, UNITS.get(k, "")) for k, v in results], "Results"),
-        table([(k, v, UNITS.get(k, "")) for k, v in derived], "Derived quantities"),
-        table([(k, inputs[k], UNITS.get(k, "")) for k in KEY_INPUTS if k in inputs], "Key inputs (SI)"),
-        table([(k, v, UNITS.get(k, "")) for k, v in runinfo], "Run"),
-        "<h2>Figures</h2>",
+        table(result_rows, "Results", results),
+        table(flatten(section(s, "derived")), "Derived quantities", results),
+        table(input_rows(run), "Key inputs (SI)"),
+        table(run_rows(s), "Run"),
     ]
+
+
+def figures_html(drawn, skipped, failed):
+    parts = ["<h2>Figures</h2>"]
     for number, (name, heading, caption) in enumerate(drawn, start=1):
         parts.append(f"<figure id=\"{html.escape(name)}\"><h3>Figure {number}. {html.escape(heading)}</h3>"
                      f"<a href=\"figures/{html.escape(name)}\"><img src=\"figures/{html.escape(name)}\" "
@@ -852,23 +1160,64 @@ def write_report(run, drawn, skipped, failed):
         for name, heading, why in failed:
             parts.append(f"<li class=\"fail\">{html.escape(heading)} ({html.escape(name)}): failed, {html.escape(why)}</li>")
         parts.append("</ul>")
-    parts.append("</body></html>")
-    (run.dir / "report.html").write_text("\n".join(parts) + "\n", encoding="utf-8")
+    return parts
+
+
+def write_report(run, drawn, skipped, failed):
+    s = run.summary
+    title = s.get("title") or section(s, "inputs").get("meta", {}).get("title") or run.dir.name
+    parts = [
+        "<!DOCTYPE html>", "<html lang=\"en\"><head><meta charset=\"utf-8\">",
+        f"<title>{html.escape(str(title))}</title>", STYLE, "</head><body>",
+        f"<h1>{html.escape(str(title))}</h1>",
+        intro_html(run),
+        key_results_section(s),
+        warnings_section(s),
+        *summary_tables(run),
+        *figures_html(drawn, skipped, failed),
+        "</body></html>",
+    ]
+    (run.dir / "report.html").write_text("\n".join(p for p in parts if p) + "\n", encoding="utf-8")
 
 
 # ---------------------------------------------------------------------------------------------
 
 
-def main(argv=None):
+def parse_arguments(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run_dir", type=pathlib.Path, help="run directory written by `wheelsoil run`")
     parser.add_argument("--time", type=float, default=None,
                         help="time of the contact-force and field figures, s: the nearest snapshot (default: "
-                             "output.plot_time, else the snapshot after t = 0 nearest the middle of the run)")
+                             "output.plot_time, else the snapshot after t = 0 nearest the middle of the run); "
+                             "a time outside the run is warned about")
     parser.add_argument("--exaggeration", type=float, default=None,
                         help="displacement factor of the whole-domain deformed grid (default: automatic)")
-    parser.add_argument("-q", "--quiet", action="store_true", help="print nothing but warnings and errors")
-    args = parser.parse_args(argv)
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="print nothing but warnings and errors (no progress lines)")
+    return parser.parse_args(argv)
+
+
+def draw_figures(run, quiet):
+    """Draws FIGURES: (drawn, skipped, failed) lists of (name, heading, caption or why). Unless
+    quiet, a line on stderr before each figure says which one is being drawn."""
+    drawn, skipped, failed = [], [], []
+    for number, (name, heading, method) in enumerate(FIGURES, start=1):
+        if not quiet:
+            print(f"plot_run.py: drawing {name} ({number} of {len(FIGURES)})", file=sys.stderr, flush=True)
+        try:
+            drawn.append((name, heading, method(run)))
+        except Skip as e:
+            skipped.append((name, heading, str(e)))
+            (run.figdir / name).unlink(missing_ok=True)  # no stale figure of an earlier plot
+        except Exception as e:  # noqa: BLE001 -- one figure's failure must not lose the others
+            plt.close("all")
+            failed.append((name, heading, f"{type(e).__name__}: {e}"))
+            print(f"plot_run.py: warning: {name} failed:\n{traceback.format_exc()}", file=sys.stderr)
+    return drawn, skipped, failed
+
+
+def main(argv=None):
+    args = parse_arguments(argv)
     if args.exaggeration is not None and not args.exaggeration > 0:
         print("plot_run.py: error: --exaggeration must be positive", file=sys.stderr)
         return 2
@@ -883,19 +1232,11 @@ def main(argv=None):
         print(f"plot_run.py: error: {args.run_dir} is not a wheelsoil run directory "
               f"(it needs summary.json and history.csv): {e}", file=sys.stderr)
         return 2
+    outside = run.time_outside_run()
+    if outside:  # a warning: printed with --quiet too
+        print(f"plot_run.py: warning: {outside}", file=sys.stderr, flush=True)
     run.figdir.mkdir(exist_ok=True)
-    drawn, skipped, failed = [], [], []
-    for name, heading, method in FIGURES:
-        try:
-            caption = method(run)
-            drawn.append((name, heading, caption))
-        except Skip as e:
-            skipped.append((name, heading, str(e)))
-            (run.figdir / name).unlink(missing_ok=True)  # no stale figure of an earlier plot
-        except Exception as e:  # noqa: BLE001 -- one figure's failure must not lose the others
-            plt.close("all")
-            failed.append((name, heading, f"{type(e).__name__}: {e}"))
-            print(f"plot_run.py: warning: {name} failed:\n{traceback.format_exc()}", file=sys.stderr)
+    drawn, skipped, failed = draw_figures(run, args.quiet)
     write_report(run, drawn, skipped, failed)
     if not args.quiet:
         print(f"plot_run.py: {len(drawn)} figures in {run.figdir}, report {run.dir / 'report.html'}"

@@ -17,27 +17,27 @@ run() {  # name, then wheelsoil run arguments
   "$bin" run "$@" -o "$out/$name" --overwrite --quiet || echo "case $name: run failed (status $?)" >&2
 }
 
-for soil in a b c; do run "soil-$soil" "scenarios/landing-soil-$soil.toml"; done
+for soil in a b c; do run "soil-$soil" "scenarios/thesis/landing-soil-$soil.toml"; done
 # Moment of inertia (solid disc m r^2/2 = 0.774, hoop m r^2 = 1.548, a real tire and wheel ~20 kg m^2)
-for inertia in 1.548 20; do run "soil-a-inertia-$inertia" scenarios/landing-soil-a.toml --set wheel.inertia=$inertia; done
-run "soil-a-no-centripetal" scenarios/landing-soil-a.toml --set contact.centripetal=false
-run "soil-a-inertia-20-no-centripetal" scenarios/landing-soil-a.toml --set wheel.inertia=20 --set contact.centripetal=false
+for inertia in 1.548 20; do run "soil-a-inertia-$inertia" scenarios/thesis/landing-soil-a.toml --set wheel.inertia=$inertia; done
+run "soil-a-no-centripetal" scenarios/thesis/landing-soil-a.toml --set contact.centripetal=false
+run "soil-a-inertia-20-no-centripetal" scenarios/thesis/landing-soil-a.toml --set wheel.inertia=20 --set contact.centripetal=false
 # The tire held at the aircraft's speed (towed: v_x prescribed), light and realistic inertia
-for inertia in 0.774 20; do run "soil-a-towed-inertia-$inertia" scenarios/landing-soil-a.toml --set wheel.motion=towed --set wheel.inertia=$inertia; done
+for inertia in 0.774 20; do run "soil-a-towed-inertia-$inertia" scenarios/thesis/landing-soil-a.toml --set wheel.motion=towed --set wheel.inertia=$inertia; done
 # Wheel radius (mass, load fixed; inertia m r^2/2 follows the radius)
-for r in 20 26 30; do run "soil-a-radius-$r-in" scenarios/landing-soil-a.toml --set "wheel.radius=\"$r in\""; done
+for r in 20 26 30; do run "soil-a-radius-$r-in" scenarios/thesis/landing-soil-a.toml --set "wheel.radius=\"$r in\""; done
 # Mesh refinement: domain.refine = 1, 2, 4, 8 splits every element of the thesis's 45 x 10 grid
 # into k x k; the grid lines, the grading and the touch-down point stay (model.md 6.1). refine = 1
 # is the case soil-a; soil-a-mesh-LEVEL is refine = 2^LEVEL (the names scripts/plot_study.py reads).
 for level in 1 2 3; do
-  run "soil-a-mesh-$level" scenarios/landing-soil-a.toml --set domain.refine=$((1 << level)) \
+  run "soil-a-mesh-$level" scenarios/thesis/landing-soil-a.toml --set domain.refine=$((1 << level)) \
       --set output.figures=false
 done
 # Hour-glass control: the same mesh study with the Flanagan-Belytschko stiffness (the default of a
 # scenario that names none) and viscous forms; soil-a-hg-FORM-mesh-LEVEL is refine = 2^LEVEL.
 for form in flanagan-belytschko flanagan-belytschko-viscous; do
   for level in 0 1 2 3; do
-    run "soil-a-hg-$form-mesh-$level" scenarios/landing-soil-a.toml --set solver.hourglass=$form \
+    run "soil-a-hg-$form-mesh-$level" scenarios/thesis/landing-soil-a.toml --set solver.hourglass=$form \
         --set domain.refine=$((1 << level)) --set output.figures=false
   done
 done

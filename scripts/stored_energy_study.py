@@ -26,6 +26,8 @@ STRIP = ["wheel.enabled=false", "domain.length=4", "domain.depth=2", "domain.nod
          "boundaries.surface_load.x_max=2.2", "solver.end_time=0.3"]
 ELASTIC = ["soil.E=11.03e6", "soil.poisson=0.3"]
 UL_FB = ["solver.kinematics=updated-lagrangian", "solver.hourglass=flanagan-belytschko"]
+# The shipped plastic landing moves its mesh apart from the soil (ALE); this study is of the Lagrangian step.
+LAGRANGIAN = ["solver.mesh_motion=lagrangian"]
 # A closed elastic box without gravity: what the soil stores stays in it.
 CLOSED = ["soil.model=elastic", "boundaries.bottom=fixed", "boundaries.rear=roller", "boundaries.front=roller",
           "soil.initial_stress=none", "solver.gravity=0", "solver.residual_force=false", "contact.friction=0"]
@@ -40,10 +42,10 @@ CASES = [
     ("strip, drucker-prager (c = 8 kPa, 10 deg)", None,
      STRIP + ELASTIC + ["soil.model=drucker-prager", "soil.cohesion=8e3", "soil.friction_angle=10"]),
     ("strip, sls (E2/eta1 = 100 1/s)", None, STRIP + ["soil.E2_over_eta1=100"]),
-    ("reference landing, safety 0.5", "scenarios/landing-soil-a.toml", UL_FB),
-    ("reference landing, safety 0.125", "scenarios/landing-soil-a.toml", UL_FB + ["solver.safety=0.125"]),
-    ("plastic soil A landing, safety 0.5", "scenarios/plastic-soil-a.toml", UL_FB),
-    ("plastic soil A landing, safety 0.125", "scenarios/plastic-soil-a.toml", UL_FB + ["solver.safety=0.125"]),
+    ("reference landing, safety 0.5", "scenarios/thesis/landing-soil-a.toml", UL_FB),
+    ("reference landing, safety 0.125", "scenarios/thesis/landing-soil-a.toml", UL_FB + ["solver.safety=0.125"]),
+    ("plastic soil A landing, safety 0.5", "scenarios/plastic-soil-a.toml", UL_FB + LAGRANGIAN),
+    ("plastic soil A landing, safety 0.125", "scenarios/plastic-soil-a.toml", UL_FB + LAGRANGIAN + ["solver.safety=0.125"]),
     ("towed wheel, soil A, 20 m/s", None, TOWED + ["wheel.speed=20", "wheel.omega=34", "solver.end_time=0.24"]),
     ("towed wheel, soil A, 80 m/s", None, TOWED),
     ("towed wheel, soil A, 80 m/s, small strain", None, TOWED + ["solver.kinematics=small-strain"]),

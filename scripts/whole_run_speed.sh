@@ -19,7 +19,7 @@ DEFAULTS=(--set solver.hourglass=flanagan-belytschko --set solver.kinematics=upd
 GRID360=(--set domain.packing_y=0 --set domain.nodes_x=361 --set domain.nodes_y=81 --set solver.end_time=0.01)
 rate() {  # label, threads, then the run's arguments: prints "label|threads|M/s"
   local label=$1 threads=$2; shift 2
-  "$BIN" run scenarios/landing-soil-a.toml -o "$OUT/run" --overwrite -q --threads "$threads" \
+  "$BIN" run scenarios/thesis/landing-soil-a.toml -o "$OUT/run" --overwrite -q --threads "$threads" \
     --set output.figures=false "$@" 2>/dev/null || true
   /usr/bin/python3 -c 'import json,sys; r=json.load(open(sys.argv[1]))["run"]; print("%s|%s|%.2f" % (sys.argv[2], sys.argv[3], r["element_updates_per_second"] / 1e6))' \
     "$OUT/run/summary.json" "$label" "$threads"

@@ -1,8 +1,8 @@
 // wheelsoil: transient high-speed wheel-soil interaction by the control-volume finite element
 // method. Sample runs:
 //   wheelsoil run                          # reference landing on soil A into out/reference
-//   wheelsoil run scenarios/landing-soil-a.toml -o out/a --set wheel.radius=0.8
-//   wheelsoil info scenarios/landing-soil-a.toml
+//   wheelsoil run scenarios/thesis/landing-soil-a.toml -o out/a --set wheel.radius=0.8
+//   wheelsoil info scenarios/thesis/landing-soil-a.toml
 //   wheelsoil grid examples/grids/triangle.toml -o out/triangle
 #include <exception>
 #include <iostream>

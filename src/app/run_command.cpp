@@ -1,4 +1,4 @@
-// `wheelsoil run` and `wheelsoil info` (docs/model.md 12).
+// `wheelsoil run` (docs/model.md 12).
 #include <unistd.h>
 
 #include <iostream>
@@ -7,34 +7,15 @@
 #include "app/commands.hpp"
 #include "app/figures.hpp"
 #include "app/number_options.hpp"
+#include "app/scenario_options.hpp"
 #include "output/output_files.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
-#include "scenario/registry_docs.hpp"
 #include "scenario/units.hpp"
 
 namespace wheelsoil::app {
 
 namespace {
-
-struct ScenarioOptions {
-  std::string file;
-  std::vector<std::string> overrides;
-  std::optional<std::filesystem::path> path() const {
-    return file.empty() ? std::nullopt : std::optional<std::filesystem::path>(file);
-  }
-};
-
-void add_scenario_options(CLI::App& cmd, ScenarioOptions& o) {
-  cmd.add_option("scenario", o.file, "Scenario file (TOML); none: the reference landing on soil A")
-      ->check(CLI::ExistingFile);
-  cmd.add_option("--set", o.overrides, "Override a scenario key, e.g. --set wheel.radius=0.8 (repeatable)")
-      ->type_name("KEY=VALUE");
-}
-
-void print_warnings(const Scenario& s) {
-  for (const auto& w : s.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
-}
 
 // --checkpoint-every: a positive time, seconds or with a time unit.
 double checkpoint_interval(const std::string& text) {
@@ -80,7 +61,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
   cmd->add_option("-o,--output", *directory, "Run directory (default: output.directory, or out/<scenario name>)");
   cmd->add_flag("--overwrite", *overwrite, "Replace the outputs of a previous run in the run directory");
   cmd->add_flag("-q,--quiet", *quiet, "No progress line and no summary on the terminal");
-  cmd->add_option("--threads", *threads, "Threads of the run (default: all cores)")
+  cmd->add_option("--threads", *threads, "Threads of the run (default: all cores on a mesh of 4096 elements or more, else 1)")
       ->check(positive_integer());
   cmd->callback([=, &exit_status] {
     try {
@@ -107,7 +88,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
       opt.directory = *directory;
       opt.overwrite = *overwrite;
       opt.threads = *threads;
-      opt.progress = !*quiet && isatty(STDERR_FILENO);
+      opt.progress = *quiet ? ProgressMode::off : isatty(STDERR_FILENO) ? ProgressMode::terminal : ProgressMode::log;
       const RunOutcome r = sim.run(opt);
       if (r.already_completed) {
         say_already_completed(r.directory);
@@ -119,10 +100,15 @@ void add_run_command(CLI::App& app, int& exit_status) {
                   << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
       for (const auto& w : r.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
       if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
-      if (r.status == "interrupted")
+      const bool interrupted = r.status == "interrupted";
+      if (interrupted)
         std::cerr << "wheelsoil: continue it with: wheelsoil run --restart " << r.directory.string() << "\n";
+      // An interrupted run stops now: its figures are left to `wheelsoil plot`.
+      if (interrupted && sim.scenario().output.figures)
+        std::cerr << "wheelsoil: figures not drawn; draw them from what was written with: wheelsoil plot "
+                  << r.directory.string() << "\n";
       // Figures are drawn from the files just written; their failure does not fail the run.
-      if (sim.scenario().output.figures &&
+      if (!interrupted && sim.scenario().output.figures &&
           make_figures(r.directory, std::nullopt, *quiet) != kExitSuccess)
         std::cerr << "wheelsoil: warning: the figures of " << r.directory.string()
                   << " were not all made (see above); the run's other outputs are complete\n";
@@ -135,45 +121,6 @@ void add_run_command(CLI::App& app, int& exit_status) {
       exit_status = kExitBadInput;
     } catch (const CheckpointError& e) {
       std::cerr << "wheelsoil: error: cannot restart: " << e.what() << "\n";
-      exit_status = kExitBadInput;
-    }
-  });
-}
-
-void add_info_command(CLI::App& app, int& exit_status) {
-  auto* cmd = app.add_subcommand(
-      "info",
-      "Echo the scenario's inputs in SI and its derived quantities; no run. With --models or "
-      "--keys-markdown: the registered models, friction laws and boundary types");
-  auto scenario = std::make_shared<ScenarioOptions>();
-  auto models = std::make_shared<bool>(false);
-  auto keys_markdown = std::make_shared<bool>(false);
-  add_scenario_options(*cmd, *scenario);
-  cmd->add_flag(
-      "--models", *models,
-      "List the registered constitutive models, friction laws and boundary types with their keys");
-  cmd->add_flag(
-      "--keys-markdown", *keys_markdown,
-      "Print the key tables of the registered models, laws and boundary types as Markdown "
-      "(the generated blocks of docs/scenario.md)");
-  cmd->callback([=, &exit_status] {
-    if (*models || *keys_markdown) {
-      std::cout << (*models ? registry_listing() : "")
-                << (*keys_markdown ? registry_markdown() : "");
-      exit_status = kExitSuccess;
-      return;
-    }
-    try {
-      Scenario s = load_scenario(scenario->path(), scenario->overrides);
-      print_warnings(s);
-      nlohmann::json info;
-      info["inputs"] = s.inputs;
-      Simulation sim(std::move(s));
-      info["derived"] = sim.derived();
-      std::cout << info.dump(2) << "\n";
-      exit_status = kExitSuccess;
-    } catch (const InputError& e) {
-      std::cerr << "wheelsoil: error: " << e.what() << "\n";
       exit_status = kExitBadInput;
     }
   });

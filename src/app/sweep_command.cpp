@@ -1,7 +1,7 @@
 // `wheelsoil sweep SCENARIO.toml --set KEY=V1,V2,... [--set OTHER=X]... [-o DIR] [--jobs N]`
 // (model.md 8, 12): a parameter study. Sample runs:
-//   wheelsoil sweep scenarios/radius-sweep.toml --set 'wheel.radius=20 in,23 in,26 in,30 in'
-//   wheelsoil sweep scenarios/landing-soil-a.toml --set wheel.inertia=0.774,1.548,20 --set
+//   wheelsoil sweep scenarios/thesis/radius-sweep.toml --set 'wheel.radius=20 in,23 in,26 in,30 in'
+//   wheelsoil sweep scenarios/thesis/landing-soil-a.toml --set wheel.inertia=0.774,1.548,20 --set
 //   contact.centripetal=true,false
 //
 // A --set whose VALUE has commas at the top level (not inside [...], {...} or quotes) is a sweep

@@ -3,6 +3,7 @@
 // d(sxx) = C11 dexx + C12 deyy, d(syy) = C12 dexx + C11 deyy, d(sxy) = 2 G dexy,
 // d(szz) = nu (d(sxx) + d(syy)). With small strain the sum of increments is the total law of 3.1.
 #include "material/constitutive_model.hpp"
+#include "material/soil_a_defaults.hpp"
 
 namespace wheelsoil {
 
@@ -26,8 +27,8 @@ struct PlaneStrainElasticity {
 };
 
 struct LinearElasticParameters {
-  double youngs_modulus = 11.03e6;  // E, Pa
-  double poisson_ratio = 0.185;     // nu, -, in (-1, 0.5)
+  double youngs_modulus = kSoilAYoungsModulus;  // E, Pa
+  double poisson_ratio = kSoilAPoisson;         // nu, -, in (-1, 0.5)
 };
 
 class LinearElastic final : public ConstitutiveModel {

@@ -5,6 +5,7 @@
 #include "material/hereditary_integral.hpp"
 #include "material/incremental_rotation.hpp"
 #include "material/model_registry.hpp"
+#include "material/soil_a_defaults.hpp"
 #include "material/stored_energy.hpp"
 #include "solver/multiversion.hpp"
 
@@ -117,8 +118,6 @@ double StandardLinearSolid::stored_energy(const ElementFields& f, const InitialS
 
 namespace {
 
-constexpr double kPsi = 6894.757293168361;  // Pa
-
 std::unique_ptr<ConstitutiveModel> make_standard_linear_solid(const ParameterValues& v) {
   return std::make_unique<StandardLinearSolid>(read_standard_linear_solid(v));
 }
@@ -143,7 +142,7 @@ std::vector<ParameterKey> standard_linear_solid_keys() {
   return {
       {.name = "E2",
        .dimension = D::pressure,
-       .fallback = 1600.0 * kPsi,
+       .fallback = kSoilAYoungsModulus,
        .range = Range::positive(),
        .doc = "instantaneous Young's modulus E2 (soil A: 1600 psi)"},
       {.name = "poisson",
@@ -152,7 +151,7 @@ std::vector<ParameterKey> standard_linear_solid_keys() {
        .doc = "Poisson's ratio nu"},
       {.name = "shear_modulus",
        .dimension = D::pressure,
-       .fallback = 300.0 * kPsi,
+       .fallback = 300.0 * kPsiInPascal,
        .range = Range::positive(),
        .doc = "shear modulus G (soil A's measured 300 psi); \"isotropic\": G = E2 / (2 (1 + nu))",
        .words = {"isotropic"}},

@@ -5,17 +5,11 @@
 
 #include "material/mohr_coulomb_return.hpp"
 #include "material/principal_return.hpp"
+#include "material/soil_a_defaults.hpp"
 #include "scenario/parameter_key.hpp"
 #include "scenario/parameter_values.hpp"
 
 namespace wheelsoil {
-
-// Defaults: soil A of the thesis as undrained clay (docs/plastic-soil.md): E = E2 = 1600 psi,
-// nu = 0.185, and an undrained strength of its cone index over a cone factor of 15,
-// 80 psi / 15 = 36.8 kPa, frictionless (Tresca).
-inline constexpr double kSoilAYoungsModulus = 1600.0 * 6894.757293168361;  // Pa
-inline constexpr double kSoilAPoisson = 0.185;                     // -
-inline constexpr double kSoilAUndrainedStrength = 80.0 * 6894.757293168361 / 15.0;  // Pa
 
 std::vector<ParameterKey> isotropic_elastic_keys();  // E, poisson
 // cohesion, friction_angle, dilation_angle (degrees), tension_cutoff (Pa or "apex").

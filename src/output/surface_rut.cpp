@@ -28,6 +28,22 @@ std::optional<RutMeasure> measure_rut(const std::vector<SurfaceNodeState>& surfa
   return RutMeasure{sum / count, from, to, count};
 }
 
+std::string rut_missing_reason(double x_touchdown, double x_rear, double contact_length) {
+  char text[320];
+  if (x_rear - x_touchdown < 2.0 * contact_length)
+    std::snprintf(text, sizeof text,
+                  "no stretch behind the wheel: the rear of its contact patch is %.3g m past the touch-down "
+                  "point, less than the two contact lengths (2 x %.3g m) left out where it came down and "
+                  "where it still presses",
+                  x_rear - x_touchdown, contact_length);
+  else
+    std::snprintf(text, sizeof text, "no surface node in the stretch behind the wheel, x0 in [%.4g, %.4g] m",
+                  x_touchdown + contact_length, x_rear - contact_length);
+  return text;
+}
+
+const char* rut_kind(bool plastic_soil) { return plastic_soil ? "rut" : "residual depression"; }
+
 void write_surface_csv(const std::filesystem::path& file,
                        const std::vector<SurfaceNodeState>& surface) {
   std::string text = "i,x0,x,ux,uy\n";

@@ -16,6 +16,7 @@
 // came down and where it still presses.
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "solver/soil_model.hpp"
@@ -37,6 +38,13 @@ struct RutMeasure {
 // The rut over [x_touchdown + L, x_rear - L]; nothing when no surface node lies there.
 std::optional<RutMeasure> measure_rut(const std::vector<SurfaceNodeState>& surface,
                                       double x_touchdown, double x_rear, double contact_length);
+
+// Why measure_rut found nothing (results.rut_depth_missing), one sentence for the report.
+std::string rut_missing_reason(double x_touchdown, double x_rear, double contact_length);
+
+// What the settlement behind the wheel is (results.rut_kind): "rut" on a soil that yields (it
+// stays), "residual depression" on an elastic or viscoelastic one (it recovers with time).
+const char* rut_kind(bool plastic_soil);
 
 // Writes surface.csv (atomically).
 void write_surface_csv(const std::filesystem::path& file,

@@ -18,6 +18,7 @@
 
 #include "run/ale_remapper.hpp"
 #include "run/checkpoint.hpp"
+#include "run/progress_line.hpp"
 #include "scenario/scenario.hpp"
 #include "solver/history_record.hpp"
 #include "solver/integrator.hpp"
@@ -33,7 +34,7 @@ namespace wheelsoil {
 struct RunOptions {
   std::filesystem::path directory;  // empty: the scenario's output.directory
   bool overwrite = false;
-  bool progress = false;  // a progress line on stderr (a terminal)
+  ProgressMode progress = ProgressMode::off;  // a progress line on stderr (run/progress_line.hpp)
   int threads = 0;        // 0: OpenMP default
   std::optional<double> checkpoint_every;  // simulated seconds between checkpoints
   bool restart = false;   // continue from directory/checkpoint.bin

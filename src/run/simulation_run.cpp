@@ -14,14 +14,21 @@
 #include "output/summary.hpp"
 #include "output/surface_rut.hpp"
 #include "run/interrupt.hpp"
+#include "run/thread_count.hpp"
 #include "run/mesh_quality_tracker.hpp"
-#include "run/progress_line.hpp"
 #include "run/results_tracker.hpp"
 #include "run/run_guards.hpp"
 #include "run/simulation.hpp"
 #include "wheelsoil/version.hpp"
 
 namespace wheelsoil {
+
+namespace {
+// The threads the process may use (OMP_NUM_THREADS, else the cores), read before any run sets
+// its own count.
+const int kAvailableThreads = omp_get_max_threads();
+}  // namespace
+
 
 // The state of one run() beside the simulation's: outputs, guards, peaks, checkpoint schedule.
 struct Simulation::Run {
@@ -109,8 +116,9 @@ struct Simulation::Run {
 
   void open() {
     out.directory = options.directory.empty() ? sim.scenario_.output.directory : options.directory;
-    if (options.threads > 0) omp_set_num_threads(options.threads);
-    threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+    threads = options.threads > 0 ? options.threads
+                                  : default_thread_count(sim.soil_->element_count(), kAvailableThreads);
+    omp_set_num_threads(threads);
     if (options.restart) {
       load_checkpoint();  // refuses a checkpoint of another scenario or version first
       // A completed run is not computed again from its last checkpoint: its outputs stay as they
@@ -254,6 +262,8 @@ struct Simulation::Run {
     const std::optional<RutMeasure> rut = measure_rut(surface, results.x_touchdown, rear, front - rear);
     peaks["rut_depth"] = rut ? nlohmann::json(rut->depth) : nlohmann::json(nullptr);
     if (rut) peaks["rut_stretch"] = {rut->x_from, rut->x_to};
+    if (!rut) peaks["rut_depth_missing"] = rut_missing_reason(results.x_touchdown, rear, front - rear);
+    peaks["rut_kind"] = rut_kind(sim.soil_->constitutive_model().plastic_state() != nullptr);
   }
 
   void finish() {

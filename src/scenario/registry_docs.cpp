@@ -5,6 +5,7 @@
 
 #include "boundary/boundary_conditions.hpp"
 #include "material/model_factory.hpp"
+#include "scenario/quantity_text.hpp"
 #include "wheel/friction_law.hpp"
 
 namespace wheelsoil {
@@ -183,17 +184,31 @@ GeneratedDocBlock boundary_block() {
   return {"boundary-types", out.str()};
 }
 
+// The default as a reader takes it in: the default word, or the value with its unit and four
+// significant digits ("11.03 MPa", "0.185", "0 deg").
+std::string readable_default(const ParameterKey& k) {
+  if (!k.default_word.empty()) return "\"" + k.default_word + "\"";
+  if (k.plain_unit) return readable_number(k.fallback / k.plain_factor) + " " + k.plain_unit;
+  return readable_quantity(k.fallback, k.dimension);
+}
+
+void list_key(std::ostream& out, const std::string& section, const ParameterKey& k) {
+  const std::string words = quoted_words(k.words, "\"", "\"");
+  out << "    " << section << "." << k.name;
+  if (k.words_only)
+    out << " [word] default \"" << k.default_word << "\", one of " << words;
+  else
+    out << " [" << key_unit_text(k) << "] default " << readable_default(k) << ", " << range_text(k)
+        << (words.empty() ? "" : " or " + words);
+  out << ": " << k.doc << "\n";
+}
+
 void list_family(std::ostream& out, const ComponentFamily& f) {
   out << f.meaning << "s (" << f.section << "." << f.selector << ", default \"" << f.fallback
       << "\"):\n";
   for (const ComponentInfo* c : f.components) {
     out << "  " << c->name << ": " << c->doc << "\n";
-    for (const ParameterKey& k : c->keys) {
-      const std::string words = quoted_words(k.words, "\"", "\"");
-      out << "    " << f.section << "." << k.name << " [" << key_unit_text(k) << "] default "
-          << default_text(k) << ", " << range_text(k)
-          << (words.empty() ? "" : " or " + words) << ": " << k.doc << "\n";
-    }
+    for (const ParameterKey& k : c->keys) list_key(out, f.section, k);
   }
 }
 

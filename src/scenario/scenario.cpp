@@ -203,6 +203,7 @@ void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
   read_firm_base(r, s);
   if (const toml::table* t = r.sub_table("surface_load")) {
     TableReader lr(t, "boundaries.surface_load", r.file(), echo["surface_load"]);
+    lr.record_units(r.units_sink());
     SurfaceLoad& l = b.surface_load;
     l.enabled = true;
     if (lr.has("history")) {
@@ -244,7 +245,7 @@ void read_touchdown(TableReader& r, Scenario& s) {
       r.fail("touchdown_x", "a point of the surface, in [0, domain.length]",
              std::to_string(*x) + " m");
   } else if (w.touchdown_x) {
-    r.echo_value("touchdown_x", *w.touchdown_x);  // the default point, echoed too
+    r.echo_quantity("touchdown_x", *w.touchdown_x, D::length);  // the default point, echoed too
   } else if (w.touchdown_node) {
     r.echo_value("touchdown_node", *w.touchdown_node);
   }
@@ -257,7 +258,7 @@ void read_wheel(TableReader& r, Scenario& s) {
   w.width = r.quantity("width", D::length, w.width, Range::positive());
   w.mass = r.quantity("mass", D::mass, w.mass, Range::positive());
   w.inertia = r.optional_quantity("inertia", D::moment_of_inertia, Range::positive());
-  r.echo_value("inertia", w.moment_of_inertia());
+  r.echo_quantity("inertia", w.moment_of_inertia(), D::moment_of_inertia);
   w.load = r.pair("load", D::force, w.load);
   w.torque = r.quantity("torque", D::torque, w.torque);
   w.speed = r.quantity("speed", D::velocity, w.speed, Range::non_negative());
@@ -276,7 +277,7 @@ void read_wheel(TableReader& r, Scenario& s) {
                      "and lift_factor instead)",
              "a load");
     w.load = {0.0, 0.0};
-    r.echo_value("load", {0.0, 0.0});
+    r.echo_quantity("load", {0.0, 0.0}, D::force);
   }
   w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
   r.finish();
@@ -301,7 +302,7 @@ void read_strut(TableReader& r, StrutParameters& p) {
       r.quantity("discharge_coefficient", D::dimensionless, p.discharge_coefficient, Range{0.0, 1.0, false, true});
   p.oil_density = r.quantity("oil_density", D::density, p.oil_density, Range::positive());
   p.hydraulic_area = r.optional_quantity("hydraulic_area", D::area, Range::positive());
-  r.echo_value("hydraulic_area", p.oil_area());
+  r.echo_quantity("hydraulic_area", p.oil_area(), D::area);
   p.end_stop_stiffness = r.quantity("end_stop_stiffness", D::stiffness, p.end_stop_stiffness, Range::positive());
   if (!(p.air_volume > p.piston_area * p.stroke))
     r.fail("air_volume", "more than piston_area * stroke = " + std::to_string(p.piston_area * p.stroke) +
@@ -320,6 +321,7 @@ void read_gear(TableReader& r, Scenario& s, nlohmann::json& echo) {
   g.lift_factor = r.quantity("lift_factor", D::dimensionless, g.lift_factor, Range::closed(0.0, 1.5));
   g.horizontal_force = r.quantity("horizontal_force", D::force, g.horizontal_force);
   TableReader sr(r.sub_table("strut"), "gear.strut", r.file(), echo["strut"]);
+  sr.record_units(r.units_sink());
   read_strut(sr, g.strut);
   r.finish();
 }
@@ -358,6 +360,7 @@ void read_mesh_motion(TableReader& r, Scenario& s) {
            "\" (\"ale\" needs \"central-difference\": the remap moves the half-step velocities it carries)", "\"ale\"");
   AleSettings& a = s.solver.ale;
   TableReader ar(r.sub_table("ale"), "solver.ale", r.file(), s.inputs["solver"]["ale"]);
+  ar.record_units(r.units_sink());
   a.every = int(ar.integer("every", a.every, 0, 1'000'000'000));
   a.trigger_move = ar.quantity("trigger_move", D::dimensionless, a.trigger_move, Range::closed(0.0, 1.0));
   constexpr double kDeg = M_PI / 180.0;
@@ -423,7 +426,7 @@ void read_output(TableReader& r, Scenario& s) {
   if (r.has("snapshot_times"))
     o.snapshot_times = r.quantities("snapshot_times", D::time, Range::non_negative());
   else
-    r.echo_value("snapshot_times", o.snapshot_times);
+    r.echo_quantity("snapshot_times", o.snapshot_times, D::time);
   o.snapshot_every = r.optional_quantity("snapshot_every", D::time, Range::positive());
   o.plot_time = r.optional_quantity("plot_time", D::time, Range::non_negative());
   o.probes = r.points("probes");
@@ -453,8 +456,11 @@ Scenario read_root(const toml::table& root, Scenario s) {
   nlohmann::json& in = s.inputs;
   const std::filesystem::path file = s.file ? *s.file : std::filesystem::path();
   TableReader top(&root, "", file, in);
+  top.record_units(&s.input_units);
   auto section = [&](const char* name) {
-    return TableReader(top.sub_table(name), name, file, in[name]);
+    TableReader r(top.sub_table(name), name, file, in[name]);
+    r.record_units(&s.input_units);
+    return r;
   };
   // The sections in an order their keys can depend on: the domain before the wheel (whose
   // touch-down point is checked against it).

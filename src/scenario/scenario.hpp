@@ -6,6 +6,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -77,6 +78,8 @@ struct Scenario {
   OutputParameters output;
   std::vector<std::string> warnings;  // accepted but unusual values
   nlohmann::json inputs;              // every value in SI, as read (summary.json `inputs`)
+  // The SI unit of each quantity of `inputs` by its dotted key ("wheel.radius" -> "m").
+  std::map<std::string, std::string> input_units;
 };
 
 // Reads a scenario file (none: the defaults) and applies --set KEY=VALUE overrides. Throws

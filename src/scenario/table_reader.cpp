@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "scenario/quantity_text.hpp"
+
 namespace wheelsoil {
 
 bool Range::contains(double v) const {
@@ -70,6 +72,10 @@ TableReader::TableReader(const toml::table* table, std::string name, std::filesy
 
 std::string TableReader::display_key(const std::string& key) const {
   return name_.empty() ? key : name_ + "." + key;
+}
+
+void TableReader::record_unit(const std::string& key, const Dimension& dim) {
+  if (units_) (*units_)[display_key(key)] = unit_symbol(dim);
 }
 
 std::string TableReader::where(const std::string& key) const {
@@ -172,6 +178,7 @@ double TableReader::quantity(const std::string& key, Dimension dim, double fallb
   const auto v = optional_quantity(key, dim, range, plain_unit, plain_factor);
   if (v) return *v;
   echo_[key] = fallback;
+  record_unit(key, dim);
   return fallback;
 }
 
@@ -182,6 +189,7 @@ std::optional<double> TableReader::optional_quantity(const std::string& key, Dim
   const double v = to_si(key, *n, dim, plain_unit, plain_factor);
   check_range(key, v, range, n, plain_unit, plain_factor);
   echo_[key] = v;
+  record_unit(key, dim);
   return v;
 }
 
@@ -194,6 +202,7 @@ std::array<double, 2> TableReader::pair(const std::string& key, Dimension dim, s
     for (std::size_t k = 0; k < 2; ++k) out[k] = to_si(key, *a->get(k), dim, nullptr, 1.0);
   }
   echo_[key] = {out[0], out[1]};
+  record_unit(key, dim);
   return out;
 }
 
@@ -218,6 +227,7 @@ std::vector<std::array<double, 2>> TableReader::pairs(const std::string& key, Di
   nlohmann::json j = nlohmann::json::array();
   for (const auto& p : out) j.push_back({p[0], p[1]});
   echo_[key] = j;
+  if (first == second) record_unit(key, first);
   return out;
 }
 
@@ -233,6 +243,7 @@ std::vector<double> TableReader::quantities(const std::string& key, Dimension di
     }
   }
   echo_[key] = out;
+  record_unit(key, dim);
   return out;
 }
 

@@ -4,6 +4,7 @@
 // with a "did you mean" hint.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -58,8 +59,17 @@ class TableReader {
 
   // The string value of `key` if it is a string ("" otherwise); does not mark the key as read.
   std::string optional_string_if(const std::string& key) const;
+  // Records the SI unit of every quantity read from now on into `units`, by its dotted key
+  // ("wheel.radius" -> "m"; `wheelsoil info`); the sink is passed on with units_sink().
+  void record_units(std::map<std::string, std::string>* units) { units_ = units; }
+  std::map<std::string, std::string>* units_sink() const { return units_; }
   // Echoes a value that was derived rather than read (e.g. a default computed from others).
   void echo_value(const std::string& key, nlohmann::json value) { echo_[key] = std::move(value); }
+  // The same for a quantity of dimension `dim`, whose unit is recorded.
+  void echo_quantity(const std::string& key, nlohmann::json value, const Dimension& dim) {
+    echo_[key] = std::move(value);
+    record_unit(key, dim);
+  }
   bool has(const std::string& key) const;
   const toml::table* sub_table(const std::string& key);  // marks the key as known
   void mark_known(const std::string& key) { known_.insert(key); }
@@ -76,12 +86,14 @@ class TableReader {
   void check_range(const std::string& key, double v, Range range, const toml::node* n,
                    const char* plain_unit = nullptr, double plain_factor = 1.0) const;
   std::string display_key(const std::string& key) const;
+  void record_unit(const std::string& key, const Dimension& dim);
 
   const toml::table* table_;
   std::string name_;
   std::filesystem::path file_;
   nlohmann::json& echo_;
   std::set<std::string> known_;
+  std::map<std::string, std::string>* units_ = nullptr;
 
  public:
   // "file:line: [section]" ("the top level" for the root), for messages about a whole table

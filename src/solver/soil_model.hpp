@@ -120,6 +120,9 @@ struct SoilEnergies {
 
 class SoilModel {
  public:
+  // Meshes below this many elements run the kernels on one thread: there, the passes are too
+  // short for a team to share (a few microseconds each, and more on a loaded machine).
+  static constexpr std::size_t kParallelThreshold = 4096;
   // Throws std::invalid_argument for an empty mesh, invalid settings or a roller side that is
   // not axis-aligned (a roller prescribes an axis component of the velocity, model.md 4.3), and
   // InvertedElementError for an element of the initial mesh with A <= 0.
@@ -273,10 +276,6 @@ class SoilModel {
     std::size_t n1, n2, element;
     BoundarySide side;
   };
-  // Meshes below this many elements run the kernels on one thread: there, the passes are too
-  // short for a team to share (a few microseconds each, and more on a loaded machine).
-  static constexpr std::size_t kParallelThreshold = 4096;
-
   ElementFields fields_view();
   // Whether the coming evaluation measures the shape quality (kQualityEvery).
   bool measures_quality_now() const { return (element_updates_ / element_count()) % kQualityEvery == 0; }

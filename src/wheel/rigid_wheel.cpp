@@ -1,5 +1,6 @@
 #include "wheel/rigid_wheel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -101,8 +102,8 @@ double RigidWheel::kinetic_energy() const {
 }
 
 double RigidWheel::slip() const {
-  const double ro = radius() * v_[2];
-  return ro == 0.0 ? std::numeric_limits<double>::quiet_NaN() : (ro - v_[0]) / ro;
+  const double ro = radius() * v_[2], scale = std::max(std::abs(v_[0]), std::abs(ro));
+  return scale == 0.0 ? 0.0 : (ro - v_[0]) / scale;
 }
 
 void RigidWheel::add_history(HistorySection section, HistoryRecord& r) const {

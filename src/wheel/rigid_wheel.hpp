@@ -65,7 +65,10 @@ class RigidWheel final : public Body {
   // coupling at every evaluation. Not booked as external work: the strut books its energies.
   void set_axle_force(double force) { axle_force_ = force; }
   double axle_force() const { return axle_force_; }
-  double slip() const;  // (r omega - v_x) / (r omega); NaN when omega = 0
+  // (r omega - v_x) / max(|v_x|, |r omega|): the driving slip (r omega - v_x) / (r omega) of a
+  // driven wheel, minus the skid (v_x - r omega) / v_x of a braked or spinning-up one; -1 for a
+  // wheel that slides without turning, 0 at rest.
+  double slip() const;
 
   // The equations of motion for the coming velocity update v' = v_before + kick_dt a, with the
   // prescribed accelerations of the motion mode (docs/model.md 5.3).

@@ -22,7 +22,7 @@ const char* to_string(WheelMotion motion);
 
 struct WheelParameters {
   bool enabled = true;
-  // The reference tire in SI as the unit parser reads scenarios/landing-soil-a.toml (model.md 8).
+  // The reference tire in SI as the unit parser reads scenarios/thesis/landing-soil-a.toml (model.md 8).
   double radius = 23.0 * 0.0254;  // r, m (23 in)
   double width = 0.4064;          // b, m (16 in)
   double mass = 10.0 * 0.45359237;  // m_w, kg (10 lb), whole tire

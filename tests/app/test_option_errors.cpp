@@ -27,7 +27,7 @@ TEST(OptionErrors, EachBadNumericOptionIsOneReadableLine) {
       {"plot out/none --exaggeration -3", "--exaggeration", "found -3"},
       {"run --checkpoint-every -1 -o out/none", "--checkpoint-every", "-1"},
       {"run --checkpoint-every '-5 ms' -o out/none", "--checkpoint-every", "-5 ms"},
-      {"sweep " + std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml --jobs 0",
+      {"sweep " + std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml --jobs 0",
        "--jobs", "found 0"},
   };
   for (const BadOption& c : cases) {

@@ -28,7 +28,7 @@ std::vector<std::string> lines_of(const fs::path& file) {
   return lines;
 }
 
-const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml";
+const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml";
 // A short run (about 17 steps) without field files and figures.
 const std::string kShort =
     " --set solver.end_time=0.004 --set output.vtk=false --set output.figures=false";

@@ -21,7 +21,7 @@ namespace {
 using namespace wheelsoil;
 namespace fs = std::filesystem;
 
-const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml";
+const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml";
 
 std::string error_of(const std::vector<std::string>& sets) {
   try {

@@ -21,7 +21,7 @@ namespace {
 using namespace wheelsoil;
 namespace fs = std::filesystem;
 
-const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml";
+const std::string kScenario = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml";
 
 Scenario reference(int refine, std::vector<std::string> sets = {}) {
   sets.push_back("domain.refine=" + std::to_string(refine));

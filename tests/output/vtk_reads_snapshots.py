@@ -32,7 +32,7 @@ def check(condition, what):
 
 
 def run(binary, directory, encoding):
-    subprocess.run([binary, "run", str(ROOT / "scenarios/landing-soil-a.toml"), "-q", "-o", str(directory),
+    subprocess.run([binary, "run", str(ROOT / "scenarios/thesis/landing-soil-a.toml"), "-q", "-o", str(directory),
                     "--threads", "2", "--set", "solver.end_time=0.004", "--set", "output.snapshot_times=[0.002]",
                     "--set", "output.figures=false", "--set", f"output.vtk_encoding={encoding}"], check=True)
     return sorted((directory / "fields").glob("field_*.vtu"))

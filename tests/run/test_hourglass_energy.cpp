@@ -67,7 +67,7 @@ ProgramRun run_landing(const std::string& name, const std::string& arguments, bo
 }
 
 TEST(HourglassEnergy, TheSourcesControlOnTheReferenceLandingIsWarnedAbout) {
-  const ProgramRun r = run_landing("lh", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml", true);
+  const ProgramRun r = run_landing("lh", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml", true);
   EXPECT_EQ(r.result.status, 0) << r.result.output;
   ASSERT_TRUE(r.summary.is_object());
   EXPECT_EQ(r.summary["inputs"]["solver"]["hourglass"], "last-harkness");

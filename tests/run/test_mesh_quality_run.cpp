@@ -42,7 +42,7 @@ bool warns_about_the_mesh(const nlohmann::json& summary) {
 }
 
 TEST(MeshQualityRun, TheReferenceLandingKeepsAGoodMesh) {
-  const nlohmann::json s = run_summary("reference", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml");
+  const nlohmann::json s = run_summary("reference", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml");
   ASSERT_TRUE(s.is_object());
   EXPECT_EQ(s["run"]["mesh_quality"], "good");
   EXPECT_FALSE(warns_about_the_mesh(s));

@@ -62,9 +62,9 @@ nlohmann::json summary_of(const fs::path& dir) { return nlohmann::json::parse(re
 // steps to 0.012 s, long enough to be interrupted. Fields at 0, 0.006 s and at the end. One
 // thread: the state does not depend on the thread count (test_determinism.cpp), and two threads
 // on a loaded two-core machine spin in OpenMP barriers (seconds instead of a fraction of one).
-std::vector<std::string> fine_landing(double end_time) {
+std::vector<std::string> fine_landing(double end_time, bool figures = false) {
   return {"--quiet",           "--threads",        "1",
-          "--set",             "output.figures=false",
+          "--set",             figures ? "output.figures=true" : "output.figures=false",
           "--set",             "domain.nodes_x=181",
           "--set",             "domain.nodes_y=37",
           "--set",             "wheel.touchdown_node=44",
@@ -87,7 +87,8 @@ struct Interrupted {
 
 // Starts `wheelsoil run ARGS -o DIR`, waits until the time loop runs (history.csv has a row after
 // its header and the t = 0 row), sends `signal_number` and waits for the exit.
-Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::path& dir, int signal_number = SIGINT) {
+Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::path& dir, int signal_number = SIGINT,
+                              const fs::path& log = "/dev/null") {
   std::vector<std::string> argv_strings{WHEELSOIL_BINARY, "run"};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   argv_strings.insert(argv_strings.end(), {"-o", dir.string()});
@@ -97,7 +98,7 @@ Interrupted run_and_interrupt(const std::vector<std::string>& args, const fs::pa
   const pid_t pid = fork();
   if (pid == 0) {
     // Child: quiet, then the program.
-    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr) _exit(127);
+    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen(log.c_str(), "w", stderr) == nullptr) _exit(127);
     execv(argv[0], argv.data());
     _exit(127);
   }
@@ -169,18 +170,23 @@ TEST(Restart, InterruptedLandingRestartsToTheUninterruptedHistory) {
   fs::remove_all(dir);
 }
 
-TEST(Restart, SigtermStopsTheRunLikeSigint) {
+TEST(Restart, SigtermStopsTheRunLikeSigintWithoutDrawingFigures) {
   const fs::path dir = fresh_dir("sigterm");
   double end_time = 0.012;
   Interrupted stop;
   for (int attempt = 0; attempt < 4; ++attempt, end_time *= 2.0) {
     fs::remove_all(dir);
-    stop = run_and_interrupt(fine_landing(end_time), dir, SIGTERM);
+    stop = run_and_interrupt(fine_landing(end_time, true), dir, SIGTERM, dir.string() + ".log");
     if (stop.signalled) break;
   }
   ASSERT_TRUE(stop.signalled) << "the run ended before it could be interrupted";
   EXPECT_EQ(stop.status, 1);
   EXPECT_LT(stop.seconds_after_signal, 5.0);
+  // A stopped run skips its figures (seconds of drawing on a large mesh) and names the command
+  // that draws them.
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+  const std::string log = read_bytes(dir.string() + ".log");
+  EXPECT_NE(log.find("wheelsoil plot " + dir.string()), std::string::npos) << log;
   const nlohmann::json stopped = summary_of(dir);
   EXPECT_EQ(stopped["run"]["status"], "interrupted");
   EXPECT_EQ(stopped["results"]["end_reason"].get<std::string>().rfind("signal SIGTERM at step ", 0), 0u)

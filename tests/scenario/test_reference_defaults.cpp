@@ -1,5 +1,5 @@
 // The built-in defaults are the reference landing of model.md 8 exactly as the shipped
-// scenarios/landing-soil-a.toml writes it: an empty scenario and that file give the same `inputs`
+// scenarios/thesis/landing-soil-a.toml writes it: an empty scenario and that file give the same `inputs`
 // (every value in SI, as `wheelsoil info` prints them), value for value and bit for bit, apart from
 // the title and the keys whose default differs from the file on purpose: the hour-glass control
 // (solver.hourglass* and solver.kinematics: the file names the thesis's methods, the defaults are
@@ -44,7 +44,7 @@ TEST(ReferenceDefaults, EmptyScenarioEqualsTheShippedReferenceFile) {
   std::ofstream(dir / "landing-soil-a.toml") << "";
   std::map<std::string, nlohmann::json> defaults, file;
   flatten(load_scenario(dir / "landing-soil-a.toml").inputs, "", defaults);
-  flatten(load_scenario(fs::path(WHEELSOIL_SOURCE_DIR) / "scenarios/landing-soil-a.toml").inputs,
+  flatten(load_scenario(fs::path(WHEELSOIL_SOURCE_DIR) / "scenarios/thesis/landing-soil-a.toml").inputs,
           "", file);
   fs::remove_all(dir);
   ASSERT_GT(defaults.size(), 40u);  // the whole echo, not a part of it

@@ -65,7 +65,7 @@ TEST(EdgePenetration, AWheelOnTheMiddleOfALongEdgeIsHeldByIt) {
 }
 
 TEST(EdgePenetration, TheReferenceLandingsEdgesStayOutsideTheRimBeyondTheirChords) {
-  const nlohmann::json s = run_summary("reference", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-soil-a.toml");
+  const nlohmann::json s = run_summary("reference", std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/thesis/landing-soil-a.toml");
   ASSERT_TRUE(s.is_object());
   const double depth = s["results"]["max_edge_penetration"].get<double>();
   const double sinkage = s["results"]["peak_sinkage"].get<double>();

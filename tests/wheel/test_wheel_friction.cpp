@@ -138,5 +138,24 @@ TEST(WheelFriction, TowedWheelKeepsItsPrescribedSpeedOnSoftSoil) {
   EXPECT_GT(sim.contact()->observables().sinkage, 0.01);  // it did plough into the soil
 }
 
+// The slip (model.md 5.1) is defined for every state of the wheel: the landing wheel of the
+// reference case touches down sliding without turning (omega = 0): slip -1 exactly, where
+// (r omega - v_x) / (r omega) was undefined; a driven wheel held at wheel.slip = s turns at
+// r omega = v_x / (1 - s) and reads back s to round-off; a wheel at rest reads 0.
+TEST(WheelSlip, IsDefinedForASlidingADrivenAndAResting) {
+  {
+    Simulation sim(testing::wheel_scenario({"wheel.omega=0"}));
+    EXPECT_EQ(sim.wheel()->slip(), -1.0);
+  }
+  {
+    Simulation sim(testing::wheel_scenario({"wheel.motion=driven", "wheel.slip=0.2"}));
+    EXPECT_NEAR(sim.wheel()->slip(), 0.2, 1e-14);
+  }
+  {
+    Simulation sim(testing::wheel_scenario({"wheel.speed=0", "wheel.omega=0", "wheel.angle=0"}));
+    EXPECT_EQ(sim.wheel()->slip(), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace wheelsoil
