@@ -22,9 +22,11 @@ program: configure
 	@echo "building wheelsoil (first build takes a few minutes)..."
 	@cmake --build --preset release -j $(JOBS) --target wheelsoil
 
-# The demo directory is the demo's own: each `make demo` replaces the previous demo's outputs.
+# The demo directory is the demo's own: each `make demo` replaces the previous demo's outputs. The gear
+# landing on the grid refined twice: its drag, sinkage and strut force are within 2 % of refine 4
+# (README).
 demo: program
-	@./build/release/wheelsoil run scenarios/landing-gear-367-80.toml -o $(DEMO_DIR) --overwrite
+	@./build/release/wheelsoil run scenarios/landing-gear-367-80.toml --set domain.refine=2 -o $(DEMO_DIR) --overwrite
 	@echo "Report: $(DEMO_DIR)/report.html (figures in $(DEMO_DIR)/figures, ParaView: $(DEMO_DIR)/fields.pvd)"
 
 # The source's reference landings (scenarios/thesis/) and their study (docs/reference-landing.md)

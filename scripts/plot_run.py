@@ -877,10 +877,11 @@ KEY_INPUTS = [
     "soil.dilation_angle", "soil.tension_cutoff", "wheel.enabled", "wheel.radius", "wheel.width",
     "wheel.mass", "wheel.inertia", "wheel.load", "wheel.speed", "wheel.angle", "wheel.omega", "wheel.motion",
     "contact.friction", "contact.adhesion", "contact.law", "contact.centripetal", "domain.length", "domain.depth",
-    "domain.nodes_x", "domain.nodes_y", "domain.packing_y", "boundaries.surface", "boundaries.bottom",
+    "domain.nodes_x", "domain.nodes_y", "domain.packing_y", "domain.refine", "boundaries.surface", "boundaries.bottom",
     "boundaries.rear", "boundaries.front", "boundaries.transmitting", "boundaries.firm_base_depth",
     "boundaries.surface_load.pressure", "solver.integrator", "solver.safety",
-    "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass", "gear.sprung_mass", "gear.lift_factor",
+    "solver.dt", "solver.end_time", "solver.kinematics", "solver.hourglass", "solver.mesh_motion", "gear.sprung_mass",
+    "gear.lift_factor",
     "gear.strut.stroke", "gear.strut.piston_area", "gear.strut.air_pressure", "gear.strut.air_volume",
     "gear.strut.orifice_area", "output.directory",
 ]

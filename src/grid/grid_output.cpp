@@ -36,8 +36,8 @@ nlohmann::json grid_report(const GridSpec& spec, const GridResult& result) {
   j["nodes_y"] = spec.nodes_y;
   j["imax"] = result.mesh.imax;
   j["jmax"] = result.mesh.jmax;
-  j["packing_x"] = spec.packing_x;
-  j["packing_y"] = spec.packing_y;
+  j["line_packing_x"] = spec.line_packing_x;
+  j["line_packing_y"] = spec.line_packing_y;
   j["domain_size"] = spec.domain.size;
   j["relaxation"] = {{"method", relaxation_method_name(spec.relaxation.method)},
                      {"tolerance", spec.relaxation.tolerance},

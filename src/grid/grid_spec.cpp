@@ -171,8 +171,19 @@ int read_grid_line_count(TableReader& r, const std::string& key, int fallback) {
 void read_grid_lines(TableReader& r, GridSpec& spec) {
   spec.nodes_x = read_grid_line_count(r, "nodes_x", spec.nodes_x);
   spec.nodes_y = read_grid_line_count(r, "nodes_y", spec.nodes_y);
-  spec.packing_x = read_number(r, "packing_x", spec.packing_x);
-  spec.packing_y = read_number(r, "packing_y", spec.packing_y);
+  // The thesis's per-line intensity B (model.md 6.4); `packing_*` is the intensity over the
+  // normalised coordinate everywhere else (a scenario's [domain]), so that name is refused here.
+  for (const char* axis : {"x", "y"}) {
+    const std::string old_key = std::string("packing_") + axis;
+    if (r.has(old_key))
+      r.fail(old_key, std::string("line_packing_") + axis + " = B, the intensity per grid line (renamed to line_packing_" +
+                          axis + ": packing_" + axis + " is the intensity over the normalised coordinate, "
+                          "B (nodes_" + axis + " - 1), as in a scenario's [domain]; write the same number as line_packing_" +
+                          axis + ")",
+             "packing_" + std::string(axis));
+  }
+  spec.line_packing_x = read_number(r, "line_packing_x", spec.line_packing_x);
+  spec.line_packing_y = read_number(r, "line_packing_y", spec.line_packing_y);
   r.finish();
 }
 
@@ -286,7 +297,7 @@ GridSpec load_grid_file(const std::filesystem::path& path) {
 }
 
 GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y,
-                               double packing_x, double packing_y, const toml::table& surface_curve,
+                               double line_packing_x, double line_packing_y, const toml::table& surface_curve,
                                const std::filesystem::path& source_file) {
   Echo echo;
   TableReader r(&surface_curve, "domain.surface", source_file, echo.json);
@@ -309,8 +320,8 @@ GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nod
   GridSpec spec;
   spec.nodes_x = nodes_x;
   spec.nodes_y = nodes_y;
-  spec.packing_x = packing_x;
-  spec.packing_y = packing_y;
+  spec.line_packing_x = line_packing_x;
+  spec.line_packing_y = line_packing_y;
   spec.source_file = source_file;
   const Point2 a = surface.start(), b = surface.end();
   const Point2 bottom_rear{0.0, depth}, bottom_front{length, depth};
@@ -324,8 +335,8 @@ GridResult generate_grid(const GridSpec& spec) {
   GridResult out;
   RelaxationResult relaxed;
   try {
-    const OrthogonalGrid initial(spec.domain, spec.nodes_x, spec.nodes_y, spec.packing_x,
-                                 spec.packing_y);
+    const OrthogonalGrid initial(spec.domain, spec.nodes_x, spec.nodes_y, spec.line_packing_x,
+                                 spec.line_packing_y);
     relaxed = relax_grid(initial, spec.relaxation);
   } catch (const std::invalid_argument& e) {
     throw GridInputError(spec.source_file.string() + ": " + e.what());

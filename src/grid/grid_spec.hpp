@@ -1,7 +1,7 @@
 #pragma once
 // Grid files (model.md 6.4) and the grid generator's entry points.
 //
-//   [grid]                 nodes_x, nodes_y (>= 3; default 22, 12), packing_x, packing_y (0)
+//   [grid]                 nodes_x, nodes_y (>= 3; default 22, 12), line_packing_x, line_packing_y (0)
 //   [boundary.surface]     j = 0, from the rear to the front
 //   [boundary.front]       i = imax    (front, bottom and rear may run either way round;
 //   [boundary.bottom]      j = jmax     their ends must meet the corners)
@@ -43,8 +43,8 @@ class GridInputError : public InputError {
 struct GridSpec {
   int nodes_x = 22;        // grid lines along i, i = 0..nodes_x-1
   int nodes_y = 12;        // grid lines along j, j = 0 is the surface
-  double packing_x = 0.0;  // sinh intensity factor along i (0 = uniform), model.md 6.1
-  double packing_y = 0.0;  // sinh intensity factor along j, packing toward the surface
+  double line_packing_x = 0.0;  // sinh intensity factor B per grid line along i (0 = uniform), model.md 6.1
+  double line_packing_y = 0.0;  // the same along j, packing toward the surface
   GridDomain domain;       // the four sides, oriented and checked
   RelaxationSettings relaxation;
   std::filesystem::path source_file;  // for messages; relative profile files are read beside it
@@ -78,7 +78,7 @@ GridSpec load_grid_file(const std::filesystem::path& path);
 // RelaxationSettings (change spec.relaxation before generate_grid to tune). Errors name
 // `source_file` and the keys as `domain.surface.<key>`. Throws GridInputError.
 GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nodes_y,
-                               double packing_x, double packing_y, const toml::table& surface_curve,
+                               double line_packing_x, double line_packing_y, const toml::table& surface_curve,
                                const std::filesystem::path& source_file);
 
 // Generates the grid: algebraic initial grid, dynamic relaxation, quality. Does not throw for

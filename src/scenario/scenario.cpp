@@ -622,8 +622,8 @@ void check_grid_file(const Scenario& s) {
                    folder + "); found '" + p.string() + "', which is not a readable file");
 }
 
-// The grid file's or the surface curve's grid spec, refined: the per-interval packing of a grid
-// file ([grid] packing_y, model.md 6.4) is divided by the refinement to keep its grading.
+// The grid file's or the surface curve's grid spec, refined: the per-line packing of a grid
+// file ([grid] line_packing_y, model.md 6.4) is divided by the refinement to keep its grading.
 GridSpec generated_grid_spec(const Scenario& s) {
   const DomainParameters& d = s.domain;
   if (d.grid_file) {
@@ -631,8 +631,8 @@ GridSpec generated_grid_spec(const Scenario& s) {
     GridSpec spec = load_grid_file(*d.grid_file);
     spec.nodes_x = refined_line_count(spec.nodes_x, d.refine);
     spec.nodes_y = refined_line_count(spec.nodes_y, d.refine);
-    spec.packing_x *= 1.0 / double(d.refine);
-    spec.packing_y *= 1.0 / double(d.refine);
+    spec.line_packing_x *= 1.0 / double(d.refine);
+    spec.line_packing_y *= 1.0 / double(d.refine);
     return spec;
   }
   const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");

@@ -34,7 +34,7 @@ GridSpec rectangle_spec(double length, double depth, int nodes_x, int nodes_y, d
   GridSpec spec;
   spec.nodes_x = nodes_x;
   spec.nodes_y = nodes_y;
-  spec.packing_y = packing_y;
+  spec.line_packing_y = packing_y;
   spec.domain = assemble_domain(BoundaryCurve::line(a, b), BoundaryCurve::line(b, c),
                                 BoundaryCurve::line(d, c), BoundaryCurve::line(a, d));
   return spec;
@@ -78,7 +78,7 @@ TEST(GridGeneration, RectangleScaleFactorIsLengthOverWidthTimesJmaxOverImax) {
 // I_x, I_y of (4.33)-(4.34) at the interior nodes, computed here from the formulas (independently
 // of OrthogonalGrid), divided by (1 + delta^2): the residual as a displacement for alpha = dt = 1.
 double max_interior_residual(const GridSpec& spec, const GridResult& r) {
-  const PackingFunction f{r.mesh.imax, spec.packing_x}, g{r.mesh.jmax, spec.packing_y};
+  const PackingFunction f{r.mesh.imax, spec.line_packing_x}, g{r.mesh.jmax, spec.line_packing_y};
   const StructuredMesh& m = r.mesh;
   double worst = 0.0;
   for (int j = 1; j < m.jmax; ++j)

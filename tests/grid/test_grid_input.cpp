@@ -50,11 +50,11 @@ bool contains(const std::string& s, const std::string& part) {
 
 TEST(GridInput, ReadsTheKeysOfSpec64) {
   const GridSpec spec = read(
-      std::string("[grid]\nnodes_x = 9\nnodes_y = 5\npacking_y = 0.4\n") + kSquareSides +
+      std::string("[grid]\nnodes_x = 9\nnodes_y = 5\nline_packing_y = 0.4\n") + kSquareSides +
       "[relaxation]\nmethod = \"damped\"\ndamping = 0.3\ntolerance = 1e-6\nmax_iterations = 50\n");
   EXPECT_EQ(spec.nodes_x, 9);
   EXPECT_EQ(spec.nodes_y, 5);
-  EXPECT_DOUBLE_EQ(spec.packing_y, 0.4);
+  EXPECT_DOUBLE_EQ(spec.line_packing_y, 0.4);
   EXPECT_EQ(spec.relaxation.method, RelaxationMethod::damped);
   EXPECT_DOUBLE_EQ(spec.relaxation.damping, 0.3);
   EXPECT_EQ(spec.relaxation.max_iterations, 50);
@@ -141,7 +141,18 @@ TEST(GridInput, UnknownKeysAreRefusedWithAHint) {
   EXPECT_TRUE(contains(e, "test.toml:3")) << e;
   EXPECT_TRUE(contains(e, "unknown key 'grid.node_y'")) << e;
   EXPECT_TRUE(contains(e, "did you mean 'nodes_y'")) << e;
-  EXPECT_TRUE(contains(e, "the keys of [grid] are: nodes_x, nodes_y, packing_x, packing_y")) << e;
+  EXPECT_TRUE(contains(e, "the keys of [grid] are: line_packing_x, line_packing_y, nodes_x, nodes_y")) << e;
+}
+
+// `packing_y` means the intensity over the normalised coordinate (a scenario's [domain]); a grid
+// file's thesis-style B per grid line is `line_packing_y`. The old grid-file key would silently
+// change the grading by a factor nodes_y - 1 if read in the new meaning: it is refused, with the
+// key to write.
+TEST(GridInput, ThePerLinePackingUnderItsOldNameIsRefusedWithItsNewName) {
+  const std::string e = error_of(std::string("[grid]\nnodes_x = 9\nnodes_y = 5\npacking_y = 0.4\n") + kSquareSides);
+  EXPECT_TRUE(contains(e, "test.toml:4")) << e;
+  EXPECT_TRUE(contains(e, "key 'grid.packing_y'")) << e;
+  EXPECT_TRUE(contains(e, "renamed to line_packing_y")) << e;
 }
 
 TEST(GridInput, WrongTypesNameFileLineKeyExpectedAndFound) {
