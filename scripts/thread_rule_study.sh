@@ -2,11 +2,11 @@
 # The measurement behind the default thread count (docs/performance.md, "Threads by size"):
 # wall time of whole runs of the gear landing (scenarios/landing-gear-367-80.toml, the demo) and of
 # the plastic landing (scenarios/plastic-soil-a.toml, ALE) and the thesis's landing
-# (scenarios/thesis/landing-soil-a.toml) at domain.refine = 1, 2, 4, 8, to 0.03 s,
+# (scenarios/thesis/landing-soil-a.toml) at domain.refine = 1, 2, 4, 8, to their end time,
 # all outputs but figures, on 1 thread and on all cores, REPEAT rounds (default 3), interleaved so
 # that a noisy host slows both alike. Prints one Markdown row per case: elements, the median wall
 # time on 1 and on N threads, and the ratio.
-# A run that stops early is marked with its status.
+# A run that stops before its end (an inverted element) is shown as nan.
 # Usage: scripts/thread_rule_study.sh [BINARY] [REPEAT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +18,7 @@ trap 'rm -rf "$OUT"' EXIT
 wall() {  # scenario, refine, threads: prints "elements seconds"
   rm -rf "$OUT/run"
   "$BIN" run "$1" -o "$OUT/run" --overwrite -q --threads "$3" --set output.figures=false \
-    --set domain.refine="$2" --set solver.end_time=0.03 2>/dev/null || true
+    --set domain.refine="$2" 2>/dev/null || true
   /usr/bin/python3 -c 'import json,sys; s=json.load(open(sys.argv[1])); print(s["derived"]["elements"], s["run"]["wall_seconds"] if s["run"]["status"] == "completed" else "nan")' \
     "$OUT/run/summary.json"
 }

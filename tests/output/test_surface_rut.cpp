@@ -35,6 +35,18 @@ TEST(SurfaceRut, TheRutIsTheMeanSettlementBetweenOneContactLengthFromEachEnd) {
   EXPECT_FALSE(measure_rut(s, 0.2, 0.45, 0.15).has_value());  // not yet two contact lengths
 }
 
+// A rut that cannot be measured says why: the wheel has not yet left two contact lengths behind
+// its touch-down point (0.25 m of travel against 2 x 0.15 m); and what the settlement is: a rut
+// on a soil that yields, a residual depression on one that recovers.
+TEST(SurfaceRut, AMissingRutSaysWhyAndAMeasuredOneSaysWhatItIs) {
+  const std::string why = rut_missing_reason(0.2, 0.45, 0.15);
+  EXPECT_NE(why.find("no stretch behind the wheel"), std::string::npos) << why;
+  EXPECT_NE(why.find("0.25 m past the touch-down point"), std::string::npos) << why;
+  EXPECT_NE(why.find("2 x 0.15 m"), std::string::npos) << why;
+  EXPECT_EQ(std::string(rut_kind(true)), "rut");
+  EXPECT_EQ(std::string(rut_kind(false)), "residual depression");
+}
+
 // A towed wheel on plastic soil A: the run writes surface.csv (one row per surface node), and
 // results.rut_depth is the mean of its uy over results.rut_stretch (to the 10 digits of the
 // file). The soil yields and keeps a rut: a positive settlement behind the wheel, below the
@@ -55,6 +67,7 @@ TEST(SurfaceRut, ATowedWheelOnPlasticSoilLeavesARutThatSurfaceCsvShows) {
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
   const nlohmann::json& results = summary["results"];
   ASSERT_TRUE(results["rut_depth"].is_number()) << results.dump();
+  EXPECT_EQ(results["rut_kind"], "rut");
   const double rut = results["rut_depth"].get<double>();
   const double from = results["rut_stretch"][0].get<double>(), to = results["rut_stretch"][1].get<double>();
   std::ifstream csv(dir / "surface.csv");
