@@ -958,9 +958,14 @@ def at_time(results, key):
     return f"at t = {t:.4g} s" if is_number(t) else ""
 
 
+def number_pair(value):
+    """True for a [from, to] pair of numbers (a window, a stretch)."""
+    return isinstance(value, list) and len(value) == 2 and all(is_number(v) for v in value)
+
+
 def mean_drag_detail(results, _inputs):
     w = results.get("mean_drag_window")
-    if isinstance(w, list) and len(w) == 2 and all(is_number(v) for v in w):
+    if number_pair(w):
         return f"time mean from t = {w[0]:.4g} s (10 ms after the first contact) to {w[1]:.4g} s"
     return "time mean from 10 ms after the first contact to the end"
 
@@ -983,7 +988,7 @@ def rut_label(results):
 
 def rut_detail(results, _inputs):
     s = results.get("rut_stretch")
-    if isinstance(s, list) and len(s) == 2 and all(is_number(v) for v in s):
+    if number_pair(s):
         return f"mean settlement of the surface from x0 = {s[0]:.4g} m to {s[1]:.4g} m behind the wheel"
     return "mean settlement of the surface the wheel has left"
 

@@ -39,6 +39,28 @@ void say_already_completed(const std::filesystem::path& directory) {
             << directory.string() << " --overwrite\n";
 }
 
+// What a finished run prints: its outcome and warnings, how to continue an interrupted one, and
+// the figures of one that was not interrupted (an interrupted run stops now: its figures are
+// left to `wheelsoil plot`). Figures are drawn from the files just written; their failure does
+// not fail the run.
+void report_outcome(const RunOutcome& r, bool figures, bool quiet) {
+  if (!quiet)
+    std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time
+              << " s in " << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
+  for (const auto& w : r.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
+  if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
+  if (r.status == "interrupted") {
+    std::cerr << "wheelsoil: continue it with: wheelsoil run --restart " << r.directory.string() << "\n";
+    if (figures)
+      std::cerr << "wheelsoil: figures not drawn; draw them from what was written with: wheelsoil plot "
+                << r.directory.string() << "\n";
+    return;
+  }
+  if (figures && make_figures(r.directory, std::nullopt, quiet) != kExitSuccess)
+    std::cerr << "wheelsoil: warning: the figures of " << r.directory.string()
+              << " were not all made (see above); the run's other outputs are complete\n";
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, int& exit_status) {
@@ -95,23 +117,7 @@ void add_run_command(CLI::App& app, int& exit_status) {
         exit_status = kExitSuccess;
         return;
       }
-      if (!*quiet)
-        std::cout << "wheelsoil: " << r.status << " (" << r.end_reason << "): " << r.steps << " steps to t = " << r.end_time << " s in "
-                  << r.wall_seconds << " s; outputs in " << r.directory.string() << "\n";
-      for (const auto& w : r.warnings) std::cerr << "wheelsoil: warning: " << w << "\n";
-      if (!r.ok()) std::cerr << "wheelsoil: run " << r.status << "\n";
-      const bool interrupted = r.status == "interrupted";
-      if (interrupted)
-        std::cerr << "wheelsoil: continue it with: wheelsoil run --restart " << r.directory.string() << "\n";
-      // An interrupted run stops now: its figures are left to `wheelsoil plot`.
-      if (interrupted && sim.scenario().output.figures)
-        std::cerr << "wheelsoil: figures not drawn; draw them from what was written with: wheelsoil plot "
-                  << r.directory.string() << "\n";
-      // Figures are drawn from the files just written; their failure does not fail the run.
-      if (!interrupted && sim.scenario().output.figures &&
-          make_figures(r.directory, std::nullopt, *quiet) != kExitSuccess)
-        std::cerr << "wheelsoil: warning: the figures of " << r.directory.string()
-                  << " were not all made (see above); the run's other outputs are complete\n";
+      report_outcome(r, sim.scenario().output.figures, *quiet);
       exit_status = r.ok() ? kExitSuccess : kExitRunFailed;
     } catch (const InputError& e) {
       std::cerr << "wheelsoil: error: " << e.what() << "\n";
