@@ -1047,7 +1047,26 @@ def key_results_section(summary):
                 "or rut; its results are the energies, fields and probes below.</p>")
     head = "<tr><th>quantity</th><th>value</th><th>unit</th><th>details</th><th>summary.json key</th></tr>"
     return ("<h2>What to read first</h2><table class=\"key\"><caption>Key results (model.md 10.1), "
-            "4 significant figures</caption>\n" + head + "\n" + "\n".join(rows) + "\n</table>")
+            "4 significant figures</caption>\n" + head + "\n" + "\n".join(rows) + "\n</table>"
+            + free_wheel_note(results, inputs))
+
+
+def free_wheel_note(results, inputs):
+    """A sentence on the speed a free wheel lost (wheel.motion = "free": nothing holds it at speed),
+    or "" for any other run or a loss below a tenth."""
+    wheel = inputs.get("wheel") if isinstance(inputs.get("wheel"), dict) else {}
+    final = results.get("final") if isinstance(results.get("final"), dict) else {}
+    speed, angle, mass, vx = wheel.get("speed"), wheel.get("angle"), wheel.get("mass"), final.get("vx_w")
+    if wheel.get("motion") != "free" or not all(is_number(v) for v in (speed, angle, mass, vx)):
+        return ""
+    vx0 = speed * math.cos(angle)
+    if not vx0 > 0 or vx > 0.9 * vx0:
+        return ""
+    return (f"<p class=\"note\">The free wheel lost {100 * (1 - vx / vx0):.0f} % of its forward speed "
+            f"({vx0:.4g} to {vx:.4g} m/s): with wheel.motion = \"free\" nothing but its own {mass:.4g} kg holds "
+            "it at speed. Spinning it up from rest takes a third of its speed (a sliding disc that starts to roll "
+            "keeps 2/3, model.md 5.3) and the soil's drag the rest; an aircraft's tire is held at speed by the "
+            "aircraft (wheel.motion = \"gear\" or \"towed\"; docs/reference-landing.md).</p>")
 
 
 # ---------------------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 #include "output/surface_rut.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -30,12 +31,13 @@ std::optional<RutMeasure> measure_rut(const std::vector<SurfaceNodeState>& surfa
 
 std::string rut_missing_reason(double x_touchdown, double x_rear, double contact_length) {
   char text[320];
-  if (x_rear - x_touchdown < 2.0 * contact_length)
+  const double travel = x_rear - x_touchdown;
+  if (travel < 2.0 * contact_length)
     std::snprintf(text, sizeof text,
-                  "no stretch behind the wheel: the rear of its contact patch is %.3g m past the touch-down "
+                  "no stretch behind the wheel: the rear of its contact patch is %.3g m %s the touch-down "
                   "point, less than the two contact lengths (2 x %.3g m) left out where it came down and "
                   "where it still presses",
-                  x_rear - x_touchdown, contact_length);
+                  std::abs(travel), travel >= 0.0 ? "past" : "behind", contact_length);
   else
     std::snprintf(text, sizeof text, "no surface node in the stretch behind the wheel, x0 in [%.4g, %.4g] m",
                   x_touchdown + contact_length, x_rear - contact_length);

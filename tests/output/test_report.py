@@ -292,6 +292,7 @@ def order_of(report, *marks):
 def check_gear(directory, status, stderr, report):
     check(status == 0, f"gear: exit status 0 (got {status}; {stderr[-500:]})")
     check_every_report("gear", report)
+    check("free wheel lost" not in report, "gear: a tire on its gear is held at speed: no free-wheel note")
     # The key table comes after the intro paragraph and before the full tables.
     intro, key, summary = order_of(report, "<p>This is the report", "<h2>What to read first</h2>", "<h2>Summary</h2>")
     check(0 <= intro < key < summary, "gear: intro, then What to read first, then Summary")
@@ -345,6 +346,9 @@ def check_plastic(status, stderr, report):
           "plastic: an unknown null is 'not computed in this run'")
     # No gear: no strut rows.
     check(not any("strut" in label for label in rows), "plastic: no strut rows without a gear")
+    # The free 10 lb wheel kept 5 of its 41 m/s: the report says why (nothing holds it at speed).
+    check("The free wheel lost 88 % of its forward speed (41.23 to 4.994 m/s)" in report,
+          "plastic: the free wheel's loss of speed is explained")
     # --quiet: no progress lines.
     check("drawing" not in stderr, "plastic: no progress lines with --quiet")
 
