@@ -10,7 +10,7 @@ namespace wheelsoil {
 namespace {
 
 // Relative round-off bound of the admissibility test (see mohr_coulomb_return.cpp).
-constexpr double kTolerance = 1e-12;
+constexpr double kTolerance = kReturnRoundOff;
 
 struct Split {
   double p, dev[3], root_j2;

@@ -16,8 +16,12 @@
 //   corner:  p = T, sqrt(J2) = xi c - eta T (cone and cut-off both active);
 //   apex:    p = xi c / eta, s = 0 (no cut-off below the apex, phi > 0).
 // At phi = 0 the cone is von Mises' cylinder, which has no apex, and no division by eta occurs.
+#include <algorithm>
+#include <cmath>
+
 #include "material/mohr_coulomb_return.hpp"
 #include "material/principal_return.hpp"
+#include "material/principal_stress.hpp"
 
 namespace wheelsoil {
 
@@ -37,6 +41,16 @@ class DruckerPragerReturn {
                       const IsotropicModuli& moduli);
   double yield_function(const double s[3]) const;  // cone (and cut-off when present), Pa
   PrincipalReturn map(const double trial[3]) const;
+  // True when map() would surely find the trial stress `a` elastic (its invariants from the
+  // tensor, below half of map()'s round-off bound); false says nothing: map() decides.
+  bool surely_elastic(const PlaneTensor& a) const {
+    const double p = (a.xx + a.yy + a.zz) / 3.0, dxx = a.xx - p, dyy = a.yy - p, dzz = a.zz - p;
+    const double root_j2 = std::sqrt(0.5 * (dxx * dxx + dyy * dyy + dzz * dzz) + a.xy * a.xy);
+    const double f = std::max(root_j2 + cone_.eta * p - cone_.xi * cohesion_, p - cutoff_);
+    // The invariants of the tensor and of its sorted principal values differ by a few 1e-16 of
+    // the scale, far inside the half of map()'s bound kept here.
+    return f <= 0.5 * kReturnRoundOff * std::max({std::abs(p), root_j2, cone_.xi * cohesion_});
+  }
   const DruckerPragerCone& cone() const { return cone_; }
   bool has_apex() const { return apex_; }
   double apex_stress() const { return apex_stress_; }  // xi c / eta, Pa

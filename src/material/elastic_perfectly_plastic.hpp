@@ -28,12 +28,13 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
     history_.assign(PlasticState::kArrays * element_count, 0.0);
     plastic_.bind(history_.data(), element_count);
   }
+  // The elastic trial of the whole block, then the return of the elements that may yield
+  // (PlasticState::return_block); each element's arithmetic is the same as one at a time.
   void update_stress(const StrainIncrementBlock& b, ElementFields& f) override {
-    for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) {
-      law_.add_increment(f, e, b.dexx[k], b.deyy[k], b.dexy[k]);
-      if (b.spin_dt) plastic_.rotate(e, b.spin_dt[k]);
-      plastic_.return_stress(surface_, f, e, b.area[e]);
-    }
+    for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) law_.add_increment(f, e, b.dexx[k], b.deyy[k], b.dexy[k]);
+    if (b.spin_dt)
+      for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) plastic_.rotate(e, b.spin_dt[k]);
+    plastic_.return_block(surface_, f, b.begin, b.end, b.area, [](std::size_t, const PlaneTensor&) {});
   }
   double constrained_modulus() const override { return law_.c11; }
   double shear_modulus() const override { return law_.g; }

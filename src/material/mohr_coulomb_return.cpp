@@ -15,7 +15,7 @@ namespace {
 // above it and far below any violation that matters (the returned stress is on the surface to
 // round-off either way, see map()). A determinant below 1e-12 of the product of its rows' norms
 // marks a set of planes that is dependent (Tresca's three planes) or nearly so.
-constexpr double kPlaneTolerance = 1e-12;
+constexpr double kPlaneTolerance = kReturnRoundOff;
 constexpr double kSingular = 1e-12;
 
 double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -96,6 +96,8 @@ MohrCoulombReturn::MohrCoulombReturn(const MohrCoulombSurface& s, const Isotropi
     }
   }
   add_candidates();
+  if (cutoff) cutoff_ = s.tension_cutoff;
+  for (int i = 0; i < plane_count_; ++i) largest_k_ = std::max(largest_k_, std::abs(planes_[std::size_t(i)].k));
 }
 
 void MohrCoulombReturn::add_candidates() {

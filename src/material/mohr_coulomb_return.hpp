@@ -20,9 +20,12 @@
 // finite list cannot loop (the round-off in choosing the region that makes some codes cycle), and
 // a set whose matrix A is singular is never tried: at phi = 0 (Tresca) the apex does not exist,
 // the three planes F13, F23, F12 are linearly dependent and no cot(phi) is ever formed.
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "material/principal_return.hpp"
+#include "material/principal_stress.hpp"
 
 namespace wheelsoil {
 
@@ -44,6 +47,18 @@ class MohrCoulombReturn {
   double yield_function(const double s[3]) const;
   // Returns the sorted trial principal stresses to the surface.
   PrincipalReturn map(const double trial[3]) const;
+  // True when map() would surely find the trial stress `a` elastic: the main plane and the
+  // cut-off below half of map()'s round-off bound, from the extreme principal values alone (the
+  // other planes lie below the main plane for sorted stresses). False says nothing: map() decides.
+  bool surely_elastic(const PlaneTensor& a) const {
+    double s1 = 0.0, s3 = 0.0;
+    extreme_principal(a, s1, s3);
+    const Plane& main = planes_[0];  // F13 = a0 s1 + a2 s3 - k
+    const double f = std::max(main.a[0] * s1 + main.a[2] * s3 - main.k, s1 - cutoff_);
+    // map()'s bound is kReturnRoundOff of the scale; the extreme values differ from its sorted
+    // ones by a few 1e-16 of the scale, far inside the half of it kept here.
+    return f <= 0.5 * kReturnRoundOff * std::max({std::abs(s1), std::abs(s3), largest_k_});
+  }
   bool has_apex() const { return apex_; }        // phi > 0 and no cut-off below the apex
   double apex_stress() const { return apex_stress_; }  // c cot(phi), Pa (when has_apex)
 
@@ -73,6 +88,8 @@ class MohrCoulombReturn {
   int candidate_count_ = 0;
   bool apex_ = false;
   double apex_stress_ = 0.0;
+  double cutoff_ = 1e300;     // the cut-off T, or no cut-off
+  double largest_k_ = 0.0;    // max |k| of the planes, a floor of map()'s scale
 };
 
 }  // namespace wheelsoil

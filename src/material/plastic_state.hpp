@@ -87,6 +87,25 @@ class PlasticState {
     return dp;
   }
 
+  // return_stress for the elements [begin, end) of f, calling on_return(e, dp) after each return
+  // that moved a stress. A branch-free pre-check over the block (`surface.surely_elastic`, from
+  // invariants: a loop that vectorises) marks the elements whose trial is surely elastic; only the
+  // others take the principal frame and the return. The result is return_stress's bit for bit:
+  // the pre-check only skips trials that return_stress finds elastic.
+  template <class Return, class OnReturn>
+  void return_block(const Return& surface, ElementFields& f, std::size_t begin, std::size_t end, const double* area,
+                    OnReturn&& on_return) {
+    double* yield = data_ + 5 * n_;
+    const double *sxx = f.sxx, *syy = f.syy, *sxy = f.sxy, *szz = f.szz;
+    for (std::size_t e = begin; e < end; ++e)  // 0: elastic, 2: a candidate (return_stress sets 0 or 1)
+      yield[e] = surface.surely_elastic({sxx[e], syy[e], sxy[e], szz[e]}) ? 0.0 : 2.0;
+    for (std::size_t e = begin; e < end; ++e) {
+      if (yield[e] == 0.0) continue;
+      const PlaneTensor dp = return_stress(surface, f, e, area[e]);
+      if (yield[e] == 1.0) on_return(e, dp);
+    }
+  }
+
   // Returns an initial stress (f, element e) that lies outside the surface to it without
   // booking plastic strain or dissipation: the initial state is admissible by definition.
   // True when the stress moved.

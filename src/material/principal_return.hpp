@@ -5,6 +5,11 @@
 
 namespace wheelsoil {
 
+// The returns' bound of round-off, relative to the stress scale: a trial whose yield function lies
+// below it is elastic. A yield function is a sum of a few products of stresses, so its round-off
+// is a few 1e-16 of the scale; 1e-12 lies far above it and far below any violation that matters.
+inline constexpr double kReturnRoundOff = 1e-12;
+
 struct IsotropicModuli {
   double bulk = 0.0;   // K, Pa
   double shear = 0.0;  // G, Pa

@@ -8,6 +8,7 @@
 // tensor with the same principal directions and principal values (b1, b2, bzz) (b1 along theta)
 // is b_xx = (b1 + b2)/2 + (b1 - b2)/2 cos 2theta, b_yy = (b1 + b2)/2 - (b1 - b2)/2 cos 2theta,
 // b_xy = (b1 - b2)/2 sin 2theta. An in-plane isotropic tensor (r = 0) takes theta = 0.
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -45,6 +46,17 @@ inline SortedPrincipal sorted_principal(const PlaneTensor& a, const PlanePrincip
   };
   order(0, 1), order(1, 2), order(0, 1);
   return p;
+}
+
+// The largest and the smallest principal value of `a` from its invariants, without the frame:
+// m + r and m - r in the plane (r = sqrt(((xx - yy)/2)^2 + xy^2)) against zz. Branch-free, so that
+// a loop over elements vectorises; within a few ulps of the stress scale of sorted_principal's
+// values (its r comes through hypot and the frame).
+inline void extreme_principal(const PlaneTensor& a, double& largest, double& smallest) {
+  const double mean = 0.5 * (a.xx + a.yy), half_diff = 0.5 * (a.xx - a.yy);
+  const double r = std::sqrt(half_diff * half_diff + a.xy * a.xy);
+  largest = std::max(mean + r, a.zz);
+  smallest = std::min(mean - r, a.zz);
 }
 
 // The tensor with principal values `sorted` (in the order and sources of `p`) in frame `f`.

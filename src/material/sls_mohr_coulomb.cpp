@@ -81,10 +81,13 @@ void SlsMohrCoulomb::update_stress(const StrainIncrementBlock& b, ElementFields&
     if (f.exx[e] + f.eyy[e] < 0.0 && de[0] + de[1] > 0.0)  // unloading (as in `sls`)
       for (double& v : ds) v *= unloading_ratio_;
     f.sxx[e] += ds[0], f.syy[e] += ds[1], f.sxy[e] += ds[2], f.szz[e] += ds[3];
-    const PlaneTensor dp = plastic_.return_stress(surface, f, e, b.area[e]);
+  }
+  // The return of the elements that may yield; a return's plastic strain leaves the Kelvin
+  // element's history (an elastic element's dp = 0 would leave it as it is).
+  plastic_.return_block(surface, f, b.begin, b.end, b.area, [&](std::size_t e, const PlaneTensor& dp) {
     integral[0][e] -= h * dp.xx, integral[1][e] -= h * dp.yy, integral[2][e] -= h * dp.xy;
     integral[3][e] -= h * dp.zz;
-  }
+  });
 }
 
 std::size_t SlsMohrCoulomb::admit_initial_stress(ElementFields& f, std::size_t count) {
