@@ -61,11 +61,20 @@ TEST(FirstHour, InfoPrintsUnitsAndAnEstimate) {
   EXPECT_TRUE(has(r.output, R"(\n  gear\.strut\.hydraulic_area +0\.01154 m\^2\n)")) << r.output;
   EXPECT_TRUE(has(r.output, R"(\n  output\.snapshot_times +\[0\.02 s, 0\.06 s\]\n)")) << r.output;
   EXPECT_TRUE(has(r.output, R"(\n  c_d +99\.44 m/s\n)")) << r.output;
-  // The run is short: it is timed whole, and the estimate is its exact step count (555 steps to
-  // 0.12 s, as summary.json says of the same run).
-  EXPECT_TRUE(has(r.output, R"(\n  steps +555 \(the whole run, timed here\)\n)")) << r.output;
+  EXPECT_TRUE(has(r.output, R"(\n  steps +[0-9]+ \()")) << r.output;
   EXPECT_TRUE(has(r.output, R"(\n  run time +[0-9.e+-]+ s on 1 thread)")) << r.output;
   EXPECT_FALSE(has(r.output, R"([0-9]\.[0-9]{8})")) << "17-digit values: " << r.output;
+
+  // A run of a few steps is timed whole (within the 0.2 s of timing, also under the sanitizers):
+  // the estimate is its exact step count, the one summary.json gives of the same run.
+  const fs::path dir = fs::temp_directory_path() / ("wheelsoil_info_" + std::to_string(getpid()));
+  const std::string short_run = kGear + " --set solver.end_time=0.005";
+  const auto run = testing::run_wheelsoil_output("run " + short_run + " --set output.figures=false -o " + dir.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const long long steps = nlohmann::json::parse(testing::read_file(dir / "summary.json"))["results"]["steps"];
+  fs::remove_all(dir);
+  const auto s = testing::run_wheelsoil_output("info " + short_run);
+  EXPECT_TRUE(has(s.output, "\n  steps +" + std::to_string(steps) + R"( \(the whole run, timed here\)\n)")) << s.output;
 
   const auto j = testing::run_wheelsoil_output("info " + kGear + " --json");
   ASSERT_EQ(j.status, 0) << j.output;
