@@ -45,7 +45,7 @@ void BM_PlasticUpdate(benchmark::State& state) {
       spin(kElements, 1e-7), area(kElements, 1e-3);
   std::vector<bool> yields(kElements);
   for (std::size_t e = 0; e < kElements; ++e) {
-    yields[e] = e % every == 0;
+    yields[e] = state.range(1) > 0 && e % every == 0;
     const double half_deviator = yields[e] ? kCohesion : 0.5 * kCohesion;
     sxx[e] = kMean + half_deviator, syy[e] = kMean - half_deviator;
   }

@@ -31,9 +31,8 @@ class ElasticPerfectlyPlastic final : public ConstitutiveModel {
   // The elastic trial of the whole block, then the return of the elements that may yield
   // (PlasticState::return_block); each element's arithmetic is the same as one at a time.
   void update_stress(const StrainIncrementBlock& b, ElementFields& f) override {
-    for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) law_.add_increment(f, e, b.dexx[k], b.deyy[k], b.dexy[k]);
-    if (b.spin_dt)
-      for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e) plastic_.rotate(e, b.spin_dt[k]);
+    law_.add_increments(f, b.begin, b.end, b.dexx, b.deyy, b.dexy);
+    if (b.spin_dt) plastic_.rotate_block(b.begin, b.end, b.spin_dt);
     plastic_.return_block(surface_, f, b.begin, b.end, b.area, [](std::size_t, const PlaneTensor&) {});
   }
   double constrained_modulus() const override { return law_.c11; }

@@ -14,8 +14,7 @@ LinearElastic::LinearElastic(const LinearElasticParameters& p) {
 }
 
 void LinearElastic::update_stress(const StrainIncrementBlock& b, ElementFields& f) {
-  for (std::size_t k = 0, e = b.begin; e < b.end; ++k, ++e)
-    law_.add_increment(f, e, b.dexx[k], b.deyy[k], b.dexy[k]);
+  law_.add_increments(f, b.begin, b.end, b.dexx, b.deyy, b.dexy);
 }
 
 namespace {

@@ -7,8 +7,8 @@
 
 namespace wheelsoil {
 
-// The plane-strain law of model.md 3.1 from E and nu, and its increment for one element (shared by
-// the linear elastic soil and the elastic trial of the elasto-plastic ones).
+// The plane-strain law of model.md 3.1 from E and nu, and its increment for a block of elements
+// (shared by the linear elastic soil and the elastic trial of the elasto-plastic ones).
 struct PlaneStrainElasticity {
   double nu = 0.0, c11 = 0.0, c12 = 0.0, g = 0.0;
   PlaneStrainElasticity() = default;
@@ -17,12 +17,25 @@ struct PlaneStrainElasticity {
         c11(youngs_modulus * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu))),
         c12(youngs_modulus * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))),
         g(youngs_modulus / (2.0 * (1.0 + nu))) {}
-  void add_increment(ElementFields& f, std::size_t e, double dexx, double deyy, double dexy) const {
-    const double dsxx = c11 * dexx + c12 * deyy, dsyy = c12 * dexx + c11 * deyy;
-    f.sxx[e] += dsxx;
-    f.syy[e] += dsyy;
-    f.sxy[e] += 2.0 * g * dexy;
-    f.szz[e] += nu * (dsxx + dsyy);
+  // The increment of the elements [begin, end) of f from strain increments indexed from 0 for
+  // `begin`, in one loop over arrays that do not overlap, which the compiler vectorises (the same
+  // arithmetic element by element, so the same bits).
+  void add_increments(ElementFields& f, std::size_t begin, std::size_t end, const double* dexx, const double* deyy,
+                      const double* dexy) const {
+    double* __restrict sxx = f.sxx + begin;
+    double* __restrict syy = f.syy + begin;
+    double* __restrict sxy = f.sxy + begin;
+    double* __restrict szz = f.szz + begin;
+    const double* __restrict dx = dexx;
+    const double* __restrict dy = deyy;
+    const double* __restrict dxy = dexy;
+    for (std::size_t k = 0; k < end - begin; ++k) {
+      const double dsxx = c11 * dx[k] + c12 * dy[k], dsyy = c12 * dx[k] + c11 * dy[k];
+      sxx[k] += dsxx;
+      syy[k] += dsyy;
+      sxy[k] += 2.0 * g * dxy[k];
+      szz[k] += nu * (dsxx + dsyy);
+    }
   }
 };
 

@@ -60,6 +60,16 @@ class PlasticState {
     IncrementalRotation(w).tensor(data_[e], data_[n_ + e], data_[2 * n_ + e]);
   }
 
+  // rotate() for the elements [begin, end), spin increments indexed from 0 for `begin`: one loop
+  // over arrays that do not overlap, which the compiler vectorises (the same bits as rotate()).
+  void rotate_block(std::size_t begin, std::size_t end, const double* spin_dt) {
+    double* __restrict xx = data_ + begin;
+    double* __restrict yy = data_ + n_ + begin;
+    double* __restrict xy = data_ + 2 * n_ + begin;
+    const double* __restrict w = spin_dt;
+    for (std::size_t k = 0; k < end - begin; ++k) IncrementalRotation(w[k]).tensor(xx[k], yy[k], xy[k]);
+  }
+
   // Returns the trial stress of element e (in f) to the surface of `surface` (a return with
   // `PrincipalReturn map(const double sorted_trial[3]) const`), books the state, and gives the
   // plastic strain increment (zero when the trial is admissible).
