@@ -265,8 +265,6 @@ class SoilModel {
   // The energy the stiffness form's hour-glass springs of elements [begin, end) hold now (model.md
   // 2.7.2), J/m; 0 for the other controls.
   double hourglass_spring_energy(std::size_t begin, std::size_t end) const;
-  // 1/2 sum m |v|^2 of the nodal velocities (vx, vy), J/m.
-  double kinetic_energy_of(const double* vx, const double* vy) const;
 
   // Checkpoints: every state variable that influences later steps.
   void visit(Archive& a);

@@ -261,12 +261,6 @@ void SoilModel::remap_corner_masses_and_momentum(double* vx, double* vy) {
   for (std::size_t n : remap_nodes_) vx[n] += remap_dx_[n], vy[n] += remap_dy_[n];
 }
 
-double SoilModel::kinetic_energy_of(const double* vx, const double* vy) const {
-  double sum = 0.0;
-  for (std::size_t n = 0; n < node_count(); ++n) sum += nodes_.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
-  return 0.5 * sum;
-}
-
 double SoilModel::remap_kinetic_energy(const double* vx, const double* vy) const {
   double sum = 0.0;
   for (std::size_t n : remap_nodes_) sum += nodes_.mass[n] * (vx[n] * vx[n] + vy[n] * vy[n]);
