@@ -63,7 +63,7 @@ void print_leaves(const nlohmann::json& j, const std::string& prefix,
 // left follow the mean time step so far; the step shrinks as the soil deforms and the outputs and
 // figures add their part, so the estimate is a lower bound of the order.
 void print_estimate(Simulation& sim, double end_time) {
-  const int threads = default_thread_count(sim.soil().element_count(), omp_get_max_threads());
+  const int threads = default_thread_count(sim.soil().element_count(), kAvailableThreads);
   omp_set_num_threads(threads);
   const double dt = sim.derived()["dt"].get<double>();
   using clock = std::chrono::steady_clock;

@@ -23,12 +23,6 @@
 
 namespace wheelsoil {
 
-namespace {
-// The threads the process may use (OMP_NUM_THREADS, else the cores), read before any run sets
-// its own count.
-const int kAvailableThreads = omp_get_max_threads();
-}  // namespace
-
 
 // The state of one run() beside the simulation's: outputs, guards, peaks, checkpoint schedule.
 struct Simulation::Run {

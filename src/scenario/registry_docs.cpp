@@ -38,25 +38,20 @@ std::string number_text(double v) {
   return text;
 }
 
+// "length, m": the dimension's name and its SI unit (quantity_text.hpp); "-" when dimensionless.
 std::string unit_text(const Dimension& d) {
   namespace D = dimensions;
-  const std::pair<Dimension, const char*> units[] = {
-      {D::dimensionless, "-"},
-      {D::length, "length, m"},
-      {D::mass, "mass, kg"},
-      {D::time, "time, s"},
-      {D::rate, "rate, 1/s"},
-      {D::velocity, "velocity, m/s"},
-      {D::acceleration, "acceleration, m/s^2"},
-      {D::force, "force, N"},
-      {D::pressure, "pressure, Pa"},
-      {D::density, "density, kg/m^3"},
-      {D::moment_of_inertia, "moment of inertia, kg m^2"},
-      {D::torque, "torque, N m"},
-      {D::angle, "angle, rad"},
-      {D::angular_velocity, "angular velocity, rad/s"}};
-  for (const auto& [dim, unit] : units)
-    if (dim == d) return unit;
+  const std::pair<Dimension, const char*> names[] = {
+      {D::length, "length"},         {D::mass, "mass"},
+      {D::time, "time"},             {D::rate, "rate"},
+      {D::velocity, "velocity"},     {D::acceleration, "acceleration"},
+      {D::force, "force"},           {D::pressure, "pressure"},
+      {D::density, "density"},       {D::moment_of_inertia, "moment of inertia"},
+      {D::torque, "torque"},         {D::angle, "angle"},
+      {D::angular_velocity, "angular velocity"}};
+  if (d == D::dimensionless) return "-";
+  for (const auto& [dim, name] : names)
+    if (dim == d) return std::string(name) + ", " + unit_symbol(d);
   return d.describe();
 }
 
