@@ -1,7 +1,7 @@
 // The cost of the soil step's coordination (solver/thread_team.hpp), apart from its work: one
 // run() of an empty task on a team of 1 and 2 members (a pass's start and join), and one barrier
 // inside a task. Both are a cache line or two sent between the processors and back, so they show
-// what the host's processors cost each other (docs/performance.md, seventh pass).
+// what the host's processors cost each other (docs/performance.md, "The threads' coordination").
 //   build/release/wheelsoil_bench --benchmark_filter=BM_Team
 #include <benchmark/benchmark.h>
 

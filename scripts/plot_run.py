@@ -16,6 +16,11 @@ figure time (--time, else the scenario's output.plot_time, else the snapshot aft
 the middle of the run, so that the soil is moving); energies versus time with the balance
 residual of summary.json's terms; probes versus time when probes.csv exists.
 A soil-only run (wheel columns NaN) gets the energies, field and probe figures.
+A run with several wheels (summary.json inputs.wheels, results.wheels; history.csv columns
+NAME.x_w ...; contacts.csv's body column) gets a line per wheel in the time histories, with a
+legend naming it, a column or row of panels per wheel in the contact figures, every wheel's circle
+in the field figures, the wheels' energies summed per kind, and a key-results, results and
+inputs table per wheel in the report (wheels_of lists them); a one-wheel run's are unchanged.
 y points down (model.md 1): every x-y plot is drawn with down as down.
 
 The report opens with "What to read first", the measures of model.md 10.1 in the units an
@@ -30,6 +35,7 @@ report), 2 RUN_DIR lacks a readable summary.json or history.csv, 1 a figure fail
 
 import argparse
 import base64
+import collections
 import html
 import json
 import math
@@ -88,8 +94,13 @@ def read_history(path):
     return {name: data[:, k] for k, name in enumerate(header)}
 
 
+# The columns of contacts.csv that hold words: the node's state and, in a run with several
+# wheels, the wheel it touches (its name; the last column).
+TEXT_CONTACT_COLUMNS = ("state", "body")
+
+
 def read_contacts(path):
-    """contacts.csv as a dict of arrays ('state' as strings), or None when absent or empty."""
+    """contacts.csv as a dict of arrays ('state' and 'body' as strings), or None when absent or empty."""
     if not path.is_file():
         return None
     rows = [line.strip().split(",") for line in path.read_text().splitlines() if line.strip()]
@@ -100,7 +111,7 @@ def read_contacts(path):
     for r in rows[1:]:  # rows cut short or unreadable (a run killed while writing) are left out
         try:
             if len(r) == len(header):
-                [float(v) for k, v in enumerate(r) if header[k] != "state"]
+                [float(v) for k, v in enumerate(r) if header[k] not in TEXT_CONTACT_COLUMNS]
                 body.append(r)
         except ValueError:
             pass
@@ -109,7 +120,7 @@ def read_contacts(path):
     out = {}
     for k, name in enumerate(header):
         column = [r[k] for r in body]
-        out[name] = np.array(column) if name == "state" else np.array(column, dtype=float)
+        out[name] = np.array(column) if name in TEXT_CONTACT_COLUMNS else np.array(column, dtype=float)
     return out
 
 
@@ -169,8 +180,41 @@ def finite(a):
     return a[np.isfinite(a)]
 
 
-def has_wheel(hist):
-    return "x_w" in hist and np.isfinite(hist["x_w"]).any()
+# One wheel of a run: its name, the prefix of its history.csv columns ("" for the one wheel of a
+# run with a single [wheel] table, "NAME." in a run with several), its summary.json inputs
+# (inputs.wheel, or its entry of inputs.wheels) and its results (the top of summary.json results,
+# or results.wheels.NAME).
+Wheel = collections.namedtuple("Wheel", "name prefix inputs results")
+
+
+def wheels_of(summary):
+    """[Wheel(name, prefix, inputs, results)] of the run, in the order of inputs.wheels; a run with
+    the single [wheel] table (no inputs.wheels) has one, [("wheel", "", inputs["wheel"], results)]."""
+    inputs = summary.get("inputs") if isinstance(summary.get("inputs"), dict) else {}
+    results = summary.get("results") if isinstance(summary.get("results"), dict) else {}
+    listed = inputs.get("wheels")
+    if not isinstance(listed, list) or not listed:
+        wheel = inputs.get("wheel") if isinstance(inputs.get("wheel"), dict) else {}
+        return [Wheel("wheel", "", wheel, results)]
+    per_wheel = results.get("wheels") if isinstance(results.get("wheels"), dict) else {}
+    out = []
+    for k, entry in enumerate(listed):
+        entry = entry if isinstance(entry, dict) else {}
+        name = str(entry.get("name", f"wheel{k + 1}"))
+        mine = per_wheel.get(name)
+        out.append(Wheel(name, f"{name}.", entry, mine if isinstance(mine, dict) else {}))
+    return out
+
+
+def gear_inputs(summary, wheel):
+    """The landing gear of a wheel (wheel.motion = "gear"): its "gear" entry in a run with several
+    wheels, inputs.gear in a one-wheel run; {} without one."""
+    gear = wheel.inputs.get("gear") if wheel.prefix else summary.get("inputs", {}).get("gear")
+    return gear if isinstance(gear, dict) else {}
+
+
+def has_wheel(hist, prefix=""):
+    return prefix + "x_w" in hist and np.isfinite(hist[prefix + "x_w"]).any()
 
 
 def interp_history(hist, name, t):
@@ -180,9 +224,9 @@ def interp_history(hist, name, t):
     return float(np.interp(t, hist["time"][good], hist[name][good]))
 
 
-def wheel_radius(summary):
+def wheel_radius(wheel):
     try:
-        return float(summary["inputs"]["wheel"]["radius"])
+        return float(wheel.inputs["radius"])
     except (KeyError, TypeError, ValueError):
         return None
 
@@ -205,7 +249,12 @@ class Run:
             raise BadInput(f"{directory / 'summary.json'}: not a JSON object")
         self.hist = read_history(directory / "history.csv")
         self.t = self.hist["time"]
-        self.wheel = has_wheel(self.hist)
+        self.wheels = wheels_of(self.summary)
+        # A run with several wheels ([[wheels]]): its figures name each wheel (legends, panels,
+        # captions); a one-wheel run's are those of a single [wheel] table.
+        self.named = any(w.prefix for w in self.wheels)
+        self.present = [w for w in self.wheels if has_wheel(self.hist, w.prefix)]  # wheels with columns
+        self.wheel = bool(self.present)
         self.requested_time = requested_time
         self.exaggeration = exaggeration
         self._contacts = None
@@ -216,6 +265,34 @@ class Run:
     def require_wheel(self):
         if not self.wheel:
             raise Skip("soil-only run: no wheel")
+
+    def column(self, wheel, name):
+        """The history.csv column `name` (x_w, drag_ratio ...) of a wheel."""
+        return self.hist[wheel.prefix + name]
+
+    @staticmethod
+    def colour(k):
+        """The colour of the k-th wheel in the figures of a run with several wheels."""
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        return colours[k % len(colours)]
+
+    def wheel_series(self, parts):
+        """The series of time_plot for the wheel quantities parts, [(column, label, style)] of one
+        wheel: as they are in a one-wheel run; with several wheels one line per wheel and part,
+        a colour per wheel and a line style per part, labelled with the wheel's name."""
+        if not self.named:
+            return [(self.present[0].prefix + column, label, style) for column, label, style in parts]
+        styles = ("-", "--", ":", "-.")
+        return [(w.prefix + column, w.name if len(parts) == 1 else f"{w.name}, {label}", styles[j % len(styles)],
+                 self.colour(k))
+                for k, w in enumerate(self.present) for j, (column, label, _style) in enumerate(parts)]
+
+    def per_wheel(self, phrase):
+        """phrase(wheel), a clause, for the one wheel; with several, one per wheel named and joined:
+        "0.2 at t = 0.1 s for front, 0.3 at t = 0.1 s for rear"."""
+        if not self.named:
+            return phrase(self.present[0])
+        return ", ".join(f"{phrase(w)} for {w.name}" for w in self.present)
 
     def contacts(self):
         if self._contacts is None:
@@ -303,16 +380,16 @@ class Run:
 
     def time_plot(self, name, caption, series, ylabel, title, legend=True):
         fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
-        for column, label, style in series:  # a history column's name, or the values themselves
+        for column, label, style, *colour in series:  # a history column's name, or the values themselves
             y = self.hist[column] if isinstance(column, str) else column
             if not np.isfinite(y).any():
                 continue
-            ax.plot(self.t, y, style, lw=1.2, label=label)
+            ax.plot(self.t, y, style, lw=1.2, label=label, **({"color": colour[0]} if colour else {}))
         ax.set_xlabel("time (s)")
         ax.set_ylabel(ylabel)
         ax.set_title(title)
         ax.grid(alpha=0.3)
-        if legend:
+        if legend or self.named:  # several wheels: the legend names them
             ax.legend(fontsize=8)
         self.save(fig, name)
         return caption
@@ -325,145 +402,211 @@ class Run:
     # -- time histories ------------------------------------------------------------------------
     def fig_drag_ratio(self):
         self.require_wheel()
-        t, d = self.t, self.hist["drag_ratio"]
-        good = np.isfinite(d)
+        t = self.t
         fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
-        ax.plot(t, d, color="tab:blue", lw=1.0, label="drag ratio D/W")
-        fit_text = ""
-        if good.sum() >= 4:
-            c3, c2, c1, c0 = np.polyfit(t[good], d[good], 3)
-            tt = np.linspace(t[good].min(), t[good].max(), 200)
-            label = (f"cubic fit: c0 + c1 t + c2 t² + c3 t³\n"
-                     f"c0 = {c0:.4g}, c1 = {c1:.4g} 1/s\nc2 = {c2:.4g} 1/s², c3 = {c3:.4g} 1/s³")
-            ax.plot(tt, np.polyval([c3, c2, c1, c0], tt), "k--", lw=1.5, label=label)
-            poly = f"{c0:.4g}" + "".join(f" {'-' if c < 0 else '+'} {abs(c):.4g} {p}"
-                                         for c, p in ((c1, "t"), (c2, "t²"), (c3, "t³")))
-            fit_text = f" The dashed line is the least-squares cubic fit (6.11) D/W = {poly} (t in s)."
+        peaks, fits = [], []
+        for k, w in enumerate(self.present):
+            d = self.column(w, "drag_ratio")
+            good = np.isfinite(d)
+            # one wheel: blue with a black fit; several: a colour per wheel, its fit dashed in it
+            colour, fit_style = ("tab:blue", "k--") if not self.named else (self.colour(k), "--")
+            named = f"{w.name}: " if self.named else ""
+            ax.plot(t, d, color=colour, lw=1.0, label=f"{named}drag ratio D/W")
+            if good.sum() >= 4:
+                c3, c2, c1, c0 = np.polyfit(t[good], d[good], 3)
+                tt = np.linspace(t[good].min(), t[good].max(), 200)
+                label = (f"{named}cubic fit: c0 + c1 t + c2 t² + c3 t³\n"
+                         f"c0 = {c0:.4g}, c1 = {c1:.4g} 1/s\nc2 = {c2:.4g} 1/s², c3 = {c3:.4g} 1/s³")
+                ax.plot(tt, np.polyval([c3, c2, c1, c0], tt), fit_style, lw=1.5, label=label,
+                        **({"color": colour} if self.named else {}))
+                poly = f"{c0:.4g}" + "".join(f" {'-' if c < 0 else '+'} {abs(c):.4g} {p}"
+                                             for c, p in ((c1, "t"), (c2, "t²"), (c3, "t³")))
+                fits.append((w.name, poly))
+            peak = int(np.nanargmax(d))
+            peaks.append((w.name, d[peak], t[peak]))
         ax.set_xlabel("time (s)")
         ax.set_ylabel("drag ratio D/W (-)")
         ax.set_title("Drag ratio (horizontal soil force / vertical load)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
         self.save(fig, "drag_ratio.png")
-        peak = int(np.nanargmax(d))
-        return (f"The drag ratio D/W (horizontal soil force over vertical load) is drawn against time (model.md 8, "
-                f"Figs 6.8-6.10); its single-row peak is {d[peak]:.4g} at t = {t[peak]:.4g} s. The fluctuations "
-                f"come from stick-slip and from nodes entering and leaving contact.{fit_text}")
+        if not self.named:
+            (_, peak, t_peak), = peaks
+            fit_text = (f" The dashed line is the least-squares cubic fit (6.11) D/W = {fits[0][1]} (t in s)."
+                        if fits else "")
+            return (f"The drag ratio D/W (horizontal soil force over vertical load) is drawn against time (model.md "
+                    f"8, Figs 6.8-6.10); its single-row peak is {peak:.4g} at t = {t_peak:.4g} s. The fluctuations "
+                    f"come from stick-slip and from nodes entering and leaving contact.{fit_text}")
+        peak_text = ", ".join(f"{v:.4g} at t = {tp:.4g} s for {name}" for name, v, tp in peaks)
+        fit_text = (" The dashed lines are the least-squares cubic fits (6.11), t in s: "
+                    + "; ".join(f"{name} D/W = {poly}" for name, poly in fits) + "." if fits else "")
+        return (f"The drag ratio D/W (horizontal soil force over vertical load) of each wheel is drawn against time "
+                f"(model.md 8, Figs 6.8-6.10); the single-row peak is {peak_text}. The fluctuations come from "
+                f"stick-slip and from nodes entering and leaving contact.{fit_text}")
 
     def fig_sinkage_ratio(self):
         self.require_wheel()
-        s = self.hist["sinkage_ratio"]
-        peak = int(np.nanargmax(s))
+
+        def maximum(w):
+            s = self.column(w, "sinkage_ratio")
+            peak = int(np.nanargmax(s))
+            return f"{s[peak]:.4g} at t = {self.t[peak]:.4g} s"
         return self.time_plot(
             "sinkage_ratio.png",
             f"The sinkage ratio (sinkage over wheel radius) is drawn against time (Fig 6.12); its maximum is "
-            f"{s[peak]:.4g} at t = {self.t[peak]:.4g} s.",
-            [("sinkage_ratio", "sinkage / radius", "-")], "sinkage ratio (-)", "Sinkage ratio", legend=False)
+            f"{self.per_wheel(maximum)}.",
+            self.wheel_series([("sinkage_ratio", "sinkage / radius", "-")]), "sinkage ratio (-)", "Sinkage ratio",
+            legend=False)
 
     def fig_velocity(self):
         self.require_wheel()
         return self.time_plot(
-            "velocity.png", "The translational velocity of the wheel centre is drawn against time (Fig 6.13): "
-            "horizontal v_x and vertical v_y (positive downward).",
-            [("vx_w", "v_x (forward)", "-"), ("vy_w", "v_y (downward)", "-")], "velocity (m/s)",
+            "velocity.png", f"The translational velocity of {'each' if self.named else 'the'} wheel centre is drawn "
+            "against time (Fig 6.13): "
+            "horizontal v_x and vertical v_y (positive downward)"
+            + (", solid and dashed, a colour per wheel." if self.named else "."),
+            self.wheel_series([("vx_w", "v_x (forward)", "-"), ("vy_w", "v_y (downward)", "-")]), "velocity (m/s)",
             "Wheel translational velocity")
 
     def fig_distance(self):
         self.require_wheel()
-        x = self.hist["x_w"]
-        x0 = finite(x)[0]
         fig, ax = plt.subplots(figsize=(7.0, 4.2), dpi=DPI)
-        ax.plot(self.t, x - x0, lw=1.2)
+        for k, w in enumerate(self.present):
+            x = self.column(w, "x_w")
+            x0 = finite(x)[0]
+            ax.plot(self.t, x - x0, lw=1.2, **({"color": self.colour(k), "label": w.name} if self.named else {}))
         ax.set_xlabel("time (s)")
         ax.set_ylabel("distance travelled x_w - x_w(0) (m)")
         ax.set_title("Distance travelled by the wheel centre")
         ax.grid(alpha=0.3)
+        if self.named:
+            ax.legend(fontsize=8)
         self.save(fig, "distance.png")
-        return (f"The horizontal distance travelled by the wheel centre since the start of the run is drawn against "
-                f"time (Fig 6.14); it is {finite(x)[-1] - x0:.4g} m at the end.")
+
+        def travelled(w):
+            x = finite(self.column(w, "x_w"))
+            return f"{x[-1] - x[0]:.4g} m"
+        return (f"The horizontal distance travelled by {'each' if self.named else 'the'} wheel centre since the start "
+                f"of the run is drawn against "
+                f"time (Fig 6.14); it is {self.per_wheel(travelled)} at the end.")
 
     def fig_angular_velocity(self):
         self.require_wheel()
         return self.time_plot(
             "angular_velocity.png",
-            "The angular velocity of the wheel is drawn against time (Fig 6.15); positive is forward rolling.",
-            [("omega", "omega", "-")], "angular velocity (rad/s)", "Wheel angular velocity", legend=False)
+            f"The angular velocity of {'each' if self.named else 'the'} wheel is drawn against time (Fig 6.15); "
+            "positive is forward rolling.",
+            self.wheel_series([("omega", "omega", "-")]), "angular velocity (rad/s)", "Wheel angular velocity",
+            legend=False)
 
     def fig_contact_nodes(self):
         self.require_wheel()
-        h = self.hist
-        first = np.where(h["contact_first"] >= 0, h["contact_first"], np.nan)
-        last = np.where(h["contact_last"] >= 0, h["contact_last"], np.nan)
-        fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.0, 6.0), dpi=DPI, sharex=True)
-        a1.step(self.t, first, where="post", label="first (rear) contact node")
-        a1.step(self.t, last, where="post", label="last (front) contact node")
-        a1.set_ylabel("surface node index i")
-        a1.yaxis.set_major_locator(MaxNLocator(integer=True))
-        a1.set_title("Contact nodes")
-        a1.legend(fontsize=8)
-        a1.grid(alpha=0.3)
-        a2.step(self.t, h["n_contact"], where="post", label="in contact", color="k")
-        a2.step(self.t, h["n_stick"], where="post", label="stick", color="tab:green")
-        a2.step(self.t, h["n_slip"], where="post", label="slip", color="tab:red")
-        a2.set_ylabel("number of nodes")
-        a2.yaxis.set_major_locator(MaxNLocator(integer=True))
-        a2.set_xlabel("time (s)")
-        a2.legend(fontsize=8)
-        a2.grid(alpha=0.3)
+        # one column of the two panels per wheel
+        fig, axes = plt.subplots(2, len(self.present), figsize=(7.0 if not self.named else 5.5 * len(self.present), 6.0),
+                                 dpi=DPI, sharex=True, squeeze=False)
+        for (a1, a2), w in zip(axes.T, self.present):
+            first = np.where(self.column(w, "contact_first") >= 0, self.column(w, "contact_first"), np.nan)
+            last = np.where(self.column(w, "contact_last") >= 0, self.column(w, "contact_last"), np.nan)
+            a1.step(self.t, first, where="post", label="first (rear) contact node")
+            a1.step(self.t, last, where="post", label="last (front) contact node")
+            a1.set_ylabel("surface node index i")
+            a1.yaxis.set_major_locator(MaxNLocator(integer=True))
+            a1.set_title("Contact nodes" if not self.named else f"Contact nodes of {w.name}")
+            a1.legend(fontsize=8)
+            a1.grid(alpha=0.3)
+            a2.step(self.t, self.column(w, "n_contact"), where="post", label="in contact", color="k")
+            a2.step(self.t, self.column(w, "n_stick"), where="post", label="stick", color="tab:green")
+            a2.step(self.t, self.column(w, "n_slip"), where="post", label="slip", color="tab:red")
+            a2.set_ylabel("number of nodes")
+            a2.yaxis.set_major_locator(MaxNLocator(integer=True))
+            a2.set_xlabel("time (s)")
+            a2.legend(fontsize=8)
+            a2.grid(alpha=0.3)
         self.save(fig, "contact_nodes.png")
+        most = self.per_wheel(lambda w: f"{int(np.nanmax(self.column(w, 'n_contact')))}")
+        if self.named:
+            return ("The contact nodes of each wheel are drawn against time, one column of panels per wheel (Figs "
+                    "6.16-6.18). The top panels show the index of the first and last surface node in contact (the "
+                    "contact region moves along the surface as nodes attach and detach); the bottom panels show the "
+                    f"number of nodes in contact, sticking and slipping (at most {most}).")
         return ("The contact nodes are drawn against time (Figs 6.16-6.18). The top panel shows the index of the "
                 "first and last surface node in contact (the contact region moves along the surface as nodes "
                 "attach and detach); the bottom panel shows the number of nodes in contact, sticking and "
-                f"slipping (at most {int(np.nanmax(h['n_contact']))}).")
+                f"slipping (at most {most}).")
 
     def fig_contact_angles(self):
         self.require_wheel()
         return self.time_plot(
             "contact_angles.png", "The angles theta = atan2(n_y, n_x) of the first and last contact node are drawn "
-            "against time (Figs 6.19-6.21): 90 deg is directly below the wheel centre, less than 90 deg ahead of it.",
-            [("angle_first", "first (rear) node", "-"), ("angle_last", "last (front) node", "-")],
+            "against time (Figs 6.19-6.21): 90 deg is directly below the wheel centre, less than 90 deg ahead of it"
+            + ("; solid the first and dashed the last node, a colour per wheel." if self.named else "."),
+            self.wheel_series([("angle_first", "first (rear) node", "-"), ("angle_last", "last (front) node", "-")]),
             "contact angle (deg)", "Contact angles")
+
+    def contact_rows(self, c, wheel):
+        """The rows of contacts.csv (c) of a wheel: all in a one-wheel run, those whose body is its
+        name in a run with several."""
+        if not self.named:
+            return np.ones(c["time"].shape, dtype=bool)
+        if "body" not in c:
+            if len(self.wheels) == 1:
+                return np.ones(c["time"].shape, dtype=bool)
+            raise Skip("contacts.csv has no body column to tell the wheels' rows apart")
+        return c["body"] == wheel.name
 
     def fig_contact_forces(self):
         self.require_wheel()
         c = self.contacts()
         times = np.unique(c["time"])
         t = float(times[np.argmin(np.abs(times - self.figure_time()[0]))])
-        sel = c["time"] == t
-        order = np.argsort(c["node"][sel])
-        pick = {k: v[sel][order] for k, v in c.items()}
-        stick = pick["state"] == "stick"
-        slip = ~stick
-        x_w = interp_history(self.hist, "x_w", t)
-        fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.2), dpi=DPI)
-        for ax, xs, xlabel in ((axes[0], pick["angle"], "contact angle theta (deg)"),
-                               (axes[1], pick["x"] - x_w, "x - x_w: position relative to the wheel centre (m)")):
-            for key, color, name in (("normal_ratio", "tab:blue", "normal"),
-                                     ("tangential_ratio", "tab:red", "tangential")):
-                ax.plot(xs, pick[key], "-", color=color, lw=0.8, alpha=0.6)
-                ax.plot(xs[stick], pick[key][stick], "o", color=color, ms=6)
-                ax.plot(xs[slip], pick[key][slip], "^", mfc="white", color=color, ms=7)
-            ax.axhline(0.0, color="k", lw=0.5)
-            ax.set_xlabel(xlabel)
-            ax.set_ylabel("nodal force / vertical load (-)")
-            ax.grid(alpha=0.3)
-        axes[0].axvline(90.0, color="grey", ls=":", lw=1)
-        axes[0].invert_xaxis()  # front (small angles) to the right, as in x
-        axes[1].axvline(0.0, color="grey", ls=":", lw=1)
+        rows = len(self.present)
+        fig, axes = plt.subplots(rows, 2, figsize=(11.0, 4.2 if not self.named else 0.4 + 3.8 * rows), dpi=DPI,
+                                 squeeze=False)
+        counts = []
+        for (left, right), w in zip(axes, self.present):
+            sel = (c["time"] == t) & self.contact_rows(c, w)
+            order = np.argsort(c["node"][sel])
+            pick = {k: v[sel][order] for k, v in c.items()}
+            stick = pick["state"] == "stick"
+            slip = ~stick
+            counts.append((w.name, int(stick.sum()), int(slip.sum())))
+            x_w = interp_history(self.hist, w.prefix + "x_w", t)
+            for ax, xs, xlabel in ((left, pick["angle"], "contact angle theta (deg)"),
+                                   (right, pick["x"] - x_w, "x - x_w: position relative to the wheel centre (m)")):
+                for key, color, name in (("normal_ratio", "tab:blue", "normal"),
+                                         ("tangential_ratio", "tab:red", "tangential")):
+                    ax.plot(xs, pick[key], "-", color=color, lw=0.8, alpha=0.6)
+                    ax.plot(xs[stick], pick[key][stick], "o", color=color, ms=6)
+                    ax.plot(xs[slip], pick[key][slip], "^", mfc="white", color=color, ms=7)
+                ax.axhline(0.0, color="k", lw=0.5)
+                ax.set_xlabel(xlabel)
+                ax.set_ylabel("nodal force / vertical load (-)")
+                ax.grid(alpha=0.3)
+                if self.named:
+                    ax.set_title(w.name if sel.any() else f"{w.name}: not in contact at t = {t:.4g} s")
+            left.axvline(90.0, color="grey", ls=":", lw=1)
+            left.invert_xaxis()  # front (small angles) to the right, as in x
+            right.axvline(0.0, color="grey", ls=":", lw=1)
         handles = [Line2D([], [], color="tab:blue", label="normal force ratio"),
                    Line2D([], [], color="tab:red", label="tangential force ratio"),
                    Line2D([], [], ls="", marker="o", color="k", label="stick"),
                    Line2D([], [], ls="", marker="^", mfc="white", color="k", label="slip")]
         fig.suptitle(f"Contact force distribution at t = {t:.4g} s")
-        fig.tight_layout(rect=(0, 0.07, 1, 1))
+        fig.tight_layout(rect=(0, 0.07 if not self.named else 0.3 / (0.4 + 3.8 * rows), 1, 1))
         fig.legend(handles=handles, fontsize=8, ncol=4, loc="lower center")
         fig.savefig(self.figdir / "contact_forces.png")
         plt.close(fig)
+        if self.named:
+            nodes = "; ".join(f"{name}: {n_stick} nodes stick and {n_slip} slip" if n_stick + n_slip else
+                              f"{name}: not in contact at that time" for name, n_stick, n_slip in counts)
+            tail = f"a row of panels per wheel; filled circles stick and open triangles slip. {nodes}."
+        else:
+            (_, n_stick, n_slip), = counts
+            tail = f"filled circles stick and open triangles slip. {n_stick} nodes stick and {n_slip} slip."
         return (f"The contact force distribution (Figs 6.22-6.24) is that at t = {t:.4g} s, the contacts.csv "
                 f"time {self.figure_time_text()}. The normal and tangential nodal forces over the "
                 "vertical load are drawn against the contact angle (left, with the front to the right) and "
-                "against the position relative to the wheel's vertical centre line (right); filled circles "
-                f"stick and open triangles slip. {int(stick.sum())} nodes stick and {int(slip.sum())} slip.")
+                "against the position relative to the wheel's vertical centre line (right); " + tail)
 
     # -- fields --------------------------------------------------------------------------------
     def field_geometry(self, fields, factor=1.0):
@@ -481,22 +624,33 @@ class Run:
                 tris.append((c[0], c[k], c[k + 1]))
         return mtri.Triangulation(xy[:, 0], xy[:, 1], np.array(tris))
 
-    def wheel_at(self, t):
-        if not self.wheel:
+    def wheel_at(self, t, wheel):
+        """(x_w, y_w, radius) of a wheel at time t, from history.csv and its inputs; None without."""
+        if not has_wheel(self.hist, wheel.prefix):
             return None
-        r = wheel_radius(self.summary)
+        r = wheel_radius(wheel)
         if r is None:
             return None
-        return interp_history(self.hist, "x_w", t), interp_history(self.hist, "y_w", t), r
+        return interp_history(self.hist, wheel.prefix + "x_w", t), interp_history(self.hist, wheel.prefix + "y_w", t), r
 
-    def draw_wheel(self, ax, t, **style):
-        w = self.wheel_at(t)
-        if w is None or not all(map(math.isfinite, w)):
-            return None
-        xw, yw, r = w
-        ax.add_patch(Circle((xw, yw), r, fill=False, color=style.pop("color", "tab:blue"), lw=style.pop("lw", 1.5), **style))
-        ax.plot([xw], [yw], "+", color="tab:blue")
-        return w
+    def wheels_at(self, t):
+        """[(wheel, (x_w, y_w, radius))] of the wheels whose position at time t is known."""
+        out = []
+        for w in self.present:
+            at = self.wheel_at(t, w)
+            if at is not None and all(map(math.isfinite, at)):
+                out.append((w, at))
+        return out
+
+    def draw_wheels(self, ax, t, **style):
+        """Draws every wheel at time t as its circle and centre, named in a run with several."""
+        colour, lw = style.pop("color", "tab:blue"), style.pop("lw", 1.5)
+        for w, (xw, yw, r) in self.wheels_at(t):
+            ax.add_patch(Circle((xw, yw), r, fill=False, color=colour, lw=lw, **style))
+            ax.plot([xw], [yw], "+", color="tab:blue")
+            if self.named:
+                ax.annotate(w.name, (xw, yw), xytext=(4, -4), textcoords="offset points", color=colour,
+                            fontsize=8, ha="left", va="bottom")
 
     def draw_mesh(self, ax, xy, cells, color, lw):
         # snap=False: Agg would snap the straight edges of undeformed cells to pixels, the
@@ -521,13 +675,18 @@ class Run:
         _, xyf = self.field_geometry(fields, factor)
         cells = fields["cells"]
         state = fields["point"].get("contact_state")
-        w = self.wheel_at(t)
-        zoom = w is not None and all(map(math.isfinite, w))
-        fig, axes = plt.subplots(2 if zoom else 1, 1, figsize=(11.0, 8.5 if zoom else 4.6), dpi=DPI, squeeze=False)
-        axes = axes[:, 0]
-        views = [(axes[0], xyf, factor)]
-        if zoom:
-            views.append((axes[1], xy1, 1.0))
+        at = self.wheels_at(t)  # [(wheel, (x_w, y_w, r))]
+        zoom = bool(at)
+        # The whole domain on top; below, the region under each wheel at true scale (one panel per wheel).
+        n_zoom = len(at) if zoom else 0
+        if n_zoom <= 1:
+            fig, axes = plt.subplots(2 if zoom else 1, 1, figsize=(11.0, 8.5 if zoom else 4.6), dpi=DPI, squeeze=False)
+            axes = list(axes[:, 0])
+        else:
+            fig = plt.figure(figsize=(11.0, 8.5), dpi=DPI)
+            grid = fig.add_gridspec(2, n_zoom)
+            axes = [fig.add_subplot(grid[0, :])] + [fig.add_subplot(grid[1, k]) for k in range(n_zoom)]
+        views = [(axes[0], xyf, factor)] + [(ax, xy1, 1.0) for ax in axes[1:]]
         for ax, xy, f in views:
             self.draw_mesh(ax, xy0, cells, color="0.8", lw=0.5)
             self.draw_mesh(ax, xy, cells, color="k", lw=0.6)
@@ -536,19 +695,19 @@ class Run:
                     on = state == value
                     if on.any():
                         ax.plot(xy[on, 0], xy[on, 1], "o", color=color, ms=4, label=f"contact node, {label}")
-            self.draw_wheel(ax, t, ls="-" if f == 1.0 else "--")
+            self.draw_wheels(ax, t, ls="-" if f == 1.0 else "--")
             ax.set_aspect("equal")
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m), down")
             ax.set_title(f"Deformed grid at t = {t:.4g} s, displacements x {f:g}"
-                         + (" (wheel at its true position, dashed)" if f != 1.0 and zoom else ""))
-        if zoom:
-            xw, yw, r = w
-            ax = axes[1]
+                         + ((" (wheels at their true positions, dashed)" if self.named else
+                             " (wheel at its true position, dashed)") if f != 1.0 and zoom else ""))
+        for ax, (w, (xw, yw, r)) in zip(axes[1:], at):
             ax.set_xlim(xw - 1.5 * r, xw + 1.5 * r)
             ax.set_ylim(min(yw + 0.5 * r, -0.05 * depth), min(float(xy0[:, 1].max()), yw + r + 0.5 * depth))
-            ax.set_title(f"Near the wheel at t = {t:.4g} s, true scale")
-        ymin = min(float(xyf[:, 1].min()), w[1] - w[2]) if zoom else float(xyf[:, 1].min())
+            ax.set_title(f"Near {w.name} at t = {t:.4g} s, true scale" if self.named else
+                         f"Near the wheel at t = {t:.4g} s, true scale")
+        ymin = min([float(xyf[:, 1].min())] + [yw - r for _, (_, yw, r) in at])
         axes[0].set_xlim(float(xyf[:, 0].min()) - 0.02 * depth, float(xyf[:, 0].max()) + 0.02 * depth)
         axes[0].set_ylim(ymin - 0.05 * depth, float(xyf[:, 1].max()) + 0.05 * depth)
         for ax in axes:
@@ -561,8 +720,11 @@ class Run:
                 f"{self.figure_time_text()}), drawn in black over the initial grid in grey (Figs 6.25-6.27). "
                 f"The top panel shows the whole domain with the displacements multiplied by {factor:g}; the "
                 f"largest displacement is {umax:.4g} m. "
-                + ("The bottom panel shows the region under the wheel at true scale, with the wheel at its "
-                   "position from history.csv. " if zoom else "")
+                + ("" if not zoom else
+                   "The bottom panels show the region under each wheel at true scale, with the wheels at their "
+                   "positions from history.csv. " if self.named else
+                   "The bottom panel shows the region under the wheel at true scale, with the wheel at its "
+                   "position from history.csv. ")
                 + "Contact nodes are coloured by stick (green) and slip (red).")
 
     def velocity_components(self, fields):
@@ -589,7 +751,7 @@ class Run:
             cs = ax.tricontourf(tri, value, levels=levels, cmap=cmap)
             ax.tricontour(tri, value, levels=levels[::2], colors="k", linewidths=0.3)
             fig.colorbar(cs, ax=ax, label=f"{name} (m/s)", shrink=0.9)
-            self.draw_wheel(ax, t, color="0.3", lw=1.0)
+            self.draw_wheels(ax, t, color="0.3", lw=1.0)
             ax.set_xlim(float(xy[:, 0].min()), float(xy[:, 0].max()))
             ax.set_ylim(float(xy[:, 1].max()), float(xy[:, 1].min()) - 0.1 * float(np.ptp(xy[:, 1])))
             ax.set_aspect("equal")
@@ -626,24 +788,54 @@ class Run:
                 "the back, and depth increases toward the viewer.")
 
     # -- energies and probes -------------------------------------------------------------------
+    def energy_columns(self):
+        """{name: values} of history.csv's energy columns, in its order: the kinetic energies ke_*,
+        the losses energy_*, strain_energy and work_external. In a run with several wheels the
+        wheels' columns of one kind (front.ke_wheel, rear.ke_wheel) are summed into one, named
+        with the wheels it sums ("ke_wheel (front + rear)"); a row where every one is NaN stays NaN."""
+        def energy(name):
+            return name.startswith("ke_") or name.startswith("energy_") or name in ("strain_energy", "work_external")
+        order, parts = [], {}  # the names in history.csv's order; a wheel kind at its first column
+        for n in self.hist:
+            owner = next((w for w in self.wheels if w.prefix and n.startswith(w.prefix)), None)
+            kind = n[len(owner.prefix):] if owner else n
+            if not energy(kind):
+                continue
+            if owner is None:
+                order.append((n, None))
+            else:
+                if kind not in parts:
+                    order.append((kind, kind))
+                parts.setdefault(kind, []).append((owner.name, self.hist[n]))
+        out = {}
+        for n, kind in order:
+            if kind is None:
+                out[n] = self.hist[n]
+            else:
+                stack = np.array([values for _, values in parts[kind]])
+                total = np.where(np.isfinite(stack).any(axis=0), np.nansum(stack, axis=0), np.nan)
+                out[f"{kind} ({' + '.join(name for name, _ in parts[kind])})"] = total
+        return out
+
     def initial_kinetic_energy(self, names):
-        """(KE(0) in J/m, where it comes from): summary.json's, the state before the first step.
+        """(KE(0) in J/m, where it comes from): summary.json's, the state before the first step;
+        names: energy_columns().
 
         history.csv's kinetic energies are those after the update that follows each row (model.md
         2.8), so its first row's is not KE(0); it stands in only for a summary without the value."""
         ke0 = self.summary.get("results", {}).get("initial_kinetic_energy")
         if isinstance(ke0, (int, float)) and not isinstance(ke0, bool):
             return float(ke0), "summary.json initial_kinetic_energy"
-        row0 = float(sum(np.nan_to_num(self.hist[n][0]) for n in names if n.startswith("ke_")))
+        row0 = float(sum(np.nan_to_num(names[n][0]) for n in names if n.startswith("ke_")))
         return row0, ("the first row of history.csv (summary.json has no initial_kinetic_energy), after the "
                       "first update, so the residual is off by the work of that update")
 
     def fig_energy(self):
-        h = self.hist
         # The energy columns of whatever parts the run has, the terms of the summary's balance
         # (docs/model.md 12): supplied, work_external (+ KE(0)); accounted, the kinetic energies
-        # ke_*, strain_energy and the losses energy_*.
-        names = [n for n in h if n.startswith("ke_") or n.startswith("energy_") or n in ("strain_energy", "work_external")]
+        # ke_*, strain_energy and the losses energy_* (those of several wheels summed per kind).
+        h = self.energy_columns()
+        names = list(h)
         present = [n for n in names if np.isfinite(h[n]).any()]
         if not present:
             raise Skip("history.csv has no energy columns")
@@ -654,7 +846,7 @@ class Run:
             ax.plot(self.t, h[n], lw=1.2, label=n)
         extra = ""
         if "work_external" in h and any(n.startswith("ke_") for n in names):
-            ke0, ke0_source = self.initial_kinetic_energy(names)
+            ke0, ke0_source = self.initial_kinetic_energy(h)
             supplied = ke0 + np.nan_to_num(h["work_external"])
             accounted = sum(np.nan_to_num(h[n]) for n in names if n != "work_external")
             residual = supplied - accounted
@@ -676,10 +868,13 @@ class Run:
         err = self.summary.get("results", {}).get("energy_balance_error")
         err_text = (f" The summary's energy_balance_error is {err:.4g}." if isinstance(err, (int, float))
                     and not isinstance(err, bool) else "")
+        wheels = (" The wheels' columns of one kind (" + ", ".join(f"{w.prefix}ke_wheel" for w in self.wheels)
+                  + ", ...) are summed into one line, named with the wheels it sums.") if self.named else ""
         return ("The energies per unit width are drawn against time (history.csv; terms that stay zero are left "
-                "out): the kinetic energy of soil and wheel, the strain energy (stored plus viscous), the work of "
+                f"out): the kinetic energy of soil and {'wheels' if self.named else 'wheel'}, the strain energy "
+                "(stored plus viscous), the work of "
                 "the external forces and the energy absorbed by the transmitting boundaries, damping, friction, "
-                "first-contact impacts and hour-glass control." + extra + err_text)
+                "first-contact impacts and hour-glass control." + wheels + extra + err_text)
 
     def fig_probes(self):
         path = self.dir / "probes.csv"
@@ -715,48 +910,82 @@ class Run:
 
 
     # -- landing gear (wheel.motion = "gear", model.md 5.5) --------------------------------------
-    def require_gear(self):
-        if "strut_stroke" not in self.hist:
+    def gear_wheels(self):
+        """The wheels on a landing gear (their strut columns in history.csv); Skip without one."""
+        wheels = [w for w in self.wheels if w.prefix + "strut_stroke" in self.hist]
+        if not wheels:
             raise Skip("not a landing-gear run (wheel.motion = \"gear\")")
+        return wheels
 
-    def gear_weights(self):
+    def gear_weights(self, wheel):
         """Weight of the tire's share (sprung + wheel), of the sprung mass, N; and the tire width, m."""
         inputs = self.summary.get("inputs", {})
         g = inputs.get("solver", {}).get("gravity", 9.81)
-        sprung = inputs.get("gear", {}).get("sprung_mass", float("nan"))
-        wheel = inputs.get("wheel", {})
-        return (sprung + wheel.get("mass", 0.0)) * g, sprung * g, wheel.get("width", float("nan"))
+        sprung = gear_inputs(self.summary, wheel).get("sprung_mass", float("nan"))
+        return (sprung + wheel.inputs.get("mass", 0.0)) * g, sprung * g, wheel.inputs.get("width", float("nan"))
 
     def fig_strut(self):
-        self.require_gear()
+        wheels = self.gear_wheels()
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.0, 6.0), dpi=DPI, sharex=True)
-        stroke, force = self.hist["strut_stroke"], self.hist["strut_force"]
-        a1.plot(self.t, 1000.0 * stroke, lw=1.2)
+        peaks = []
+        for k, w in enumerate(wheels):
+            stroke, force = self.column(w, "strut_stroke"), self.column(w, "strut_force")
+            if self.named:
+                a1.plot(self.t, 1000.0 * stroke, lw=1.2, color=self.colour(k), label=w.name)
+                a2.plot(self.t, force / 1000.0, lw=1.2, color=self.colour(k), label=w.name)
+            else:
+                a1.plot(self.t, 1000.0 * stroke, lw=1.2)
+                a2.plot(self.t, force / 1000.0, lw=1.2, color="tab:red")
+            i, j = int(np.nanargmax(stroke)), int(np.nanargmax(force))
+            peaks.append((w.name, stroke[i], self.t[i], force[j], self.t[j]))
         a1.set_ylabel("stroke (mm)")
         a1.set_title("Strut stroke (compression positive) and strut force")
-        a2.plot(self.t, force / 1000.0, lw=1.2, color="tab:red")
         a2.set_ylabel("strut force (kN)")
         a2.set_xlabel("time (s)")
         for a in (a1, a2):
             a.grid(alpha=0.3)
+            if self.named:
+                a.legend(fontsize=8)
         self.save(fig, "strut.png")
-        k, j = int(np.nanargmax(stroke)), int(np.nanargmax(force))
-        return (f"The strut stroke and force of the tire's share (model.md 5.5) are drawn against time: the peak "
-                f"stroke is {1000 * stroke[k]:.4g} mm at t = {self.t[k]:.4g} s and the peak force "
-                f"{force[j] / 1000:.4g} kN at t = {self.t[j]:.4g} s. The strut is locked (stroke at or below 0) "
-                "until its force exceeds the preload A_a p_0.")
+        if not self.named:
+            (_, stroke, t_stroke, force, t_force), = peaks
+            return (f"The strut stroke and force of the tire's share (model.md 5.5) are drawn against time: the peak "
+                    f"stroke is {1000 * stroke:.4g} mm at t = {t_stroke:.4g} s and the peak force "
+                    f"{force / 1000:.4g} kN at t = {t_force:.4g} s. The strut is locked (stroke at or below 0) "
+                    "until its force exceeds the preload A_a p_0.")
+        each = "; ".join(f"{name}, a peak stroke of {1000 * stroke:.4g} mm at t = {t_stroke:.4g} s and a peak force "
+                         f"of {force / 1000:.4g} kN at t = {t_force:.4g} s"
+                         for name, stroke, t_stroke, force, t_force in peaks)
+        return (f"The strut stroke and force of each tire's share (model.md 5.5) are drawn against time: {each}."
+                " A strut is locked (stroke at or below 0) until its force exceeds the preload A_a p_0.")
 
     def fig_load_factor(self):
-        self.require_gear()
-        share, sprung, width = self.gear_weights()
-        ground = self.hist["vertical_force"] * width / share
-        strut = self.hist["strut_force"] / sprung
-        return self.time_plot("load_factor.png", (
-                f"Two load factors are drawn against time: the soil's vertical force on the tire over the weight "
-                f"of its share ((m_s + m_w) g = {share / 1000:.4g} kN), with a peak of {np.nanmax(ground):.4g}, "
-                f"and the strut force over the sprung weight, with a peak of {np.nanmax(strut):.4g}."),
-            [(ground, "ground reaction / weight of the share", "-"), (strut, "strut force / sprung weight", "--")],
-            "load factor (-)", "Load factor")
+        wheels = self.gear_wheels()
+        series, peaks = [], []
+        for k, w in enumerate(wheels):
+            share, sprung, width = self.gear_weights(w)
+            ground = self.column(w, "vertical_force") * width / share
+            strut = self.column(w, "strut_force") / sprung
+            if self.named:
+                series += [(ground, f"{w.name}, ground reaction / weight of the share", "-", self.colour(k)),
+                           (strut, f"{w.name}, strut force / sprung weight", "--", self.colour(k))]
+            else:
+                series += [(ground, "ground reaction / weight of the share", "-"),
+                           (strut, "strut force / sprung weight", "--")]
+            peaks.append((w.name, share, np.nanmax(ground), np.nanmax(strut)))
+        if not self.named:
+            (_, share, ground_peak, strut_peak), = peaks
+            caption = (f"Two load factors are drawn against time: the soil's vertical force on the tire over the "
+                       f"weight of its share ((m_s + m_w) g = {share / 1000:.4g} kN), with a peak of "
+                       f"{ground_peak:.4g}, and the strut force over the sprung weight, with a peak of "
+                       f"{strut_peak:.4g}.")
+        else:
+            each = "; ".join(f"{name}, a share of {share / 1000:.4g} kN, peaks {ground_peak:.4g} and {strut_peak:.4g}"
+                             for name, share, ground_peak, strut_peak in peaks)
+            caption = ("Two load factors of each tire on a gear are drawn against time: the soil's vertical force on "
+                       "the tire over the weight of its share ((m_s + m_w) g), solid, and the strut force over the "
+                       f"sprung weight, dashed: {each}.")
+        return self.time_plot("load_factor.png", caption, series, "load factor (-)", "Load factor")
 
 
 FIGURES = [
@@ -1023,7 +1252,9 @@ KEY_RESULTS = [
 ]
 
 
-def key_result_row(spec, results, inputs):
+def key_result_row(spec, results, inputs, path="results."):
+    """A row of "What to read first"; path: where results sit in summary.json ("results.", or
+    "results.wheels.NAME." for a wheel of a run with several)."""
     label, key, scale, unit, detail = spec
     value = results[key]
     label = label(results) if callable(label) else label
@@ -1033,27 +1264,41 @@ def key_result_row(spec, results, inputs):
     else:
         cell, unit_cell = value_cell(key, None, results), ""
     return (f"<tr><th>{html.escape(label)}</th>{cell}<td>{html.escape(unit_cell)}</td>"
-            f"<td>{html.escape(detail)}</td><td><code>results.{html.escape(key)}</code></td></tr>")
+            f"<td>{html.escape(detail)}</td><td><code>{html.escape(path + key)}</code></td></tr>")
+
+
+def wheel_inputs_view(summary, wheel):
+    """The inputs the details of "What to read first" read for a wheel ({"wheel": ..., "gear": ...},
+    as a one-wheel run's summary.json inputs have them): a one-wheel run's own inputs."""
+    if not wheel.prefix:
+        return summary.get("inputs") if isinstance(summary.get("inputs"), dict) else {}
+    return {"wheel": wheel.inputs, "gear": gear_inputs(summary, wheel)}
 
 
 def key_results_section(summary):
-    """The table "What to read first" (its rows those whose key the results have), or a line for a
-    run without a wheel."""
-    results = summary.get("results") if isinstance(summary.get("results"), dict) else {}
-    inputs = summary.get("inputs") if isinstance(summary.get("inputs"), dict) else {}
-    rows = [key_result_row(spec, results, inputs) for spec in KEY_RESULTS if spec[1] in results]
-    if not rows:
+    """The table "What to read first" (its rows those whose key the results have), one per wheel
+    in a run with several, or a line for a run without a wheel."""
+    tables = []
+    head = "<tr><th>quantity</th><th>value</th><th>unit</th><th>details</th><th>summary.json key</th></tr>"
+    for wheel in wheels_of(summary):
+        results, inputs = wheel.results, wheel_inputs_view(summary, wheel)
+        path = f"results.wheels.{wheel.name}." if wheel.prefix else "results."
+        rows = [key_result_row(spec, results, inputs, path) for spec in KEY_RESULTS if spec[1] in results]
+        if not rows:
+            continue
+        of = f" of wheel {wheel.name}" if wheel.prefix else ""
+        tables.append(f"<table class=\"key\"><caption>Key results{html.escape(of)} (model.md 10.1), "
+                      "4 significant figures</caption>\n" + head + "\n" + "\n".join(rows) + "\n</table>"
+                      + free_wheel_note(results, inputs, wheel.name if wheel.prefix else None))
+    if not tables:
         return ("<p class=\"note\"><b>What to read first:</b> a soil-only run (no wheel) has no drag, sinkage "
                 "or rut; its results are the energies, fields and probes below.</p>")
-    head = "<tr><th>quantity</th><th>value</th><th>unit</th><th>details</th><th>summary.json key</th></tr>"
-    return ("<h2>What to read first</h2><table class=\"key\"><caption>Key results (model.md 10.1), "
-            "4 significant figures</caption>\n" + head + "\n" + "\n".join(rows) + "\n</table>"
-            + free_wheel_note(results, inputs))
+    return "<h2>What to read first</h2>" + "".join(tables)
 
 
-def free_wheel_note(results, inputs):
+def free_wheel_note(results, inputs, name=None):
     """A sentence on the speed a free wheel lost (wheel.motion = "free": nothing holds it at speed),
-    or "" for any other run or a loss below a tenth."""
+    or "" for any other run or a loss below a tenth; name: the wheel's, in a run with several."""
     wheel = inputs.get("wheel") if isinstance(inputs.get("wheel"), dict) else {}
     final = results.get("final") if isinstance(results.get("final"), dict) else {}
     speed, angle, mass, vx = wheel.get("speed"), wheel.get("angle"), wheel.get("mass"), final.get("vx_w")
@@ -1062,7 +1307,8 @@ def free_wheel_note(results, inputs):
     vx0 = speed * math.cos(angle)
     if not vx0 > 0 or vx > 0.9 * vx0:
         return ""
-    return (f"<p class=\"note\">The free wheel lost {100 * (1 - vx / vx0):.0f} % of its forward speed "
+    which = f"free wheel {html.escape(name)}" if name else "free wheel"
+    return (f"<p class=\"note\">The {which} lost {100 * (1 - vx / vx0):.0f} % of its forward speed "
             f"({vx0:.4g} to {vx:.4g} m/s): with wheel.motion = \"free\" nothing but its own {mass:.4g} kg holds "
             "it at speed. Spinning it up from rest takes a third of its speed (a sliding disc that starts to roll "
             "keeps 2/3, model.md 5.3) and the soil's drag the rest; an aircraft's tire is held at speed by the "
@@ -1132,7 +1378,8 @@ def warnings_section(summary):
 
 def input_rows(run):
     """Key inputs: (key, value, label); output.directory says it is the scenario's default when
-    the run wrote elsewhere (-o); a soil-only run has no wheel or contact rows."""
+    the run wrote elsewhere (-o); a soil-only run has no wheel or contact rows. In a run with
+    several wheels the wheels' own inputs are in wheel_input_rows."""
     inputs = dict(flatten(section(run.summary, "inputs")))
     no_wheel = inputs.get("wheel.enabled") is False
     rows = []
@@ -1146,6 +1393,16 @@ def input_rows(run):
     return rows
 
 
+def wheel_input_rows(run, wheel):
+    """The key inputs of a wheel of a run with several (its inputs.wheels entry, its "gear" as
+    gear.*): (key, value, label), the key as a one-wheel run's (wheel.radius, gear.sprung_mass),
+    the label without "wheel."."""
+    own = {k: v for k, v in wheel.inputs.items() if k not in ("name", "gear")}
+    inputs = dict(flatten({"wheel": own, "gear": gear_inputs(run.summary, wheel)}))
+    return [(k, inputs[k], k[len("wheel."):] if k.startswith("wheel.") else k)
+            for k in KEY_INPUTS if k in inputs and k.startswith(("wheel.", "gear."))]
+
+
 def run_rows(summary):
     """The run table, its warnings counted (the Warnings section lists them)."""
     rows = []
@@ -1156,18 +1413,27 @@ def run_rows(summary):
     return rows
 
 
+def result_rows(run, results, wheel_present):
+    """The rows of a results table: rut_depth_missing is shown as rut_depth's value; a soil-only
+    run's wheel state (final.x_w ..., null) is left out, and so are the results of the wheels of
+    a run with several (results.wheels: a table of each)."""
+    return [(k, v) for k, v in flatten(results)
+            if k != "rut_depth_missing" and not k.startswith("wheels.")
+            and not (k.startswith("final.") and v is None and not wheel_present)]
+
+
 def summary_tables(run):
     s = run.summary
     results = section(s, "results")
-    # rut_depth_missing is shown as rut_depth's value; a soil-only run's wheel state (final.x_w ...,
-    # null) is left out.
-    result_rows = [(k, v) for k, v in flatten(results)
-                   if k != "rut_depth_missing" and not (k.startswith("final.") and v is None and not run.wheel)]
+    named = [w for w in run.wheels if w.prefix]  # the wheels of a run with several
     return [
         "<h2>Summary</h2>",
-        table(result_rows, "Results", results),
+        table(result_rows(run, results, run.wheel), "Results", results),
+        *(table(result_rows(run, w.results, has_wheel(run.hist, w.prefix)), f"Results of wheel {w.name}", w.results)
+          for w in named),
         table(flatten(section(s, "derived")), "Derived quantities", results),
         table(input_rows(run), "Key inputs (SI)"),
+        *(table(wheel_input_rows(run, w), f"Key inputs of wheel {w.name} (SI)") for w in named),
         table(run_rows(s), "Run"),
     ]
 

@@ -4,8 +4,9 @@
 
 namespace wheelsoil {
 
-SprungMass::SprungMass(double mass, double net_weight, double y0, double vy0)
-    : mass_(mass), net_weight_(net_weight), y_(y0), vy_(vy0) {
+SprungMass::SprungMass(double mass, double net_weight, double y0, double vy0, const InstanceName& instance)
+    : instance_(instance),
+      mass_(mass), net_weight_(net_weight), y_(y0), vy_(vy0) {
   if (!(mass > 0.0)) throw std::invalid_argument("the sprung mass must be positive");
   kinetic_after_update_ = kinetic_energy();
 }

@@ -9,15 +9,19 @@
 #include <vector>
 
 #include "solver/body.hpp"
+#include "solver/instance_name.hpp"
 
 namespace wheelsoil {
 
 class SprungMass final : public Body {
  public:
   // mass and net weight (weight minus lift) per unit width; starts at y0 with velocity vy0.
-  SprungMass(double mass_per_width, double net_weight_per_width, double y0, double vy0);
+  // `instance`: the wheel's whose gear it is (none: the one wheel's, named "sprung").
+  SprungMass(double mass_per_width, double net_weight_per_width, double y0, double vy0,
+             const InstanceName& instance = {});
 
-  std::string name() const override { return "sprung"; }
+  std::string name() const override { return instance_.qualify("sprung"); }
+  const char* history_prefix() const override { return instance_.prefix().c_str(); }
   std::vector<DofBlock> dof_blocks() override { return {{name(), &y_, &vy_, &ay_, 1}}; }
   double kinetic_energy() const override { return 0.5 * mass_ * vy_ * vy_; }
   double external_work() const override { return external_work_; }
@@ -37,6 +41,7 @@ class SprungMass final : public Body {
   double centred_vy() const { return centred_vy_; }
 
  private:
+  InstanceName instance_;
   double mass_, net_weight_;
   double y_, vy_, ay_ = 0.0;
   double external_work_ = 0.0;  // of the net weight, J/m

@@ -27,7 +27,9 @@ class StrutCoupling final : public Coupling {
   // `width`: the tire width b (the strut's forces are per unit width of it, like the wheel's).
   StrutCoupling(RigidWheel& wheel, SprungMass& sprung, const StrutParameters& strut, double width);
 
-  std::string name() const override { return "strut"; }
+  std::string name() const override { return wheel_.instance().qualify("strut"); }
+  // The wheel's prefix: its gear's columns carry its name.
+  const char* history_prefix() const override { return wheel_.history_prefix(); }
   void bind(const DofLayout& layout) override;
   void couple(SoilModel& soil, double t, double kick_dt, const std::vector<const double*>& v_before) override;
   // The explicit limits of the two-mass oscillator: 2 sqrt(mu / k) for the spring (air or stop)

@@ -37,12 +37,12 @@ Fill scalar_of(const double* v) {
 }
 
 // The contact state of each node: 0 out of contact, 1 stick, 2 slip (surface nodes only; the two
-// nodes of an edge in contact take its state).
-Fill contact_state_of(const StructuredMesh& mesh, const SoilContactInterface* contact) {
-  return [&mesh, contact](std::size_t first, std::size_t count, double* out) {
+// nodes of an edge in contact take its state), of every wheel's contact.
+Fill contact_state_of(const StructuredMesh& mesh, const std::vector<const SoilContactInterface*>& contacts) {
+  return [&mesh, contacts](std::size_t first, std::size_t count, double* out) {
     std::fill(out, out + count, 0.0);
-    if (!contact) return;
-    for (const ContactNodeReport& c : contact->contact_nodes())
+    for (const SoilContactInterface* contact : contacts)
+      for (const ContactNodeReport& c : contact->contact_nodes())
       for (int i = c.i; i <= c.i + (c.edge != 0.0 ? 1 : 0); ++i)  // both nodes of an edge point
         if (const std::size_t n = mesh.node(i, 0); n >= first && n < first + count)
           out[n - first] = c.state == ContactState::stick ? 1.0 : 2.0;
@@ -51,7 +51,7 @@ Fill contact_state_of(const StructuredMesh& mesh, const SoilContactInterface* co
 
 }  // namespace
 
-void FieldSnapshotWriter::make_sources(const SoilModel& soil, const SoilContactInterface* contact) {
+void FieldSnapshotWriter::make_sources(const SoilModel& soil, const std::vector<const SoilContactInterface*>& contacts) {
   const StructuredMesh& mesh = soil.mesh();
   const NodalState& s = soil.nodes();
   const std::size_t nn = soil.node_count(), ne = soil.element_count();
@@ -65,7 +65,7 @@ void FieldSnapshotWriter::make_sources(const SoilModel& soil, const SoilContactI
                     {"velocity", 3, nn, f64, vtu_vector_of(s.vx.data(), s.vy.data())},
                     {"acceleration", 3, nn, f64, vtu_vector_of(s.ax.data(), s.ay.data())},
                     {"initial_position", 3, nn, f64, vtu_vector_of(mesh.x.data(), mesh.y.data())},
-                    {"contact_state", 1, nn, f64, contact_state_of(mesh, contact)}};
+                    {"contact_state", 1, nn, f64, contact_state_of(mesh, contacts)}};
   const double *sxx = soil.sxx().data(), *syy = soil.syy().data(), *szz = soil.szz().data();
   cell_sources_ = {
       {"stress", 6, ne, f64, tensor_of(sxx, syy, szz, soil.sxy().data())},
@@ -92,9 +92,8 @@ void FieldSnapshotWriter::make_sources(const SoilModel& soil, const SoilContactI
   cell_sources_.push_back({"yielding", 1, ne, f64, scalar_of(plastic->yielding())});
 }
 
-void FieldSnapshotWriter::write(double time, const SoilModel& soil,
-                                const SoilContactInterface* contact) {
-  make_sources(soil, contact);
+void FieldSnapshotWriter::write(double time, const SoilModel& soil, const std::vector<const SoilContactInterface*>& contacts) {
+  make_sources(soil, contacts);
   char name[64];
   std::snprintf(name, sizeof name, "fields/field_%04zu.vtu", entries_.size());
   const StructuredMesh& mesh = soil.mesh();

@@ -22,7 +22,8 @@ class FieldSnapshotWriter {
  public:
   // `encoding`: raw or binary (base64), vtu_writer.hpp.
   FieldSnapshotWriter(std::filesystem::path run_directory, VtuEncoding encoding);
-  void write(double time, const SoilModel& soil, const SoilContactInterface* contact);
+  // `contacts`: every wheel's (none without a wheel).
+  void write(double time, const SoilModel& soil, const std::vector<const SoilContactInterface*>& contacts);
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
   void restore(std::vector<std::pair<double, std::string>> entries) {
     entries_ = std::move(entries);
@@ -30,7 +31,7 @@ class FieldSnapshotWriter {
 
  private:
   // The snapshot's arrays, as sources that read the soil and the contact when the file is made.
-  void make_sources(const SoilModel& soil, const SoilContactInterface* contact);
+  void make_sources(const SoilModel& soil, const std::vector<const SoilContactInterface*>& contacts);
 
   std::filesystem::path directory_;
   VtuEncoding encoding_;

@@ -47,8 +47,15 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
 void add_section(HistorySection section, const SoilSystem& system, HistoryRecord& r) {
   if (section != HistorySection::state) add_soil_history(section, system.soil(), r);
   if (section == HistorySection::late_losses) return;
-  for (const Body* b : system.bodies()) b->add_history(section, r);
-  for (const Coupling* c : system.couplings()) c->add_history(section, r);
+  for (const Body* b : system.bodies()) {
+    r.set_prefix(b->history_prefix());
+    b->add_history(section, r);
+  }
+  for (const Coupling* c : system.couplings()) {
+    r.set_prefix(c->history_prefix());
+    c->add_history(section, r);
+  }
+  r.set_prefix("");
 }
 
 }  // namespace
@@ -75,7 +82,7 @@ HistoryRecord make_history_record(double time, const SoilSystem& system) {
 
 std::string history_header(const HistoryRecord& record) {
   std::string header = "time";
-  for (const HistoryColumn& c : record.columns()) header += std::string(",") + c.name;
+  for (const HistoryColumn& c : record.columns()) header += "," + c.full_name();
   return header;
 }
 
@@ -106,9 +113,12 @@ long position_of(std::FILE* f) {
 }  // namespace
 
 void HistoryWriter::open(const std::filesystem::path& history_file, const std::string& header,
-                         const std::filesystem::path& contacts_file, long history_offset, long contacts_offset) {
+                         const std::filesystem::path& contacts_file, long history_offset, long contacts_offset,
+                         bool body_column) {
   history_ = open_csv(history_file, header.c_str(), history_offset);
-  if (!contacts_file.empty()) contacts_ = open_csv(contacts_file, kContactsHeader, contacts_offset);
+  body_column_ = body_column;
+  if (!contacts_file.empty())
+    contacts_ = open_csv(contacts_file, body_column ? kContactsHeaderWithBody : kContactsHeader, contacts_offset);
 }
 
 long HistoryWriter::history_position() { return position_of(history_); }
@@ -142,6 +152,7 @@ void HistoryWriter::write_contacts(double time, const SoilContactInterface& cont
     }
     row_ += c.state == ContactState::stick ? ",stick," : ",slip,";
     append_number(row_, c.edge, 9);
+    if (body_column_) row_ += "," + contact.wheel().instance().name();
     row_ += '\n';
   }
   std::fwrite(row_.data(), 1, row_.size(), contacts_);

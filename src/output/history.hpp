@@ -34,9 +34,11 @@ class HistoryWriter {
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
   // Creates the files with their headers; with offsets >= 0 (a restart) truncates existing files to
-  // those sizes and appends. An empty contacts_file writes no contacts.
+  // those sizes and appends. An empty contacts_file writes no contacts. `body_column`: contacts.csv
+  // ends each row with the name of the wheel (kContactsBodyColumn; runs with named wheels).
   void open(const std::filesystem::path& history_file, const std::string& history_header,
-            const std::filesystem::path& contacts_file, long history_offset = -1, long contacts_offset = -1);
+            const std::filesystem::path& contacts_file, long history_offset = -1, long contacts_offset = -1,
+            bool body_column = false);
   // Sizes of the files after a flush (for checkpoints); -1 for a file not written.
   long history_position();
   long contacts_position();
@@ -47,6 +49,7 @@ class HistoryWriter {
  private:
   std::FILE* history_ = nullptr;
   std::FILE* contacts_ = nullptr;
+  bool body_column_ = false;
   std::string row_;  // the text of a row (of the contacts of a snapshot), made before it is written
 };
 
@@ -55,5 +58,7 @@ std::FILE* open_csv(const std::filesystem::path& file, const char* header, long 
 
 inline constexpr const char* kContactsHeader =
     "time,node,x,y,angle,normal_force,tangential_force,normal_ratio,tangential_ratio,state,edge";
+inline constexpr const char* kContactsHeaderWithBody =
+    "time,node,x,y,angle,normal_force,tangential_force,normal_ratio,tangential_ratio,state,edge,body";
 
 }  // namespace wheelsoil

@@ -18,18 +18,22 @@ std::vector<double> snapshot_schedule(const OutputParameters& o, double end_time
 }  // namespace
 
 RunOutputs::RunOutputs(const std::filesystem::path& dir, const OutputParameters& o, double end_time, double time,
-                       const SoilSystem& system, const SoilContactInterface* contact, const OutputPositions* restart)
+                       const SoilSystem& system, std::vector<const SoilContactInterface*> contacts,
+                       const OutputPositions* restart)
     : output_(o),
       system_(system),
-      contact_(contact),
+      contacts_(std::move(contacts)),
       snapshot_times_(snapshot_schedule(o, end_time)),
       probes_(system.soil(), o.probes) {
   const OutputPositions start = restart ? *restart : OutputPositions{};
   next_snapshot_ = start.next_snapshot;
   probes_.open(dir / "probes.csv", start.probes);
   make_history_record(time, system_, record_);
+  // With named wheels ([[wheels]]) contacts.csv names each row's wheel in a column `body`.
+  const bool named = !contacts_.empty() && contacts_.front()->wheel().instance().named();
   history_.open(dir / "history.csv", history_header(record_),
-                contact_ ? dir / "contacts.csv" : std::filesystem::path(), start.history, start.contacts);
+                contacts_.empty() ? std::filesystem::path() : dir / "contacts.csv", start.history, start.contacts,
+                named);
   if (o.vtk) {
     const bool base64 = o.vtk_encoding == OutputParameters::VtkEncoding::base64;
     fields_.emplace(dir, base64 ? VtuEncoding::binary : VtuEncoding::raw);
@@ -45,7 +49,7 @@ void RunOutputs::write_row(double time) {
 const HistoryRecord& RunOutputs::write_initial(double time) {
   write_row(time);
   probes_.write(system_.soil(), time);
-  if (fields_) fields_->write(time, system_.soil(), contact_);
+  if (fields_) fields_->write(time, system_.soil(), contacts_);
   return record_;
 }
 
@@ -62,8 +66,8 @@ const HistoryRecord* RunOutputs::write_history(long long step, double time) {
 
 void RunOutputs::write_snapshots(double time) {
   if (!snapshot_due(time)) return;
-  if (contact_) history_.write_contacts(time, *contact_);
-  if (fields_) fields_->write(time, system_.soil(), contact_);
+  write_contacts(time);
+  if (fields_) fields_->write(time, system_.soil(), contacts_);
   while (snapshot_due(time)) ++next_snapshot_;
 }
 
@@ -73,12 +77,16 @@ const HistoryRecord* RunOutputs::finish(double time) {
     write_row(time);
     row = &record_;
   }
-  if (contact_) history_.write_contacts(time, *contact_);
+  write_contacts(time);
   if (fields_ && (fields_->entries().empty() || fields_->entries().back().first != time))
-    fields_->write(time, system_.soil(), contact_);
+    fields_->write(time, system_.soil(), contacts_);
   history_.flush();
   probes_.flush();
   return row;
+}
+
+void RunOutputs::write_contacts(double time) {
+  for (const SoilContactInterface* c : contacts_) history_.write_contacts(time, *c);
 }
 
 OutputPositions RunOutputs::positions() {

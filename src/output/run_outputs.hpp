@@ -29,7 +29,8 @@ class RunOutputs {
   // Opens the files in `directory` (anew, or where `restart` left them) for the system's state at
   // `time`.
   RunOutputs(const std::filesystem::path& directory, const OutputParameters& output, double end_time, double time,
-             const SoilSystem& system, const SoilContactInterface* contact, const OutputPositions* restart);
+             const SoilSystem& system, std::vector<const SoilContactInterface*> contacts,
+             const OutputPositions* restart);
   // The first row, probes and snapshot, at the start of a run that is not a restart.
   const HistoryRecord& write_initial(double time);
   // After step `step`: the history row and the probes when due (every history_every steps or at a
@@ -45,11 +46,12 @@ class RunOutputs {
 
  private:
   void write_row(double time);
+  void write_contacts(double time);  // every wheel's, in order
   bool snapshot_due(double time) const;
 
   const OutputParameters& output_;
   const SoilSystem& system_;
-  const SoilContactInterface* contact_;
+  std::vector<const SoilContactInterface*> contacts_;  // every wheel's
   std::vector<double> snapshot_times_;
   std::size_t next_snapshot_ = 0;
   HistoryRecord record_;

@@ -32,6 +32,11 @@ std::string hourglass_warning(double ratio, const nlohmann::json& inputs) {
   return text;
 }
 
+void add_final_wheel_state(const HistoryRecord& row, const std::string& prefix, nlohmann::json& state) {
+  for (const char* name : {"x_w", "y_w", "vx_w", "vy_w", "omega", "sinkage_ratio", "drag_ratio"})
+    state[name] = row.value(prefix, name);
+}
+
 nlohmann::json make_summary(const SummaryParts& p) {
   nlohmann::json summary;
   summary["program"] = {{"name", "wheelsoil"}, {"version", kVersion}};
@@ -50,8 +55,7 @@ nlohmann::json make_summary(const SummaryParts& p) {
   res["energy_balance_error"] =
       supplied != 0.0 ? std::abs(row.energy_residual(p.initial_kinetic)) / std::abs(supplied) : 0.0;
   nlohmann::json final_state = {{"time", row.time()}};
-  for (const char* name : {"x_w", "y_w", "vx_w", "vy_w", "omega", "sinkage_ratio", "drag_ratio"})
-    final_state[name] = row.value(name);
+  if (!p.named_wheels) add_final_wheel_state(row, "", final_state);
   res["final"] = final_state;
   const double ratio = hourglass_energy_ratio(row, p.max_strain_energy);
   res["hourglass_energy_ratio"] = std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr);
@@ -71,8 +75,6 @@ nlohmann::json make_summary(const SummaryParts& p) {
   res["max_stored_elastic_energy"] = p.max_stored_elastic_energy;
   res["hourglass_stored_ratio"] =
       p.max_stored_elastic_energy > 0.0 ? nlohmann::json(hourglass / p.max_stored_elastic_energy) : nlohmann::json(nullptr);
-  if (p.contact.is_object())
-    for (const auto& [key, value] : p.contact.items()) res[key] = value;
   summary["results"] = res;
   summary["run"] = {{"wall_seconds", p.run.wall_seconds},
                     {"threads", p.run.threads},

@@ -28,8 +28,10 @@ struct SummaryParts {
   std::string title;
   nlohmann::json inputs;
   nlohmann::json derived;
-  nlohmann::json peaks;       // results tracked over the history (peak drag ratio, ...)
-  nlohmann::json contact;     // results of the contact (unsettled steps, projection work); may be null
+  nlohmann::json peaks;       // results tracked over the history (peak drag ratio, ...), the wheels' included
+  // The wheels are named ([[wheels]]): their results, `final` included, are in peaks["wheels"], and
+  // results.final holds the time alone.
+  bool named_wheels = false;
   const HistoryRecord* last = nullptr;  // the last history row
   double initial_kinetic = 0.0;         // kinetic energy before the first step, J/m
   double max_strain_energy = 0.0;       // largest strain_energy of the history, J/m
@@ -47,6 +49,9 @@ double hourglass_energy_ratio(const HistoryRecord& last, double max_strain_energ
 // The warning of a run whose ratio exceeds kHourglassEnergyLimit, or "" when it does not.
 std::string hourglass_warning(double ratio, const nlohmann::json& inputs);
 
+// A wheel's state in the last history row (`final`: x_w, y_w, vx_w, vy_w, omega, sinkage_ratio,
+// drag_ratio), of the columns with `prefix` (its instance's).
+void add_final_wheel_state(const HistoryRecord& row, const std::string& prefix, nlohmann::json& state);
 nlohmann::json make_summary(const SummaryParts& parts);
 void write_summary(const std::filesystem::path& run_directory, const nlohmann::json& summary);
 

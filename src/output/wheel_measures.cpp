@@ -81,21 +81,21 @@ std::string edge_penetration_warning(const nlohmann::json& results) {
 }
 
 void WheelMeasures::add(const HistoryRecord& row) {
-  const double t = row.time(), vertical = row.value("vertical_force");
-  const bool contact = row.value("n_contact") > 0;
+  const double t = row.time(), vertical = row.value(prefix_, "vertical_force");
+  const bool contact = row.value(prefix_, "n_contact") > 0;
   if (t_contact_ < 0.0 && contact) t_contact_ = t, t_before_contact_ = t_.empty() ? t : t_.back();
-  if (t_contact_ >= 0.0 && t_arrest_ < 0.0 && t > t_contact_ && row.value("vy_w") <= 0.0) t_arrest_ = t;
-  if (const double d = row.value("edge_penetration"); d > max_edge_penetration_)
+  if (t_contact_ >= 0.0 && t_arrest_ < 0.0 && t > t_contact_ && row.value(prefix_, "vy_w") <= 0.0) t_arrest_ = t;
+  if (const double d = row.value(prefix_, "edge_penetration"); d > max_edge_penetration_)
     max_edge_penetration_ = d, t_max_edge_penetration_ = t;
-  if (const double z = row.value("sinkage"); z > peak_sinkage_) peak_sinkage_ = z;
+  if (const double z = row.value(prefix_, "sinkage"); z > peak_sinkage_) peak_sinkage_ = z;
   t_.push_back(t);
-  drag_.push_back(row.value("drag"));
+  drag_.push_back(row.value(prefix_, "drag"));
   // The drag ratio's denominator (soil_contact_interface.cpp): a gear's vertical force in contact
   // (0 in flight, where the drag is 0 too), the axle load otherwise.
   load_.push_back(gear_weight_ > 0.0 ? (contact ? vertical : 0.0) : load_per_width_);
   vertical_.push_back(vertical);
-  strut_.push_back(gear_weight_ > 0.0 ? row.value("strut_force") : 0.0);
-  const double share = row.value("hourglass_load_share");
+  strut_.push_back(gear_weight_ > 0.0 ? row.value(prefix_, "strut_force") : 0.0);
+  const double share = row.value(prefix_, "hourglass_load_share");
   hourglass_.push_back(std::isfinite(share) ? share * vertical : 0.0);
 }
 

@@ -62,9 +62,9 @@ class WheelMeasures {
  public:
   // `load_per_width`: the axle load P_y per unit width (the drag ratio's denominator of a wheel
   // that is not on a gear); `gear_weight`: (m_s + m_w) g of a gear's share, N (0: no gear);
-  // `width`: the tire's, m.
-  WheelMeasures(double load_per_width, double gear_weight, double width)
-      : load_per_width_(load_per_width), gear_weight_(gear_weight), width_(width) {}
+  // `width`: the tire's, m; `prefix`: of the wheel's history columns (InstanceName::prefix).
+  WheelMeasures(double load_per_width, double gear_weight, double width, std::string prefix = "")
+      : load_per_width_(load_per_width), gear_weight_(gear_weight), width_(width), prefix_(std::move(prefix)) {}
   // Takes a history row of a run with a wheel.
   void add(const HistoryRecord& row);
   // The results above (the edge penetration and the peak sinkage always; the rest not before the
@@ -76,6 +76,7 @@ class WheelMeasures {
 
  private:
   double load_per_width_, gear_weight_, width_;
+  std::string prefix_;
   std::vector<double> t_, drag_, load_, vertical_, strut_, hourglass_;
   double t_contact_ = -1.0, t_arrest_ = -1.0, t_before_contact_ = -1.0;
   double max_edge_penetration_ = 0.0, t_max_edge_penetration_ = 0.0, peak_sinkage_ = 0.0;

@@ -10,8 +10,8 @@ AleRemapper::AleRemapper(const SoilModel& soil, AleSettings settings)
       x_(soil.node_count()),
       y_(soil.node_count()) {}
 
-void AleRemapper::after_step(long long steps, SoilModel& soil, const SoilContactInterface* contact, double* vx,
-                             double* vy) {
+void AleRemapper::after_step(long long steps, SoilModel& soil,
+                             const std::vector<const SoilContactInterface*>& contacts, double* vx, double* vy) {
   const AleSettings& s = motion_.settings();
   const bool counted = s.every > 0 && steps % s.every == 0;
   bool triggered = false;
@@ -23,10 +23,10 @@ void AleRemapper::after_step(long long steps, SoilModel& soil, const SoilContact
   if (!counted && !triggered) triggered = motion_.moved_beyond_trigger(x_.data(), y_.data());
   if (!counted && !triggered) return;
   const int imax = soil.mesh().imax;
-  // The ends of the edges the wheel holds at an edge point stay; every other surface node slides
+  // The ends of the edges a wheel holds at an edge point stay; every other surface node slides
   // (solver/ale_mesh_motion.hpp).
   for (int i = 0; i <= imax; ++i) rules_[std::size_t(i)] = SurfaceNodeRule::free;
-  if (contact)
+  for (const SoilContactInterface* contact : contacts)
     for (int i = 0; i < imax; ++i)
       if (contact->edge_held(i)) rules_[std::size_t(i)] = rules_[std::size_t(i) + 1] = SurfaceNodeRule::held;
   motion_.relocate(rules_, x_, y_);

@@ -24,9 +24,11 @@ struct AleRecord {
 class AleRemapper {
  public:
   AleRemapper(const SoilModel& soil, AleSettings settings);
-  // After step `steps` of the run: the remap when one is due. `contact`: null without a wheel.
+  // After step `steps` of the run: the remap when one is due. `contacts`: every wheel's (none
+  // without a wheel).
   // `vx`, `vy`: the integrator's carried velocities of the soil (Integrator::carried_velocities).
-  void after_step(long long steps, SoilModel& soil, const SoilContactInterface* contact, double* vx, double* vy);
+  void after_step(long long steps, SoilModel& soil, const std::vector<const SoilContactInterface*>& contacts,
+                  double* vx, double* vy);
   const AleRecord& record() const { return record_; }
   void visit(Archive& a) {  // checkpoints
     a.value("ale.record", record_);

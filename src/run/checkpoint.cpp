@@ -11,12 +11,14 @@
 namespace wheelsoil {
 
 namespace {
-// Format 4: the contact holds points (surface nodes and edge points, model.md 5.2), not node
+// Format 6: the records of a named wheel's parts carry its name (several wheels on one soil), and
+// the run's progress holds the peaks and measures of each wheel. Format 5: the arrays an ALE soil's
+// remap changes. Format 4: the contact holds points (surface nodes and edge points, model.md 5.2), not node
 // indices, and its report the place of each on its edge. Format 3: the soil's energies hold the firm base's stored energy (model.md 4.5) and the run's
 // progress the bottom's settlement history. Format 2: the central difference's half-step
 // velocities are stored after the kick of the step to come (solver/integrator.hpp), not before it
 // as in format 1.
-constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-5";
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-6";
 constexpr char kFormerMagicPrefix[] = "wheelsoil-checkpoint-";
 }  // namespace
 

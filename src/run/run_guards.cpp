@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string_view>
 
 namespace wheelsoil {
 
@@ -26,7 +27,8 @@ std::string at(long long step, double t) {
 }  // namespace
 
 std::optional<std::string> RunGuards::check(long long step, const HistoryRecord& row, const SoilModel& soil,
-                                            const Integrator& integrator, const SoilContactInterface* contact) {
+                                            const Integrator& integrator,
+                                            const std::vector<const SoilContactInterface*>& contacts) {
   const StructuredMesh& mesh = soil.mesh();
   const double t = row.time();
   const double kinetic = row.total(ColumnRole::kinetic), work = row.total(ColumnRole::external_work);
@@ -64,26 +66,40 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRecord&
   }
   // A wheel deeper than its own diameter below the original surface has passed through the soil
   // (between contact points, or with the surface it carried, model.md 5.2): what follows is no longer
-  // wheel-soil interaction. No wheel: the column is absent (NaN) and the test is false.
-  if (const double sinkage = row.value("sinkage_ratio"); sinkage > limits_.sinkage_ratio_through) {
+  // wheel-soil interaction. Every wheel's column (its prefix names it); none without a wheel.
+  for (const HistoryColumn& c : row.columns()) {
+    if (std::string_view(c.name) != "sinkage_ratio" || !(c.value > limits_.sinkage_ratio_through)) continue;
+    const std::string_view prefix(c.prefix);
+    const std::string wheel =
+        prefix.empty() ? "wheel" : "wheel " + std::string(prefix.substr(0, prefix.size() - 1));
     std::ostringstream s;
-    s << "the wheel went through the soil surface at " << at(step, t) << ": sinkage "
-      << sinkage << " radii, deeper than its diameter; likely cause: a mesh too coarse for the "
+    s << "the " << wheel << " went through the soil surface at " << at(step, t) << ": sinkage "
+      << c.value << " radii, deeper than its diameter; likely cause: a mesh too coarse for the "
          "flow of the soil under the wheel (domain.refine), or a time step too large for the "
          "contact (reduce solver.safety)";
     return s.str();
   }
-  if (contact) {
-    unsettled_run_ = contact->observables().stick_slip_settled ? 0 : unsettled_run_ + 1;
-    if (unsettled_run_ >= limits_.unsettled_contact_steps) {
-      const ContactObservables& o = contact->observables();
-      std::ostringstream s;
-      s << "contact iterations did not settle at " << at(step, t) << " for " << unsettled_run_
-        << " consecutive steps (contact nodes " << o.first_node << ".." << o.last_node
-        << "): stick and slip states keep changing; likely cause: a time step too large for the "
-           "contact (reduce solver.safety) or too few contact.max_iterations";
-      return s.str();
-    }
+  unsettled_run_.resize(contacts.size(), 0);
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (auto reason = check_contact(k, step, row, *contacts[k])) return reason;
+  return std::nullopt;
+}
+
+std::optional<std::string> RunGuards::check_contact(std::size_t k, long long step, const HistoryRecord& row,
+                                                    const SoilContactInterface& contact) {
+  const double t = row.time();
+  const InstanceName& name = contact.wheel().instance();
+  int& unsettled = unsettled_run_[k];
+  unsettled = contact.observables().stick_slip_settled ? 0 : unsettled + 1;
+  if (unsettled >= limits_.unsettled_contact_steps) {
+    const ContactObservables& o = contact.observables();
+    std::ostringstream s;
+    s << (name.named() ? "the wheel " + name.name() + "'s contact" : std::string("contact")) << " iterations did not settle at "
+      << at(step, t) << " for " << unsettled << " consecutive steps (contact nodes " << o.first_node << ".."
+      << o.last_node
+      << "): stick and slip states keep changing; likely cause: a time step too large for the "
+         "contact (reduce solver.safety) or too few contact.max_iterations";
+    return s.str();
   }
   return std::nullopt;
 }

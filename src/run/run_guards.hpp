@@ -4,6 +4,7 @@
 // kernel (InvertedElementError); the rest are checked here after each history step.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "solver/history_record.hpp"
 #include "solver/integrator.hpp"
@@ -30,14 +31,18 @@ class RunGuards {
  public:
   RunGuards(GuardLimits limits, double initial_stable_dt, double initial_kinetic)
       : limits_(limits), initial_stable_dt_(initial_stable_dt), initial_kinetic_(initial_kinetic) {}
-  // The reason to stop, or nothing.
+  // The reason to stop, or nothing. `contacts`: every wheel's (none without a wheel).
   std::optional<std::string> check(long long step, const HistoryRecord& row, const SoilModel& soil,
-                                   const Integrator& integrator, const SoilContactInterface* contact);
+                                   const Integrator& integrator,
+                                   const std::vector<const SoilContactInterface*>& contacts);
 
  private:
   GuardLimits limits_;
   double initial_stable_dt_, initial_kinetic_;
-  int unsettled_run_ = 0;
+  std::vector<int> unsettled_run_;  // per contact
+  // The checks of one wheel's contact (the k-th).
+  std::optional<std::string> check_contact(std::size_t k, long long step, const HistoryRecord& row,
+                                           const SoilContactInterface& contact);
 };
 
 }  // namespace wheelsoil

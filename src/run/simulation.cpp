@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "gear/landing_gear.hpp"
 #include "output/history.hpp"
 #include "output/output_files.hpp"
 #include "output/run_outputs.hpp"
@@ -34,23 +35,16 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
   front_x_ = surface.front();
   rear_x_ = surface.rear();
   last_surface_node_ = int(surface.size()) - 1;
-  if (scenario_.wheel.enabled) {
-    try {
-      wheel_ = std::make_unique<RigidWheel>(scenario_.wheel, soil_->settings().gravity, surface);
-      contact_ = std::make_unique<SoilContactInterface>(*wheel_, scenario_.contact, surface);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("[wheel]: ") + e.what());
-    }
-    system_->add_body(*wheel_);
-    if (scenario_.wheel.motion == WheelMotion::gear) attach_landing_gear();
-    system_->add_coupling(*contact_);
-  }
+  wheels_.reserve(scenario_.wheels.size());
+  for (const WheelSpec& spec : scenario_.wheels)
+    if (spec.wheel.enabled) add_wheel(spec, surface);
   const SolverParameters& p = scenario_.solver;
   integrator_ = make_integrator(p.integrator, p.time_step, p.beta, p.gamma);
   integrator_->initialize(*system_, 0.0);
   initial_stable_dt_ = integrator_->stable_dt();
   if (scenario_.soil.mesh_motion == MeshMotion::ale) {
     ale_ = std::make_unique<AleRemapper>(*soil_, p.ale);
+    ale_contacts_ = contacts();
     const DofLayout layout(system_->dof_blocks());
     const std::vector<double*> v = integrator_->carried_velocities();
     if (v.empty()) throw InputError("solver.mesh_motion = \"ale\" needs solver.integrator = \"central-difference\"");
@@ -66,33 +60,42 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
 
 Simulation::~Simulation() = default;
 
-void Simulation::attach_landing_gear() {
-  // docs/model.md 5.5: both masses start at the touch-down velocity with the strut extended, at
-  // rest against its top-out stop under the flight load: with lift L on the sprung mass the two
-  // fall together with a = ((m_s + m_w) g - L) / (m_s + m_w), so the strut holds the wheel with
-  // F = m_w (a - g) = -m_w L / (m_s + m_w) (tension), which the stop carries at the stroke
-  // s_0 = (F - A_a p_0) / k_e.
-  const GearParameters& g = scenario_.gear;
-  const double b = scenario_.wheel.width, gravity = soil_->settings().gravity;
-  const double mw = scenario_.wheel.mass, ms = g.sprung_mass, lift = g.lift_factor * ms * gravity;
-  wheel_->attach_gear(ms / b, g.horizontal_force / b, (ms + mw) * gravity / b);
-  const double flight_force = -mw * lift / (ms + mw);
-  const double s0 = (flight_force - g.strut.preload()) / g.strut.end_stop_stiffness;
-  wheel_->set_axle_force(flight_force / b);
+void Simulation::add_wheel(const WheelSpec& spec, const SurfaceProfile& surface) {
+  const std::string table = spec.instance.named() ? "[[wheels]] " + spec.instance.name() : "[wheel]";
+  WheelInstance w;
+  w.spec = &spec;
   try {
-    sprung_ = std::make_unique<SprungMass>(ms / b, (ms * gravity - lift) / b, wheel_->y() + s0, wheel_->vy());
-    strut_ = std::make_unique<StrutCoupling>(*wheel_, *sprung_, g.strut, b);
+    w.wheel = std::make_unique<RigidWheel>(spec.wheel, soil_->settings().gravity, surface, spec.instance);
+    w.contact = std::make_unique<SoilContactInterface>(*w.wheel, scenario_.contact, surface);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("[gear]: ") + e.what());
+    throw InputError(table + ": " + e.what());
   }
-  system_->add_body(*sprung_);
-  system_->add_coupling(*strut_);
+  system_->add_body(*w.wheel);
+  if (spec.wheel.motion == WheelMotion::gear) {
+    try {
+      LandingGear gear = attach_landing_gear(*w.wheel, spec.gear, spec.wheel.mass, soil_->settings().gravity);
+      w.sprung = std::move(gear.sprung);
+      w.strut = std::move(gear.strut);
+    } catch (const std::invalid_argument& e) {
+      throw InputError((spec.instance.named() ? table + " [wheels.gear]" : std::string("[gear]")) + ": " + e.what());
+    }
+    system_->add_body(*w.sprung);
+    system_->add_coupling(*w.strut);
+  }
+  system_->add_coupling(*w.contact);
+  wheels_.push_back(std::move(w));
+}
+
+std::vector<const SoilContactInterface*> Simulation::contacts() const {
+  std::vector<const SoilContactInterface*> c;
+  for (const WheelInstance& w : wheels_) c.push_back(w.contact.get());
+  return c;
 }
 
 void Simulation::step() {
   integrator_->step(*system_);
   ++steps_;
-  if (ale_) ale_->after_step(steps_, *soil_, contact_.get(), ale_vx_, ale_vy_);
+  if (ale_) ale_->after_step(steps_, *soil_, ale_contacts_, ale_vx_, ale_vy_);
 }
 
 std::optional<std::string> Simulation::stop_reason() const {
@@ -101,40 +104,50 @@ std::optional<std::string> Simulation::stop_reason() const {
   return domain_end_reason();
 }
 
-// The end of the domain as the contact sees it (model.md 8): the contact patch touches the first
-// or last surface node, or, with no node in contact, the rim's lowest point is at or beyond an
-// end. The rest of the rim may hang over the end: a wheel larger than the domain is fine while
-// its patch is inside.
-std::optional<std::string> Simulation::domain_end_reason() const {
-  if (!wheel_) return std::nullopt;
-  const std::vector<ContactNodeReport>& patch = contact_->contact_nodes();
-  if (!patch.empty()) {
-    const auto [rear, front] = std::minmax_element(
-        patch.begin(), patch.end(),
-        [](const ContactNodeReport& a, const ContactNodeReport& b) { return a.i < b.i; });
-    if (front->i + (front->edge != 0.0 ? 1 : 0) >= last_surface_node_)
-      return "the wheel's contact patch reached the front end of the domain (surface node " +
-             std::to_string(last_surface_node_) + ")";
-    if (rear->i <= 0)
-      return "the wheel's contact patch reached the rear end of the domain (surface node 0)";
-    return std::nullopt;
+// The end of the domain as a contact sees it (model.md 8): the contact patch touches the first or
+// last surface node, or, with no node in contact, the rim's lowest point is at or beyond an end.
+// The rest of the rim may hang over the end: a wheel larger than the domain is fine while its
+// patch is inside. The first wheel (in the scenario's order) at an end stops the run.
+std::optional<std::pair<const WheelInstance*, std::string>> Simulation::domain_end() const {
+  for (const WheelInstance& w : wheels_) {
+    const std::string whose = w.instance().named() ? "wheel " + w.instance().name() + "'s" : "wheel's";
+    const std::vector<ContactNodeReport>& patch = w.contact->contact_nodes();
+    if (!patch.empty()) {
+      const auto [rear, front] = std::minmax_element(
+          patch.begin(), patch.end(),
+          [](const ContactNodeReport& a, const ContactNodeReport& b) { return a.i < b.i; });
+      if (front->i + (front->edge != 0.0 ? 1 : 0) >= last_surface_node_)
+        return std::pair{&w, "the " + whose + " contact patch reached the front end of the domain (surface node " +
+                                 std::to_string(last_surface_node_) + ")"};
+      if (rear->i <= 0)
+        return std::pair{&w, "the " + whose + " contact patch reached the rear end of the domain (surface node 0)"};
+      continue;
+    }
+    const double x_lowest = w.wheel->surface().lowest_point().x;
+    if (x_lowest >= front_x_)
+      return std::pair{&w, "the " + whose + " lowest point passed the front end of the domain in flight"};
+    if (x_lowest <= rear_x_)
+      return std::pair{&w, "the " + whose + " lowest point passed the rear end of the domain in flight"};
   }
-  const double x_lowest = wheel_->surface().lowest_point().x;
-  if (x_lowest >= front_x_)
-    return "the wheel's lowest point passed the front end of the domain in flight";
-  if (x_lowest <= rear_x_)
-    return "the wheel's lowest point passed the rear end of the domain in flight";
+  return std::nullopt;
+}
+
+std::optional<std::string> Simulation::domain_end_reason() const {
+  if (const auto end = domain_end()) return end->second;
   return std::nullopt;
 }
 
 std::string Simulation::no_step_message(const std::string& reason) const {
   std::string message = "the run would take no step: " + reason + " at t = 0";
-  if (domain_end_reason())
-    message += "; the wheel's lowest point starts at x = " +
-               std::to_string(wheel_->surface().lowest_point().x) +
-               " m on a surface from x = " + std::to_string(rear_x_) + " to " +
-               std::to_string(front_x_) +
-               " m: move it inside with wheel.touchdown_x or wheel.touchdown_node";
+  if (const auto end = domain_end()) {
+    const InstanceName& name = end->first->instance();
+    const std::string keys = name.named() ? "the touchdown_x or touchdown_node of [[wheels]] " + name.name()
+                                          : std::string("wheel.touchdown_x or wheel.touchdown_node");
+    message += "; the " + std::string(name.named() ? "wheel " + name.name() + "'s" : "wheel's") +
+               " lowest point starts at x = " + std::to_string(end->first->wheel->surface().lowest_point().x) +
+               " m on a surface from x = " + std::to_string(rear_x_) + " to " + std::to_string(front_x_) +
+               " m: move it inside with " + keys;
+  }
   return message;
 }
 
@@ -185,8 +198,16 @@ void Simulation::visit(Archive& a) {
   integrator_->visit(a);
   soil_->visit(a);
   if (ale_) ale_->visit(a);
-  for (Body* b : system_->bodies()) b->visit(a);
-  for (Coupling* c : system_->couplings()) c->visit(a);
+  // A named wheel's parts' records carry its name (InstanceName), so that two wheels' records
+  // cannot be exchanged.
+  for (Body* b : system_->bodies()) {
+    ArchivePrefix prefix(a, b->history_prefix());
+    b->visit(a);
+  }
+  for (Coupling* c : system_->couplings()) {
+    ArchivePrefix prefix(a, c->history_prefix());
+    c->visit(a);
+  }
 }
 
 }  // namespace wheelsoil

@@ -1,6 +1,7 @@
 #pragma once
-// One run of a scenario: builds the mesh, the soil, the integrator and, when enabled, the rigid
-// wheel with its contact interface; advances in time (step, run_until) and, in run(), writes the
+// One run of a scenario: builds the mesh, the soil, the integrator and the scenario's wheels, each
+// a rigid wheel with its contact interface and, on a landing gear, its sprung mass and strut;
+// advances in time (step, run_until) and, in run(), writes the
 // outputs (docs/model.md 10, 12).
 //
 // run() goes through short phases: open the outputs (a new run directory, or the one a
@@ -30,6 +31,16 @@
 #include "wheel/soil_contact_interface.hpp"
 
 namespace wheelsoil {
+
+// One wheel of a run and the parts that belong to it, named after it (InstanceName).
+struct WheelInstance {
+  const WheelSpec* spec;  // its parameters, in the simulation's scenario
+  std::unique_ptr<RigidWheel> wheel;
+  std::unique_ptr<SoilContactInterface> contact;
+  std::unique_ptr<SprungMass> sprung;    // wheel.motion = "gear" only
+  std::unique_ptr<StrutCoupling> strut;  // wheel.motion = "gear" only
+  const InstanceName& instance() const { return wheel->instance(); }
+};
 
 struct RunOptions {
   std::filesystem::path directory;  // empty: the scenario's output.directory
@@ -66,7 +77,7 @@ class Simulation {
   void step();
   // Steps until the time reaches `t` or the run cannot go on (stop_reason()); the steps taken.
   long long run_until(double t);
-  // Why the run cannot take another step: the end time, max_steps, or the wheel at an end of the
+  // Why the run cannot take another step: the end time, max_steps, or a wheel at an end of the
   // domain (its contact patch on the first or last surface node, or in flight its lowest point
   // beyond an end; model.md 8); nothing while it can.
   std::optional<std::string> stop_reason() const;
@@ -80,11 +91,15 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   SoilModel& soil() { return *soil_; }
   const SoilModel& soil() const { return *soil_; }
-  const RigidWheel* wheel() const { return wheel_.get(); }
-  const SoilContactInterface* contact() const { return contact_.get(); }
-  // The landing gear of wheel.motion = "gear" (null otherwise).
-  const SprungMass* sprung_mass() const { return sprung_.get(); }
-  const StrutCoupling* strut() const { return strut_.get(); }
+  // Every wheel of the run, in the scenario's order (none: the soil alone).
+  const std::vector<WheelInstance>& wheels() const { return wheels_; }
+  // Every wheel's contact, in the same order.
+  std::vector<const SoilContactInterface*> contacts() const;
+  // The first wheel and its parts (null without a wheel; a landing gear's null otherwise).
+  const RigidWheel* wheel() const { return wheels_.empty() ? nullptr : wheels_.front().wheel.get(); }
+  const SoilContactInterface* contact() const { return wheels_.empty() ? nullptr : wheels_.front().contact.get(); }
+  const SprungMass* sprung_mass() const { return wheels_.empty() ? nullptr : wheels_.front().sprung.get(); }
+  const StrutCoupling* strut() const { return wheels_.empty() ? nullptr : wheels_.front().strut.get(); }
   // What the remaps of an ALE soil did (null for a Lagrangian soil).
   const AleRecord* ale_record() const { return ale_ ? &ale_->record() : nullptr; }
   Integrator& integrator() { return *integrator_; }
@@ -104,19 +119,20 @@ class Simulation {
   struct Run;
 
   Scenario scenario_;
-  // Adds the sprung mass and the strut (before the contact, which uses the strut force).
-  void attach_landing_gear();
+  // Builds a wheel with its parts and adds them to the system: the wheel, its landing gear (the
+  // strut before the contact, which uses the strut force), its contact.
+  void add_wheel(const WheelSpec& spec, const SurfaceProfile& surface);
   std::unique_ptr<SoilModel> soil_;
-  std::unique_ptr<RigidWheel> wheel_;
-  std::unique_ptr<SoilContactInterface> contact_;
-  std::unique_ptr<SprungMass> sprung_;
-  std::unique_ptr<StrutCoupling> strut_;
+  std::vector<WheelInstance> wheels_;
   std::unique_ptr<SoilSystem> system_;
   std::unique_ptr<Integrator> integrator_;
   // The remaps of an ALE soil (solver.mesh_motion = "ale"); null for a Lagrangian one.
   std::unique_ptr<AleRemapper> ale_;
   double *ale_vx_ = nullptr, *ale_vy_ = nullptr;  // the integrator's half-step velocities of the soil
+  std::vector<const SoilContactInterface*> ale_contacts_;  // whose held edges the mesh motion keeps
   double initial_stable_dt_ = 0.0;
+  // The first wheel at an end of the domain, with the reason.
+  std::optional<std::pair<const WheelInstance*, std::string>> domain_end() const;
   std::optional<std::string> domain_end_reason() const;
   std::string no_step_message(const std::string& reason) const;
 

@@ -24,6 +24,44 @@
 namespace wheelsoil {
 
 
+namespace {
+
+// What a run measures of one wheel beside its history columns: its peaks, its measures (model.md
+// 10.1) and the bottom's settlement under its path, from its x at t = 0, one sample a history row
+// (output/bottom_settlement.hpp).
+struct WheelRun {
+  const WheelInstance* wheel;
+  WheelPeaks peaks;
+  WheelMeasures measures;
+  double x_start = 0.0;
+  BottomSettlementHistory bottom;
+
+  WheelRun(const WheelInstance& w, double gravity)
+      : wheel(&w),
+        peaks{w.instance().prefix()},
+        measures(w.wheel->load_y_per_width(),
+                 w.spec->wheel.motion == WheelMotion::gear ? (w.spec->gear.sprung_mass + w.spec->wheel.mass) * gravity
+                                                           : 0.0,
+                 w.wheel->width(), w.instance().prefix()) {}
+  const std::string& prefix() const { return wheel->instance().prefix(); }
+  double column(const HistoryRecord& row, const char* name) const { return row.value(prefix(), name); }
+  void visit(Archive& a) {
+    ArchivePrefix scope(a, prefix());
+    peaks.visit(a);
+    a.value("run.x_start", x_start);
+    a.array("run.bottom_time", bottom.time, true);
+    a.array("run.bottom_settlement", bottom.settlement, true);
+    measures.visit(a);
+  }
+  // A warning about this wheel, with its name where the wheels are named.
+  std::string about(const std::string& warning) const {
+    if (warning.empty() || !wheel->instance().named()) return warning;
+    return "wheel " + wheel->instance().name() + ": " + warning;
+  }
+};
+
+}  // namespace
+
 // The state of one run() beside the simulation's: outputs, guards, peaks, checkpoint schedule.
 struct Simulation::Run {
   Simulation& sim;
@@ -38,21 +76,14 @@ struct Simulation::Run {
   std::optional<RunGuards> guards;
   std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
   std::uint64_t updates_start = 0;
-  // The bottom's settlement under the wheel's path, from the wheel's x at t = 0, one sample a
-  // history row; the wheel's peak sinkage (output/bottom_settlement.hpp).
-  double x_start = 0.0;
-  BottomSettlementHistory bottom;
   MeshQualityTracker quality;
-  std::optional<WheelMeasures> wheel_measures;  // a run with a wheel (output/wheel_measures.hpp)
+  std::vector<WheelRun> wheels;  // one per wheel of the simulation
+  std::vector<const SoilContactInterface*> contacts;
 
-  Run(Simulation& s, const RunOptions& o) : sim(s), options(o) {
-    if (!sim.wheel_) return;
-    const Scenario& sc = sim.scenario_;
-    const double gear_weight = sc.wheel.motion == WheelMotion::gear
-                                   ? (sc.gear.sprung_mass + sc.wheel.mass) * sim.soil_->settings().gravity
-                                   : 0.0;
-    wheel_measures.emplace(sim.wheel_->load_y_per_width(), gear_weight, sim.wheel_->width());
+  Run(Simulation& s, const RunOptions& o) : sim(s), options(o), contacts(s.contacts()) {
+    for (const WheelInstance& w : sim.wheels_) wheels.emplace_back(w, sim.soil_->settings().gravity);
   }
+  bool named_wheels() const { return !wheels.empty() && wheels.front().wheel->instance().named(); }
 
   // Loop state beside the simulation's own, in checkpoint order.
   void visit_progress(Archive& a) {
@@ -63,11 +94,8 @@ struct Simulation::Run {
     a.value("run.contacts_offset", restart_positions.contacts);
     a.value("run.probes_offset", restart_positions.probes);
     a.value("run.next_snapshot", restart_positions.next_snapshot);
-    a.value("run.x_start", x_start);
-    a.array("run.bottom_time", bottom.time, true);
-    a.array("run.bottom_settlement", bottom.settlement, true);
     quality.visit(a);
-    if (wheel_measures) wheel_measures->visit(a);
+    for (WheelRun& w : wheels) w.visit(a);
     nlohmann::json entries = restart_positions.field_entries;
     std::string text = entries.dump();
     a.text("run.field_entries", text);
@@ -128,15 +156,14 @@ struct Simulation::Run {
     }
     if (options.handle_signals) install_interrupt_handlers();
     outputs.emplace(out.directory, sim.scenario_.output, sim.scenario_.solver.end_time, sim.time(), *sim.system_,
-                    sim.contact_.get(), options.restart ? &restart_positions : nullptr);
+                    contacts, options.restart ? &restart_positions : nullptr);
     wall_start = std::chrono::steady_clock::now();
     updates_start = sim.soil_->element_updates();
     out.status = "completed";
     if (!options.restart) {
       initial_kinetic = sim.kinetic_energy();
       const HistoryRecord& first = outputs->write_initial(sim.time());
-      results.add(first);
-      if (sim.contact_) x_start = first.value("x_w");
+      for (WheelRun& w : wheels) w.x_start = w.column(first, "x_w");
       track_row(first);
     }
     guards.emplace(GuardLimits{}, sim.initial_stable_dt_, initial_kinetic);
@@ -146,9 +173,8 @@ struct Simulation::Run {
   bool write_step_outputs() {
     const double t = sim.time();
     if (const HistoryRecord* row = outputs->write_history(sim.steps_, t)) {
-      results.add(*row);
       track_row(*row);
-      if (const auto reason = guards->check(sim.steps_, *row, *sim.soil_, *sim.integrator_, sim.contact_.get())) {
+      if (const auto reason = guards->check(sim.steps_, *row, *sim.soil_, *sim.integrator_, contacts)) {
         out.status = "stopped: " + *reason;
         out.end_reason = "stopped by a run guard";
         return false;
@@ -200,71 +226,99 @@ struct Simulation::Run {
                                "out of the model's range)");
       out.end_reason = "stopped by an inverted element";
       const double xc = 0.25 * (e.corners.x[0] + e.corners.x[1] + e.corners.x[2] + e.corners.x[3]);
-      quality.inverted(sim.time(), e.element, e.i, e.j, xc, wheel_x());
+      quality.inverted(sim.time(), e.element, e.i, e.j, xc, nearest_wheel_x(xc));
     }
     progress.finish();
   }
 
-  // ", the wheel's centre 0.12 m ahead of it (x = 1.93 m)": where the wheel was, for a run with one.
+  // The wheel whose centre is nearest to x (null without a wheel).
+  const RigidWheel* nearest_wheel(double x) const {
+    const RigidWheel* nearest = nullptr;
+    for (const WheelInstance& w : sim.wheels_)
+      if (!nearest || std::abs(w.wheel->x() - x) < std::abs(nearest->x() - x)) nearest = w.wheel.get();
+    return nearest;
+  }
+  std::optional<double> nearest_wheel_x(double x) const {
+    const RigidWheel* w = nearest_wheel(x);
+    return w ? std::optional<double>(w->x()) : std::nullopt;
+  }
+
+  // ", the wheel's centre 0.12 m ahead of it (x = 1.93 m)": where the wheel nearest to the element
+  // was, for a run with one.
   std::string wheel_relative_to(const InvertedElementError& e) const {
-    if (!sim.wheel_) return "";
     const double xc = 0.25 * (e.corners.x[0] + e.corners.x[1] + e.corners.x[2] + e.corners.x[3]);
     const double yc = 0.25 * (e.corners.y[0] + e.corners.y[1] + e.corners.y[2] + e.corners.y[3]);
-    const double dx = sim.wheel_->x() - xc, dy = yc - (sim.wheel_->y() + sim.wheel_->radius());
-    char text[200];
-    std::snprintf(text, sizeof text, ", the wheel's centre %.3g m %s the element's centroid and its lowest point %.3g m %s it",
-                  std::abs(dx), dx >= 0.0 ? "ahead of" : "behind", std::abs(dy), dy >= 0.0 ? "above" : "below");
+    const RigidWheel* w = nearest_wheel(xc);
+    if (!w) return "";
+    const double dx = w->x() - xc, dy = yc - (w->y() + w->radius());
+    const std::string whose = w->instance().named() ? "wheel " + w->instance().name() + "'s" : "wheel's";
+    char text[240];
+    std::snprintf(text, sizeof text, ", the %s centre %.3g m %s the element's centroid and its lowest point %.3g m %s it",
+                  whose.c_str(), std::abs(dx), dx >= 0.0 ? "ahead of" : "behind", std::abs(dy),
+                  dy >= 0.0 ? "above" : "below");
     return text;
   }
 
-  // The wheel centre's x, for a run with a wheel.
-  std::optional<double> wheel_x() const {
-    return sim.wheel_ ? std::optional<double>(sim.wheel_->x()) : std::nullopt;
-  }
-
-  // What a history row adds to the run's measures: any run, the mesh's shape quality (model.md
-  // 2.9); a wheel's, its measures (10.1) and the bottom's settlement under the path so far.
+  // What a history row adds to the run's measures: any run, the soil's peaks and the mesh's shape
+  // quality (model.md 2.9, the worst element placed relative to the wheel nearest to it); each
+  // wheel's, its peaks, its measures (10.1) and the bottom's settlement under its path so far.
   void track_row(const HistoryRecord& row) {
-    quality.observe(row.time(), *sim.soil_, wheel_x());
-    if (!wheel_measures) return;
-    wheel_measures->add(row);
-    bottom.add(row.time(), bottom_settlement(*sim.soil_, x_start, row.value("x_w")));
+    results.add(row);
+    quality.observe(row.time(), *sim.soil_, nearest_wheel_x(sim.soil_->mesh_quality().worst_centroid_x));
+    for (WheelRun& w : wheels) {
+      w.peaks.add(row);
+      w.measures.add(row);
+      w.bottom.add(row.time(), bottom_settlement(*sim.soil_, w.x_start, w.column(row, "x_w")));
+    }
   }
 
-  // results.bottom_settlement at the end, and the warning of a bottom still sinking.
-  void add_bottom_settlement(nlohmann::json& peaks) {
-    if (!sim.contact_) return;
-    peaks["bottom_settlement"] = bottom_settlement(*sim.soil_, x_start, outputs->last_record().value("x_w"));
-    const std::optional<double> rate = bottom.final_rate();
+  // results.bottom_settlement of a wheel at the end, and the warning of a bottom still sinking.
+  void add_bottom_settlement(const WheelRun& w, nlohmann::json& peaks) {
+    peaks["bottom_settlement"] = bottom_settlement(*sim.soil_, w.x_start, w.column(outputs->last_record(), "x_w"));
+    const std::optional<double> rate = w.bottom.final_rate();
     peaks["bottom_settlement_rate"] = rate ? nlohmann::json(*rate) : nlohmann::json(nullptr);
     if (!rate) return;
-    const std::string w =
-        bottom_drift_warning(*rate, sim.time(), wheel_measures->peak_sinkage(), sim.soil_->has_firm_base());
-    if (!w.empty()) out.warnings.push_back(w);
+    const std::string warning =
+        bottom_drift_warning(*rate, sim.time(), w.measures.peak_sinkage(), sim.soil_->has_firm_base());
+    if (!warning.empty()) out.warnings.push_back(w.about(warning));
   }
 
-  // surface.csv, and results.rut_depth of a wheel that touched down (output/surface_rut.hpp).
-  void add_surface_and_rut(nlohmann::json& peaks) {
-    const std::vector<SurfaceNodeState> surface = surface_state(*sim.soil_);
-    write_surface_csv(out.directory / "surface.csv", surface);
-    const SoilContactInterface* c = sim.contact_.get();
-    if (!c || !results.touched_down) return;
-    double rear = outputs->last_record().value("x_w"), front = rear;
-    const std::vector<ContactNodeReport>& nodes = c->contact_nodes();
+  // results.rut_depth of a wheel that touched down (output/surface_rut.hpp): the surface behind
+  // its contact patch since its touch-down.
+  void add_rut(const WheelRun& w, const std::vector<SurfaceNodeState>& surface, nlohmann::json& peaks) {
+    if (!w.peaks.touched_down) return;
+    double rear = w.column(outputs->last_record(), "x_w"), front = rear;
+    const std::vector<ContactNodeReport>& nodes = w.wheel->contact->contact_nodes();
     if (!nodes.empty()) rear = front = nodes.front().x;
     for (const ContactNodeReport& n : nodes) rear = std::min(rear, n.x), front = std::max(front, n.x);
-    const std::optional<RutMeasure> rut = measure_rut(surface, results.x_touchdown, rear, front - rear);
+    const std::optional<RutMeasure> rut = measure_rut(surface, w.peaks.x_touchdown, rear, front - rear);
     peaks["rut_depth"] = rut ? nlohmann::json(rut->depth) : nlohmann::json(nullptr);
     if (rut) peaks["rut_stretch"] = {rut->x_from, rut->x_to};
-    if (!rut) peaks["rut_depth_missing"] = rut_missing_reason(results.x_touchdown, rear, front - rear);
+    if (!rut) peaks["rut_depth_missing"] = rut_missing_reason(w.peaks.x_touchdown, rear, front - rear);
     peaks["rut_kind"] = rut_kind(sim.soil_->constitutive_model().plastic_state() != nullptr);
   }
 
+  // The results of one wheel: its peaks, rut, bottom settlement, measures and their warnings, and
+  // its contact's counts; of a named wheel also its final state.
+  nlohmann::json wheel_results(const WheelRun& w, const std::vector<SurfaceNodeState>& surface) {
+    nlohmann::json peaks = nlohmann::json::object();
+    w.peaks.add_results(peaks);
+    add_rut(w, surface, peaks);
+    add_bottom_settlement(w, peaks);
+    w.measures.add_results(peaks);
+    for (const std::string& warning : {hourglass_load_warning(peaks), edge_penetration_warning(peaks)})
+      if (!warning.empty()) out.warnings.push_back(w.about(warning));
+    // projection_work: work of keeping contact nodes on the rim against the soil forces
+    // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.
+    const SoilContactInterface& c = *w.wheel->contact;
+    peaks["unsettled_stick_slip_steps"] = c.unsettled_steps();
+    peaks["projection_work"] = c.energies().projection;
+    if (w.wheel->instance().named()) add_final_wheel_state(outputs->last_record(), w.prefix(), peaks["final"]);
+    return peaks;
+  }
+
   void finish() {
-    if (const HistoryRecord* row = outputs->finish(sim.time())) {
-      results.add(*row);
-      track_row(*row);
-    }
+    if (const HistoryRecord* row = outputs->finish(sim.time())) track_row(*row);
     out.steps = sim.steps_;
     out.end_time = sim.time();
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -272,19 +326,19 @@ struct Simulation::Run {
     parts.title = sim.scenario_.title;
     parts.inputs = sim.scenario_.inputs;
     parts.derived = sim.derived();
-    parts.peaks = results.to_json();
-    add_surface_and_rut(parts.peaks);
-    add_bottom_settlement(parts.peaks);
-    if (wheel_measures) {
-      wheel_measures->add_results(parts.peaks);
-      if (const std::string w = hourglass_load_warning(parts.peaks); !w.empty()) out.warnings.push_back(w);
-      if (const std::string w = edge_penetration_warning(parts.peaks); !w.empty()) out.warnings.push_back(w);
+    parts.peaks = nlohmann::json::object();
+    const std::vector<SurfaceNodeState> surface = surface_state(*sim.soil_);
+    write_surface_csv(out.directory / "surface.csv", surface);
+    // One unnamed wheel: its results at the top of `results`; named wheels: under results.wheels.
+    parts.named_wheels = named_wheels();
+    for (const WheelRun& w : wheels) {
+      nlohmann::json r = wheel_results(w, surface);
+      if (parts.named_wheels) {
+        parts.peaks["wheels"][w.wheel->instance().name()] = std::move(r);
+        continue;
+      }
+      parts.peaks.update(r);
     }
-    if (const SoilContactInterface* c = sim.contact_.get())
-      // projection_work: work of keeping contact nodes on the rim against the soil forces
-      // (docs/model.md 5.2), J/m: a measure of the kinematic drift, not part of the energy balance.
-      parts.contact = {{"unsettled_stick_slip_steps", c->unsettled_steps()},
-                       {"projection_work", c->energies().projection}};
     parts.last = &outputs->last_record();
     parts.initial_kinetic = initial_kinetic;
     parts.max_strain_energy = results.max_strain_energy;

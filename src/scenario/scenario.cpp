@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <string_view>
 
 #include "boundary/firm_base.hpp"
 #include "grid/grid_spec.hpp"
@@ -228,20 +230,19 @@ void read_boundaries(TableReader& r, Scenario& s, nlohmann::json& echo) {
 
 // The touch-down point: touchdown_x (default 3 ft) or touchdown_node, a node of the unrefined
 // grid, so that domain.refine keeps the touch-down position (model.md 6.1, 8).
-void read_touchdown(TableReader& r, Scenario& s) {
-  WheelParameters& w = s.wheel;
-  const auto node = r.optional_integer("touchdown_node", 0, s.domain.nodes_x - 1);
+void read_touchdown(TableReader& r, const DomainParameters& domain, WheelParameters& w) {
+  const auto node = r.optional_integer("touchdown_node", 0, domain.nodes_x - 1);
   const auto x = r.optional_quantity("touchdown_x", D::length);
   if (node && x) r.fail("touchdown_x", "either touchdown_node or touchdown_x, not both", "both");
   if (node) {
     w.touchdown_x.reset();
-    w.touchdown_node = int(*node) * s.domain.refine;
+    w.touchdown_node = int(*node) * domain.refine;
     return;
   }
   if (x) {
     w.touchdown_node.reset();
     w.touchdown_x = *x;
-    if (*x < 0.0 || *x > s.domain.length)
+    if (*x < 0.0 || *x > domain.length)
       r.fail("touchdown_x", "a point of the surface, in [0, domain.length]",
              std::to_string(*x) + " m");
   } else if (w.touchdown_x) {
@@ -251,8 +252,8 @@ void read_touchdown(TableReader& r, Scenario& s) {
   }
 }
 
-void read_wheel(TableReader& r, Scenario& s) {
-  WheelParameters& w = s.wheel;
+// The keys of one wheel, of [wheel] or of a table of [[wheels]] (which `finish` then).
+void read_wheel_keys(TableReader& r, const DomainParameters& domain, WheelParameters& w) {
   w.enabled = r.boolean("enabled", w.enabled);
   w.radius = r.quantity("radius", D::length, w.radius, Range::positive());
   w.width = r.quantity("width", D::length, w.width, Range::positive());
@@ -267,7 +268,7 @@ void read_wheel(TableReader& r, Scenario& s) {
                            Range::closed(-M_PI / 2, M_PI / 2), "deg", kDeg) /
                 kDeg;
   w.omega = r.quantity("omega", D::angular_velocity, w.omega, {}, "rad/s");
-  read_touchdown(r, s);
+  read_touchdown(r, domain, w);
   w.motion = parse_wheel_motion(
       r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque", "gear"}));
   if (w.motion == WheelMotion::gear) {
@@ -280,7 +281,6 @@ void read_wheel(TableReader& r, Scenario& s) {
     r.echo_quantity("load", {0.0, 0.0}, D::force);
   }
   w.slip = r.quantity("slip", D::dimensionless, w.slip, Range{-1e3, 1.0, true, false});
-  r.finish();
 }
 
 // A quantity that must be given (no default), in the range.
@@ -311,19 +311,84 @@ void read_strut(TableReader& r, StrutParameters& p) {
   r.finish();
 }
 
-// [gear] and [gear.strut] (docs/scenario.md): read only with wheel.motion = "gear".
-void read_gear(TableReader& r, Scenario& s, nlohmann::json& echo) {
-  if (s.wheel.motion != WheelMotion::gear)
-    throw InputError(r.where_table() + " is read only with wheel.motion = \"gear\"; found wheel.motion = \"" +
-                     to_string(s.wheel.motion) + "\"");
-  GearParameters& g = s.gear;
+// [gear] and [gear.strut] (docs/scenario.md), or a wheel's [wheels.gear]: read only with its
+// motion = "gear".
+void read_gear(TableReader& r, WheelSpec& spec, nlohmann::json& echo) {
+  const WheelMotion motion = spec.wheel.motion;
+  if (motion != WheelMotion::gear)
+    throw InputError(r.where_table() + " is read only with " + (spec.instance.named() ? "the wheel's" : "wheel.") +
+                     "motion = \"gear\"; found motion = \"" + to_string(motion) + "\"");
+  GearParameters& g = spec.gear;
   g.sprung_mass = required_quantity(r, "sprung_mass", D::mass, Range::positive(), "\"17000 kg\"");
   g.lift_factor = r.quantity("lift_factor", D::dimensionless, g.lift_factor, Range::closed(0.0, 1.5));
   g.horizontal_force = r.quantity("horizontal_force", D::force, g.horizontal_force);
-  TableReader sr(r.sub_table("strut"), "gear.strut", r.file(), echo["strut"]);
+  TableReader sr(r.sub_table("strut"), r.name() + ".strut", r.file(), echo["strut"]);
   sr.record_units(r.units_sink());
   read_strut(sr, g.strut);
   r.finish();
+}
+
+// The single [wheel] table and, with wheel.motion = "gear", the top-level [gear].
+void read_single_wheel(TableReader& top, const toml::table& root, Scenario& s) {
+  nlohmann::json& in = s.inputs;
+  WheelSpec& spec = s.wheels.front();
+  TableReader r(top.sub_table("wheel"), "wheel", top.file(), in["wheel"]);
+  r.record_units(top.units_sink());
+  read_wheel_keys(r, s.domain, spec.wheel);
+  r.finish();
+  if (spec.wheel.motion == WheelMotion::gear || root.contains("gear")) {
+    TableReader g(top.sub_table("gear"), "gear", top.file(), in["gear"]);
+    g.record_units(top.units_sink());
+    read_gear(g, spec, in["gear"]);
+  }
+}
+
+// A wheel's name: a word of letters, digits, '_' and '-' (it prefixes column names and is a key of
+// summary.json), not given to another wheel.
+void check_wheel_name(TableReader& r, const std::string& name, const std::vector<WheelSpec>& earlier) {
+  const bool word = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  if (!word) r.fail("name", "a word of letters, digits, '_' and '-' (it prefixes the wheel's history columns)",
+                    "\"" + name + "\"");
+  for (const WheelSpec& w : earlier)
+    if (w.instance.name() == name) r.fail("name", "a name no other wheel of [[wheels]] has", "\"" + name + "\" again");
+}
+
+// [[wheels]]: one table per wheel, each a [wheel] with a name and its own [wheels.gear].
+void read_wheel_array(TableReader& top, const toml::table& root, Scenario& s) {
+  top.mark_known("wheels");
+  const toml::node& node = *root.get("wheels");
+  const toml::array* tables = node.as_array();
+  if (root.contains("wheel"))
+    throw InputError(top.where("wheel") + ": [wheel] and [[wheels]] together; give one wheel as [wheel] or every "
+                     "wheel as a table of [[wheels]]");
+  if (root.contains("gear"))
+    throw InputError(top.where("gear") + ": a top-level [gear] beside [[wheels]]; each wheel of [[wheels]] takes its "
+                     "landing gear as [wheels.gear] after its table");
+  if (!tables || tables->empty() || !tables->is_array_of_tables())
+    top.fail("wheels", "an array of tables, [[wheels]], with at least one wheel (a single wheel is the table [wheel])",
+             describe_node(node));
+  nlohmann::json& echo = s.inputs["wheels"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < tables->size(); ++k) echo.push_back(nlohmann::json::object());
+  s.wheels.clear();
+  for (std::size_t k = 0; k < tables->size(); ++k) {
+    const std::string label = "wheels[" + std::to_string(k + 1) + "]";
+    TableReader r((*tables)[k].as_table(), label, top.file(), echo[k]);
+    r.record_units(top.units_sink());
+    const std::string name = r.optional_string("name").value_or("wheel" + std::to_string(k + 1));
+    check_wheel_name(r, name, s.wheels);
+    r.echo_value("name", name);
+    WheelSpec spec{InstanceName(name), WheelParameters{}, GearParameters{}};
+    read_wheel_keys(r, s.domain, spec.wheel);
+    if (spec.wheel.motion == WheelMotion::gear || r.has("gear")) {
+      TableReader g(r.sub_table("gear"), label + ".gear", top.file(), echo[k]["gear"]);
+      g.record_units(top.units_sink());
+      read_gear(g, spec, echo[k]["gear"]);
+    }
+    r.finish();
+    s.wheels.push_back(std::move(spec));
+  }
 }
 
 void read_contact(TableReader& r, Scenario& s) {
@@ -471,19 +536,20 @@ Scenario read_root(const toml::table& root, Scenario s) {
       {"soil", read_soil},
       {"boundaries",
        [](TableReader& r, Scenario& sc) { read_boundaries(r, sc, sc.inputs["boundaries"]); }},
-      {"wheel", read_wheel},
+      {"wheel", nullptr},  // read below: [wheel] or [[wheels]]
       {"contact", read_contact},
       {"solver", read_solver},
       {"output", read_output}};
   for (const auto& [name, read] : readers) {
+    if (std::string_view(name) == "wheel") {  // [wheel] or [[wheels]], with their landing gear
+      if (root.contains("wheels")) read_wheel_array(top, root, s);
+      else read_single_wheel(top, root, s);
+      top.mark_known("gear");
+      top.mark_known("wheels");
+      continue;
+    }
     TableReader r = section(name);
     read(r, s);
-  }
-  if (s.wheel.motion == WheelMotion::gear || root.contains("gear")) {
-    TableReader r = section("gear");
-    read_gear(r, s, in["gear"]);
-  } else {
-    (void)top.sub_table("gear");  // a section of the top level, read with wheel.motion = "gear"
   }
   top.finish();
   if (s.output.directory.empty()) s.output.directory = std::filesystem::path("out") / s.name;

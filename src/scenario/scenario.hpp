@@ -16,6 +16,7 @@
 #include "gear/gear_parameters.hpp"
 #include "material/model_factory.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "solver/instance_name.hpp"
 #include "solver/integrator.hpp"
 #include "solver/soil_model.hpp"
 #include "wheel/wheel_parameters.hpp"
@@ -62,6 +63,13 @@ struct OutputParameters {
   bool figures = true;
 };
 
+// One wheel of a run: its parameters, its landing gear (wheel.motion = "gear" only) and its name.
+struct WheelSpec {
+  InstanceName instance;  // unnamed: the single [wheel] table; named: a table of [[wheels]]
+  WheelParameters wheel;
+  GearParameters gear;
+};
+
 struct Scenario {
   std::string title = "Boeing 367-80 main-gear tire landing on unpaved soil A (docs/model.md 8)";
   std::string name = "reference";  // scenario file stem
@@ -71,9 +79,10 @@ struct Scenario {
   SoilModelParameters soil_model;
   SoilSettings soil;
   BoundaryConditions boundaries;
-  WheelParameters wheel;
-  GearParameters gear;  // wheel.motion = "gear" only
-  ContactParameters contact;
+  // The [wheel] table (one unnamed wheel, which wheel.enabled = false leaves out of the run) or
+  // the tables of [[wheels]], in their order.
+  std::vector<WheelSpec> wheels{WheelSpec{}};
+  ContactParameters contact;  // of every wheel
   SolverParameters solver;
   OutputParameters output;
   std::vector<std::string> warnings;  // accepted but unusual values

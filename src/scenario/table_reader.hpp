@@ -79,6 +79,8 @@ class TableReader {
   [[noreturn]] void fail(const std::string& key, const std::string& expected, const std::string& found) const;
   std::string where(const std::string& key) const;  // "file:line: [section] key"
   const std::filesystem::path& file() const { return file_; }
+  // The dotted section name ("" for the root; "wheels[2]" for the second table of [[wheels]]).
+  const std::string& name() const { return name_; }
 
  private:
   const toml::node* node(const std::string& key);

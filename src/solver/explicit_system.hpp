@@ -26,8 +26,14 @@ struct DofBlock {
 class DofLayout {
  public:
   DofLayout() = default;
+  // Throws std::logic_error when two blocks have the same name (two bodies of one instance name).
   explicit DofLayout(const std::vector<DofBlock>& blocks) {
-    for (const DofBlock& b : blocks) names_.push_back(b.name);
+    for (const DofBlock& b : blocks) {
+      if (has(b.name))
+        throw std::logic_error("two degree-of-freedom blocks are named '" + b.name +
+                               "': every body of a system needs a name of its own");
+      names_.push_back(b.name);
+    }
   }
   // Position of the block `name`; throws std::logic_error when the system has none.
   std::size_t index(std::string_view name) const {

@@ -21,6 +21,15 @@ struct HistoryColumn {
   double value;
   bool integer = false;  // written as an integer
   ColumnRole role = ColumnRole::state;
+  // The instance of the part that added it ("wheel2." of a named wheel, "" otherwise): the
+  // column's name in history.csv is prefix + name. A string the part owns for its life.
+  const char* prefix = "";
+  std::string full_name() const { return std::string(prefix) + name; }
+  // Whether prefix + name is `full` (no allocation).
+  bool is(std::string_view full) const {
+    const std::string_view p(prefix);
+    return full.size() >= p.size() && full.substr(0, p.size()) == p && full.substr(p.size()) == name;
+  }
 };
 
 // The sections of a row, in the order of history.csv: the state of bodies and couplings first,
@@ -33,24 +42,36 @@ class HistoryRecord {
   void clear(double time) {
     time_ = time;
     columns_.clear();
+    prefix_ = "";
   }
+  // The prefix of the columns added from now on (HistorySource::history_prefix of the part that
+  // adds them).
+  void set_prefix(const char* prefix) { prefix_ = prefix; }
   double time() const { return time_; }
   void add(const char* name, double value, ColumnRole role = ColumnRole::state) {
-    columns_.push_back({name, value, false, role});
+    columns_.push_back({name, value, false, role, prefix_});
   }
-  void add_integer(const char* name, int value) { columns_.push_back({name, double(value), true}); }
+  void add_integer(const char* name, int value) {
+    columns_.push_back({name, double(value), true, ColumnRole::state, prefix_});
+  }
   const std::vector<HistoryColumn>& columns() const { return columns_; }
   // The value of the column `name`, NaN when the run has none.
   double value(std::string_view name) const {
     for (const HistoryColumn& c : columns_)
-      if (name == c.name) return c.value;
+      if (c.is(name)) return c.value;
+    return nan;
+  }
+  // The value of the column `name` of the instance `prefix` (prefix + name), NaN when none.
+  double value(std::string_view prefix, std::string_view name) const {
+    for (const HistoryColumn& c : columns_)
+      if (prefix == c.prefix && name == c.name) return c.value;
     return nan;
   }
   // Sets the value of an existing column (a crafted row, in the tests of the run guards); throws
   // std::out_of_range when the record has no such column.
   void set(std::string_view name, double value) {
     for (HistoryColumn& c : columns_)
-      if (name == c.name) {
+      if (c.is(name)) {
         c.value = value;
         return;
       }
@@ -58,7 +79,7 @@ class HistoryRecord {
   }
   bool has(std::string_view name) const {
     for (const HistoryColumn& c : columns_)
-      if (name == c.name) return true;
+      if (c.is(name)) return true;
     return false;
   }
   double total(ColumnRole role) const {
@@ -78,6 +99,7 @@ class HistoryRecord {
  private:
   double time_ = 0.0;
   std::vector<HistoryColumn> columns_;
+  const char* prefix_ = "";
 };
 
 // A part of the system that reports history columns: it adds its columns of `section` (none
@@ -89,6 +111,9 @@ class HistorySource {
   virtual void add_history(HistorySection section, HistoryRecord& record) const = 0;
   // Work of the external forces on this part since t = 0, J per unit width.
   virtual double external_work() const { return 0.0; }
+  // The prefix of its history columns: "NAME." for a part of a named instance (a wheel of
+  // [[wheels]], its gear and contact), "" otherwise. Owned by the part.
+  virtual const char* history_prefix() const { return ""; }
 };
 
 }  // namespace wheelsoil

@@ -108,35 +108,60 @@ class Archive {
   template <class T>
   void value(const char* tag, T& v) {
     if (reader_)
-      reader_->value(tag, v);
+      reader_->value(tagged(tag), v);
     else
-      writer_->value(tag, v);
+      writer_->value(tagged(tag), v);
   }
   // A vector of the state. `resizable`: its length is part of the state (a contact list); else it
   // must match the allocated state (an array of the mesh).
   template <class T>
   void array(const char* tag, std::vector<T>& v, bool resizable = false) {
     if (reader_)
-      reader_->array(tag, v, resizable);
+      reader_->array(tagged(tag), v, resizable);
     else
-      writer_->array(tag, v);
+      writer_->array(tagged(tag), v);
   }
   void raw(const char* tag, void* data, std::size_t bytes) {
     if (reader_)
-      reader_->raw(tag, data, bytes);
+      reader_->raw(tagged(tag), data, bytes);
     else
-      writer_->raw(tag, data, bytes);
+      writer_->raw(tagged(tag), data, bytes);
   }
   void text(const char* tag, std::string& s) {
     if (reader_)
-      s = reader_->text(tag);
+      s = reader_->text(tagged(tag));
     else
-      writer_->text(tag, s);
+      writer_->text(tagged(tag), s);
   }
+  // The prefix of the tags from now on ("wheel2." while a named instance visits its state; ""
+  // otherwise, so that a run without instances keeps its tags). ArchivePrefix sets it for a scope.
+  void set_prefix(std::string prefix) { prefix_ = std::move(prefix); }
+  const std::string& prefix() const { return prefix_; }
 
  private:
+  const char* tagged(const char* tag) {
+    if (prefix_.empty()) return tag;
+    scratch_ = prefix_ + tag;
+    return scratch_.c_str();
+  }
   ArchiveWriter* writer_ = nullptr;
   ArchiveReader* reader_ = nullptr;
+  std::string prefix_, scratch_;
+};
+
+// The tag prefix of an instance for the life of the object.
+class ArchivePrefix {
+ public:
+  ArchivePrefix(Archive& archive, const std::string& prefix) : archive_(archive), saved_(archive.prefix()) {
+    archive_.set_prefix(prefix);
+  }
+  ~ArchivePrefix() { archive_.set_prefix(saved_); }
+  ArchivePrefix(const ArchivePrefix&) = delete;
+  ArchivePrefix& operator=(const ArchivePrefix&) = delete;
+
+ private:
+  Archive& archive_;
+  std::string saved_;
 };
 
 }  // namespace wheelsoil

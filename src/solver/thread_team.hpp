@@ -40,7 +40,7 @@ class ThreadTeam {
   // shorter than a snapshot or a scheduler's time slice.
   static constexpr std::chrono::microseconds kYieldingWait{1000};
   // How long a waiting member spins before it yields, on a machine that is not busy: longer than
-  // most waits at a barrier of a step (docs/performance.md, "Waiting (sixth pass)"), short beside
+  // most waits at a barrier of a step (docs/performance.md, "Waiting"), short beside
   // a time slice.
   static constexpr std::chrono::microseconds kSpinningWait{20};
 

@@ -30,6 +30,9 @@ class BodySurface {
   virtual double radius_of_curvature(double x, double y) const = 0;
   // The point of the surface deepest in the soil (largest y: y points down).
   virtual SurfacePoint lowest_point() const = 0;
+  // The size that the sinkage ratio (history `sinkage_ratio`) and the run guards measure a sinkage
+  // in: the radius of a wheel's rim (of a deformable tire, its unloaded radius), m.
+  virtual double characteristic_size() const = 0;
   virtual SegmentProximity segment_proximity(SurfacePoint a, SurfacePoint b) const = 0;
   // How deep the straight segment from a to b reaches into the body: the largest depth of any of
   // its points (0 when it stays outside), m.

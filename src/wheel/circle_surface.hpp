@@ -23,6 +23,7 @@ class CircleSurface final : public BodySurface {
   }
   double radius_of_curvature(double, double) const override { return radius_; }
   SurfacePoint lowest_point() const override { return {centre_[0], centre_[1] + radius_}; }
+  double characteristic_size() const override { return radius_; }
   // The segment's point closest to the centre.
   SegmentProximity segment_proximity(SurfacePoint a, SurfacePoint b) const override {
     const double ex = b.x - a.x, ey = b.y - a.y, length2 = ex * ex + ey * ey;

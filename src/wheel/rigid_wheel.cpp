@@ -30,8 +30,10 @@ double touchdown_x(const WheelParameters& w, const SurfaceProfile& surface) {
 
 }  // namespace
 
-RigidWheel::RigidWheel(const WheelParameters& w, double gravity, const SurfaceProfile& surface)
-    : motion_(w.motion),
+RigidWheel::RigidWheel(const WheelParameters& w, double gravity, const SurfaceProfile& surface,
+                       const InstanceName& instance)
+    : instance_(instance),
+      motion_(w.motion),
       width_(w.width),
       mass_(w.mass / w.width),
       inertia_(w.moment_of_inertia() / w.width),

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/body.hpp"
+#include "solver/instance_name.hpp"
 #include "wheel/circle_surface.hpp"
 #include "wheel/contact_system.hpp"
 #include "wheel/surface_profile.hpp"
@@ -22,11 +23,15 @@ class RigidWheel final : public Body {
   // Places the wheel with its lowest point on the surface at the touch-down point, with the
   // touch-down velocity (docs/model.md 8). Throws std::invalid_argument when it would start
   // inside the soil or the touch-down point is not on the surface.
-  RigidWheel(const WheelParameters& wheel, double gravity, const SurfaceProfile& surface);
+  // `instance`: its name among several wheels (none: the one wheel, named "wheel").
+  RigidWheel(const WheelParameters& wheel, double gravity, const SurfaceProfile& surface,
+             const InstanceName& instance = {});
   RigidWheel(const RigidWheel&) = delete;  // its surface refers to its own state
   RigidWheel& operator=(const RigidWheel&) = delete;
 
-  std::string name() const override { return "wheel"; }
+  std::string name() const override { return instance_.named() ? instance_.name() : "wheel"; }
+  const char* history_prefix() const override { return instance_.prefix().c_str(); }
+  const InstanceName& instance() const { return instance_; }
   std::vector<DofBlock> dof_blocks() override;
   double kinetic_energy() const override;
   double external_work() const override { return external_work_ + constraint_work_; }
@@ -87,6 +92,7 @@ class RigidWheel final : public Body {
   double centred_vy() const { return centred_vy_; }
 
  private:
+  InstanceName instance_;
   WheelMotion motion_;
   double width_, mass_, inertia_;
   std::array<double, 2> load_;  // P per unit width

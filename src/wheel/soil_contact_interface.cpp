@@ -23,6 +23,7 @@ SoilContactInterface::SoilContactInterface(RigidWheel& wheel, const ContactParam
   // At most every node and every edge.
   const std::size_t points = 2 * cap;
   points_.reserve(points);
+  coupled_.reserve(points);
   normal_target_.reserve(points);
   normal_excess_.reserve(points);
   equations_.reserve(points);
@@ -335,7 +336,6 @@ void SoilContactInterface::couple(SoilModel& soil, double, double kick_dt, const
 // force is split (1 - xi, xi) between its nodes.
 void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocities& v, double dt) {
   NodalState& s = soil.nodes();
-  const StructuredMesh& mesh = soil.mesh();
   const double* wv = v.wheel;
   const double r = wheel_.radius();
   const double wvx1 = wv[0] + dt * wheel_.ax(), wvy1 = wv[1] + dt * wheel_.ay(), om1 = wv[2] + dt * wheel_.alpha();
@@ -345,9 +345,7 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
   obs_.n_stick = obs_.n_slip = 0;
   report_.clear();
   normal_target_.clear();
-  std::vector<std::uint8_t>& coupled = soil.coupled_nodes();
-  for (int i = 0; i <= imax_; ++i) coupled[mesh.node(i, 0)] = 0;
-  for (const ContactPoint& p : points_) coupled[p.n1] = coupled[p.n2] = 1;
+  mark_coupled_nodes(soil);
   for (std::size_t k = 0; k < equations_.size(); ++k) {
     const ContactNodeEquation& e = equations_[k];
     const ContactPoint& point = points_[k];
@@ -393,6 +391,21 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
     s.fx[point.n1] += (1.0 - point.xi) * px, s.fy[point.n1] += (1.0 - point.xi) * py;
     s.fx[point.n2] += point.xi * px, s.fy[point.n2] += point.xi * py;
   }
+}
+
+// The marks count the contacts that couple a node (one, unless two bodies hold it): a contact
+// takes its own marks back and adds its new ones, so it leaves the other contacts' alone.
+void SoilContactInterface::mark_coupled_nodes(SoilModel& soil) {
+  std::vector<std::uint8_t>& marks = soil.coupled_nodes();
+  for (std::size_t n : coupled_) --marks[n];
+  coupled_.clear();
+  for (const ContactPoint& p : points_) {
+    coupled_.push_back(p.n1);
+    if (p.n2 != p.n1) coupled_.push_back(p.n2);
+  }
+  std::sort(coupled_.begin(), coupled_.end());
+  coupled_.erase(std::unique(coupled_.begin(), coupled_.end()), coupled_.end());
+  for (std::size_t n : coupled_) ++marks[n];
 }
 
 void SoilContactInterface::measure_edge_penetration(const SoilModel& soil) {
@@ -550,7 +563,7 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
         obs_.n_contact > 0 && obs_.vertical_force != 0.0 ? obs_.hourglass_vertical_force / obs_.vertical_force
                                                           : HistoryRecord::nan);
   r.add("sinkage", obs_.sinkage);
-  r.add("sinkage_ratio", obs_.sinkage / wheel_.radius());
+  r.add("sinkage_ratio", obs_.sinkage / wheel_.surface().characteristic_size());
   r.add("edge_penetration", obs_.edge_penetration);
   r.add("thrust", obs_.thrust);
   r.add("rolling_resistance", obs_.rolling_resistance);
@@ -569,7 +582,9 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
   r.add_integer("n_slip", obs_.n_slip);
 }
 
-// The observables are recomputed by the next couple(); the contact report is kept field by field
+// The observables are recomputed by the next couple(), and so are the marks of the coupled nodes
+// (not kept: a restart starts with none, in the soil and here, and they are read only after the
+// next couple() has made them); the contact report is kept field by field
 // (its struct has padding, whose bytes must not reach the checkpoint): a restart that ends at
 // once still writes the end-of-run contacts.
 void SoilContactInterface::visit(Archive& a) {

@@ -87,7 +87,9 @@ class SoilContactInterface final : public Coupling {
     bool on_edge() const { return xi != 0.0; }
   };
 
-  std::string name() const override { return "wheel-soil contact"; }
+  std::string name() const override { return wheel_.instance().qualify("wheel-soil contact"); }
+  // The wheel's prefix: its contact's columns carry its name.
+  const char* history_prefix() const override { return wheel_.history_prefix(); }
   void bind(const DofLayout& layout) override;
   void couple(SoilModel& soil, double t, double kick_dt, const std::vector<const double*>& v_before) override;
   void after_velocity_update(SoilModel& soil, const std::vector<double*>& v) override;
@@ -128,6 +130,9 @@ class SoilContactInterface final : public Coupling {
   bool update_stick_slip_states(const SoilModel& soil, const Velocities& v, double dt);
   void apply_contact_forces(SoilModel& soil, const Velocities& v, double dt);
   void update_contact_range();
+  // Marks the soil nodes of the points in contact as coupled (SoilModel::coupled_nodes), and
+  // unmarks those this contact marked before: each contact owns only its nodes.
+  void mark_coupled_nodes(SoilModel& soil);
   void find_couplings(const SoilModel& soil);
   // sum over the points j coupled to k of W_kj p_j: what the other points' forces add to point k's
   // acceleration (0 without couplings), m/s^2.
@@ -146,6 +151,7 @@ class SoilContactInterface final : public Coupling {
   std::vector<std::uint8_t> edge_in_contact_;     // per surface edge (i, i + 1): held at an edge point
   std::vector<double> edge_allowed_depth_;        // how deep a held edge may stay inside the body, m
   std::vector<ContactPoint> points_;              // in contact, ascending along the surface
+  std::vector<std::size_t> coupled_;              // soil nodes this contact marked coupled, ascending
   std::vector<double> normal_target_;             // normal relative velocity set by the contact forces, m/s
   std::vector<double> normal_excess_;             // scratch of after_velocity_update: u_i - u*_i, then J_i
   std::vector<ContactNodeEquation> equations_;

@@ -91,7 +91,7 @@ TEST(Refinement, FirstCellConvergesToTheGradingsSlopeAtTheSurface) {
 double touchdown_x_of(const Scenario& s) {
   const StructuredMesh mesh = build_mesh(s);
   const SurfaceProfile surface(mesh);
-  return RigidWheel(s.wheel, s.soil.gravity, surface).x();
+  return RigidWheel(s.wheels.front().wheel, s.soil.gravity, surface).x();
 }
 
 TEST(Refinement, TouchDownStaysAtThreeFeet) {

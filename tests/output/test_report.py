@@ -9,9 +9,14 @@
   - --time beyond the run's end warns on stderr and in the report;
   - the figures' progress lines (stderr) appear without --quiet and not with it.
 
+  - a run with several wheels gets a key table, a results table and an inputs table per wheel,
+    named, and figures whose captions name each wheel (contacts.csv's body column, the energies
+    of the wheels summed).
+
 The run directories are synthetic, made here: the summary.json of three example runs (below, as
 the program wrote them; run.directory set to the directory made here) with a history.csv of their
-columns and, for the landing gear, a small fields.pvd; no wheelsoil run is needed.
+columns and, for the landing gear, a small fields.pvd; the gear run turned into a run with two
+wheels (two_wheel_summary); no wheelsoil run is needed.
 
 Usage: /usr/bin/python3 tests/output/test_report.py      (ctest: Report.UnitsAndKeyResults)
 Exit status 0 when every check holds, 1 otherwise.
@@ -195,13 +200,66 @@ SHAPES = {
 
 
 def write_history(path, columns, end_time, rows=41):
+    """A history.csv of made-up rows; a wheel's column of a run with several ("rear.x_w") gets the
+    shape of its part (x_w), the rear wheel 1.5 m behind."""
+    def shape(n, c):
+        wheel, _, part = c.rpartition(".")
+        f = SHAPES.get(part, lambda t: (n + 1) * (1.0 + math.sin(50.0 * t + n)))
+        return (lambda t: f(t) - 1.5) if (wheel, part) == ("rear", "x_w") else f
+    shapes = [shape(n, c) for n, c in enumerate(columns[1:])]
     lines = [",".join(columns)]
     for k in range(rows):
         t = end_time * k / (rows - 1)
-        values = [t] + [SHAPES.get(c, lambda t, n=n: (n + 1) * (1.0 + math.sin(50.0 * t + n)))(t)
-                        for n, c in enumerate(columns[1:])]
+        values = [t] + [f(t) for f in shapes]
         lines.append(",".join(f"{v:.9g}" for v in values))
     path.write_text("\n".join(lines) + "\n")
+
+
+# A run with two wheels (docs/model.md 12, several [[wheels]]): "front" on its landing gear, "rear"
+# towed; made from the gear run. Per-wheel history columns are prefixed with the wheel's name,
+# summary.json has inputs.wheels and results.wheels, contacts.csv a body column.
+WHEEL_PARTS = (
+    "x_w,y_w,vx_w,vy_w,omega,alpha,drag,drag_total,drag_ratio,vertical_force,hourglass_load_share,sinkage,"
+    "sinkage_ratio,edge_penetration,thrust,rolling_resistance,torque,torque_total,drawbar_pull,slip,contact_first,"
+    "contact_last,angle_first,angle_last,n_contact,n_stick,n_slip,ke_wheel,energy_friction,energy_impact").split(",")
+GEAR_PARTS = ("y_sprung,vy_sprung,ke_sprung,strut_stroke,strut_velocity,strut_force,energy_strut_air,"
+              "energy_strut_stop,energy_orifice").split(",")
+GLOBAL_RESULTS = ("steps", "end_time", "end_reason", "energy_balance_error", "initial_kinetic_energy",
+                  "hourglass_energy_ratio", "hourglass_work_ratio", "hourglass_stored_ratio",
+                  "hourglass_stored_fraction", "max_strain_energy", "max_stored_elastic_energy", "min_corner_angle",
+                  "max_corner_angle", "max_aspect_ratio", "min_scaled_jacobian")
+TWO_WHEEL_COLUMNS = (["time"] + [f"front.{c}" for c in WHEEL_PARTS + GEAR_PARTS] + [f"rear.{c}" for c in WHEEL_PARTS]
+                     + [c for c in GEAR_COLUMNS[1:] if c not in WHEEL_PARTS + GEAR_PARTS])
+
+
+def two_wheel_summary(one):
+    """The gear run's summary.json as a run with a front wheel on the gear and a towed rear wheel."""
+    s = copy.deepcopy(one)
+    inputs, results = s["inputs"], s["results"]
+    wheel, gear = inputs.pop("wheel"), inputs.pop("gear")
+    del wheel["enabled"]
+    rear = dict(wheel, name="rear", motion="towed", touchdown_x=wheel["touchdown_x"] - 1.5)
+    inputs["wheels"] = [dict(wheel, name="front", gear=gear), rear]
+    per_wheel = {k: v for k, v in results.items() if k not in GLOBAL_RESULTS and k != "final"}
+    final = {k: v for k, v in results["final"].items() if k != "time"}
+    front = dict(per_wheel, final=final)
+    rear_results = {k: v for k, v in per_wheel.items() if "strut" not in k and "stroke" not in k
+                    and "load_factor" not in k}
+    rear_results.update(mean_drag_ratio=0.4123, rut_depth=None, rut_depth_missing="the rear wheel ran in the front "
+                        "wheel's rut", final=dict(final, x_w=final["x_w"] - 1.5))
+    s["results"] = {k: v for k, v in results.items() if k in GLOBAL_RESULTS}
+    s["results"].update(final={"time": results["final"]["time"]}, wheels={"front": front, "rear": rear_results})
+    return s
+
+
+def write_two_wheel_contacts(directory, t):
+    """contacts.csv of both wheels at time t, with the body column: front 2 stick + 1 slip, rear 1 + 1."""
+    header = "time,node,x,y,angle,normal_force,tangential_force,normal_ratio,tangential_ratio,state,edge,body"
+    rows = [(0, 3.30, 95.0, "stick", "front"), (1, 3.34, 90.0, "stick", "front"), (2, 3.38, 85.0, "slip", "front"),
+            (0, 1.80, 92.0, "stick", "rear"), (1, 1.84, 88.0, "slip", "rear")]
+    lines = [header] + [f"{t!r},{node},{x},0.05,{angle},1000,-300,0.1,-0.03,{state},0,{body}"
+                        for node, x, angle, state, body in rows]
+    (directory / "contacts.csv").write_text("\n".join(lines) + "\n")
 
 
 def vtu_text(t):
@@ -379,6 +437,34 @@ def check_late_time(status, stderr, report):
     check("drawing" not in stderr, "late: no progress lines with --quiet")
 
 
+def check_two_wheels(status, stderr, report):
+    check(status == 0, f"two wheels: exit status 0 (got {status}; {stderr[-800:]})")
+    check_every_report("two wheels", report)
+    check("): failed, " not in report, "two wheels: no figure failed")
+    # "What to read first": one table per wheel, named, with the keys under results.wheels.NAME.
+    for name in ("front", "rear"):
+        check(f"<caption>Key results of wheel {name} (model.md 10.1), 4 significant figures</caption>" in report,
+              f"two wheels: key table of {name}")
+        check(f"<code>results.wheels.{name}.mean_drag_ratio</code>" in report, f"two wheels: key path of {name}")
+        check(f"<caption>Results of wheel {name}</caption>" in report, f"two wheels: results table of {name}")
+        check(f"<caption>Key inputs of wheel {name} (SI)</caption>" in report, f"two wheels: inputs table of {name}")
+    check("<td>0.4123</td><td>-</td>" in report, "two wheels: the rear wheel's own mean drag ratio")
+    check('<td class="why">the rear wheel ran in the front wheel\'s rut</td>' in report,
+          "two wheels: the rear wheel's rut_depth_missing")
+    check("<caption>Results</caption>" in report and "<th>wheels." not in report,
+          "two wheels: the global results table without the wheels' keys")
+    check("soil-only" not in report, "two wheels: not taken for a soil-only run")
+    # The figures name the wheels.
+    check("for front, " in report and " for rear." in report, "two wheels: the captions name both wheels")
+    check("front: 2 nodes stick and 1 slip; rear: 1 nodes stick and 1 slip." in report,
+          "two wheels: contact forces of each wheel (contacts.csv body)")
+    check("are summed into one line" in report, "two wheels: the energy figure sums the wheels' columns")
+    check("front, a peak stroke of" in report and "rear, a peak stroke" not in report,
+          "two wheels: the strut of the wheel on the gear only")
+    check(re.search(r"Deformed grid at t = [0-9.e+-]+ s \(snapshot field_0001.vtu", report) is not None,
+          "two wheels: the deformed-grid caption keeps its form")
+
+
 def main():
     gear = copy.deepcopy(GEAR_SUMMARY)
     gear["results"]["rut_kind"] = "residual depression"  # the keys the program adds (surface_rut.hpp)
@@ -391,13 +477,16 @@ def main():
         jobs = [(make_run(base, "gear", gear, GEAR_COLUMNS, snapshots), ()),
                 (make_run(base, "plastic", plastic, PLASTIC_COLUMNS), ("--quiet",)),
                 (make_run(base, "wave", WAVE_SUMMARY, SOIL_COLUMNS), ("-q",)),
-                (make_run(base, "late", late, GEAR_COLUMNS, snapshots), ("--time", "5", "--quiet"))]
+                (make_run(base, "late", late, GEAR_COLUMNS, snapshots), ("--time", "5", "--quiet")),
+                (make_run(base, "two", two_wheel_summary(gear), TWO_WHEEL_COLUMNS, snapshots), ("-q",))]
+        write_two_wheel_contacts(jobs[4][0], snapshots[1])
         with ThreadPoolExecutor(max_workers=2) as pool:
             results = list(pool.map(lambda job: plot(job[0], *job[1]), jobs))
         check_gear(jobs[0][0], *results[0])
         check_plastic(*results[1])
         check_wave(*results[2])
         check_late_time(*results[3])
+        check_two_wheels(*results[4])
     print(f"test_report: {len(FAILURES)} failure(s)" if FAILURES else "test_report: all checks hold")
     return 1 if FAILURES else 0
 

@@ -91,7 +91,7 @@ TEST(WheelMeasures, TheMeanDragRatioIsTheRatioOfTheIntegralsAfterTheDelay) {
 TEST(WheelMeasures, TheTouchdownImpulseIsTheWheelsMomentumBalance) {
   Simulation sim(parse_scenario("", "landing.toml"));
   const double width = sim.wheel()->width();
-  const double mass = sim.scenario().wheel.mass / width, g = sim.soil().settings().gravity;
+  const double mass = sim.scenario().wheels.front().wheel.mass / width, g = sim.soil().settings().gravity;
   const double load = sim.wheel()->load_y_per_width();
   WheelMeasures m(load, 0.0, width);
   double v0 = 0.0, v1 = 0.0, t0 = -1.0, t1 = -1.0, largest_step_impulse = 0.0, previous_t = 0.0;

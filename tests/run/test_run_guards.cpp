@@ -236,14 +236,14 @@ struct Block {
 TEST(RunGuards, QuietRunPassesEveryGuard) {
   Block b;
   RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
-  EXPECT_FALSE(guards.check(3, b.row(), b.soil, *b.integrator, nullptr).has_value());
+  EXPECT_FALSE(guards.check(3, b.row(), b.soil, *b.integrator, {}).has_value());
 }
 
 TEST(RunGuards, TimeStepCollapseNamesTheCriticalElement) {
   Block b;
   // As if the run had started with a stable time step 1e4 times the present one.
   RunGuards guards(GuardLimits{}, 1e4 * b.integrator->stable_dt(), 0.0);
-  const auto reason = guards.check(3, b.row(), b.soil, *b.integrator, nullptr);
+  const auto reason = guards.check(3, b.row(), b.soil, *b.integrator, {});
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("time-step collapse at step 3, t = ", 0), 0u) << *reason;
   const std::size_t e = b.soil.critical_element();
@@ -258,7 +258,7 @@ TEST(RunGuards, NonFiniteVelocityNamesTheNode) {
   const std::size_t node = 2 * 9 + 4;  // i = 4, j = 2
   b.soil.nodes().vx[node] = std::numeric_limits<double>::quiet_NaN();
   RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
-  const auto reason = guards.check(7, b.row(), b.soil, *b.integrator, nullptr);
+  const auto reason = guards.check(7, b.row(), b.soil, *b.integrator, {});
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("non-finite value at step 7, t = ", 0), 0u) << *reason;
   EXPECT_NE(reason->find("node 22 (i=4, j=2)"), std::string::npos) << *reason;
@@ -272,7 +272,7 @@ TEST(RunGuards, InfiniteAccelerationAtTheLastNodeNamesTheNode) {
   const std::size_t node = b.soil.node_count() - 1;
   b.soil.nodes().ay[node] = -std::numeric_limits<double>::infinity();
   RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
-  const auto reason = guards.check(3, b.row(), b.soil, *b.integrator, nullptr);
+  const auto reason = guards.check(3, b.row(), b.soil, *b.integrator, {});
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("non-finite value at step 3, t = ", 0), 0u) << *reason;
   EXPECT_NE(reason->find("node 44 (i=8, j=4)"), std::string::npos) << *reason;
@@ -313,20 +313,20 @@ TEST(RunGuards, EnergyGrowthFromACraftedHistoryRow) {
   HistoryRecord row = b.row();
   row.set("work_external", 100.0);  // J/m supplied
   row.set("ke_soil", 600.0), row.set("strain_energy", 399.0);  // 999 J/m: below 10x
-  EXPECT_FALSE(guards.check(4, row, b.soil, *b.integrator, nullptr).has_value());
+  EXPECT_FALSE(guards.check(4, row, b.soil, *b.integrator, {}).has_value());
   row.set("strain_energy", 401.0);  // 1001 J/m: above 10x
-  const auto reason = guards.check(5, row, b.soil, *b.integrator, nullptr);
+  const auto reason = guards.check(5, row, b.soil, *b.integrator, {});
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("energy growth at step 5", 0), 0u) << *reason;
   EXPECT_NE(reason->find("near element " + std::to_string(b.soil.critical_element())), std::string::npos) << *reason;
   // A diverging solution: kinetic energy far above the supplied, internal work as far below it.
   row.set("work_external", 100.0), row.set("ke_soil", 5000.0), row.set("strain_energy", -4900.0);
-  const auto diverging = guards.check(6, row, b.soil, *b.integrator, nullptr);
+  const auto diverging = guards.check(6, row, b.soil, *b.integrator, {});
   ASSERT_TRUE(diverging.has_value());
   EXPECT_EQ(diverging->rfind("energy growth at step 6", 0), 0u) << *diverging;
   // Below the floor of 1 J/m supplied, the floor counts: 9 J/m of energy is no growth.
   row.set("work_external", 0.0), row.set("ke_soil", 9.0), row.set("strain_energy", 0.0);
-  EXPECT_FALSE(guards.check(6, row, b.soil, *b.integrator, nullptr).has_value());
+  EXPECT_FALSE(guards.check(6, row, b.soil, *b.integrator, {}).has_value());
 }
 
 // A wheel sunk deeper than its diameter (sinkage ratio 2) has gone through the surface between
@@ -336,9 +336,9 @@ TEST(RunGuards, AWheelBelowItsDiameterHasGoneThroughTheSurface) {
   RunGuards guards(GuardLimits{}, b.integrator->stable_dt(), 0.0);
   HistoryRecord row = b.row();
   row.add("sinkage_ratio", 1.9);
-  EXPECT_FALSE(guards.check(4, row, b.soil, *b.integrator, nullptr).has_value());
+  EXPECT_FALSE(guards.check(4, row, b.soil, *b.integrator, {}).has_value());
   row.set("sinkage_ratio", 2.1);
-  const auto reason = guards.check(5, row, b.soil, *b.integrator, nullptr);
+  const auto reason = guards.check(5, row, b.soil, *b.integrator, {});
   ASSERT_TRUE(reason.has_value());
   EXPECT_EQ(reason->rfind("the wheel went through the soil surface at step 5", 0), 0u) << *reason;
   EXPECT_NE(reason->find("likely cause"), std::string::npos) << *reason;

@@ -24,16 +24,16 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 TEST(AlternativeKeys, SetTouchdownXReplacesTheFilesTouchdownNode) {
   const Scenario s = parse_scenario("[wheel]\ntouchdown_node = 20\n", "alternatives.toml",
                                     {"wheel.touchdown_x=3 ft"});
-  EXPECT_FALSE(s.wheel.touchdown_node);
-  EXPECT_EQ(s.wheel.touchdown_x.value_or(-1.0), 3 * 0.3048);
+  EXPECT_FALSE(s.wheels.front().wheel.touchdown_node);
+  EXPECT_EQ(s.wheels.front().wheel.touchdown_x.value_or(-1.0), 3 * 0.3048);
   EXPECT_FALSE(s.inputs["wheel"].contains("touchdown_node"));
 }
 
 TEST(AlternativeKeys, SetTouchdownNodeReplacesTheFilesTouchdownX) {
   const Scenario s = parse_scenario("[wheel]\ntouchdown_x = \"3 ft\"\n", "alternatives.toml",
                                     {"wheel.touchdown_node=5"});
-  EXPECT_EQ(s.wheel.touchdown_node.value_or(-1), 5);
-  EXPECT_FALSE(s.wheel.touchdown_x);
+  EXPECT_EQ(s.wheels.front().wheel.touchdown_node.value_or(-1), 5);
+  EXPECT_FALSE(s.wheels.front().wheel.touchdown_x);
   EXPECT_EQ(s.inputs["wheel"]["touchdown_node"].get<int>(), 5);
 }
 

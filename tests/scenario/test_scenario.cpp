@@ -71,9 +71,9 @@ TEST(Scenario, UnitsInTheFileAreConvertedAndEchoedInSI) {
       "\"13.9 deg\"\n"
       "[soil]\nE2 = \"1600 psi\"\ndensity = \"0.000114 lbf*s^2/in^4\"\n",
       "units.toml");
-  EXPECT_DOUBLE_EQ(s.wheel.radius, 23 * kInch);
-  EXPECT_DOUBLE_EQ(s.wheel.load[1], 9300 * kLbf);
-  EXPECT_NEAR(s.wheel.angle_deg, 13.9, 1e-12);
+  EXPECT_DOUBLE_EQ(s.wheels.front().wheel.radius, 23 * kInch);
+  EXPECT_DOUBLE_EQ(s.wheels.front().wheel.load[1], 9300 * kLbf);
+  EXPECT_NEAR(s.wheels.front().wheel.angle_deg, 13.9, 1e-12);
   EXPECT_NEAR(s.soil.density, 1218.31, 0.01);
   EXPECT_DOUBLE_EQ(s.inputs["wheel"]["radius"].get<double>(), 23 * kInch);
   EXPECT_DOUBLE_EQ(s.inputs["wheel"]["speed"].get<double>(), 95 * 0.44704);
@@ -81,21 +81,21 @@ TEST(Scenario, UnitsInTheFileAreConvertedAndEchoedInSI) {
   EXPECT_DOUBLE_EQ(s.inputs["soil"]["E2"].get<double>(), 1600 * kPsi);
   // Plain numbers are SI, except the angle in degrees.
   const Scenario p = parse_scenario("[wheel]\nradius = 0.6\nangle = 10\n", "plain.toml");
-  EXPECT_DOUBLE_EQ(p.wheel.radius, 0.6);
-  EXPECT_DOUBLE_EQ(p.wheel.angle_deg, 10.0);
+  EXPECT_DOUBLE_EQ(p.wheels.front().wheel.radius, 0.6);
+  EXPECT_DOUBLE_EQ(p.wheels.front().wheel.angle_deg, 10.0);
 }
 
 TEST(Scenario, EmptyFileIsTheReferenceLandingOnSoilA) {
   const Scenario s = parse_scenario("", "empty.toml");
-  EXPECT_DOUBLE_EQ(s.wheel.radius, 0.5842);
+  EXPECT_DOUBLE_EQ(s.wheels.front().wheel.radius, 0.5842);
   EXPECT_DOUBLE_EQ(s.soil.density, 1218.0);
   EXPECT_DOUBLE_EQ(s.soil_model.values.number("poisson"), 0.185);
   EXPECT_EQ(s.domain.nodes_x, 45);
   EXPECT_EQ(s.domain.nodes_y, 10);
   EXPECT_EQ(s.domain.refine, 1);
   // Touch-down 3 ft from the rear: node 11 of the 45 lines over 12 ft (model.md 8).
-  EXPECT_FALSE(s.wheel.touchdown_node);
-  EXPECT_EQ(s.wheel.touchdown_x.value_or(-1.0), 3 * 0.3048);
+  EXPECT_FALSE(s.wheels.front().wheel.touchdown_node);
+  EXPECT_EQ(s.wheels.front().wheel.touchdown_x.value_or(-1.0), 3 * 0.3048);
   EXPECT_EQ(s.inputs["wheel"]["touchdown_x"].get<double>(), 3 * 0.3048);
   // 10 lb = 4.5359237 kg exactly; 1e-12: round-off of the product.
   EXPECT_NEAR(s.inputs["wheel"]["inertia"].get<double>(), 0.5 * 4.5359237 * 0.5842 * 0.5842, 1e-12);
@@ -143,12 +143,17 @@ TEST(ScenarioErrors, UnknownKeyWithDidYouMean) {
   expect_contains(m, "bad.toml:3");
   expect_contains(m, "unknown key 'wheel.widht'");
   expect_contains(m, "did you mean 'width'");
-  const std::string s = error_of("[wheels]\nradius = 0.5\n");
+  const std::string s = error_of("[wheell]\nradius = 0.5\n");
   expect_contains(s, "bad.toml:1");
-  expect_contains(s, "unknown key 'wheels'");
+  expect_contains(s, "unknown key 'wheell'");
   expect_contains(s, "did you mean 'wheel'");
+  // [wheels] as a table, not the array of tables [[wheels]]: the message names both forms.
+  const std::string t = error_of("[wheels]\nradius = 0.5\n");
+  expect_contains(t, "bad.toml:1");
+  expect_contains(t, "an array of tables, [[wheels]]");
+  expect_contains(t, "a single wheel is the table [wheel]");
   // The list of sections names every one, [gear] too (read with wheel.motion = "gear").
-  expect_contains(error_of("[gearr]\nx = 1\n"), "are: boundaries, contact, domain, gear, meta, output, soil, solver, wheel");
+  expect_contains(error_of("[gearr]\nx = 1\n"), "are: boundaries, contact, domain, gear, meta, output, soil, solver, wheel, wheels");
   const std::string w = error_of("[boundaries]\nbottom = \"fixd\"\n");
   expect_contains(w, "bad.toml:2");
   expect_contains(w, "did you mean \"fixed\"");
@@ -214,13 +219,13 @@ TEST(ScenarioErrors, FileErrorsNameTheFile) {
 TEST(ScenarioOverrides, SetReplacesAndIsCheckedLikeTheFile) {
   const Scenario s =
       parse_scenario("[wheel]\nradius = \"23 in\"\n", "o.toml", {"wheel.radius=0.8"});
-  EXPECT_DOUBLE_EQ(s.wheel.radius, 0.8);
+  EXPECT_DOUBLE_EQ(s.wheels.front().wheel.radius, 0.8);
   EXPECT_DOUBLE_EQ(s.inputs["wheel"]["radius"].get<double>(), 0.8);
   // A value with a unit, quoted as TOML or as a bare word.
-  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=\"20 in\""}).wheel.radius,
+  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=\"20 in\""}).wheels.front().wheel.radius,
                    20 * kInch);
-  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=20 in"}).wheel.radius, 20 * kInch);
-  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.load=[0, \"9300 lbf\"]"}).wheel.load[1],
+  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.radius=20 in"}).wheels.front().wheel.radius, 20 * kInch);
+  EXPECT_DOUBLE_EQ(parse_scenario("", "o.toml", {"wheel.load=[0, \"9300 lbf\"]"}).wheels.front().wheel.load[1],
                    9300 * kLbf);
   EXPECT_FALSE(parse_scenario("", "o.toml", {"contact.centripetal=false"}).contact.centripetal);
   // Errors of a --set name it.
@@ -254,8 +259,8 @@ TEST(ScenarioOverrides, DottedKeyIntoAMissingSection) {
   EXPECT_TRUE(s.boundaries.surface_load.enabled);
   EXPECT_DOUBLE_EQ(s.boundaries.surface_load.pressure, 50e3);
   EXPECT_DOUBLE_EQ(s.inputs["boundaries"]["surface_load"]["x_max"].get<double>(), 2.0);
-  EXPECT_FALSE(s.wheel.enabled);
-  EXPECT_DOUBLE_EQ(s.wheel.radius, 0.6);  // the file's other keys stay
+  EXPECT_FALSE(s.wheels.front().wheel.enabled);
+  EXPECT_DOUBLE_EQ(s.wheels.front().wheel.radius, 0.6);  // the file's other keys stay
   // A section that does not exist at all is still an unknown key.
   expect_contains(error_of("", {"wheal.radius=0.5"}), "did you mean 'wheel'");
   // A value cannot hold a key.

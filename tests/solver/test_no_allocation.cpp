@@ -80,10 +80,10 @@ TEST(NoAllocation, ARawSnapshotAllocatesASmallPartOfItsFile) {
   std::filesystem::remove_all(dir);
   const long long start = g_allocated_bytes.load();
   FieldSnapshotWriter writer(dir, VtuEncoding::raw);
-  writer.write(0.0, sim.soil(), sim.contact());
-  writer.write(1e-4, sim.soil(), sim.contact());
+  writer.write(0.0, sim.soil(), sim.contacts());
+  writer.write(1e-4, sim.soil(), sim.contacts());
   const long long two = g_allocated_bytes.load() - start;
-  writer.write(2e-4, sim.soil(), sim.contact());
+  writer.write(2e-4, sim.soil(), sim.contacts());
   const long long third = g_allocated_bytes.load() - start - two;
   const auto file = (long long)std::filesystem::file_size(dir / "fields" / "field_0002.vtu");
   EXPECT_GT(file, 8'000'000);

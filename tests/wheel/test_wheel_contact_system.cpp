@@ -82,7 +82,7 @@ TEST(WheelContactSystem, NoContactGivesFreeFlightAccelerations) {
   Simulation sim(testing::wheel_scenario({"wheel.load=[500.0, -2000.0]", "wheel.torque=35.0",
                                                  "wheel.angle=-20.0", "wheel.inertia=1.3",
                                                  "solver.end_time=0.005"}));
-  const WheelParameters& p = sim.scenario().wheel;
+  const WheelParameters& p = sim.scenario().wheels.front().wheel;
   const double b = p.width, m = p.mass / b, inertia = 1.3 / b, g = sim.scenario().soil.gravity;
   const double ax = (p.load[0] / b) / m, ay = (p.load[1] / b + m * g) / m, alpha = (p.torque / b) / inertia;
   int steps = 0;

@@ -56,7 +56,7 @@ MomentumResult run(const std::string& integrator, std::vector<std::string> overr
   const NodalState& s = soil.nodes();
   const std::size_t nn = soil.node_count();
   const int imax = soil.mesh().imax;
-  const double m_w = sim.scenario().wheel.mass / sim.scenario().wheel.width;
+  const double m_w = sim.scenario().wheels.front().wheel.mass / sim.scenario().wheels.front().wheel.width;
   const double g = soil.settings().gravity;
   // Constant external force, per unit width.
   double fx_ext = wheel.load_x_per_width(), fy_ext = wheel.load_y_per_width() + m_w * g;
