@@ -1061,7 +1061,7 @@ UNITS = {
     "final.drag_ratio": "-", "initial_kinetic_energy": "J/m", "energy_balance_error": "-",
     "max_strain_energy": "J/m", "max_stored_elastic_energy": "J/m", "hourglass_energy_ratio": "-",
     "hourglass_work_ratio": "-", "hourglass_stored_ratio": "-", "hourglass_stored_fraction": "-",
-    "rut_depth": "m", "rut_stretch": "m", "unsettled_stick_slip_steps": "count", "projection_work": "J/m",
+    "rut_depth": "m", "rut_stretch": "m", "unsettled_stick_slip_steps": "count", "shared_contact_nodes": "count", "projection_work": "J/m",
     "min_corner_angle": "deg", "max_corner_angle": "deg", "max_aspect_ratio": "-", "min_scaled_jacobian": "-",
     "bottom_settlement": "m", "bottom_settlement_rate": "m/s", "max_edge_penetration": "m",
     "t_max_edge_penetration": "s", "peak_sinkage": "m", "mean_drag_ratio": "-", "mean_drag_window": "s",

@@ -313,6 +313,13 @@ struct Simulation::Run {
     const SoilContactInterface& c = *w.wheel->contact;
     peaks["unsettled_stick_slip_steps"] = c.unsettled_steps();
     peaks["projection_work"] = c.energies().projection;
+    if (w.wheel->instance().named()) {
+      peaks["shared_contact_nodes"] = c.shared_nodes();
+      if (c.shared_nodes() > 0)
+        out.warnings.push_back(w.about(
+            "a surface node it held was held by another wheel too (" + std::to_string(c.shared_nodes()) +
+            " node evaluations): wheels whose contact patches meet are outside the model (docs/model.md 5.6)"));
+    }
     if (w.wheel->instance().named()) add_final_wheel_state(outputs->last_record(), w.prefix(), peaks["final"]);
     return peaks;
   }

@@ -405,7 +405,8 @@ void SoilContactInterface::mark_coupled_nodes(SoilModel& soil) {
   }
   std::sort(coupled_.begin(), coupled_.end());
   coupled_.erase(std::unique(coupled_.begin(), coupled_.end()), coupled_.end());
-  for (std::size_t n : coupled_) ++marks[n];
+  for (std::size_t n : coupled_)
+    if (++marks[n] > 1) ++shared_nodes_;
 }
 
 void SoilContactInterface::measure_edge_penetration(const SoilModel& soil) {
@@ -605,6 +606,7 @@ void SoilContactInterface::visit(Archive& a) {
   a.array("contact.normal_target", normal_target_, true);
   a.value("contact.energies", energies_);
   a.value("contact.unsettled", unsettled_steps_);
+  a.value("contact.shared_nodes", shared_nodes_);
 }
 
 }  // namespace wheelsoil

@@ -102,6 +102,9 @@ class SoilContactInterface final : public Coupling {
   const ContactEnergies& energies() const { return energies_; }
   const std::vector<ContactNodeReport>& contact_nodes() const { return report_; }
   std::uint64_t unsettled_steps() const { return unsettled_steps_; }
+  // Evaluations times nodes at which a node this contact holds was held by another contact too
+  // (model.md 5.6: wheels whose patches meet are outside the model).
+  std::uint64_t shared_nodes() const { return shared_nodes_; }
   bool in_contact(int i) const { return in_contact_[std::size_t(i)] != 0; }
   // Whether the surface edge (i, i + 1) is held by the body at an edge point.
   bool edge_held(int i) const { return edge_in_contact_[std::size_t(i)] != 0; }
@@ -162,6 +165,7 @@ class SoilContactInterface final : public Coupling {
   ContactObservables obs_;
   ContactEnergies energies_;
   std::uint64_t unsettled_steps_ = 0;
+  std::uint64_t shared_nodes_ = 0;
 };
 
 }  // namespace wheelsoil
