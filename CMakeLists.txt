@@ -91,6 +91,8 @@ add_test(NAME DocsNumbers.GearStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}
 add_test(NAME DocsNumbers.PlasticStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py plastic)
 add_test(NAME DocsNumbers.CompactingSoilStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py compacting)
+# The tables of docs/tandem.md (six tandem and single-tire landings, about a second).
+add_test(NAME DocsNumbers.TandemStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py tandem)
 add_test(NAME DocsNumbers.LargeDeformationStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/large_deformation_study.py --check --program $<TARGET_FILE:wheelsoil>)
 add_test(NAME Report.UnitsAndKeyResults COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/output/test_report.py)

@@ -13,8 +13,7 @@ docs/model.md 10.1), its peak sinkage (mm, from the initial surface), its residu
 behind it (mm, results.rut_depth: the stretch it left since its touch-down), and the depression
 after both (mm): the mean settlement of surface.csv over the stretch both tires have passed, from
 the front tire's touch-down point plus one contact length to the end of the rear tire's stretch;
-for the single tire, its own. Draws FIGURE_DIR/tandem-sinkage.png (sinkage against distance rolled,
-soil A).
+for the single tire, its own. Draws FIGURE_DIR/tandem-sinkage.png (sinkage against time, soil A).
 """
 import csv
 import json
@@ -102,12 +101,16 @@ def draw(directories, figure):
     rows = list(csv.DictReader(open(pair_dir / "history.csv")))
     one = list(csv.DictReader(open(one_dir / "history.csv")))
     fig, ax = plt.subplots(figsize=(7, 4))
+    t = [1e3 * float(r["time"]) for r in rows]
     for name, style in (("front", "-"), ("rear", "--")):
-        ax.plot([float(r[f"{name}.x_w"]) for r in rows], [1e3 * float(r[f"{name}.sinkage"]) for r in rows], style,
-                label=f"{name} tire of the pair")
-    ax.plot([float(r["x_w"]) for r in one], [1e3 * float(r["sinkage"]) for r in one], ":",
+        ax.plot(t, [1e3 * float(r[f"{name}.sinkage"]) for r in rows], style, label=f"{name} tire of the pair")
+    ax.plot([1e3 * float(r["time"]) for r in one], [1e3 * float(r["sinkage"]) for r in one], ":",
             label="one tire, the pair's share")
-    ax.set_xlabel("wheel centre x (m)")
+    # Both touch down at t = 0; the rear one reaches the front one's touch-down point after the
+    # wheelbase over the speed.
+    ax.axvline(1e3 * 1.42 / 42.4, color="grey", lw=0.8)
+    ax.text(1e3 * 1.42 / 42.4, 5, " rear tire enters the front one's path", color="grey", fontsize=8)
+    ax.set_xlabel("time after touch-down (ms)")
     ax.set_ylabel("sinkage below the initial surface (mm)")
     ax.set_title("Tandem tires landing on soil A (scripts/tandem_study.py)")
     ax.legend()

@@ -44,28 +44,37 @@ struct MomentumResult {
   int edge_points = 0;         // evaluations times edge points in contact
 };
 
+// Every side free, as the reference landing's own overrides below.
+constexpr const char* kFreeSides[] = {"boundaries.bottom=free", "boundaries.rear=free", "boundaries.front=free",
+                                      "solver.end_time=0.02"};
+
+MomentumResult run_scenario(const Scenario& scenario, const std::string& integrator);
+
 MomentumResult run(const std::string& integrator, std::vector<std::string> overrides = {}) {
-  for (const char* o : {"boundaries.bottom=free", "boundaries.rear=free", "boundaries.front=free", "solver.end_time=0.02"})
-    overrides.push_back(o);
+  for (const char* o : kFreeSides) overrides.push_back(o);
   overrides.push_back("solver.integrator=" + integrator);
-  Simulation sim(testing::wheel_scenario(overrides));
+  return run_scenario(testing::wheel_scenario(overrides), integrator);
+}
+
+// Every wheel of the run (model.md 5.6): their momenta and external forces add up.
+MomentumResult run_scenario(const Scenario& scenario, const std::string& integrator) {
+  Simulation sim(scenario);
   const bool central = integrator == "central-difference";
   SoilModel& soil = sim.soil();
-  const RigidWheel& wheel = *sim.wheel();
-  const SoilContactInterface& contact = *sim.contact();
   const NodalState& s = soil.nodes();
   const std::size_t nn = soil.node_count();
   const int imax = soil.mesh().imax;
-  const double m_w = sim.scenario().wheels.front().wheel.mass / sim.scenario().wheels.front().wheel.width;
   const double g = soil.settings().gravity;
   // Constant external force, per unit width.
-  double fx_ext = wheel.load_x_per_width(), fy_ext = wheel.load_y_per_width() + m_w * g;
+  double fx_ext = 0.0, fy_ext = 0.0;
+  for (const WheelInstance& w : sim.wheels())
+    fx_ext += w.wheel->load_x_per_width(), fy_ext += w.wheel->load_y_per_width() + w.wheel->mass() * g;
   for (std::size_t n = 0; n < nn; ++n) {
     fx_ext += soil.residual_force_x()[n];
     fy_ext += s.mass[n] * g + soil.residual_force_y()[n];
   }
   std::vector<double> ax_old(nn), ay_old(nn);
-  double awx_old = 0.0, awy_old = 0.0;
+  std::vector<double> awx_old(sim.wheels().size(), 0.0), awy_old(sim.wheels().size(), 0.0);
   // Momentum of the velocities whose change is impulse; `dt_extra` is the extrapolation step.
   auto momentum = [&](double dt_extra, double& px, double& py, double& psx, double& psy) {
     psx = psy = 0.0;
@@ -73,13 +82,17 @@ MomentumResult run(const std::string& integrator, std::vector<std::string> overr
       psx += s.mass[n] * (s.vx[n] - 0.5 * dt_extra * ax_old[n]);
       psy += s.mass[n] * (s.vy[n] - 0.5 * dt_extra * ay_old[n]);
     }
-    px = psx + m_w * (wheel.vx() - 0.5 * dt_extra * awx_old);
-    py = psy + m_w * (wheel.vy() - 0.5 * dt_extra * awy_old);
+    px = psx, py = psy;
+    for (std::size_t k = 0; k < sim.wheels().size(); ++k) {
+      const RigidWheel& wheel = *sim.wheels()[k].wheel;
+      px += wheel.mass() * (wheel.vx() - 0.5 * dt_extra * awx_old[k]);
+      py += wheel.mass() * (wheel.vy() - 0.5 * dt_extra * awy_old[k]);
+    }
   };
   double px0, py0, psx0, psy0;
   momentum(0.0, px0, py0, psx0, psy0);  // v^0, before any kick
   double kicked = 0.0;
-  std::vector<std::uint8_t> was(std::size_t(imax + 1), 0);
+  std::vector<std::uint8_t> was(sim.wheels().size() * std::size_t(imax + 1), 0);
   MomentumResult res;
   int steps = 0;
   while (!sim.stop_reason()) {
@@ -87,7 +100,8 @@ MomentumResult run(const std::string& integrator, std::vector<std::string> overr
     const double next = sim.integrator().next_dt();
     kicked += central ? (steps == 0 ? 0.5 * next : 0.5 * (sim.integrator().last_dt() + next)) : next;
     for (std::size_t n = 0; n < nn; ++n) ax_old[n] = s.ax[n], ay_old[n] = s.ay[n];
-    awx_old = wheel.ax(), awy_old = wheel.ay();
+    for (std::size_t k = 0; k < sim.wheels().size(); ++k)
+      awx_old[k] = sim.wheels()[k].wheel->ax(), awy_old[k] = sim.wheels()[k].wheel->ay();
     sim.step();
     ++steps;
     double px, py, psx, psy;
@@ -98,14 +112,18 @@ MomentumResult run(const std::string& integrator, std::vector<std::string> overr
     const double ix = fx_ext * kicked, iy = fy_ext * kicked;
     res.error = std::max(res.error, std::hypot(px - px0 - ix, py - py0 - iy) / std::hypot(ix, iy));
     res.soil_gain = std::hypot(psx - psx0, psy - psy0) / std::hypot(ix, iy);
-    for (int i = 0; i <= imax; ++i) {
-      const bool now = contact.in_contact(i);
-      if (now && !was[std::size_t(i)]) ++res.entered;
-      if (!now && was[std::size_t(i)]) ++res.left;
-      was[std::size_t(i)] = now;
+    for (std::size_t k = 0; k < sim.wheels().size(); ++k) {
+      const SoilContactInterface& contact = *sim.wheels()[k].contact;
+      for (int i = 0; i <= imax; ++i) {
+        const bool now = contact.in_contact(i);
+        std::uint8_t& before = was[k * std::size_t(imax + 1) + std::size_t(i)];
+        if (now && !before) ++res.entered;
+        if (!now && before) ++res.left;
+        before = now;
+      }
+      res.max_contact = std::max(res.max_contact, contact.observables().n_contact);
+      for (const ContactNodeReport& c : contact.contact_nodes()) res.edge_points += c.edge != 0.0 ? 1 : 0;
     }
-    res.max_contact = std::max(res.max_contact, contact.observables().n_contact);
-    for (const ContactNodeReport& c : contact.contact_nodes()) res.edge_points += c.edge != 0.0 ? 1 : 0;
   }
   std::printf("  %s: %d steps, momentum error %.3g of the external impulse, soil gained %.3f of it, "
               "%d contact entries, %d separations, up to %d contact points, %d edge points\n",
@@ -135,6 +153,22 @@ TEST(WheelMomentum, LandingOnLongEdgesConservesMomentum) {
   EXPECT_LT(r.error, 1e-9);
   EXPECT_GT(r.soil_gain, 0.3);
   EXPECT_GT(r.edge_points, 10);  // the edges held the rim
+}
+
+// Two free wheels landing 1.5 m apart on the free-sided reference soil (the reference tire, the
+// second touching down at 1.2 ft): each contact's forces and impulses are equal and opposite
+// between its wheel and the soil, so the momentum of soil and both wheels changes by the external
+// impulse alone, to the same round-off as one wheel's.
+TEST(WheelMomentum, TwoWheelsLandingTogetherConserveMomentum) {
+  std::string text = "[boundaries]\nbottom = \"free\"\nrear = \"free\"\nfront = \"free\"\n"
+                     "[solver]\nend_time = 0.02\n";
+  for (const auto& [name, x] : {std::pair{"front", "2.4"}, std::pair{"rear", "0.9"}})
+    text += std::string("[[wheels]]\nname = \"") + name + "\"\ntouchdown_x = " + x + "\n";
+  const MomentumResult r = run_scenario(parse_scenario(text, "two.toml"), "central-difference");
+  EXPECT_LT(r.error, 1e-9);
+  EXPECT_GT(r.soil_gain, 0.3);
+  EXPECT_GE(r.entered, 10);  // both wheels' nodes entered contact
+  EXPECT_GE(r.left, 2);
 }
 
 }  // namespace
