@@ -21,7 +21,7 @@ class SprungMass final : public Body {
              const InstanceName& instance = {});
 
   std::string name() const override { return instance_.qualify("sprung"); }
-  const char* history_prefix() const override { return instance_.prefix().c_str(); }
+  const char* history_prefix() const override { return instance_.column_prefix(); }
   std::vector<DofBlock> dof_blocks() override { return {{name(), &y_, &vy_, &ay_, 1}}; }
   double kinetic_energy() const override { return 0.5 * mass_ * vy_ * vy_; }
   double external_work() const override { return external_work_; }

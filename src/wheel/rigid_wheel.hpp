@@ -30,7 +30,7 @@ class RigidWheel final : public Body {
   RigidWheel& operator=(const RigidWheel&) = delete;
 
   std::string name() const override { return instance_.named() ? instance_.name() : "wheel"; }
-  const char* history_prefix() const override { return instance_.prefix().c_str(); }
+  const char* history_prefix() const override { return instance_.column_prefix(); }
   const InstanceName& instance() const { return instance_; }
   std::vector<DofBlock> dof_blocks() override;
   double kinetic_energy() const override;

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint_round_trip.hpp"
 #include "gear/oleo_strut.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
@@ -270,21 +271,7 @@ TEST(LandingGear, EnergyBalanceClosesWithTheStrutTerms) {
 // step 100 continues to the same history row, bit for bit, as the one that ran on.
 TEST(LandingGear, CheckpointRestoresTheGear) {
   const std::string file = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/landing-gear-367-80.toml";
-  Simulation a(load_scenario(file));
-  for (int k = 0; k < 100; ++k) a.step();
-  ArchiveWriter writer;
-  Archive save(writer);
-  a.visit(save);
-  for (int k = 0; k < 100; ++k) a.step();
-  Simulation b(load_scenario(file));
-  ArchiveReader reader(writer.bytes());
-  Archive load(reader);
-  b.visit(load);
-  for (int k = 0; k < 100; ++k) b.step();
-  const HistoryRecord &ra = a.history_record(), &rb = b.history_record();
-  ASSERT_EQ(ra.columns().size(), rb.columns().size());
-  for (std::size_t c = 0; c < ra.columns().size(); ++c)
-    EXPECT_EQ(ra.columns()[c].value, rb.columns()[c].value) << ra.columns()[c].name;
+  const HistoryRecord ra = testing::expect_checkpoint_continues(load_scenario(file), 100).second;
   EXPECT_GT(ra.value("strut_stroke"), 0.0);
 }
 

@@ -21,6 +21,7 @@
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
+#include "checkpoint_round_trip.hpp"
 #include "test_program.hpp"
 
 namespace wheelsoil {
@@ -148,23 +149,9 @@ TEST(SeveralWheels, TheRearWheelOfATandemRollsInTheFrontOnesRut) {
 // simulation restored from step 100 continues, bit for bit, as the one that ran on.
 TEST(SeveralWheels, ACheckpointRestoresEveryWheel) {
   const std::string file = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/tandem-gear-367-80.toml";
-  Simulation a(load_scenario(file));
-  for (int k = 0; k < 200; ++k) a.step();
-  ArchiveWriter writer;
-  Archive save(writer);
-  a.visit(save);
-  EXPECT_NE(writer.bytes().find("rear.contact.in_contact"), std::string::npos);
-  EXPECT_NE(writer.bytes().find("front.contact.in_contact"), std::string::npos);
-  for (int k = 0; k < 200; ++k) a.step();
-  Simulation b(load_scenario(file));
-  ArchiveReader reader(writer.bytes());
-  Archive load(reader);
-  b.visit(load);
-  for (int k = 0; k < 200; ++k) b.step();
-  const HistoryRecord &ra = a.history_record(), &rb = b.history_record();
-  ASSERT_EQ(ra.columns().size(), rb.columns().size());
-  for (std::size_t c = 0; c < ra.columns().size(); ++c)
-    EXPECT_EQ(ra.columns()[c].value, rb.columns()[c].value) << ra.columns()[c].full_name();
+  const auto [bytes, ra] = testing::expect_checkpoint_continues(load_scenario(file), 200);
+  EXPECT_NE(bytes.find("rear.contact.in_contact"), std::string::npos);
+  EXPECT_NE(bytes.find("front.contact.in_contact"), std::string::npos);
   EXPECT_GT(ra.value("front.n_contact"), 0.0);
   EXPECT_GT(ra.value("rear.n_contact"), 0.0);
 }
