@@ -355,19 +355,37 @@ void run_variants(const SweepOptions& o, std::vector<Variant>& variants,
   sigaction(SIGTERM, &old_term, nullptr);
 }
 
-const char* const kResultColumns[] = {"mean_drag_ratio",
-                                      "peak_drag_ratio_filtered",
-                                      "peak_drag_ratio",
-                                      "t_peak_drag",
-                                      "peak_sinkage_ratio",
-                                      "t_peak_sinkage",
-                                      "max_contact_nodes",
-                                      "energy_balance_error",
-                                      "hourglass_energy_ratio",
-                                      "hourglass_work_ratio",
-                                      "hourglass_stored_ratio",
-                                      "peak_hourglass_load_share_filtered",
-                                      "steps"};
+// The results of sweep.csv, in order; `per_wheel`: a wheel's result, which with named wheels
+// ([[wheels]]) is one column NAME.COLUMN per wheel, from results.wheels.NAME.
+struct ResultColumn {
+  const char* name;
+  bool per_wheel;
+};
+const ResultColumn kResultColumns[] = {{"mean_drag_ratio", true},
+                                       {"peak_drag_ratio_filtered", true},
+                                       {"peak_drag_ratio", true},
+                                       {"t_peak_drag", true},
+                                       {"peak_sinkage_ratio", true},
+                                       {"t_peak_sinkage", true},
+                                       {"max_contact_nodes", true},
+                                       {"energy_balance_error", false},
+                                       {"hourglass_energy_ratio", false},
+                                       {"hourglass_work_ratio", false},
+                                       {"hourglass_stored_ratio", false},
+                                       {"peak_hourglass_load_share_filtered", true},
+                                       {"steps", false}};
+
+// The names of the named wheels of the sweep's runs (those of the first run that has them; every
+// variant has the same wheels), none for the single [wheel].
+std::vector<std::string> wheel_names(const std::vector<Variant>& variants) {
+  std::vector<std::string> names;
+  for (const Variant& v : variants) {
+    if (!v.results.contains("wheels") || !v.results["wheels"].is_object()) continue;
+    for (const auto& [name, results] : v.results["wheels"].items()) names.push_back(name);
+    break;
+  }
+  return names;
+}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -389,7 +407,12 @@ void write_tables(const SweepOptions& o, const std::vector<Axis>& axes,
   std::ostringstream csv;
   csv << "variant";
   for (const Axis& a : axes) csv << "," << csv_field(a.key) << "," << csv_field(a.key + "_si");
-  for (const char* c : kResultColumns) csv << "," << c;
+  const std::vector<std::string> wheels = wheel_names(variants);
+  for (const ResultColumn& c : kResultColumns) {
+    if (!c.per_wheel || wheels.empty()) csv << "," << c.name;
+    else
+      for (const std::string& w : wheels) csv << "," << csv_field(w + "." + c.name);
+  }
   csv << ",status\n";
   nlohmann::json rows = nlohmann::json::array();
   int completed = 0;
@@ -402,8 +425,17 @@ void write_tables(const SweepOptions& o, const std::vector<Axis>& axes,
       given[axes[a].key] = v.values[a];
       si[axes[a].key] = value_si;
     }
-    for (const char* c : kResultColumns)
-      csv << "," << csv_value(v.results.value(c, nlohmann::json()));
+    for (const ResultColumn& c : kResultColumns) {
+      if (!c.per_wheel || wheels.empty()) {
+        csv << "," << csv_value(v.results.value(c.name, nlohmann::json()));
+        continue;
+      }
+      for (const std::string& w : wheels) {
+        const nlohmann::json* of = v.results.contains("wheels") && v.results["wheels"].contains(w)
+                                       ? &v.results["wheels"][w] : nullptr;
+        csv << "," << csv_value(of ? of->value(c.name, nlohmann::json()) : nlohmann::json());
+      }
+    }
     csv << "," << csv_field(v.status) << "\n";
     completed += v.ok() ? 1 : 0;
     rows.push_back({{"name", v.name},

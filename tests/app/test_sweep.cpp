@@ -39,6 +39,26 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
+// Named wheels ([[wheels]]): a wheel's results are one column per wheel, NAME.COLUMN, read from
+// results.wheels.NAME; the run's stay single.
+TEST(SweepCommand, NamedWheelsGiveAColumnPerWheel) {
+  const fs::path dir = fresh_dir("wheelsoil_test_sweep_wheels");
+  const std::string tandem = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/tandem-gear-367-80.toml";
+  ASSERT_EQ(run_wheelsoil("sweep " + tandem + " --set output.vtk=false --set output.figures=false"
+                          " --set solver.end_time=0.005,0.01 -o " + dir.string() + " --jobs 1 --quiet"),
+            0);
+  const std::vector<std::string> csv = lines_of(dir / "sweep.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[0].rfind("variant,solver.end_time,solver.end_time_si,front.mean_drag_ratio,rear.mean_drag_ratio,"
+                         "front.peak_drag_ratio_filtered,rear.peak_drag_ratio_filtered,",
+                         0),
+            0u)
+      << csv[0];
+  EXPECT_NE(csv[0].find(",rear.max_contact_nodes,energy_balance_error,"), std::string::npos) << csv[0];
+  // Both wheels touched down in 10 ms: their contact counts are numbers, not empty cells.
+  EXPECT_EQ(csv[2].find(",,"), std::string::npos) << csv[2];
+}
+
 TEST(SweepCommand, TwoVariantsGiveOneRowEach) {
   const fs::path dir = fresh_dir("wheelsoil_test_sweep_two");
   ASSERT_EQ(run_wheelsoil("sweep " + kScenario + kShort + " --set wheel.radius=0.5,0.6 -o " +
