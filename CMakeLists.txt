@@ -37,14 +37,14 @@ endif()
 configure_file(src/version.hpp.in ${CMAKE_BINARY_DIR}/generated/wheelsoil/version.hpp @ONLY)
 
 file(GLOB_RECURSE WHEELSOIL_LIB_SOURCES CONFIGURE_DEPENDS
-  src/mesh/*.cpp src/material/*.cpp src/boundary/*.cpp src/solver/*.cpp
+  src/parameters/*.cpp src/mesh/*.cpp src/material/*.cpp src/boundary/*.cpp src/solver/*.cpp
   src/wheel/*.cpp src/gear/*.cpp src/grid/*.cpp src/scenario/*.cpp src/output/*.cpp src/run/*.cpp)
 # An object library, not a static one: every object is linked, so the parts that register
-# themselves with static objects (src/scenario/component_registry.hpp) are never dropped.
+# themselves with static objects (src/parameters/component_registry.hpp) are never dropped.
 add_library(wheelsoil_core OBJECT ${WHEELSOIL_LIB_SOURCES})
 target_include_directories(wheelsoil_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 # No fused multiply-add contraction: the portable, AVX2 and AVX-512 clones of the kernels
-# (src/solver/multiversion.hpp), and a build with -march=native, then round alike. No errno from
+# (src/platform/multiversion.hpp), and a build with -march=native, then round alike. No errno from
 # sqrt and no floating-point traps (a vectorised loop evaluates both sides of a select; no part of
 # the program reads errno or the exception flags, and the results are the same).
 target_compile_options(wheelsoil_core PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)

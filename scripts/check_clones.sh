@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The clones of the kernels give the same bits (src/solver/multiversion.hpp). The program picks
+# The clones of the kernels give the same bits (src/platform/multiversion.hpp). The program picks
 # the widest clone that the processor has; under valgrind, which does not emulate AVX-512, it
 # picks the AVX2 one. On a processor with AVX-512 this compares the AVX-512 clones with the AVX2
 # ones: a landing on a grid above the parallel threshold, on two threads (the soil's team), must

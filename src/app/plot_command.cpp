@@ -15,7 +15,7 @@
 #include "app/commands.hpp"
 #include "app/figures.hpp"
 #include "app/number_options.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 
 namespace wheelsoil::app {
 namespace {

@@ -11,7 +11,7 @@
 #include "output/output_files.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 
 namespace wheelsoil::app {
 

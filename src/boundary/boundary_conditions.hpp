@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/component_registry.hpp"
+#include "parameters/component_registry.hpp"
 
 namespace wheelsoil {
 

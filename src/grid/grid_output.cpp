@@ -1,6 +1,6 @@
 #include "grid/grid_output.hpp"
 
-#include "grid/grid_quality.hpp"
+#include "mesh/grid_quality.hpp"
 #include "output/vtu_writer.hpp"
 
 namespace wheelsoil {

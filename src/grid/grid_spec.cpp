@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "scenario/table_reader.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 
 namespace wheelsoil {
 

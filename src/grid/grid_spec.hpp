@@ -27,7 +27,7 @@
 
 #include "grid/dynamic_relaxation.hpp"
 #include "grid/grid_domain.hpp"
-#include "grid/grid_quality.hpp"
+#include "mesh/grid_quality.hpp"
 #include "mesh/structured_mesh.hpp"
 #include "scenario/input_error.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "material/constitutive_model.hpp"
 #include "material/model_registry.hpp"
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
 

@@ -4,7 +4,7 @@
 //   const ConstitutiveModelRegistrar registrar{{.info = {.name = ..., .doc = ..., .keys = ...},
 //                                               .make = ...}};
 #include "material/constitutive_model.hpp"
-#include "scenario/component_registry.hpp"
+#include "parameters/component_registry.hpp"
 
 namespace wheelsoil {
 

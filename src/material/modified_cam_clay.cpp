@@ -6,7 +6,7 @@
 
 #include "material/model_registry.hpp"
 #include "material/soil_a_defaults.hpp"
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
 

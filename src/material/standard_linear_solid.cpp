@@ -7,7 +7,7 @@
 #include "material/model_registry.hpp"
 #include "material/soil_a_defaults.hpp"
 #include "material/stored_energy.hpp"
-#include "solver/multiversion.hpp"
+#include "platform/multiversion.hpp"
 
 namespace wheelsoil {
 

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "material/constitutive_model.hpp"
-#include "scenario/parameter_key.hpp"
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_key.hpp"
+#include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
 

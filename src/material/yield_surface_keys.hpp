@@ -6,8 +6,8 @@
 #include "material/mohr_coulomb_return.hpp"
 #include "material/principal_return.hpp"
 #include "material/soil_a_defaults.hpp"
-#include "scenario/parameter_key.hpp"
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_key.hpp"
+#include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
 

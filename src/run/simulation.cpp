@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "gear/landing_gear.hpp"
+#include "grid/soil_mesh.hpp"
 #include "output/history.hpp"
 #include "output/output_files.hpp"
 #include "output/run_outputs.hpp"

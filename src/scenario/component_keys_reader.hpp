@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/component_info.hpp"
+#include "parameters/component_info.hpp"
 #include "scenario/table_reader.hpp"
 
 namespace wheelsoil {

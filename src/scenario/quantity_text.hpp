@@ -4,7 +4,7 @@
 // keeps the number between 1 and 1000 ("11.03 MPa", "36.77 kPa", "0.5842 m").
 #include <string>
 
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 
 namespace wheelsoil {
 

@@ -103,10 +103,6 @@ Scenario parse_scenario(const std::string& toml_text, const std::string& source_
 // bare word that is not one is taken as a string (model.md 12).
 void apply_override(toml::table& root, const std::string& assignment);
 
-// The soil mesh the scenario describes (rectangle, or generated grid), refined by domain.refine.
-// Throws InputError for a generated grid whose cells fail check_grid_cells (the rectangle is
-// checked when the scenario is read).
-StructuredMesh build_mesh(const Scenario& scenario);
 // The rectangle of `domain` (model.md 6.1): refined line counts, per-interval packing factors.
 StructuredMesh rectangle_mesh(const DomainParameters& domain);
 

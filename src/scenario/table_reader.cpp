@@ -8,28 +8,6 @@
 
 namespace wheelsoil {
 
-bool Range::contains(double v) const {
-  if (!std::isfinite(v)) return false;
-  const bool lo = min_inclusive ? v >= min : v > min;
-  const bool hi = max_inclusive ? v <= max : v < max;
-  return lo && hi;
-}
-
-std::string Range::describe() const {
-  std::ostringstream s;
-  s.precision(6);
-  const bool has_min = min > -1e299, has_max = max < 1e299;
-  if (has_min && has_max)
-    s << "in " << (min_inclusive ? "[" : "(") << min << ", " << max << (max_inclusive ? "]" : ")");
-  else if (has_min)
-    s << (min_inclusive ? ">= " : "> ") << min;
-  else if (has_max)
-    s << (max_inclusive ? "<= " : "< ") << max;
-  else
-    s << "finite";
-  return s.str();
-}
-
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;

@@ -14,19 +14,10 @@
 #include <toml++/toml.h>
 
 #include "scenario/input_error.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
+#include "parameters/value_range.hpp"
 
 namespace wheelsoil {
-
-struct Range {
-  double min = -1e300, max = 1e300;
-  bool min_inclusive = true, max_inclusive = true;
-  static Range positive() { return {0.0, 1e300, false, true}; }
-  static Range non_negative() { return {0.0, 1e300, true, true}; }
-  static Range closed(double lo, double hi) { return {lo, hi, true, true}; }
-  bool contains(double v) const;
-  std::string describe() const;
-};
 
 class TableReader {
  public:

@@ -1,6 +1,6 @@
 #include "solver/dof_updates.hpp"
 
-#include "solver/multiversion.hpp"
+#include "platform/multiversion.hpp"
 
 namespace wheelsoil {
 

@@ -3,7 +3,7 @@
 // over a run of n consecutive degrees of freedom of one block. Each degree of freedom is updated
 // by itself, with the operations of the formulas in the order written, so the result does not
 // depend on how the runs are cut (threads) or on the vector width (AVX2 where the processor has
-// it: solver/multiversion.hpp).
+// it: platform/multiversion.hpp).
 #include <cstddef>
 
 namespace wheelsoil {

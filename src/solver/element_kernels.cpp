@@ -9,7 +9,7 @@
 #include "solver/element_geometry.hpp"
 #include "solver/element_quality.hpp"
 #include "solver/flanagan_belytschko.hpp"
-#include "solver/multiversion.hpp"
+#include "platform/multiversion.hpp"
 
 namespace wheelsoil {
 

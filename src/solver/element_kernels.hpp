@@ -3,7 +3,7 @@
 // elements of one grid row at a time. In a row, the nodes of element k of the chunk are
 // consecutive too (node 1 = top[k], 2 = top[k + 1], 3 = bottom[k + 1], 4 = bottom[k]), so every
 // load is a plain vector load and the loops run over the elements of the chunk in SIMD lanes
-// (AVX2 where the processor has it: solver/multiversion.hpp).
+// (AVX2 where the processor has it: platform/multiversion.hpp).
 //
 // A chunk is processed in three steps by SoilModel::element_pass:
 //   1. element_kinematics_chunk: current geometry, area, density (2.24), the chunk's stable step

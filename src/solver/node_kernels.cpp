@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "solver/flanagan_belytschko.hpp"
-#include "solver/multiversion.hpp"
+#include "platform/multiversion.hpp"
 
 namespace wheelsoil {
 

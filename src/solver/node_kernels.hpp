@@ -3,7 +3,7 @@
 // grid row: a node (i, j) with 0 < i < imax and 0 < j < jmax has all four elements, lies on no
 // transmitting or loaded edge (their forces and dashpots are zero there), and its elements are
 // consecutive along the row, so the loops over a run of such nodes are plain vector loops (AVX2
-// where the processor has it: solver/multiversion.hpp). The nodes on the sides of the grid go
+// where the processor has it: platform/multiversion.hpp). The nodes on the sides of the grid go
 // through the scalar code of SoilModel, which handles every case; both compute the same
 // floating-point operations in the same order for each node. The energy terms of the interior
 // nodes are summed in four lanes (LaneSum).

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "scenario/component_registry.hpp"
+#include "parameters/component_registry.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {

@@ -2,7 +2,7 @@
 // Mohr-Coulomb friction with adhesion: |p_t| <= C_a l_i + mu p_n (docs/model.md 5.3).
 #include <vector>
 
-#include "scenario/parameter_key.hpp"
+#include "parameters/parameter_key.hpp"
 #include "wheel/friction_law.hpp"
 
 namespace wheelsoil {

@@ -13,7 +13,7 @@
 #include "solver/instance_name.hpp"
 #include "wheel/circle_surface.hpp"
 #include "wheel/contact_system.hpp"
-#include "wheel/surface_profile.hpp"
+#include "mesh/surface_profile.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {

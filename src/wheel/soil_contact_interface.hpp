@@ -25,7 +25,7 @@
 #include "wheel/contact_system.hpp"
 #include "wheel/friction_law.hpp"
 #include "wheel/rigid_wheel.hpp"
-#include "wheel/surface_profile.hpp"
+#include "mesh/surface_profile.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
 

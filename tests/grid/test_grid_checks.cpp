@@ -10,7 +10,8 @@
 #include <regex>
 #include <string>
 
-#include "grid/grid_quality.hpp"
+#include "grid/soil_mesh.hpp"
+#include "mesh/grid_quality.hpp"
 #include "grid/grid_spec.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"

@@ -10,11 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "grid/soil_mesh.hpp"
 #include "mesh/mesh_refinement.hpp"
 #include "scenario/scenario.hpp"
 #include "test_program.hpp"
 #include "wheel/rigid_wheel.hpp"
-#include "wheel/surface_profile.hpp"
+#include "mesh/surface_profile.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 #include "solver/state_archive.hpp"
 
 namespace wheelsoil {

@@ -12,7 +12,7 @@
 
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 #include "test_program.hpp"
 
 namespace wheelsoil {

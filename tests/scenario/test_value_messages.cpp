@@ -9,7 +9,7 @@
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/table_reader.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 
 namespace wheelsoil {
 namespace {

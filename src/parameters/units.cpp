@@ -1,4 +1,4 @@
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 
 #include <cctype>
 #include <charconv>

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/parameter_key.hpp"
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_key.hpp"
+#include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
 

@@ -1,4 +1,4 @@
-#include "grid/grid_quality.hpp"
+#include "mesh/grid_quality.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "scenario/component_info.hpp"
+#include "parameters/component_info.hpp"
 
 #include <stdexcept>
 

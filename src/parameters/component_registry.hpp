@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "scenario/component_info.hpp"
+#include "parameters/component_info.hpp"
 
 namespace wheelsoil {
 

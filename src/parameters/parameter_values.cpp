@@ -1,4 +1,4 @@
-#include "scenario/parameter_values.hpp"
+#include "parameters/parameter_values.hpp"
 
 #include <stdexcept>
 

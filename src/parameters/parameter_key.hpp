@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario/table_reader.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
+#include "parameters/value_range.hpp"
 
 namespace wheelsoil {
 
