@@ -139,7 +139,7 @@ void HistoryWriter::write(const HistoryRecord& r) {
 
 void HistoryWriter::write_contacts(double time, const SoilContactInterface& contact) {
   if (!contacts_) return;
-  const double load = contact.wheel().reference_load_per_width();
+  const double load = contact.body().reference_load_per_width();
   row_.clear();
   for (const ContactNodeReport& c : contact.contact_nodes()) {
     append_number(row_, time, 9);
@@ -152,7 +152,7 @@ void HistoryWriter::write_contacts(double time, const SoilContactInterface& cont
     }
     row_ += c.state == ContactState::stick ? ",stick," : ",slip,";
     append_number(row_, c.edge, 9);
-    if (body_column_) row_ += "," + contact.wheel().instance().name();
+    if (body_column_) row_ += "," + contact.body().instance().name();
     row_ += '\n';
   }
   std::fwrite(row_.data(), 1, row_.size(), contacts_);

@@ -30,7 +30,7 @@ RunOutputs::RunOutputs(const std::filesystem::path& dir, const OutputParameters&
   probes_.open(dir / "probes.csv", start.probes);
   make_history_record(time, system_, record_);
   // With named wheels ([[wheels]]) contacts.csv names each row's wheel in a column `body`.
-  const bool named = !contacts_.empty() && contacts_.front()->wheel().instance().named();
+  const bool named = !contacts_.empty() && contacts_.front()->body().instance().named();
   history_.open(dir / "history.csv", history_header(record_),
                 contacts_.empty() ? std::filesystem::path() : dir / "contacts.csv", start.history, start.contacts,
                 named);

@@ -88,7 +88,7 @@ std::optional<std::string> RunGuards::check(long long step, const HistoryRecord&
 std::optional<std::string> RunGuards::check_contact(std::size_t k, long long step, const HistoryRecord& row,
                                                     const SoilContactInterface& contact) {
   const double t = row.time();
-  const InstanceName& name = contact.wheel().instance();
+  const InstanceName& name = contact.body().instance();
   int& unsettled = unsettled_run_[k];
   unsettled = contact.observables().stick_slip_settled ? 0 : unsettled + 1;
   if (unsettled >= limits_.unsettled_contact_steps) {

@@ -11,6 +11,7 @@
 
 #include "solver/body.hpp"
 #include "solver/instance_name.hpp"
+#include "wheel/contact_body.hpp"
 #include "wheel/circle_surface.hpp"
 #include "wheel/contact_system.hpp"
 #include "mesh/surface_profile.hpp"
@@ -18,7 +19,7 @@
 
 namespace wheelsoil {
 
-class RigidWheel final : public Body {
+class RigidWheel final : public Body, public ContactBody {
  public:
   // Places the wheel with its lowest point on the surface at the touch-down point, with the
   // touch-down velocity (docs/model.md 8). Throws std::invalid_argument when it would start
@@ -31,14 +32,22 @@ class RigidWheel final : public Body {
 
   std::string name() const override { return instance_.named() ? instance_.name() : "wheel"; }
   const char* history_prefix() const override { return instance_.column_prefix(); }
-  const InstanceName& instance() const { return instance_; }
+  const InstanceName& instance() const override { return instance_; }
   std::vector<DofBlock> dof_blocks() override;
   double kinetic_energy() const override;
   double external_work() const override { return external_work_ + constraint_work_; }
   void add_history(HistorySection section, HistoryRecord& record) const override;
   void visit(Archive& archive) override;
 
-  const BodySurface& surface() const { return surface_; }
+  // The contact's view (wheel/contact_body.hpp).
+  const BodySurface& surface() const override { return surface_; }
+  std::array<double, 2> x_extent() const override { return {x() - radius(), x() + radius()}; }
+  double tangential_surface_speed(const double* v) const override { return radius() * v[2]; }
+  double tangential_lever_arm() const override { return radius(); }
+  // P_y, or in gear mode the soil's vertical force on the wheel (0 in flight).
+  double drag_ratio_load(double vertical_force, bool in_contact) const override {
+    return motion_ == WheelMotion::gear ? (in_contact ? vertical_force : 0.0) : load_y_per_width();
+  }
   // Centre position, rotation, velocities, accelerations (evaluation values).
   double x() const { return d_[0]; }
   double y() const { return d_[1]; }
@@ -50,18 +59,18 @@ class RigidWheel final : public Body {
   double ay() const { return a_[1]; }
   double alpha() const { return a_[2]; }
   double radius() const { return surface_.radius(); }
-  double width() const { return width_; }
-  double mass() const { return mass_; }  // per unit width, kg/m
+  double width() const override { return width_; }
+  double mass() const override { return mass_; }  // per unit width, kg/m
   // Mass of the horizontal motion per unit width: the wheel's, plus the sprung mass in gear mode.
-  double horizontal_mass() const { return mass_x_; }
+  double horizontal_mass() const override { return mass_x_; }
   WheelMotion motion() const { return motion_; }
   // v_x is prescribed (towed, driven): along x the wheel behaves as infinitely heavy.
-  bool x_prescribed() const { return motion_ == WheelMotion::towed || motion_ == WheelMotion::driven; }
-  double load_x_per_width() const { return load_[0]; }
+  bool x_prescribed() const override { return motion_ == WheelMotion::towed || motion_ == WheelMotion::driven; }
+  double load_x_per_width() const override { return load_[0]; }
   double load_y_per_width() const { return load_[1]; }
   // The load the contact force ratios refer to: P_y, or in gear mode the weight of the gear's
   // share of the aircraft (sprung and wheel), per unit width.
-  double reference_load_per_width() const { return reference_load_; }
+  double reference_load_per_width() const override { return reference_load_; }
 
   // Gear mode (docs/model.md 5.5): the sprung mass moves with the axle horizontally and the
   // horizontal force acts on it, both per unit width; reference_load: see above.
@@ -73,17 +82,17 @@ class RigidWheel final : public Body {
   // (r omega - v_x) / max(|v_x|, |r omega|): the driving slip (r omega - v_x) / (r omega) of a
   // driven wheel, minus the skid (v_x - r omega) / v_x of a braked or spinning-up one; -1 for a
   // wheel that slides without turning, 0 at rest.
-  double slip() const;
+  double slip() const override;
 
   // The equations of motion for the coming velocity update v' = v_before + kick_dt a, with the
   // prescribed accelerations of the motion mode (docs/model.md 5.3).
-  WheelEquation equation(const double* v_before, double kick_dt, double friction) const;
+  WheelEquation equation(const double* v_before, double kick_dt, double friction) const override;
   // Sets the accelerations, and books the work of the external loads and of the constraint
   // reactions over the update that follows, and the kinetic energy after it.
   void accept_accelerations(const std::array<double, 3>& a, const std::array<double, 3>& constraint,
-                            const double* v_before, double kick_dt);
+                            const double* v_before, double kick_dt) override;
   // Work of a reaction of prescribed motion outside the update (a normal impulse's x part).
-  void book_constraint_work(double work) { constraint_work_ += work; }
+  void book_constraint_work(double work) override { constraint_work_ += work; }
   double constraint_work() const { return constraint_work_; }
   // J/m, with the velocities of the update that follows the last accepted accelerations.
   double kinetic_energy_after_update() const { return kinetic_after_update_; }

@@ -8,9 +8,9 @@
 
 namespace wheelsoil {
 
-SoilContactInterface::SoilContactInterface(RigidWheel& wheel, const ContactParameters& c,
+SoilContactInterface::SoilContactInterface(ContactBody& body, const ContactParameters& c,
                                            const SurfaceProfile& surface)
-    : wheel_(wheel),
+    : body_(body),
       law_(make_friction_law(c)),
       centripetal_(c.centripetal),
       max_iterations_(c.max_iterations),
@@ -36,7 +36,7 @@ SoilContactInterface::SoilContactInterface(RigidWheel& wheel, const ContactParam
 void SoilContactInterface::bind(const DofLayout& layout) {
   soil_x_ = layout.index("soil.x");
   soil_y_ = layout.index("soil.y");
-  wheel_block_ = layout.index(wheel_.name());
+  wheel_block_ = layout.index(body_.name());
 }
 
 SoilContactInterface::Velocities SoilContactInterface::velocities(const std::vector<const double*>& v) const {
@@ -64,7 +64,7 @@ SoilContactInterface::PointState SoilContactInterface::point_state(const SoilMod
 void SoilContactInterface::detect_and_project(SoilModel& soil, const Velocities& v, double dt) {
   NodalState& s = soil.nodes();
   const StructuredMesh& mesh = soil.mesh();
-  const BodySurface& body = wheel_.surface();
+  const BodySurface& body = body_.surface();
   const double* wv = v.wheel;
   obs_.max_projection = 0.0;
   points_.clear();
@@ -106,9 +106,9 @@ void SoilContactInterface::detect_and_project(SoilModel& soil, const Velocities&
 void SoilContactInterface::detect_edges(SoilModel& soil, const Velocities& v, double dt) {
   NodalState& s = soil.nodes();
   const StructuredMesh& mesh = soil.mesh();
-  const BodySurface& body = wheel_.surface();
+  const BodySurface& body = body_.surface();
   const double* wv = v.wheel;
-  const double x_from = wheel_.x() - wheel_.radius(), x_to = wheel_.x() + wheel_.radius();
+  const auto [x_from, x_to] = body_.x_extent();
   for (int i = 0; i < imax_; ++i) {
     std::uint8_t& held = edge_in_contact_[std::size_t(i)];
     if (in_contact_[std::size_t(i)] || in_contact_[std::size_t(i + 1)]) {
@@ -195,9 +195,9 @@ std::array<double, 2> SoilContactInterface::coupled_acceleration(std::size_t k) 
 
 // Interface equations of the contact nodes, all in stick to begin with (5.3).
 void SoilContactInterface::build_equations(const SoilModel& soil, const Velocities& v, double dt) {
-  const BodySurface& body = wheel_.surface();
+  const BodySurface& body = body_.surface();
   const double* wv = v.wheel;
-  const double r = wheel_.radius();
+  const double surface_speed = body_.tangential_surface_speed(wv);
   equations_.clear();
   strength_.clear();
   for (const ContactPoint& point : points_) {
@@ -209,7 +209,7 @@ void SoilContactInterface::build_equations(const SoilModel& soil, const Velociti
     const double vix = q.vx, viy = q.vy;
     // Normal approach rate, less the gap the coming step may close (speculative contact).
     const double gap_rate = (wv[0] - vix) * nx + (wv[1] - viy) * ny - point.gap / dt;
-    const double slip_velocity = wv[0] * tx + wv[1] * ty + r * wv[2] - (vix * tx + viy * ty);
+    const double slip_velocity = wv[0] * tx + wv[1] * ty + surface_speed - (vix * tx + viy * ty);
     const double vrel_t = (vix - wv[0]) * tx + (viy - wv[1]) * ty;
     ContactNodeEquation e;
     e.mass = m;
@@ -268,7 +268,10 @@ bool SoilContactInterface::separate_tensile_nodes(const SoilModel& soil) {
 // stick. Returns whether a state changed.
 bool SoilContactInterface::update_stick_slip_states(const SoilModel& soil, const Velocities& v, double dt) {
   const double* wv = v.wheel;
-  const double r = wheel_.radius(), mu = law_->friction_coefficient();
+  const double mu = law_->friction_coefficient();
+  const double surface_speed = body_.tangential_surface_speed(wv);
+  const std::array<double, 3> a_body{solution_.ax, solution_.ay, solution_.alpha};
+  const double surface_acceleration = body_.tangential_surface_speed(a_body.data());
   bool changed = false;
   for (std::size_t k = 0; k < equations_.size(); ++k) {
     ContactNodeEquation& e = equations_[k];
@@ -287,8 +290,8 @@ bool SoilContactInterface::update_stick_slip_states(const SoilModel& soil, const
     const double tx = e.tx(), ty = e.ty();
     const std::array<double, 2> pushed = coupled_acceleration(k);
     const double a_node_t = (q.fx * tx + q.fy * ty + pt) / e.mass + pushed[0] * tx + pushed[1] * ty;
-    const double a_wheel_t = solution_.ax * tx + solution_.ay * ty + r * solution_.alpha;
-    const double vs0 = wv[0] * tx + wv[1] * ty + r * wv[2] - (q.vx * tx + q.vy * ty);
+    const double a_wheel_t = solution_.ax * tx + solution_.ay * ty + surface_acceleration;
+    const double vs0 = wv[0] * tx + wv[1] * ty + surface_speed - (q.vx * tx + q.vy * ty);
     const double vs1 = vs0 + dt * (a_wheel_t - a_node_t);
     if (e.zeta * vs1 < 0.0) {
       e.state = ContactState::stick;
@@ -320,15 +323,15 @@ void SoilContactInterface::settle_stick_slip(const SoilModel& soil, const WheelE
 void SoilContactInterface::couple(SoilModel& soil, double, double kick_dt, const std::vector<const double*>& v_before) {
   const Velocities v = velocities(v_before);
   detect_and_project(soil, v, kick_dt);
-  const WheelEquation weq = wheel_.equation(v.wheel, kick_dt, law_->friction_coefficient());
+  const WheelEquation weq = body_.equation(v.wheel, kick_dt, law_->friction_coefficient());
   build_equations(soil, v, kick_dt);
   settle_stick_slip(soil, weq, v, kick_dt);
   obs_.constraint = solution_.constraint;
-  wheel_.accept_accelerations({solution_.ax, solution_.ay, solution_.alpha}, obs_.constraint, v.wheel, kick_dt);
+  body_.accept_accelerations({solution_.ax, solution_.ay, solution_.alpha}, obs_.constraint, v.wheel, kick_dt);
   apply_contact_forces(soil, v, kick_dt);
   update_contact_range();
   measure_edge_penetration(soil);
-  const SurfacePoint lowest = wheel_.surface().lowest_point();
+  const SurfacePoint lowest = body_.surface().lowest_point();
   obs_.sinkage = lowest.y - surface_.y_at(lowest.x);
 }
 
@@ -337,8 +340,11 @@ void SoilContactInterface::couple(SoilModel& soil, double, double kick_dt, const
 void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocities& v, double dt) {
   NodalState& s = soil.nodes();
   const double* wv = v.wheel;
-  const double r = wheel_.radius();
-  const double wvx1 = wv[0] + dt * wheel_.ax(), wvy1 = wv[1] + dt * wheel_.ay(), om1 = wv[2] + dt * wheel_.alpha();
+  // The body's velocities after the update, from the accelerations of the solve (accepted above).
+  const std::array<double, 3> wv1{wv[0] + dt * solution_.ax, wv[1] + dt * solution_.ay, wv[2] + dt * solution_.alpha};
+  const double wvx1 = wv1[0], wvy1 = wv1[1];
+  const double speed0 = body_.tangential_surface_speed(wv), speed1 = body_.tangential_surface_speed(wv1.data());
+  const double lever = body_.tangential_lever_arm();
   obs_.drag = obs_.thrust = obs_.rolling_resistance = obs_.vertical_force = obs_.hourglass_vertical_force = 0.0;
   obs_.torque = 0.0;
   obs_.n_contact = int(equations_.size());
@@ -357,8 +363,8 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
     const std::array<double, 2> pushed = coupled_acceleration(k);
     const double vix1 = q.vx + dt * ((q.fx + px) / e.mass + pushed[0]);
     const double viy1 = q.vy + dt * ((q.fy + py) / e.mass + pushed[1]);
-    const double rel0x = q.vx - (wv[0] + r * wv[2] * tx), rel0y = q.vy - (wv[1] + r * wv[2] * ty);
-    const double rel1x = vix1 - (wvx1 + r * om1 * tx), rel1y = viy1 - (wvy1 + r * om1 * ty);
+    const double rel0x = q.vx - (wv[0] + speed0 * tx), rel0y = q.vy - (wv[1] + speed0 * ty);
+    const double rel1x = vix1 - (wvx1 + speed1 * tx), rel1y = viy1 - (wvy1 + speed1 * ty);
     const double midx = 0.5 * (rel0x + rel1x), midy = 0.5 * (rel0y + rel1y);
     normal_target_.push_back(rel1x * e.nx + rel1y * e.ny);
     energies_.friction -= pt * (midx * tx + midy * ty) * dt;
@@ -370,7 +376,7 @@ void SoilContactInterface::apply_contact_forces(SoilModel& soil, const Velocitie
           (1.0 - point.xi) * soil.hourglass_force_y(point.n1) + point.xi * soil.hourglass_force_y(point.n2);
     else
       obs_.hourglass_vertical_force -= soil.hourglass_force_y(point.n1);
-    obs_.torque -= r * pt;  // the wheel takes -pt along t at the rim (its surface speed r omega t)
+    obs_.torque -= lever * pt;  // the wheel takes -pt along t at the rim (its surface speed r omega t)
     if (px > 0.0) obs_.rolling_resistance += px;
     else obs_.thrust -= px;
     if (e.state == ContactState::stick) ++obs_.n_stick;
@@ -413,9 +419,9 @@ void SoilContactInterface::measure_edge_penetration(const SoilModel& soil) {
   // Every surface edge; an edge between two contact nodes is a chord of the rim, inside it by
   // l^2 / (8 R) (R its radius of curvature) by construction, which is not counted.
   const StructuredMesh& mesh = soil.mesh();
-  const BodySurface& body = wheel_.surface();
+  const BodySurface& body = body_.surface();
   obs_.edge_penetration = 0.0;
-  const double x_from = wheel_.x() - wheel_.radius(), x_to = wheel_.x() + wheel_.radius();
+  const auto [x_from, x_to] = body_.x_extent();
   for (int i = 0; i < imax_; ++i) {
     const std::size_t n1 = mesh.node(i, 0), n2 = mesh.node(i + 1, 0);
     const SurfacePoint a{soil.x(n1), soil.y(n1)}, b{soil.x(n2), soil.y(n2)};
@@ -458,7 +464,7 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
   double* vx = v[soil_x_];
   double* vy = v[soil_y_];
   double* wv = v[wheel_block_];
-  const double mass = wheel_.mass(), mass_x = wheel_.horizontal_mass();
+  const double mass = body_.mass(), mass_x = body_.horizontal_mass();
   double s11 = mass_x, s12 = 0.0, s22 = mass, b1 = 0.0, b2 = 0.0;
   normal_excess_.clear();
   for (std::size_t k = 0; k < points_.size(); ++k) {
@@ -476,7 +482,7 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
   // (the towing reaction takes the x-part of the impulses), so S^{-1} loses its x row and column
   // and v_x is left alone; otherwise the impulses would slow a towed wheel down. The reaction's
   // work J_x v_x is external work.
-  const bool x_prescribed = wheel_.x_prescribed();
+  const bool x_prescribed = body_.x_prescribed();
   const double det = s11 * s22 - s12 * s12;
   const double q1 = x_prescribed ? 0.0 : (s22 * b1 - s12 * b2) / det;  // S^{-1} b
   const double q2 = x_prescribed ? b2 / s22 : (s11 * b2 - s12 * b1) / det;
@@ -513,7 +519,7 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
   wv[1] -= jy / mass;
   ke_lost += ke_wheel_before - 0.5 * (mass_x * wv[0] * wv[0] + mass * wv[1] * wv[1]);
   energies_.impact += ke_lost + reaction_work;
-  wheel_.book_constraint_work(reaction_work);
+  body_.book_constraint_work(reaction_work);
 }
 
 // Points that share a node (find_couplings): the impulses solve, for every point k,
@@ -522,7 +528,7 @@ void SoilContactInterface::after_velocity_update(SoilModel& soil, const std::vec
 // u - u* on entry and J on return.
 void SoilContactInterface::coupled_normal_impulses(bool x_prescribed) {
   const std::size_t n = points_.size();
-  const double inverse_x = x_prescribed ? 0.0 : 1.0 / wheel_.horizontal_mass(), inverse_y = 1.0 / wheel_.mass();
+  const double inverse_x = x_prescribed ? 0.0 : 1.0 / body_.horizontal_mass(), inverse_y = 1.0 / body_.mass();
   const auto size = Eigen::Index(n);
   Eigen::MatrixXd K(size, size);
   Eigen::VectorXd rhs(size);
@@ -552,10 +558,9 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
   }
   if (section != HistorySection::state) return;
   // drag / P_y; in gear mode drag / the soil's vertical force on the wheel, empty in flight.
-  const bool gear = wheel_.motion() == WheelMotion::gear;
-  const double load = gear ? (obs_.n_contact > 0 ? obs_.vertical_force : 0.0) : wheel_.load_y_per_width();
+  const double load = body_.drag_ratio_load(obs_.vertical_force, obs_.n_contact > 0);
   r.add("drag", obs_.drag);
-  r.add("drag_total", obs_.drag * wheel_.width());
+  r.add("drag_total", obs_.drag * body_.width());
   r.add("drag_ratio", load != 0.0 ? obs_.drag / load : HistoryRecord::nan);
   r.add("vertical_force", obs_.vertical_force);
   // The share of the wheel's load that the hour-glass forces of the contact nodes carry (a wheel
@@ -564,16 +569,16 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
         obs_.n_contact > 0 && obs_.vertical_force != 0.0 ? obs_.hourglass_vertical_force / obs_.vertical_force
                                                           : HistoryRecord::nan);
   r.add("sinkage", obs_.sinkage);
-  r.add("sinkage_ratio", obs_.sinkage / wheel_.surface().characteristic_size());
+  r.add("sinkage_ratio", obs_.sinkage / body_.surface().characteristic_size());
   r.add("edge_penetration", obs_.edge_penetration);
   r.add("thrust", obs_.thrust);
   r.add("rolling_resistance", obs_.rolling_resistance);
   r.add("torque", obs_.torque);
-  r.add("torque_total", obs_.torque * wheel_.width());
+  r.add("torque_total", obs_.torque * body_.width());
   // DBP = -P_x (docs/model.md 5.1): the applied axle force plus, in towed or driven motion, the
   // reaction that keeps v_x prescribed.
-  r.add("drawbar_pull", -(wheel_.load_x_per_width() + obs_.constraint[0]));
-  r.add("slip", wheel_.slip());
+  r.add("drawbar_pull", -(body_.load_x_per_width() + obs_.constraint[0]));
+  r.add("slip", body_.slip());
   r.add_integer("contact_first", obs_.first_node);
   r.add_integer("contact_last", obs_.last_node);
   r.add("angle_first", obs_.first_angle);

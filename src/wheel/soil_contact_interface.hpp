@@ -1,6 +1,7 @@
 #pragma once
-// The contact interface between a body surface (the rigid wheel's rim) and the soil surface, with
-// the stick-slip interface of docs/model.md 5.2-5.3. A Coupling of the soil system.
+// The contact interface between a body (a ContactBody: the rigid wheel's rim) and the soil
+// surface, with the stick-slip interface of docs/model.md 5.2-5.3. A Coupling of the soil system;
+// it holds only the surface nodes it couples, so that several contacts share one soil (5.6).
 //
 // Each evaluation (couple()):
 //   1. contact detection: a surface node inside the body enters contact and is placed on its
@@ -22,10 +23,10 @@
 #include <vector>
 
 #include "solver/coupling.hpp"
+#include "mesh/surface_profile.hpp"
+#include "wheel/contact_body.hpp"
 #include "wheel/contact_system.hpp"
 #include "wheel/friction_law.hpp"
-#include "wheel/rigid_wheel.hpp"
-#include "mesh/surface_profile.hpp"
 #include "wheel/wheel_parameters.hpp"
 
 namespace wheelsoil {
@@ -74,7 +75,8 @@ struct ContactEnergies {
 class SoilContactInterface final : public Coupling {
  public:
   // `surface`: the undisturbed soil surface of `soil`'s mesh (the one the wheel was placed on).
-  SoilContactInterface(RigidWheel& wheel, const ContactParameters& contact, const SurfaceProfile& surface);
+  // `body`: the body it holds (the rigid wheel), which outlives it.
+  SoilContactInterface(ContactBody& body, const ContactParameters& contact, const SurfaceProfile& surface);
 
   // A point of the soil surface that the body holds: a surface node (xi = 0, all of it on node
   // n1), or the point of an edge's interior deepest in the body (xi in (0, 1): 1 - xi of the
@@ -87,16 +89,16 @@ class SoilContactInterface final : public Coupling {
     bool on_edge() const { return xi != 0.0; }
   };
 
-  std::string name() const override { return wheel_.instance().qualify("wheel-soil contact"); }
+  std::string name() const override { return body_.instance().qualify("wheel-soil contact"); }
   // The wheel's prefix: its contact's columns carry its name.
-  const char* history_prefix() const override { return wheel_.history_prefix(); }
+  const char* history_prefix() const override { return body_.instance().column_prefix(); }
   void bind(const DofLayout& layout) override;
   void couple(SoilModel& soil, double t, double kick_dt, const std::vector<const double*>& v_before) override;
   void after_velocity_update(SoilModel& soil, const std::vector<double*>& v) override;
   void add_history(HistorySection section, HistoryRecord& record) const override;
   void visit(Archive& archive) override;
 
-  const RigidWheel& wheel() const { return wheel_; }
+  const ContactBody& body() const { return body_; }
   const FrictionLaw& friction_law() const { return *law_; }
   const ContactObservables& observables() const { return obs_; }
   const ContactEnergies& energies() const { return energies_; }
@@ -143,7 +145,7 @@ class SoilContactInterface final : public Coupling {
   void coupled_normal_impulses(bool x_prescribed);
   void measure_edge_penetration(const SoilModel& soil);
 
-  RigidWheel& wheel_;
+  ContactBody& body_;
   std::unique_ptr<FrictionLaw> law_;
   bool centripetal_;
   int max_iterations_;
