@@ -50,14 +50,9 @@ void run_soil_step(benchmark::State& state, int nx, int ny, int threads,
       double(soil.element_count()) * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// The settings of a scenario that names no hour-glass control and no kinematics.
-SoilSettings scenario_defaults() {
-  SoilSettings settings;
-  settings.hourglass = HourglassControl::flanagan_belytschko;
-  settings.hourglass_strength = default_hourglass_strength(settings.hourglass);
-  settings.kinematics = Kinematics::updated_lagrangian;
-  return settings;
-}
+// The settings of a scenario that names no hour-glass control and no kinematics: SoilSettings'
+// defaults, which the scenario reader takes.
+SoilSettings scenario_defaults() { return SoilSettings{}; }
 
 void BM_SoilStep(benchmark::State& state) {
   run_soil_step(state, int(state.range(0)), int(state.range(1)), int(state.range(2)),

@@ -269,8 +269,7 @@ void read_wheel_keys(TableReader& r, const DomainParameters& domain, WheelParame
                 kDeg;
   w.omega = r.quantity("omega", D::angular_velocity, w.omega, {}, "rad/s");
   read_touchdown(r, domain, w);
-  w.motion = parse_wheel_motion(
-      r.word("motion", to_string(w.motion), {"free", "towed", "driven", "torque", "gear"}));
+  w.motion = wheel_motion_words().value(r.word("motion", to_string(w.motion), wheel_motion_words().words()));
   if (w.motion == WheelMotion::gear) {
     // The axle force comes from the strut (docs/model.md 5.5).
     if (r.has("load"))
@@ -405,8 +404,8 @@ void read_contact(TableReader& r, Scenario& s) {
 // solver.mesh_motion and [solver.ale] (model.md 2.10).
 void read_mesh_motion(TableReader& r, Scenario& s) {
   SoilSettings& st = s.soil;
-  const std::string motion = r.word("mesh_motion", "lagrangian", {"lagrangian", "ale"});
-  st.mesh_motion = motion == "ale" ? MeshMotion::ale : MeshMotion::lagrangian;
+  st.mesh_motion = mesh_motion_words().value(
+      r.word("mesh_motion", mesh_motion_words().word(st.mesh_motion), mesh_motion_words().words()));
   if (st.mesh_motion == MeshMotion::lagrangian) {
     if (r.has("ale"))
       throw InputError(r.where("ale") + " is read only with solver.mesh_motion = \"ale\"; found \"lagrangian\"");
@@ -455,23 +454,15 @@ void read_solver(TableReader& r, Scenario& s) {
   p.end_time = r.quantity("end_time", D::time, p.end_time, Range::positive());
   p.max_steps = r.integer("max_steps", p.max_steps, 1, 1'000'000'000'000LL);
   st.gravity = r.quantity("gravity", D::acceleration, st.gravity, Range::non_negative());
-  // Updated Lagrangian by default: with small strain the stick zone under a rolling wheel turns
-  // the top elements of a fine grid until they collapse (refine 8 of the reference landing),
-  // and the mean drag converges to another value (docs/reference-landing.md). The shipped
-  // reference scenarios name the source's small strain.
-  const std::string kin =
-      r.word("kinematics", "updated-lagrangian", {"small-strain", "updated-lagrangian"});
-  st.kinematics = kin == "small-strain" ? Kinematics::small_strain : Kinematics::updated_lagrangian;
-  // The default control is the one that meets the 10 % rule on the reference landing
-  // (docs/reference-landing.md); the shipped reference scenarios name the source's.
-  const std::string hg =
-      r.word("hourglass", "flanagan-belytschko",
-             {"flanagan-belytschko", "flanagan-belytschko-viscous", "assumed-strain", "last-harkness", "none"});
-  st.hourglass = hg == "none"                          ? HourglassControl::none
-                 : hg == "last-harkness"               ? HourglassControl::last_harkness
-                 : hg == "flanagan-belytschko-viscous" ? HourglassControl::flanagan_belytschko_viscous
-                 : hg == "assumed-strain"              ? HourglassControl::assumed_strain
-                                                       : HourglassControl::flanagan_belytschko;
+  // The defaults are SoilSettings' (updated Lagrangian: with small strain the stick zone under a
+  // rolling wheel turns the top elements of a fine grid until they collapse, refine 8 of the
+  // reference landing, and the mean drag converges to another value; the Flanagan-Belytschko
+  // stiffness form, which meets the 10 % rule there: docs/reference-landing.md). The shipped
+  // reference scenarios name the source's small strain and Last-Harkness control.
+  st.kinematics = kinematics_words().value(r.word("kinematics", kinematics_words().word(st.kinematics),
+                                                  kinematics_words().words()));
+  st.hourglass =
+      hourglass_words().value(r.word("hourglass", hourglass_words().word(st.hourglass), hourglass_words().words()));
   // Its springs act along the element's axes, which turn with the element.
   if (st.hourglass == HourglassControl::assumed_strain && st.kinematics == Kinematics::small_strain)
     r.fail("hourglass", "a control that works with solver.kinematics = \"small-strain\" (\"assumed-strain\" needs "

@@ -21,11 +21,17 @@
 #include <vector>
 
 #include "mesh/structured_mesh.hpp"
+#include "parameters/choice_words.hpp"
 #include "solver/state_archive.hpp"
 
 namespace wheelsoil {
 
 enum class MeshMotion { lagrangian, ale };
+// The words of solver.mesh_motion ("lagrangian", "ale").
+inline const ChoiceWords<MeshMotion>& mesh_motion_words() {
+  static const ChoiceWords<MeshMotion> words{{"lagrangian", MeshMotion::lagrangian}, {"ale", MeshMotion::ale}};
+  return words;
+}
 
 // The interior's smoother: a Laplacian in the initial grid's parametric coordinates (each node
 // toward the average of its four neighbours weighted by the inverse initial distances, of which

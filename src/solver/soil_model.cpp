@@ -40,6 +40,22 @@ std::string inverted_text(std::size_t e, int ei, int ej, double a, const Element
 
 }  // namespace
 
+const ChoiceWords<Kinematics>& kinematics_words() {
+  static const ChoiceWords<Kinematics> words{{"small-strain", Kinematics::small_strain},
+                                             {"updated-lagrangian", Kinematics::updated_lagrangian}};
+  return words;
+}
+
+const ChoiceWords<HourglassControl>& hourglass_words() {
+  static const ChoiceWords<HourglassControl> words{
+      {"flanagan-belytschko", HourglassControl::flanagan_belytschko},
+      {"flanagan-belytschko-viscous", HourglassControl::flanagan_belytschko_viscous},
+      {"assumed-strain", HourglassControl::assumed_strain},
+      {"last-harkness", HourglassControl::last_harkness},
+      {"none", HourglassControl::none}};
+  return words;
+}
+
 InvertedElementError::InvertedElementError(std::size_t e, int ei, int ej, double a, const ElementGeometry& g)
     : std::runtime_error(inverted_text(e, ei, ej, a, g)),
       element(e),

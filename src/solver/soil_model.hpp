@@ -39,6 +39,7 @@
 #include "boundary/firm_base.hpp"
 #include "material/constitutive_model.hpp"
 #include "mesh/structured_mesh.hpp"
+#include "parameters/choice_words.hpp"
 #include "solver/ale_mesh_motion.hpp"
 #include "solver/element_geometry.hpp"
 #include "solver/element_kernels.hpp"
@@ -51,6 +52,8 @@
 namespace wheelsoil {
 
 enum class Kinematics { small_strain, updated_lagrangian };
+// The words of solver.kinematics ("small-strain", "updated-lagrangian").
+const ChoiceWords<Kinematics>& kinematics_words();
 
 // The central difference's drift of the soil's nodes, made by the element pass:
 // u += dt v_half, v = v_half + (dt/2) a (3.25) (solver/dof_updates.hpp).
@@ -74,6 +77,8 @@ enum class HourglassControl {
 inline double default_hourglass_strength(HourglassControl c) {
   return c == HourglassControl::last_harkness || c == HourglassControl::assumed_strain ? 1.0 : 0.1;
 }
+// The words of solver.hourglass ("flanagan-belytschko", ...).
+const ChoiceWords<HourglassControl>& hourglass_words();
 enum class InitialStress { geostatic, none };
 
 struct SoilSettings {
@@ -83,11 +88,14 @@ struct SoilSettings {
   InitialStress initial_stress = InitialStress::geostatic;
   std::optional<double> k0;    // lateral earth pressure coefficient; nu/(1-nu) when absent
   bool residual_force = true;  // add -r of the initial state (3.18) at all times
-  Kinematics kinematics = Kinematics::small_strain;
-  // The kernel's default is the source's control; a scenario that does not name one gets the
-  // Flanagan-Belytschko stiffness form (scenario.cpp, docs/scenario.md).
-  HourglassControl hourglass = HourglassControl::last_harkness;
-  double hourglass_strength = 1.0;  // kappa (last-harkness) or s (flanagan-belytschko*), in [0, 1]
+  // The defaults of a scenario too (the reader takes them from here; docs/scenario.md): updated
+  // Lagrangian kinematics and the Flanagan-Belytschko stiffness form at its default strength
+  // (docs/reference-landing.md: the mean drag converges with them, and the hour-glass energy
+  // meets the 10 % rule).
+  Kinematics kinematics = Kinematics::updated_lagrangian;
+  HourglassControl hourglass = HourglassControl::flanagan_belytschko;
+  // kappa (last-harkness) or s (flanagan-belytschko*), in [0, 1]
+  double hourglass_strength = default_hourglass_strength(HourglassControl::flanagan_belytschko);
   // An ALE soil is remapped onto a moved mesh now and then (model.md 2.10): updated-Lagrangian
   // kinematics only.
   MeshMotion mesh_motion = MeshMotion::lagrangian;

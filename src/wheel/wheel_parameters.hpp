@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "parameters/choice_words.hpp"
 #include "parameters/parameter_values.hpp"
 
 namespace wheelsoil {
@@ -17,8 +18,9 @@ enum class WheelMotion {
   gear,    // the unsprung mass of a landing gear: strut force and the sprung mass's horizontal
            // inertia (docs/model.md 5.5)
 };
-WheelMotion parse_wheel_motion(const std::string& word);  // throws std::invalid_argument
-const char* to_string(WheelMotion motion);
+// The words of wheel.motion ("free", "towed", "driven", "torque", "gear").
+const ChoiceWords<WheelMotion>& wheel_motion_words();
+inline const char* to_string(WheelMotion motion) { return wheel_motion_words().word(motion); }
 
 struct WheelParameters {
   bool enabled = true;

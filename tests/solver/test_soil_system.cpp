@@ -107,6 +107,8 @@ TEST(SoilSystem, StableTimeStepIsTheSmallestOfItsParts) {
   EXPECT_DOUBLE_EQ(mass.d_[0], 3.0 * 0.5e-7);  // the body's block moves with the integrator
 }
 
+// The soil of SoilSettings' defaults (the Flanagan-Belytschko stiffness form: its springs' columns
+// follow energy_hourglass), alone and with a body.
 TEST(SoilSystem, HistoryColumnsComeFromThePartsThatExist) {
   SoilModel soil = elastic_block();
   SoilSystem alone(soil);
@@ -114,7 +116,7 @@ TEST(SoilSystem, HistoryColumnsComeFromThePartsThatExist) {
   const HistoryRecord bare = make_history_record(0.0, alone);
   EXPECT_EQ(history_header(bare),
             "time,ke_soil,strain_energy,stored_elastic_energy,work_external,energy_boundary,energy_damping,"
-            "energy_hourglass");
+            "energy_hourglass,hourglass_spring_energy,hourglass_dissipated_energy");
 
   PointMass mass;
   SoilSystem with_body(soil);
@@ -124,7 +126,7 @@ TEST(SoilSystem, HistoryColumnsComeFromThePartsThatExist) {
   EXPECT_EQ(history_header(r),
             "time,x_probe,ke_soil,ke_probe,strain_energy,stored_elastic_energy,work_external,energy_boundary,"
             "energy_damping,"
-            "energy_hourglass");
+            "energy_hourglass,hourglass_spring_energy,hourglass_dissipated_energy");
   EXPECT_EQ(r.value("ke_probe"), 25.0);  // 1/2 2 kg (3^2 + 4^2) (m/s)^2
   // The body's kinetic energy is accounted for in the balance, and nothing else changes.
   EXPECT_NEAR(r.energy_residual(100.0), bare.energy_residual(100.0) - 25.0, 1e-12);

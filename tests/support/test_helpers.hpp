@@ -31,13 +31,18 @@ inline std::unique_ptr<ConstitutiveModel> elastic(double e, double nu) {
   return std::make_unique<LinearElastic>(LinearElasticParameters{e, nu});
 }
 
-// Soil settings of a weightless, undamped elastic test body.
+// Soil settings of a weightless, undamped elastic test body: weightless soil without initial stress, on the source's numerics (small strain, the
+// Last-Harkness correction at kappa = 1), which the analytic checks that use it were written for;
+// SoilSettings' own defaults are a scenario's (updated Lagrangian, Flanagan-Belytschko).
 inline SoilSettings weightless(double density = 2000.0) {
   SoilSettings s;
   s.density = density;
   s.gravity = 0.0;
   s.initial_stress = InitialStress::none;
   s.residual_force = false;
+  s.kinematics = Kinematics::small_strain;
+  s.hourglass = HourglassControl::last_harkness;
+  s.hourglass_strength = default_hourglass_strength(HourglassControl::last_harkness);
   return s;
 }
 
