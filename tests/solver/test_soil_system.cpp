@@ -107,6 +107,17 @@ TEST(SoilSystem, StableTimeStepIsTheSmallestOfItsParts) {
   EXPECT_DOUBLE_EQ(mass.d_[0], 3.0 * 0.5e-7);  // the body's block moves with the integrator
 }
 
+// Two bodies of one name would have their velocities exchanged by the couplings that look them
+// up: a system refuses them when it lays out its blocks.
+TEST(SoilSystem, TwoBodiesOfOneNameAreRefused) {
+  SoilModel soil = elastic_block();
+  PointMass a, b;
+  SoilSystem system(soil);
+  system.add_body(a);
+  system.add_body(b);
+  EXPECT_THROW((void)DofLayout(system.dof_blocks()), std::logic_error);
+}
+
 // The soil of SoilSettings' defaults (the Flanagan-Belytschko stiffness form: its springs' columns
 // follow energy_hourglass), alone and with a body.
 TEST(SoilSystem, HistoryColumnsComeFromThePartsThatExist) {
