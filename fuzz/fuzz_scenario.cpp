@@ -14,7 +14,7 @@
 
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
-#include "scenario/units.hpp"
+#include "parameters/units.hpp"
 #include "solver/state_archive.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
