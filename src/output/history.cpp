@@ -152,7 +152,10 @@ void HistoryWriter::write_contacts(double time, const SoilContactInterface& cont
     }
     row_ += c.state == ContactState::stick ? ",stick," : ",slip,";
     append_number(row_, c.edge, 9);
-    if (body_column_) row_ += "," + contact.body().instance().name();
+    if (body_column_) {
+      row_ += ',';
+      row_ += contact.body().instance().name();
+    }
     row_ += '\n';
   }
   std::fwrite(row_.data(), 1, row_.size(), contacts_);

@@ -111,7 +111,7 @@ std::optional<std::string> Simulation::stop_reason() const {
 // patch is inside. The first wheel (in the scenario's order) at an end stops the run.
 std::optional<std::pair<const WheelInstance*, std::string>> Simulation::domain_end() const {
   for (const WheelInstance& w : wheels_) {
-    const std::string whose = w.instance().named() ? "wheel " + w.instance().name() + "'s" : "wheel's";
+    const std::string whose = w.instance().label("wheel") + "'s";
     const std::vector<ContactNodeReport>& patch = w.contact->contact_nodes();
     if (!patch.empty()) {
       const auto [rear, front] = std::minmax_element(
@@ -144,7 +144,7 @@ std::string Simulation::no_step_message(const std::string& reason) const {
     const InstanceName& name = end->first->instance();
     const std::string keys = name.named() ? "the touchdown_x or touchdown_node of [[wheels]] " + name.name()
                                           : std::string("wheel.touchdown_x or wheel.touchdown_node");
-    message += "; the " + std::string(name.named() ? "wheel " + name.name() + "'s" : "wheel's") +
+    message += "; the " + name.label("wheel") + "'s" +
                " lowest point starts at x = " + std::to_string(end->first->wheel->surface().lowest_point().x) +
                " m on a surface from x = " + std::to_string(rear_x_) + " to " + std::to_string(front_x_) +
                " m: move it inside with " + keys;

@@ -56,7 +56,7 @@ struct WheelRun {
   // A warning about this wheel, with its name where the wheels are named.
   std::string about(const std::string& warning) const {
     if (warning.empty() || !wheel->instance().named()) return warning;
-    return "wheel " + wheel->instance().name() + ": " + warning;
+    return wheel->instance().label("wheel") + ": " + warning;
   }
 };
 
@@ -251,7 +251,7 @@ struct Simulation::Run {
     const RigidWheel* w = nearest_wheel(xc);
     if (!w) return "";
     const double dx = w->x() - xc, dy = yc - (w->y() + w->radius());
-    const std::string whose = w->instance().named() ? "wheel " + w->instance().name() + "'s" : "wheel's";
+    const std::string whose = w->instance().label("wheel") + "'s";
     char text[240];
     std::snprintf(text, sizeof text, ", the %s centre %.3g m %s the element's centroid and its lowest point %.3g m %s it",
                   whose.c_str(), std::abs(dx), dx >= 0.0 ? "ahead of" : "behind", std::abs(dy),
@@ -319,8 +319,8 @@ struct Simulation::Run {
         out.warnings.push_back(w.about(
             "a surface node it held was held by another wheel too (" + std::to_string(c.shared_nodes()) +
             " node evaluations): wheels whose contact patches meet are outside the model (docs/model.md 5.6)"));
+      add_final_wheel_state(outputs->last_record(), w.prefix(), peaks["final"]);
     }
-    if (w.wheel->instance().named()) add_final_wheel_state(outputs->last_record(), w.prefix(), peaks["final"]);
     return peaks;
   }
 

@@ -20,6 +20,9 @@ class InstanceName {
   const std::string& prefix() const { return prefix_; }
   // The name of a part of the instance: `base` of the unnamed one, "NAME.base" of a named one.
   std::string qualify(const std::string& base) const { return prefix_ + base; }
+  // How messages name the instance: `kind` of the unnamed one ("wheel"), "kind NAME" of a named
+  // one ("wheel rear").
+  std::string label(const std::string& kind) const { return named() ? kind + " " + name_ : kind; }
   // The prefix as a string that lives as long as the program (HistorySource::history_prefix): a
   // history record keeps it, and a record may outlive the simulation that made it.
   const char* column_prefix() const { return column_prefix_; }
