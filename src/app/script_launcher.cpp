@@ -8,7 +8,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <csignal>
 #include <iostream>
+#include <optional>
 #include <system_error>
 
 extern char** environ;
@@ -22,6 +24,22 @@ constexpr const char* kScriptsDir = WHEELSOIL_SCRIPTS_DIR;
 #else
 constexpr const char* kScriptsDir = "scripts";
 #endif
+#ifdef WHEELSOIL_PYTHON_DIR
+constexpr const char* kPythonDir = WHEELSOIL_PYTHON_DIR;
+#else
+constexpr const char* kPythonDir = "";
+#endif
+
+// The share/wheelsoil folder of an installed program (`make install`): beside its bin/, or
+// nothing for a program in its build tree.
+std::optional<std::filesystem::path> installed_share() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return std::nullopt;
+  const std::filesystem::path share = exe.parent_path().parent_path() / "share" / "wheelsoil";
+  if (std::filesystem::is_directory(share / "scripts", ec)) return share;
+  return std::nullopt;
+}
 
 // Owns the file actions of one posix_spawn call.
 class SpawnFileActions {
@@ -56,6 +74,7 @@ ScriptRun wait_for(pid_t pid, const std::string& script_name) {
 std::filesystem::path scripts_directory() {
   const char* env = std::getenv("WHEELSOIL_SCRIPTS");
   if (env != nullptr && *env != '\0') return std::filesystem::path(env);
+  if (const auto share = installed_share()) return *share / "scripts";
   return std::filesystem::path(kScriptsDir);
 }
 
@@ -85,6 +104,52 @@ ScriptRun run_script(const std::string& script_name, const std::vector<std::stri
   if (spawn_error != 0)
     return {-1, std::string("cannot start ") + kPython + ": " + std::strerror(spawn_error)};
   return wait_for(pid, script_name);
+}
+
+ScriptRun run_python_module(const std::vector<std::string>& arguments) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(kPython, ec))
+    return {-1, std::string(kPython) + " not found; the Python module needs Python 3 (scripts/install-deps)"};
+  // The module of this build first (an installed program's is where Debian's python3 finds it).
+  std::vector<std::string> env_strings;
+  const char* path = std::getenv("PYTHONPATH");
+  if (!installed_share() && *kPythonDir != '\0')
+    env_strings.push_back(std::string("PYTHONPATH=") + kPythonDir + (path && *path ? std::string(":") + path : ""));
+  for (char** e = environ; *e; ++e)
+    if (env_strings.empty() || std::strncmp(*e, "PYTHONPATH=", 11) != 0) env_strings.emplace_back(*e);
+  std::vector<char*> envp;
+  for (std::string& e : env_strings) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  std::vector<std::string> words{kPython};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+
+  // A Ctrl-C reaches the module, which stops its study cleanly; this program waits for it.
+  struct sigaction ignore {}, old_int{}, old_term{};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  std::cout.flush();
+  std::cerr.flush();
+  sigaction(SIGINT, &ignore, &old_int);
+  sigaction(SIGTERM, &ignore, &old_term);
+  pid_t pid = 0;
+  const int spawn_error = posix_spawn(&pid, kPython, nullptr, &attr, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attr);
+  ScriptRun run = spawn_error != 0 ? ScriptRun{-1, std::string("cannot start ") + kPython + ": " + std::strerror(spawn_error)}
+                                   : wait_for(pid, "python3 -m wheelsoil");
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return run;
 }
 
 }  // namespace wheelsoil::app

@@ -12,8 +12,9 @@ namespace wheelsoil::app {
 // The interpreter of the scripts; they need matplotlib and numpy.
 inline constexpr const char* kPython = "/usr/bin/python3";
 
-// The folder that holds the scripts: $WHEELSOIL_SCRIPTS when set and not empty, else the source
-// tree's scripts/ folder (compile definition WHEELSOIL_SCRIPTS_DIR).
+// The folder that holds the scripts: $WHEELSOIL_SCRIPTS when set and not empty, else an installed
+// program's share/wheelsoil/scripts beside its bin/, else the source tree's scripts/ folder
+// (compile definition WHEELSOIL_SCRIPTS_DIR).
 std::filesystem::path scripts_directory();
 
 // What the script may print: everything, or only its warnings and errors (standard error).
@@ -36,5 +37,11 @@ struct ScriptRun {
 // std::cout and std::cerr first, so that the script's lines come after the program's.
 ScriptRun run_script(const std::string& script_name, const std::vector<std::string>& arguments,
                      ScriptOutput output = ScriptOutput::shown);
+
+// Runs `kPython arguments...` (e.g. -m wheelsoil sweep ...) with this build's Python module first
+// on its path (compile definition WHEELSOIL_PYTHON_DIR; an installed program's module is where
+// Debian's python3 finds it) and waits for it, ignoring SIGINT and SIGTERM meanwhile: they reach
+// the module, which stops cleanly.
+ScriptRun run_python_module(const std::vector<std::string>& arguments);
 
 }  // namespace wheelsoil::app

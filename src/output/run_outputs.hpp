@@ -10,6 +10,7 @@
 
 #include "output/field_snapshots.hpp"
 #include "output/history.hpp"
+#include "output/history_schedule.hpp"
 #include "output/probes.hpp"
 #include "scenario/scenario.hpp"
 #include "solver/soil_system.hpp"
@@ -47,13 +48,11 @@ class RunOutputs {
  private:
   void write_row(double time);
   void write_contacts(double time);  // every wheel's, in order
-  bool snapshot_due(double time) const;
 
   const OutputParameters& output_;
   const SoilSystem& system_;
   std::vector<const SoilContactInterface*> contacts_;  // every wheel's
-  std::vector<double> snapshot_times_;
-  std::size_t next_snapshot_ = 0;
+  HistorySchedule schedule_;
   HistoryRecord record_;
   HistoryWriter history_;
   ProbeWriter probes_;

@@ -10,6 +10,7 @@
 // "stopped: <reason>" after the outputs written so far are flushed.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,6 +51,9 @@ struct RunOptions {
   std::optional<double> checkpoint_every;  // simulated seconds between checkpoints
   bool restart = false;   // continue from directory/checkpoint.bin
   bool handle_signals = true;  // stop cleanly on SIGINT and SIGTERM
+  // Asked after every step: null to go on, or why the caller stops the run (the Python API's
+  // KeyboardInterrupt), which then stops as a signal would: "interrupted", with a checkpoint.
+  std::function<const char*()> stop_requested;
 };
 
 struct RunOutcome {
@@ -82,6 +86,8 @@ class Simulation {
   // beyond an end; model.md 8); nothing while it can.
   std::optional<std::string> stop_reason() const;
   double time() const { return integrator_->time(); }
+  // The stable time step of the initial mesh (safety 1), s: the run guards' reference.
+  double initial_stable_dt() const { return initial_stable_dt_; }
   long long steps() const { return steps_; }
   // The history row of the current state.
   HistoryRecord history_record() const;
