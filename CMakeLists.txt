@@ -153,6 +153,16 @@ add_test(NAME DocsNumbers.TandemStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DI
 add_test(NAME DocsNumbers.LargeDeformationStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/large_deformation_study.py --check --program $<TARGET_FILE:wheelsoil>)
 add_test(NAME Report.UnitsAndKeyResults COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/output/test_report.py)
+# The Python API (tests/python, pytest): its round trips and errors against the command line, and
+# its parameter studies on local processes and on a Dask LocalCluster of two workers.
+if(WHEELSOIL_PYTHON)
+  foreach(suite api study)
+    add_test(NAME Python.${suite}
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python/test_${suite}.py)
+    set_tests_properties(Python.${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;WHEELSOIL_PROGRAM=$<TARGET_FILE:wheelsoil>;OMP_NUM_THREADS=2")
+  endforeach()
+endif()
 
 if(WHEELSOIL_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -95,7 +95,8 @@ class PySimulation {
     return to_python(stepped_->summary());
   }
 
-  py::object run(const std::filesystem::path& directory, bool overwrite, bool figures) {
+  py::object run(const std::filesystem::path& directory, bool overwrite, bool figures, bool restart,
+                 std::optional<double> checkpoint_every) {
     refuse_after_run("run");
     if (sim_->steps() > 0)
       throw InputError("run(): this simulation has stepped to t = " + std::to_string(sim_->time()) +
@@ -103,6 +104,10 @@ class PySimulation {
     RunOptions options;
     options.directory = directory;
     options.overwrite = overwrite;
+    options.restart = restart;
+    if (checkpoint_every && !(*checkpoint_every > 0.0))
+      throw InputError("checkpoint_every: expected a positive time in seconds, found " + std::to_string(*checkpoint_every));
+    options.checkpoint_every = checkpoint_every;
     options.threads = threads_;
     options.handle_signals = false;  // Python's own handlers stay (SignalCheck asks them)
     SignalCheck check;
@@ -218,9 +223,12 @@ void bind_simulation(py::module_& m) {
       .def("contacts", &contacts, "The contact nodes now and their forces, every wheel's: a dict of columns.")
       .def("summary", &PySimulation::summary, "summary.json of the run so far (after run(): the run's).")
       .def("run", &PySimulation::run, py::arg("directory"), py::arg("overwrite") = false,
-           py::arg("figures") = true,
+           py::arg("figures") = true, py::arg("restart") = false, py::arg("checkpoint_every") = py::none(),
            "Runs from the start with the command line's outputs in `directory` (history.csv, contacts.csv, fields, "
-           "summary.json; with figures, those of `wheelsoil plot`); returns the summary.");
+           "summary.json; with figures, those of `wheelsoil plot`); returns the summary. restart: continue the run "
+           "in `directory` from its checkpoint (CheckpointError when it cannot); checkpoint_every: simulated "
+           "seconds between checkpoints. Ctrl-C stops it as SIGINT stops the command line's: \"interrupted\", "
+           "with a checkpoint, then KeyboardInterrupt.");
 }
 
 }  // namespace wheelsoil::python
