@@ -1,7 +1,7 @@
 # wheelsoil: the two commands of the README, and a few more.
 #   make demo   install dependencies, build, run the 707-class gear landing on soil A (outputs, figures, report)
 #   make test   install dependencies, build, run the test suite
-.PHONY: all deps configure build program demo reproduce test test-sanitize bench clean
+.PHONY: all deps configure build program demo reproduce test test-sanitize bench install clean
 
 JOBS ?= $(shell nproc)
 DEMO_DIR ?= out/demo-landing-gear
@@ -44,6 +44,12 @@ test-sanitize: deps
 	@# `make test`; under the sanitizers they would re-run whole studies many times slower and
 	@# reach no code the other tests do not.
 	@ctest --preset debug -j $(JOBS) -E '^DocsNumbers[.]'
+
+# The program, its plot scripts and the Python module where Debian's python3 finds them (PREFIX,
+# default /usr/local: bin/wheelsoil, share/wheelsoil/scripts, lib/python3.X/dist-packages/wheelsoil).
+PREFIX ?= /usr/local
+install: build
+	@cmake --install build/release --prefix $(PREFIX)
 
 bench: build
 	@./build/release/wheelsoil_bench --benchmark_counters_tabular=true
