@@ -74,7 +74,7 @@ class PySimulation {
 
   double time() const { return sim_->time(); }
   long long steps() const { return sim_->steps(); }
-  int threads() const { return threads_; }
+  int threads() const { return stepped_->threads(); }
   std::optional<std::string> stop_reason() const {
     if (outcome_) return outcome_->ok() ? outcome_->end_reason : outcome_->status;
     return stepped_->stop_reason();
@@ -108,7 +108,7 @@ class PySimulation {
     if (checkpoint_every && !(*checkpoint_every > 0.0))
       throw InputError("checkpoint_every: expected a positive time in seconds, found " + std::to_string(*checkpoint_every));
     options.checkpoint_every = checkpoint_every;
-    options.threads = threads_;
+    options.threads = stepped_->threads();
     options.handle_signals = false;  // Python's own handlers stay (SignalCheck asks them)
     SignalCheck check;
     options.stop_requested = [&check]() -> const char* { return check() ? "KeyboardInterrupt" : nullptr; };
