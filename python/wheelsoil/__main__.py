@@ -30,7 +30,12 @@ def main(argv=None):
                 print("wheelsoil sweep: error: --scheduler needs Dask's distributed module "
                       "(Debian: apt-get install python3-distributed)", file=sys.stderr)
                 return 2
-            client = Client(args.scheduler)
+            try:
+                client = Client(args.scheduler, timeout="15s")
+            except OSError as e:
+                print(f"wheelsoil sweep: error: cannot reach the Dask scheduler at {args.scheduler}: {e}",
+                      file=sys.stderr)
+                return 2
         directory = args.directory or f"out/sweep/{__import__('pathlib').Path(args.scenario).stem}"
         table = sweep(args.scenario, axes, overrides=plain, client=client, directory=directory,
                       overwrite=args.overwrite, resume=args.resume, quiet=args.quiet, as_dataframe=False)

@@ -29,6 +29,11 @@ constexpr const char* kPythonDir = WHEELSOIL_PYTHON_DIR;
 #else
 constexpr const char* kPythonDir = "";
 #endif
+#ifdef WHEELSOIL_PYTHON_INSTALL_DIR
+constexpr const char* kPythonInstallDir = WHEELSOIL_PYTHON_INSTALL_DIR;  // relative to the prefix
+#else
+constexpr const char* kPythonInstallDir = "";
+#endif
 
 // The share/wheelsoil folder of an installed program (`make install`): beside its bin/, or
 // nothing for a program in its build tree.
@@ -110,11 +115,15 @@ ScriptRun run_python_module(const std::vector<std::string>& arguments) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(kPython, ec))
     return {-1, std::string(kPython) + " not found; the Python module needs Python 3 (scripts/install-deps)"};
-  // The module of this build first (an installed program's is where Debian's python3 finds it).
+  // The module of this program first: an installed program's beside its prefix's bin/, else the
+  // build tree's.
   std::vector<std::string> env_strings;
   const char* path = std::getenv("PYTHONPATH");
-  if (!installed_share() && *kPythonDir != '\0')
-    env_strings.push_back(std::string("PYTHONPATH=") + kPythonDir + (path && *path ? std::string(":") + path : ""));
+  const std::optional<std::filesystem::path> share = installed_share();
+  const std::string module_dir =
+      share ? (share->parent_path().parent_path() / kPythonInstallDir).string() : std::string(kPythonDir);
+  if (!module_dir.empty())
+    env_strings.push_back("PYTHONPATH=" + module_dir + (path && *path ? std::string(":") + path : ""));
   for (char** e = environ; *e; ++e)
     if (env_strings.empty() || std::strncmp(*e, "PYTHONPATH=", 11) != 0) env_strings.emplace_back(*e);
   std::vector<char*> envp;

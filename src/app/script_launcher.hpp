@@ -38,9 +38,9 @@ struct ScriptRun {
 ScriptRun run_script(const std::string& script_name, const std::vector<std::string>& arguments,
                      ScriptOutput output = ScriptOutput::shown);
 
-// Runs `kPython arguments...` (e.g. -m wheelsoil sweep ...) with this build's Python module first
-// on its path (compile definition WHEELSOIL_PYTHON_DIR; an installed program's module is where
-// Debian's python3 finds it) and waits for it, ignoring SIGINT and SIGTERM meanwhile: they reach
+// Runs `kPython arguments...` (e.g. -m wheelsoil sweep ...) with this program's Python module first
+// on its path (an installed program's under its prefix, compile definition
+// WHEELSOIL_PYTHON_INSTALL_DIR; else the build tree's, WHEELSOIL_PYTHON_DIR) and waits for it, ignoring SIGINT and SIGTERM meanwhile: they reach
 // the module, which stops cleanly.
 ScriptRun run_python_module(const std::vector<std::string>& arguments);
 
