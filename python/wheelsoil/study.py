@@ -29,39 +29,12 @@ def split_sets(sets):
         key, eq, value = s.partition("=")
         if not eq or not key:
             raise _wheelsoil.InputError(f"--set {s}: expected KEY=VALUE or KEY=V1,V2,...")
-        values = _split_top_level(value)
+        values = _wheelsoil.split_top_level(value)
         if len(values) == 1:
             plain.append(s)
         else:
             axes[key] = values
     return axes, plain
-
-
-def _split_top_level(text):
-    parts, current, depth, quote = [], "", 0, ""
-    k = 0
-    while k < len(text):
-        c = text[k]
-        if quote:
-            current += c
-            if quote == '"' and c == "\\" and k + 1 < len(text):
-                k += 1
-                current += text[k]
-            elif c == quote:
-                quote = ""
-        elif c in "\"'":
-            quote = c
-            current += c
-        elif c == "," and depth == 0:
-            parts.append(current.strip())
-            current = ""
-        else:
-            depth += c in "[{"
-            depth -= c in "]}"
-            current += c
-        k += 1
-    parts.append(current.strip())
-    return parts
 
 
 def _input_files(scenario, overrides):

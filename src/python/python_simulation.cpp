@@ -177,6 +177,26 @@ py::dict fields(py::object self) {
   return out;
 }
 
+// The nodal forces the step does not store (an interior node's acceleration is made from its force
+// without keeping it): m a on every free component, N per metre of width; a prescribed component's
+// reaction is not computed (NaN there).
+py::dict nodal_forces(const PySimulation& p) {
+  const SoilModel& soil = p.simulation().soil();
+  const NodalState& n = soil.nodes();
+  const py::ssize_t rows = soil.mesh().jmax + 1, cols = soil.mesh().imax + 1;
+  py::array_t<double> fx({rows, cols}), fy({rows, cols});
+  double* x = fx.mutable_data();
+  double* y = fy.mutable_data();
+  for (std::size_t k = 0; k < n.mass.size(); ++k) {
+    x[k] = n.fixed_x[k] ? std::numeric_limits<double>::quiet_NaN() : n.mass[k] * n.ax[k];
+    y[k] = n.fixed_y[k] ? std::numeric_limits<double>::quiet_NaN() : n.mass[k] * n.ay[k];
+  }
+  py::dict out;
+  out["fx"] = fx;
+  out["fy"] = fy;
+  return out;
+}
+
 py::dict contacts(const PySimulation& p) {
   py::dict out;
   py::list node, edge, x, y, angle, normal, tangential, state, body;
@@ -220,6 +240,9 @@ void bind_simulation(py::module_& m) {
       .def("fields", &fields,
            "The soil's nodal and element arrays: read-only numpy views without copies, kept alive by the "
            "simulation (docs/python.md, \"Fields\").")
+      .def("nodal_forces", &nodal_forces,
+           "The total force on each node, N per metre of width (new arrays, not views): mass times acceleration "
+           "on every free component, NaN on a prescribed one, whose reaction is not computed.")
       .def("contacts", &contacts, "The contact nodes now and their forces, every wheel's: a dict of columns.")
       .def("summary", &PySimulation::summary, "summary.json of the run so far (after run(): the run's).")
       .def("run", &PySimulation::run, py::arg("directory"), py::arg("overwrite") = false,

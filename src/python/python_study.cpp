@@ -50,6 +50,8 @@ py::dict describe(const SweepPlan& p, const SweepVariant& v) {
 }  // namespace
 
 void bind_study(py::module_& m) {
+  m.def("split_top_level", &split_top_level, py::arg("value"),
+        "VALUE split at the commas outside brackets, braces and quotes (the command line's KEY=V1,V2).");
   py::class_<SweepPlan>(m, "StudyPlan",
                         "The variants of a parameter study, validated (wheelsoil.sweep makes it; "
                         "study/sweep_plan.hpp).")

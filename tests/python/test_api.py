@@ -115,6 +115,19 @@ def test_fields_are_views_without_copies():
     np.testing.assert_array_equal(kept, final)
 
 
+def test_nodal_forces_balance_the_soil_at_rest():
+    # The soil alone under gravity, at rest on its geostatic state (model.md 2.4): the residual
+    # force balances gravity and the stresses at every node, so the total force m a is round-off
+    # against a node's weight (below 1e-9 of m g, the residual force's own balance).
+    sim = wheelsoil.Simulation(wheelsoil.Scenario.load(None, {"wheel.enabled": False, "boundaries.bottom": "roller"}))
+    sim.step(3)
+    f, mass = sim.nodal_forces(), sim.fields()["mass"]
+    free = ~np.isnan(f["fy"])
+    assert free.any() and np.isnan(f["fy"]).any()  # the bottom's rollers prescribe vy
+    weight = mass * 9.81
+    assert np.all(np.abs(f["fy"][free]) <= 1e-9 * weight[free])
+
+
 def test_views_stay_valid_through_remaps():
     # An ALE soil's remaps rewrite the arrays in place (docs/python.md, "Fields"): a view taken
     # before them reads the remapped state.
