@@ -7,6 +7,7 @@ grid and profile files it names) and brings its outputs back as bytes, so the wo
 shared file system; each variant's outputs land in DIRECTORY/<variant>/ on the caller's machine.
 """
 import concurrent.futures
+import multiprocessing
 import os
 import pathlib
 import subprocess
@@ -163,9 +164,13 @@ def _report(name, outcome_row, quiet, done, total):
 
 
 def _executor(client, jobs):
+    """The local processes: started by a fork server, a fresh process that imports the module and
+    forks the workers, not by forking the caller, whose OpenMP and thread-team threads a forked
+    child would lack."""
     if client is not None:
         return None
-    return concurrent.futures.ProcessPoolExecutor(max_workers=jobs or os.cpu_count() or 1)
+    return concurrent.futures.ProcessPoolExecutor(max_workers=jobs or os.cpu_count() or 1,
+                                                  mp_context=multiprocessing.get_context("forkserver"))
 
 
 def sweep(base, axes, client=None, directory="out/study", overrides=None, overwrite=False, resume=False,
