@@ -4,7 +4,18 @@
 // strut (Milwitzky and Cook, NACA Report 1154). SI, whole tire (not per unit width).
 #include <optional>
 
+#include "parameters/choice_words.hpp"
+
 namespace wheelsoil {
+
+// How the wing lift on the sprung mass follows the aircraft's speed (docs/model.md 5.5):
+//   constant:      L = K_L m_s g (a touch-down and the first metres of a roll);
+//   speed_squared: L = K_L m_s g (v_x / v_x0)^2, v_x the axle's horizontal speed and v_x0 its
+//                  speed at the start (the lift of a wing at a constant angle of attack, which
+//                  falls as the aircraft slows: a ground roll).
+enum class LiftLaw { constant, speed_squared };
+// The words of gear.lift_law ("constant", "speed-squared").
+const ChoiceWords<LiftLaw>& lift_law_words();
 
 struct StrutParameters {
   double stroke = 0.0;               // usable stroke, m
@@ -24,7 +35,8 @@ struct StrutParameters {
 
 struct GearParameters {
   double sprung_mass = 0.0;       // kg, the share of the aircraft's mass on this tire
-  double lift_factor = 1.0;       // K_L: wing lift / weight of that share, constant
+  double lift_factor = 1.0;       // K_L: wing lift / weight of that share at the start speed
+  LiftLaw lift_law = LiftLaw::constant;
   double horizontal_force = 0.0;  // N, thrust minus aerodynamic drag on the share, + forward
   StrutParameters strut;
 };

@@ -2,6 +2,11 @@
 
 namespace wheelsoil {
 
+const ChoiceWords<LiftLaw>& lift_law_words() {
+  static const ChoiceWords<LiftLaw> words{{"constant", LiftLaw::constant}, {"speed-squared", LiftLaw::speed_squared}};
+  return words;
+}
+
 // With lift L on the sprung mass the two fall together with a = ((m_s + m_w) g - L) / (m_s + m_w),
 // so the strut holds the wheel with F = m_w (a - g) = -m_w L / (m_s + m_w) (tension), which the
 // stop carries at the stroke s_0 = (F - A_a p_0) / k_e.
@@ -13,8 +18,9 @@ LandingGear attach_landing_gear(RigidWheel& wheel, const GearParameters& g, doub
   const double s0 = (flight_force - g.strut.preload()) / g.strut.end_stop_stiffness;
   wheel.set_axle_force(flight_force / b);
   LandingGear gear;
-  gear.sprung = std::make_unique<SprungMass>(ms / b, (ms * gravity - lift) / b, wheel.y() + s0, wheel.vy(),
-                                             wheel.instance());
+  const SprungMass::Lift law{lift / b, g.lift_law == LiftLaw::speed_squared, wheel.vx()};
+  gear.sprung =
+      std::make_unique<SprungMass>(ms / b, (ms * gravity - lift) / b, law, wheel.y() + s0, wheel.vy(), wheel.instance());
   gear.strut = std::make_unique<StrutCoupling>(wheel, *gear.sprung, g.strut, b);
   return gear;
 }

@@ -20,7 +20,7 @@ void StrutCoupling::couple(SoilModel&, double, double kick_dt, const std::vector
   const double per_width = force_.total() / width_;
   wheel_.set_axle_force(per_width);
   kick_dt_ = kick_dt;
-  sprung_.accept_strut_force(per_width, v_before[sprung_block_][0], kick_dt);
+  sprung_.accept_strut_force(per_width, v_before[sprung_block_][0], kick_dt, wheel_.vx());
 }
 
 StrutEnergies StrutCoupling::pending() const {

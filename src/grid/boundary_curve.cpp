@@ -35,6 +35,8 @@ const char* curve_kind_name(CurveKind kind) {
       return "line";
     case CurveKind::sinusoid:
       return "sinusoid";
+    case CurveKind::bump:
+      return "bump";
     case CurveKind::arc:
       return "arc";
     case CurveKind::polyline:
@@ -61,6 +63,19 @@ BoundaryCurve BoundaryCurve::sinusoid(Point2 from, Point2 to, double amplitude, 
   c.kind_ = CurveKind::sinusoid;
   c.amplitude_ = amplitude;
   c.waves_ = waves;
+  return c;
+}
+
+BoundaryCurve BoundaryCurve::bump(Point2 from, Point2 to, double center_x, double length, double height) {
+  BoundaryCurve c = line(from, to);
+  if (from.x == to.x) throw std::invalid_argument("a bump needs a chord that is not vertical");
+  if (!(length > 0.0)) throw std::invalid_argument("a bump needs a positive length");
+  if (!(center_x > std::min(from.x, to.x) && center_x < std::max(from.x, to.x)))
+    throw std::invalid_argument("the bump's centre x = " + std::to_string(center_x) + " m is not between the ends");
+  c.kind_ = CurveKind::bump;
+  c.amplitude_ = height;
+  c.bump_start_ = center_x - 0.5 * length;
+  c.bump_length_ = length;
   return c;
 }
 
@@ -140,6 +155,12 @@ Point2 BoundaryCurve::point(double t) const {
       const double bulge = amplitude_ * (1.0 - std::cos(2.0 * std::numbers::pi * waves_ * s));
       return from_ + s * chord + bulge * chord_normal(chord);
     }
+    case CurveKind::bump: {
+      const Point2 chord = to_ - from_;
+      const double u = (from_.x + s * chord.x - bump_start_) / bump_length_;  // 0..1 across the bump
+      const double rise = u > 0.0 && u < 1.0 ? 0.5 * amplitude_ * (1.0 - std::cos(2.0 * std::numbers::pi * u)) : 0.0;
+      return from_ + s * chord - rise * chord_normal(chord);
+    }
     case CurveKind::arc: {
       const double a = from_rad_ + s * (to_rad_ - from_rad_);
       return {center_.x + radius_ * std::cos(a), center_.y + radius_ * std::sin(a)};
@@ -168,6 +189,14 @@ Point2 BoundaryCurve::derivative(double t) const {
       const Point2 chord = to_ - from_;
       const double w = 2.0 * std::numbers::pi * waves_;
       d = chord + (amplitude_ * w * std::sin(w * s)) * chord_normal(chord);
+      break;
+    }
+    case CurveKind::bump: {
+      const Point2 chord = to_ - from_;
+      const double u = (from_.x + s * chord.x - bump_start_) / bump_length_;
+      const double w = 2.0 * std::numbers::pi;
+      const double slope = u > 0.0 && u < 1.0 ? 0.5 * amplitude_ * w * std::sin(w * u) * chord.x / bump_length_ : 0.0;
+      d = chord - slope * chord_normal(chord);
       break;
     }
     case CurveKind::arc: {

@@ -11,6 +11,9 @@
 //   sinusoid  the chord from -> to plus amplitude (1 - cos(2 pi waves t)) along the chord's normal
 //             (the +y side of a left-to-right chord): y = y_from + amplitude (1 - cos(2 pi waves
 //             (x - x_from)/(x_to - x_from))) for a horizontal chord, exactly model.md 6.4
+//   bump      the chord from -> to with one 1 - cos bump of length L and height h (up positive, so
+//             against the chord's normal) centred at x = x_c: y = y_chord - h (1 - cos(2 pi (x -
+//             x_c + L/2) / L)) / 2 for |x - x_c| < L/2 on a horizontal chord
 //   arc       center + radius (cos a, sin a), a from from_deg to to_deg; angles as model.md 1
 //             (atan2(y, x) with y down, so they increase clockwise on the screen)
 //   polyline  straight segments through points, parametrised by arc length
@@ -37,13 +40,16 @@ inline Point2 operator*(double s, Point2 a) {
 }
 double distance(Point2 a, Point2 b);
 
-enum class CurveKind { line, sinusoid, arc, polyline, profile };
+enum class CurveKind { line, sinusoid, bump, arc, polyline, profile };
 const char* curve_kind_name(CurveKind kind);
 
 class BoundaryCurve {
  public:
   static BoundaryCurve line(Point2 from, Point2 to);
   static BoundaryCurve sinusoid(Point2 from, Point2 to, double amplitude, double waves);
+  // A bump centred at x = center_x, inside the chord's x range, on a chord that is not vertical.
+  // Throws std::invalid_argument otherwise or for a length that is not positive.
+  static BoundaryCurve bump(Point2 from, Point2 to, double center_x, double length, double height);
   static BoundaryCurve arc(Point2 center, double radius, double from_deg, double to_deg);
   // At least two points; consecutive points must differ. Throws std::invalid_argument.
   static BoundaryCurve polyline(std::vector<Point2> points);
@@ -70,7 +76,8 @@ class BoundaryCurve {
   CurveKind kind_ = CurveKind::line;
   bool reversed_ = false;
   Point2 from_{}, to_{};                  // line, sinusoid
-  double amplitude_ = 0.0, waves_ = 0.0;  // sinusoid
+  double amplitude_ = 0.0, waves_ = 0.0;  // sinusoid; amplitude_: a bump's height
+  double bump_start_ = 0.0, bump_length_ = 0.0;  // bump: its start x and length
   Point2 center_{};                       // arc
   double radius_ = 0.0, from_rad_ = 0.0, to_rad_ = 0.0;
   std::vector<Point2> points_;      // polyline, profile

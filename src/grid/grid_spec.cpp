@@ -97,6 +97,15 @@ BoundaryCurve make_curve(TableReader& r, const std::string& type) {
     require(r, "waves", "a number of waves");
     return BoundaryCurve::sinusoid(from, to, amplitude, read_number(r, "waves", 0.0));
   }
+  if (type == "bump") {
+    const Point2 from = read_point(r, "from"), to = read_point(r, "to");
+    const double x = read_length(r, "x"), length = read_length(r, "length"), height = read_length(r, "height");
+    try {
+      return BoundaryCurve::bump(from, to, x, length, height);
+    } catch (const std::invalid_argument& e) {
+      fail_at(r, "x", e.what());
+    }
+  }
   if (type == "arc") {
     const Point2 center = read_point(r, "center");
     const double radius = read_length(r, "radius");
@@ -118,8 +127,8 @@ BoundaryCurve make_curve(TableReader& r, const std::string& type) {
 
 // One curve table (model.md 6.4): type and the keys of that type; other keys are refused.
 BoundaryCurve read_curve(TableReader& r) {
-  require(r, "type", "one of line, sinusoid, arc, polyline, profile");
-  const std::string type = r.word("type", "", {"line", "sinusoid", "arc", "polyline", "profile"});
+  require(r, "type", "one of line, sinusoid, bump, arc, polyline, profile");
+  const std::string type = r.word("type", "", {"line", "sinusoid", "bump", "arc", "polyline", "profile"});
   BoundaryCurve curve;
   try {
     curve = make_curve(r, type);

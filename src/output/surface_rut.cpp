@@ -1,5 +1,6 @@
 #include "output/surface_rut.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -13,7 +14,7 @@ std::vector<SurfaceNodeState> surface_state(const SoilModel& soil) {
   std::vector<SurfaceNodeState> out;
   for (int i = 0; i <= m.imax; ++i) {
     const std::size_t n = m.node(i, 0);
-    out.push_back({m.x[n], soil.x(n), soil.nodes().ux[n], soil.nodes().uy[n]});
+    out.push_back({m.x[n], soil.x(n), soil.nodes().ux[n], soil.nodes().uy[n], m.y[n]});
   }
   return out;
 }
@@ -21,12 +22,12 @@ std::vector<SurfaceNodeState> surface_state(const SoilModel& soil) {
 std::optional<RutMeasure> measure_rut(const std::vector<SurfaceNodeState>& surface,
                                       double x_touchdown, double x_rear, double contact_length) {
   const double from = x_touchdown + contact_length, to = x_rear - contact_length;
-  double sum = 0.0;
+  double sum = 0.0, deepest = -HUGE_VAL;
   int count = 0;
   for (const SurfaceNodeState& s : surface)
-    if (s.x0 >= from && s.x0 <= to) sum += s.uy, ++count;
+    if (s.x0 >= from && s.x0 <= to) sum += s.uy, deepest = std::max(deepest, s.uy), ++count;
   if (count == 0) return std::nullopt;
-  return RutMeasure{sum / count, from, to, count};
+  return RutMeasure{sum / count, deepest, from, to, count};
 }
 
 std::string rut_missing_reason(double x_touchdown, double x_rear, double contact_length) {
@@ -48,11 +49,11 @@ const char* rut_kind(bool plastic_soil) { return plastic_soil ? "rut" : "residua
 
 void write_surface_csv(const std::filesystem::path& file,
                        const std::vector<SurfaceNodeState>& surface) {
-  std::string text = "i,x0,x,ux,uy\n";
-  char line[160];
+  std::string text = "i,x0,x,ux,uy,y0\n";
+  char line[200];
   for (std::size_t i = 0; i < surface.size(); ++i) {
     const SurfaceNodeState& s = surface[i];
-    std::snprintf(line, sizeof line, "%zu,%.10g,%.10g,%.10g,%.10g\n", i, s.x0, s.x, s.ux, s.uy);
+    std::snprintf(line, sizeof line, "%zu,%.10g,%.10g,%.10g,%.10g,%.10g\n", i, s.x0, s.x, s.ux, s.uy, s.y0);
     text += line;
   }
   write_file_atomically(file, text);

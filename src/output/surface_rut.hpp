@@ -2,8 +2,9 @@
 // The surface a run leaves (surface.csv) and the rut the wheel left in it (results.rut_depth),
 // model.md 10.
 //
-// surface.csv, at the end of a run: for every surface node (j = 0) its initial x, its x now, and
-// its displacement ux, uy (y down: uy > 0 is settlement). Behind the wheel of a plastic soil at
+// surface.csv, at the end of a run: for every surface node (j = 0) its initial x, its x now, its
+// displacement ux, uy (y down: uy > 0 is settlement) and its initial elevation y0 (y down: 0 on a
+// flat surface, negative on a crest of an uneven one). Behind the wheel of a plastic soil at
 // rest this is the permanent surface: the displacement has no elastic part to be taken out node
 // by node (what elastic strain remains is held by residual stress). A column integral of the
 // plastic strain was tried and dropped: under the wheel the plastic flow is a large horizontal
@@ -13,7 +14,8 @@
 // [x_touchdown + L, x_rear - L], with x_touchdown the wheel centre's x at the first contact,
 // x_rear the rear end of the contact patch at the end (the centre's x when out of contact) and L
 // the contact length at the end: one contact length at each end is left out, where the wheel
-// came down and where it still presses.
+// came down and where it still presses. rut_depth_max: the largest settlement of a node of the
+// same stretch.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -24,13 +26,14 @@
 namespace wheelsoil {
 
 struct SurfaceNodeState {
-  double x0, x, ux, uy;
+  double x0, x, ux, uy, y0;
 };
 
 std::vector<SurfaceNodeState> surface_state(const SoilModel& soil);
 
 struct RutMeasure {
   double depth;      // mean settlement, m
+  double deepest;    // largest settlement of a node, m
   double x_from, x_to;  // the stretch measured (initial x), m
   int nodes;         // surface nodes in it
 };

@@ -83,7 +83,7 @@ class PySimulation {
   Simulation& simulation() { return *sim_; }
 
   py::dict history() const {
-    const HistoryColumns& h = stepped_->history();
+    const HistoryColumns& h = run_history_ ? *run_history_ : stepped_->history();
     py::dict out;
     for (std::size_t k = 0; k < h.names.size(); ++k)
       out[py::str(h.names[k])] = py::array_t<double>(py::ssize_t(h.values[k].size()), h.values[k].data());
@@ -112,6 +112,8 @@ class PySimulation {
     options.handle_signals = false;  // Python's own handlers stay (SignalCheck asks them)
     SignalCheck check;
     options.stop_requested = [&check]() -> const char* { return check() ? "KeyboardInterrupt" : nullptr; };
+    run_history_.emplace();
+    options.on_history_row = [this](const HistoryRecord& row) { run_history_->add(row); };
     {
       py::gil_scoped_release release;
       outcome_ = sim_->run(options);
@@ -138,6 +140,7 @@ class PySimulation {
   std::unique_ptr<SteppedRun> stepped_;
   int threads_ = 1;
   std::optional<RunOutcome> outcome_;
+  std::optional<HistoryColumns> run_history_;  // the rows run() wrote
   nlohmann::json last_summary_;
 };
 

@@ -95,6 +95,7 @@ void RunRecorder::add_rut(const WheelRecord& w, const HistoryRecord& last,
   for (const ContactNodeReport& n : nodes) rear = std::min(rear, n.x), front = std::max(front, n.x);
   const std::optional<RutMeasure> rut = measure_rut(surface, w.peaks.x_touchdown, rear, front - rear);
   peaks["rut_depth"] = rut ? nlohmann::json(rut->depth) : nlohmann::json(nullptr);
+  peaks["rut_depth_max"] = rut ? nlohmann::json(rut->deepest) : nlohmann::json(nullptr);
   if (rut) peaks["rut_stretch"] = {rut->x_from, rut->x_to};
   if (!rut) peaks["rut_depth_missing"] = rut_missing_reason(w.peaks.x_touchdown, rear, front - rear);
   peaks["rut_kind"] = rut_kind(sim_.soil().constitutive_model().plastic_state() != nullptr);

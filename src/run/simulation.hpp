@@ -54,6 +54,8 @@ struct RunOptions {
   // Asked after every step: null to go on, or why the caller stops the run (the Python API's
   // KeyboardInterrupt), which then stops as a signal would: "interrupted", with a checkpoint.
   std::function<const char*()> stop_requested;
+  // Called with each history row as it is written (the Python API keeps them in memory).
+  std::function<void(const HistoryRecord&)> on_history_row;
 };
 
 struct RunOutcome {

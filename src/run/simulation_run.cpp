@@ -41,6 +41,12 @@ struct Simulation::Run {
 
   Run(Simulation& s, const RunOptions& o) : sim(s), options(o), recorder(s), contacts(s.contacts()) {}
 
+  // A history row written: the results take it, and the caller (RunOptions::on_history_row).
+  void take_row(const HistoryRecord& row) {
+    recorder.add(row);
+    if (options.on_history_row) options.on_history_row(row);
+  }
+
   // Loop state beside the simulation's own, in checkpoint order.
   void visit_progress(Archive& a) {
     a.value("run.initial_kinetic", initial_kinetic);
@@ -120,7 +126,7 @@ struct Simulation::Run {
       initial_kinetic = sim.kinetic_energy();
       const HistoryRecord& first = outputs->write_initial(sim.time());
       recorder.start(first);
-      recorder.add(first);
+      take_row(first);
     }
     guards.emplace(GuardLimits{}, sim.initial_stable_dt_, initial_kinetic);
   }
@@ -129,7 +135,7 @@ struct Simulation::Run {
   bool write_step_outputs() {
     const double t = sim.time();
     if (const HistoryRecord* row = outputs->write_history(sim.steps_, t)) {
-      recorder.add(*row);
+      take_row(*row);
       if (const auto reason = guards->check(sim.steps_, *row, *sim.soil_, *sim.integrator_, contacts)) {
         out.status = "stopped: " + *reason;
         out.end_reason = "stopped by a run guard";
@@ -213,7 +219,7 @@ struct Simulation::Run {
   }
 
   void finish() {
-    if (const HistoryRecord* row = outputs->finish(sim.time())) recorder.add(*row);
+    if (const HistoryRecord* row = outputs->finish(sim.time())) take_row(*row);
     out.steps = sim.steps_;
     out.end_time = sim.time();
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

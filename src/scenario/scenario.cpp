@@ -320,6 +320,13 @@ void read_gear(TableReader& r, WheelSpec& spec, nlohmann::json& echo) {
   GearParameters& g = spec.gear;
   g.sprung_mass = required_quantity(r, "sprung_mass", D::mass, Range::positive(), "\"17000 kg\"");
   g.lift_factor = r.quantity("lift_factor", D::dimensionless, g.lift_factor, Range::closed(0.0, 1.5));
+  g.lift_law = lift_law_words().value(r.word("lift_law", lift_law_words().word(g.lift_law), lift_law_words().words()));
+  // The horizontal speed at the start, of which a straight-down start (90 deg) keeps round-off.
+  const double start_vx = spec.wheel.speed * std::cos(spec.wheel.angle_deg * M_PI / 180.0);
+  if (g.lift_law == LiftLaw::speed_squared && !(start_vx > 1e-9 * spec.wheel.speed))
+    r.fail("lift_law", "\"constant\" for a wheel that starts without a forward speed (a lift that falls with the "
+                       "speed squared is relative to the speed at the start)",
+           "\"speed-squared\" with a horizontal speed of " + std::to_string(start_vx) + " m/s at the start");
   g.horizontal_force = r.quantity("horizontal_force", D::force, g.horizontal_force);
   TableReader sr(r.sub_table("strut"), r.name() + ".strut", r.file(), echo["strut"]);
   sr.record_units(r.units_sink());

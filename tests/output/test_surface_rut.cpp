@@ -1,5 +1,7 @@
 // surface.csv and results.rut_depth (output/surface_rut.hpp, model.md 10).
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <cmath>
@@ -24,7 +26,7 @@ namespace fs = std::filesystem;
 // exactly (arithmetic of five nodes).
 TEST(SurfaceRut, TheRutIsTheMeanSettlementBetweenOneContactLengthFromEachEnd) {
   std::vector<SurfaceNodeState> s;
-  for (int i = 0; i <= 10; ++i) s.push_back({0.1 * i, 0.1 * i, 0.0, 0.001 * i});
+  for (int i = 0; i <= 10; ++i) s.push_back({0.1 * i, 0.1 * i, 0.0, 0.001 * i, 0.0});
   // Touch-down at 0.2, rear of the patch at 0.9, contact length 0.15: nodes 0.4 .. 0.7.
   const auto rut = measure_rut(s, 0.2, 0.9, 0.15);
   ASSERT_TRUE(rut.has_value());
@@ -48,8 +50,8 @@ TEST(SurfaceRut, AMissingRutSaysWhyAndAMeasuredOneSaysWhatItIs) {
 }
 
 // A towed wheel on plastic soil A: the run writes surface.csv (one row per surface node), and
-// results.rut_depth is the mean of its uy over results.rut_stretch (to the 10 digits of the
-// file). The soil yields and keeps a rut: a positive settlement behind the wheel, below the
+// results.rut_depth is the mean of its uy over results.rut_stretch and results.rut_depth_max its
+// largest (to the 10 digits of the file); y0, the initial elevation, is 0 on the flat bin. The soil yields and keeps a rut: a positive settlement behind the wheel, below the
 // wheel's own sinkage.
 TEST(SurfaceRut, ATowedWheelOnPlasticSoilLeavesARutThatSurfaceCsvShows) {
   const fs::path dir = fs::temp_directory_path() / ("rut_" + std::to_string(getpid()));
@@ -73,21 +75,24 @@ TEST(SurfaceRut, ATowedWheelOnPlasticSoilLeavesARutThatSurfaceCsvShows) {
   std::ifstream csv(dir / "surface.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "i,x0,x,ux,uy");
+  EXPECT_EQ(line, "i,x0,x,ux,uy,y0");
   int rows = 0, inside = 0;
-  double sum = 0.0;
+  double sum = 0.0, deepest = -1e300;
   while (std::getline(csv, line)) {
     std::istringstream in(line);
     std::string field;
     std::vector<double> v;
     while (std::getline(in, field, ',')) v.push_back(std::stod(field));
-    ASSERT_EQ(v.size(), 5u);
+    ASSERT_EQ(v.size(), 6u);
+    EXPECT_EQ(v[5], 0.0);
     ++rows;
-    if (v[1] >= from && v[1] <= to) sum += v[4], ++inside;
+    if (v[1] >= from && v[1] <= to) sum += v[4], deepest = std::max(deepest, v[4]), ++inside;
   }
   EXPECT_EQ(rows, 81);  // nodes_x of the bin
   ASSERT_GT(inside, 0);
   EXPECT_NEAR(rut, sum / inside, 1e-9 * std::abs(rut));
+  EXPECT_NEAR(results["rut_depth_max"].get<double>(), deepest, 1e-9 * std::abs(deepest));
+  EXPECT_GE(deepest, rut);
   const double sinkage = results["peak_sinkage_ratio"].get<double>() * 12 * 0.0254;
   std::printf("  rut %.4g m over [%.3f, %.3f] m (%d nodes), peak sinkage %.4g m\n", rut, from, to, inside, sinkage);
   EXPECT_GT(rut, 0.0);

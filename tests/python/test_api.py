@@ -54,7 +54,8 @@ def test_history_is_that_of_the_command_line(tmp_path, program):
     # 9 significant digits (the file's format: a relative difference below 5e-9).
     overrides = {**SHORT, "output.probes": [[1.2, 0.2]]}
     subprocess.run([program, "run", "-q", "-o", str(tmp_path / "cli"), *cli_assignments(overrides)], check=True)
-    summary = wheelsoil.Simulation(wheelsoil.Scenario.load(None, overrides)).run(str(tmp_path / "py"))
+    ran = wheelsoil.Simulation(wheelsoil.Scenario.load(None, overrides))
+    summary = ran.run(str(tmp_path / "py"))
     assert summary["run"]["status"] == "completed"
     written = sorted(str(p.relative_to(tmp_path / "cli")) for p in (tmp_path / "cli").rglob("*") if p.is_file())
     assert {"history.csv", "contacts.csv", "probes.csv", "surface.csv", "fields.pvd"} <= set(written)
@@ -63,12 +64,16 @@ def test_history_is_that_of_the_command_line(tmp_path, program):
             assert (tmp_path / "cli" / name).read_bytes() == (tmp_path / "py" / name).read_bytes(), name
     cli = json.loads((tmp_path / "cli" / "summary.json").read_text())
     assert cli["results"] == summary["results"]
+    header, rows = read_csv(tmp_path / "cli" / "history.csv")
+    kept = ran.history()  # the rows run() wrote, kept as they were written
+    assert list(kept) == header and len(kept["time"]) == len(rows)
+    np.testing.assert_allclose(kept["drag_ratio"], [float(r[header.index("drag_ratio")]) for r in rows],
+                               rtol=5e-9, atol=1e-300)
 
     sim = wheelsoil.Simulation(wheelsoil.Scenario.load(None, overrides))
     while sim.step(7):
         pass
     assert sim.stop_reason == cli["results"]["end_reason"]
-    header, rows = read_csv(tmp_path / "cli" / "history.csv")
     history = sim.history()
     assert list(history) == header
     for k, name in enumerate(header):
