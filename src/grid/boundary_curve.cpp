@@ -37,6 +37,8 @@ const char* curve_kind_name(CurveKind kind) {
       return "sinusoid";
     case CurveKind::bump:
       return "bump";
+    case CurveKind::iso8608:
+      return "iso8608";
     case CurveKind::arc:
       return "arc";
     case CurveKind::polyline:
@@ -76,6 +78,14 @@ BoundaryCurve BoundaryCurve::bump(Point2 from, Point2 to, double center_x, doubl
   c.amplitude_ = height;
   c.bump_start_ = center_x - 0.5 * length;
   c.bump_length_ = length;
+  return c;
+}
+
+BoundaryCurve BoundaryCurve::iso8608(Point2 from, Point2 to, Iso8608Profile profile) {
+  BoundaryCurve c = line(from, to);
+  if (from.x == to.x) throw std::invalid_argument("an ISO 8608 profile needs a chord that is not vertical");
+  c.kind_ = CurveKind::iso8608;
+  c.road_ = std::move(profile);
   return c;
 }
 
@@ -161,6 +171,10 @@ Point2 BoundaryCurve::point(double t) const {
       const double rise = u > 0.0 && u < 1.0 ? 0.5 * amplitude_ * (1.0 - std::cos(2.0 * std::numbers::pi * u)) : 0.0;
       return from_ + s * chord - rise * chord_normal(chord);
     }
+    case CurveKind::iso8608: {
+      const Point2 chord = to_ - from_;
+      return from_ + s * chord - road_.elevation(from_.x + s * chord.x) * chord_normal(chord);
+    }
     case CurveKind::arc: {
       const double a = from_rad_ + s * (to_rad_ - from_rad_);
       return {center_.x + radius_ * std::cos(a), center_.y + radius_ * std::sin(a)};
@@ -197,6 +211,11 @@ Point2 BoundaryCurve::derivative(double t) const {
       const double w = 2.0 * std::numbers::pi;
       const double slope = u > 0.0 && u < 1.0 ? 0.5 * amplitude_ * w * std::sin(w * u) * chord.x / bump_length_ : 0.0;
       d = chord - slope * chord_normal(chord);
+      break;
+    }
+    case CurveKind::iso8608: {
+      const Point2 chord = to_ - from_;
+      d = chord - (road_.slope(from_.x + s * chord.x) * chord.x) * chord_normal(chord);
       break;
     }
     case CurveKind::arc: {

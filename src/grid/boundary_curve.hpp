@@ -14,6 +14,8 @@
 //   bump      the chord from -> to with one 1 - cos bump of length L and height h (up positive, so
 //             against the chord's normal) centred at x = x_c: y = y_chord - h (1 - cos(2 pi (x -
 //             x_c + L/2) / L)) / 2 for |x - x_c| < L/2 on a horizontal chord
+//   iso8608   the chord from -> to with a random profile of ISO 8608 (grid/iso8608_profile.hpp)
+//             raised on it: y = y_chord - z(x) on a horizontal chord (z up positive)
 //   arc       center + radius (cos a, sin a), a from from_deg to to_deg; angles as model.md 1
 //             (atan2(y, x) with y down, so they increase clockwise on the screen)
 //   polyline  straight segments through points, parametrised by arc length
@@ -21,6 +23,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "grid/iso8608_profile.hpp"
 
 namespace wheelsoil {
 
@@ -40,7 +44,7 @@ inline Point2 operator*(double s, Point2 a) {
 }
 double distance(Point2 a, Point2 b);
 
-enum class CurveKind { line, sinusoid, bump, arc, polyline, profile };
+enum class CurveKind { line, sinusoid, bump, iso8608, arc, polyline, profile };
 const char* curve_kind_name(CurveKind kind);
 
 class BoundaryCurve {
@@ -50,6 +54,8 @@ class BoundaryCurve {
   // A bump centred at x = center_x, inside the chord's x range, on a chord that is not vertical.
   // Throws std::invalid_argument otherwise or for a length that is not positive.
   static BoundaryCurve bump(Point2 from, Point2 to, double center_x, double length, double height);
+  // The profile z(x) raised on a chord that is not vertical.
+  static BoundaryCurve iso8608(Point2 from, Point2 to, Iso8608Profile profile);
   static BoundaryCurve arc(Point2 center, double radius, double from_deg, double to_deg);
   // At least two points; consecutive points must differ. Throws std::invalid_argument.
   static BoundaryCurve polyline(std::vector<Point2> points);
@@ -78,6 +84,7 @@ class BoundaryCurve {
   Point2 from_{}, to_{};                  // line, sinusoid
   double amplitude_ = 0.0, waves_ = 0.0;  // sinusoid; amplitude_: a bump's height
   double bump_start_ = 0.0, bump_length_ = 0.0;  // bump: its start x and length
+  Iso8608Profile road_;                          // iso8608
   Point2 center_{};                       // arc
   double radius_ = 0.0, from_rad_ = 0.0, to_rad_ = 0.0;
   std::vector<Point2> points_;      // polyline, profile

@@ -89,7 +89,28 @@ double read_degrees(TableReader& r, const std::string& key) {
   return has_angle_unit ? value * 180.0 / std::numbers::pi : value;
 }
 
-BoundaryCurve make_curve(TableReader& r, const std::string& type) {
+// An ISO 8608 profile (model.md 6.4): class, seed and the shortest wavelength; by default
+// kElementsPerShortestWave elements of the grid (`element_length`, 0 where the curve does not know
+// the grid: a grid file's side, which must give min_wavelength).
+BoundaryCurve make_iso8608(TableReader& r, double element_length) {
+  const Point2 from = read_point(r, "from"), to = read_point(r, "to");
+  require(r, "class", "an ISO 8608 roughness class, a letter \"A\" to \"H\"");
+  const std::string letter = r.word("class", "", {"A", "B", "C", "D", "E", "F", "G", "H"});
+  const std::uint64_t seed = std::uint64_t(r.integer("seed", 1, 0, LLONG_MAX));
+  if (!(element_length > 0.0))
+    require(r, "min_wavelength", "the shortest wave, a length (a grid file's curve does not know its grid)");
+  const double shortest = r.quantity("min_wavelength", dimensions::length, kElementsPerShortestWave * element_length,
+                                     Range::positive());
+  try {
+    return BoundaryCurve::iso8608(from, to, Iso8608Profile(letter[0], seed, std::min(from.x, to.x),
+                                                           std::max(from.x, to.x), shortest));
+  } catch (const std::invalid_argument& e) {
+    fail_at(r, "min_wavelength", e.what());
+  }
+}
+
+BoundaryCurve make_curve(TableReader& r, const std::string& type, double element_length) {
+  if (type == "iso8608") return make_iso8608(r, element_length);
   if (type == "line") return BoundaryCurve::line(read_point(r, "from"), read_point(r, "to"));
   if (type == "sinusoid") {
     const Point2 from = read_point(r, "from"), to = read_point(r, "to");
@@ -126,12 +147,13 @@ BoundaryCurve make_curve(TableReader& r, const std::string& type) {
 }
 
 // One curve table (model.md 6.4): type and the keys of that type; other keys are refused.
-BoundaryCurve read_curve(TableReader& r) {
-  require(r, "type", "one of line, sinusoid, bump, arc, polyline, profile");
-  const std::string type = r.word("type", "", {"line", "sinusoid", "bump", "arc", "polyline", "profile"});
+BoundaryCurve read_curve(TableReader& r, double element_length = 0.0) {
+  require(r, "type", "one of line, sinusoid, bump, iso8608, arc, polyline, profile");
+  const std::string type =
+      r.word("type", "", {"line", "sinusoid", "bump", "iso8608", "arc", "polyline", "profile"});
   BoundaryCurve curve;
   try {
-    curve = make_curve(r, type);
+    curve = make_curve(r, type, element_length);
   } catch (const std::invalid_argument& e) {
     fail_at(r, "type", e.what());
   }
@@ -320,7 +342,7 @@ GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nod
         std::to_string(nodes_x) + ", nodes_y = " + std::to_string(nodes_y));
   BoundaryCurve surface;
   try {
-    surface = as_grid_input_error([&] { return read_curve(r); });
+    surface = as_grid_input_error([&] { return read_curve(r, length / double(nodes_x - 1)); });
   } catch (const GridInputError& e) {
     throw GridInputError(name_the_scenario_file(e.what(), source_file));
   }

@@ -48,5 +48,39 @@ TEST(UnevenSurface, SinusoidalSurfaceUnderGravityStaysAtRest) {
   EXPECT_LT(vmax, 1e-8);
 }
 
+// A rough strip (ISO 8608 class D, slopes up to a few per cent on 10 m) under gravity: the residual
+// force cancels the geostatic imbalance of its uneven surface as of the sinusoid's, to the same
+// round-off bound.
+TEST(UnevenSurface, RoughStripUnderGravityStaysAtRest) {
+  Simulation sim(parse_scenario(R"(
+[domain]
+length = 10.0
+depth = 4.0
+nodes_x = 101
+nodes_y = 11
+packing_y = 0.4
+[domain.surface]
+type = "iso8608"
+from = [0.0, 0.0]
+to = [10.0, 0.0]
+class = "D"
+seed = 5
+[boundaries]
+firm_base_depth = 6.0
+[wheel]
+enabled = false
+)", "rough.toml"));
+  const StructuredMesh& mesh = sim.soil().mesh();
+  double lowest = 0.0, highest = 0.0;
+  for (int i = 0; i <= mesh.imax; ++i)
+    lowest = std::max(lowest, mesh.y[mesh.node(i, 0)]), highest = std::min(highest, mesh.y[mesh.node(i, 0)]);
+  EXPECT_GT(lowest - highest, 0.005);  // a rough surface: class D has centimetres over 10 m
+  for (int step = 0; step < 10000; ++step) sim.integrator().step(sim.system());
+  const NodalState& s = sim.soil().nodes();
+  double vmax = 0.0;
+  for (std::size_t n = 0; n < sim.soil().node_count(); ++n) vmax = std::max({vmax, std::abs(s.vx[n]), std::abs(s.vy[n])});
+  EXPECT_LT(vmax, 1e-8);
+}
+
 }  // namespace
 }  // namespace wheelsoil
