@@ -5,8 +5,7 @@ namespace wheelsoil {
 RunOutputs::RunOutputs(const std::filesystem::path& dir, const OutputParameters& o, double end_time, double time,
                        const SoilSystem& system, std::vector<const SoilContactInterface*> contacts,
                        const OutputPositions* restart)
-    : output_(o),
-      system_(system),
+    : system_(system),
       contacts_(std::move(contacts)),
       schedule_(o, end_time),
       probes_(system.soil(), o.probes) {

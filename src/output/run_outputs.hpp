@@ -49,7 +49,6 @@ class RunOutputs {
   void write_row(double time);
   void write_contacts(double time);  // every wheel's, in order
 
-  const OutputParameters& output_;
   const SoilSystem& system_;
   std::vector<const SoilContactInterface*> contacts_;  // every wheel's
   HistorySchedule schedule_;
