@@ -157,6 +157,10 @@ add_test(NAME DocsNumbers.GearStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}
 add_test(NAME DocsNumbers.PlasticStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py plastic)
 add_test(NAME DocsNumbers.CompactingSoilStudy
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py compacting)
+# The tables of docs/ground-roll.md (six 100 m ground rolls on the grid refined twice, minutes): the
+# slower tier, `make test-long` (label "long").
+add_test(NAME DocsNumbers.GroundRollStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py ground-roll)
+set_tests_properties(DocsNumbers.GroundRollStudy PROPERTIES LABELS long)
 # The tables of docs/tandem.md (six tandem and single-tire landings, about a second).
 add_test(NAME DocsNumbers.TandemStudy COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_study_tables.py tandem)
 add_test(NAME DocsNumbers.LargeDeformationStudy

@@ -1,7 +1,7 @@
 # wheelsoil: the two commands of the README, and a few more.
 #   make demo   install dependencies, build, run the 707-class gear landing on soil A (outputs, figures, report)
 #   make test   install dependencies, build, run the test suite
-.PHONY: all deps configure build program demo reproduce test test-sanitize bench install clean
+.PHONY: all deps configure build program demo reproduce test test-long test-sanitize bench install clean
 
 JOBS ?= $(shell nproc)
 DEMO_DIR ?= out/demo-landing-gear
@@ -34,8 +34,12 @@ demo: program
 reproduce: program
 	@bash scripts/reference_study.sh out/study
 
+# The suite without the long studies (label "long": minutes of runs each), which test-long runs.
 test: build
-	@ctest --preset release -j $(JOBS)
+	@ctest --preset release -j $(JOBS) -LE long
+
+test-long: build
+	@ctest --preset release -j $(JOBS) -L long
 
 test-sanitize: deps
 	@cmake --preset debug -DWHEELSOIL_WERROR=$${WHEELSOIL_WERROR:-OFF} >/dev/null
@@ -43,7 +47,7 @@ test-sanitize: deps
 	@# The doc-number checks (DocsNumbers.*) reproduce the release program's tables and run in
 	@# `make test`; under the sanitizers they would re-run whole studies many times slower and
 	@# reach no code the other tests do not.
-	@ctest --preset debug -j $(JOBS) -E '^DocsNumbers[.]'
+	@ctest --preset debug -j $(JOBS) -E '^DocsNumbers[.]' -LE long
 
 # The program, its plot scripts and the Python module where Debian's python3 finds them (PREFIX,
 # default /usr/local: bin/wheelsoil, share/wheelsoil/scripts, lib/python3.X/dist-packages/wheelsoil).

@@ -5,6 +5,7 @@
   /usr/bin/python3 scripts/check_study_tables.py plastic    # docs/plastic-soil.md, scripts/plastic_study.sh
   /usr/bin/python3 scripts/check_study_tables.py compacting # docs/compacting-soil.md, scripts/compacting_soil_study.py
   /usr/bin/python3 scripts/check_study_tables.py tandem     # docs/tandem.md, scripts/tandem_study.py
+  /usr/bin/python3 scripts/check_study_tables.py ground-roll  # docs/ground-roll.md, scripts/ground_roll_study.py
 
 Runs the study into a temporary directory (its figures too, so that docs/figures is left as it is),
 splits what it prints into Markdown tables and requires each to appear in the page verbatim.
@@ -24,6 +25,7 @@ STUDIES = {
     "plastic": ("scripts/plastic_study.sh", "docs/plastic-soil.md"),
     "compacting": ("scripts/compacting_soil_study.py", "docs/compacting-soil.md"),
     "tandem": ("scripts/tandem_study.py", "docs/tandem.md"),
+    "ground-roll": ("scripts/ground_roll_study.py", "docs/ground-roll.md"),
 }
 
 
