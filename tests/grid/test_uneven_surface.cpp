@@ -30,6 +30,15 @@ firm_base_depth = 6.0   # below the 4 m bottom (the default stratum, 3 m down, i
 enabled = false
 )";
 
+// The largest nodal speed after `steps` steps, m/s.
+double largest_speed_after(Simulation& sim, int steps) {
+  for (int step = 0; step < steps; ++step) sim.integrator().step(sim.system());
+  const NodalState& s = sim.soil().nodes();
+  double vmax = 0.0;
+  for (std::size_t n = 0; n < sim.soil().node_count(); ++n) vmax = std::max({vmax, std::abs(s.vx[n]), std::abs(s.vy[n])});
+  return vmax;
+}
+
 // The residual force (3.18) cancels the discrete imbalance of the piecewise-constant geostatic
 // stress exactly, so the domain must stay at rest to round-off: forces of order rho g h^2 ~ 1e4 N/m
 // times 1e-16 give accelerations ~1e-12 m/s^2; after 10 000 steps of ~1e-3 s the velocity stays
@@ -41,11 +50,7 @@ TEST(UnevenSurface, SinusoidalSurfaceUnderGravityStaysAtRest) {
   const double x_mid = mesh.x[mesh.node(mesh.imax / 4, 0)];
   const double expected = 0.3 * (1.0 - std::cos(2.0 * M_PI * 2.0 * x_mid / 10.0));
   EXPECT_NEAR(mesh.y[mesh.node(mesh.imax / 4, 0)], expected, 1e-9);
-  for (int step = 0; step < 10000; ++step) sim.integrator().step(sim.system());
-  const NodalState& s = sim.soil().nodes();
-  double vmax = 0.0;
-  for (std::size_t n = 0; n < sim.soil().node_count(); ++n) vmax = std::max({vmax, std::abs(s.vx[n]), std::abs(s.vy[n])});
-  EXPECT_LT(vmax, 1e-8);
+  EXPECT_LT(largest_speed_after(sim, 10000), 1e-8);
 }
 
 // A rough strip (ISO 8608 class D, slopes up to a few per cent on 10 m) under gravity: the residual
@@ -75,11 +80,7 @@ enabled = false
   for (int i = 0; i <= mesh.imax; ++i)
     lowest = std::max(lowest, mesh.y[mesh.node(i, 0)]), highest = std::min(highest, mesh.y[mesh.node(i, 0)]);
   EXPECT_GT(lowest - highest, 0.005);  // a rough surface: class D has centimetres over 10 m
-  for (int step = 0; step < 10000; ++step) sim.integrator().step(sim.system());
-  const NodalState& s = sim.soil().nodes();
-  double vmax = 0.0;
-  for (std::size_t n = 0; n < sim.soil().node_count(); ++n) vmax = std::max({vmax, std::abs(s.vx[n]), std::abs(s.vy[n])});
-  EXPECT_LT(vmax, 1e-8);
+  EXPECT_LT(largest_speed_after(sim, 10000), 1e-8);
 }
 
 }  // namespace
