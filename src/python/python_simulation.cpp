@@ -112,12 +112,13 @@ class PySimulation {
     options.handle_signals = false;  // Python's own handlers stay (SignalCheck asks them)
     SignalCheck check;
     options.stop_requested = [&check]() -> const char* { return check() ? "KeyboardInterrupt" : nullptr; };
-    run_history_.emplace();
-    options.on_history_row = [this](const HistoryRecord& row) { run_history_->add(row); };
+    HistoryColumns rows;
+    options.on_history_row = [&rows](const HistoryRecord& row) { rows.add(row); };
     {
       py::gil_scoped_release release;
-      outcome_ = sim_->run(options);
+      outcome_ = sim_->run(options);  // a refusal (InputError, CheckpointError) leaves the simulation as it was
     }
+    run_history_ = std::move(rows);
     last_summary_ = read_summary(outcome_->directory);
     if (check.raised()) throw py::error_already_set();
     if (figures && sim_->scenario().output.figures && !outcome_->already_completed && outcome_->status != "interrupted")

@@ -223,8 +223,10 @@ def test_checkpoint_error_and_run_once(tmp_path):
     sim.run(str(tmp_path / "once"), figures=False)
     with pytest.raises(wheelsoil.InputError, match="make a new Simulation"):
         sim.step()
+    refused = wheelsoil.Simulation(short())
     with pytest.raises(wheelsoil.InputError, match="holds"):
-        wheelsoil.Simulation(short()).run(str(tmp_path / "once"))  # never overwrites unless asked
+        refused.run(str(tmp_path / "once"))  # never overwrites unless asked
+    assert len(refused.history()["time"]) == 1 and refused.step() == 1  # a refused run() leaves it as it was
     wheelsoil.Simulation(short()).run(str(tmp_path / "once"), overwrite=True, figures=False)
 
 
