@@ -10,6 +10,7 @@ import concurrent.futures
 import multiprocessing
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -120,7 +121,11 @@ def run_variant(payload):
 
 
 def _store(directory, outcome):
-    directory.mkdir(parents=True, exist_ok=True)
+    """A variant's outputs into its folder, replacing what a previous run of it left there (only
+    reached with overwrite or resume: check_directory refuses a folder that holds a run otherwise)."""
+    if directory.exists():
+        shutil.rmtree(directory)
+    directory.mkdir(parents=True)
     for relative, data in outcome["files"].items():
         target = directory / relative
         target.parent.mkdir(parents=True, exist_ok=True)
