@@ -32,7 +32,8 @@ SteppedRun::SteppedRun(Simulation& simulation, int threads)
       recorder_(simulation),
       initial_kinetic_(simulation.kinetic_energy()),
       guards_(GuardLimits{}, simulation.initial_stable_dt(), initial_kinetic_),
-      updates_start_(simulation.soil().element_updates()) {
+      updates_start_(simulation.soil().element_updates()),
+      contacts_(simulation.contacts()) {
   const HistoryRecord first = sim_.history_record();
   recorder_.start(first);
   record(first);
@@ -59,9 +60,10 @@ long long SteppedRun::advance(long long max_steps, double until, const std::func
       sim_.step();
       ++taken;
       if (schedule_.row_due(sim_.steps(), sim_.time())) {
-        const HistoryRecord row = sim_.history_record();
-        record(row);
-        if (const auto reason = guards_.check(sim_.steps(), row, sim_.soil(), sim_.integrator(), sim_.contacts()))
+        // The row in the record kept for it (its capacity stays: no allocation but the columns' growth).
+        make_history_record(sim_.time(), sim_.system(), row_);
+        record(row_);
+        if (const auto reason = guards_.check(sim_.steps(), row_, sim_.soil(), sim_.integrator(), contacts_))
           stopped_ = "stopped: " + *reason, stopped_why_ = "stopped by a run guard";
       }
       schedule_.take_snapshots(sim_.time());

@@ -63,6 +63,8 @@ class SteppedRun {
   std::string stopped_why_;             // its end_reason
   std::uint64_t updates_start_;
   std::chrono::steady_clock::duration stepping_{};
+  std::vector<const SoilContactInterface*> contacts_;  // every wheel's, for the guards
+  HistoryRecord row_;                                  // the latest row, reused
 };
 
 }  // namespace wheelsoil
