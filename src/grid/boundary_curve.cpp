@@ -261,4 +261,17 @@ std::string BoundaryCurve::describe() const {
   return text + " from " + format_point(start()) + " to " + format_point(end());
 }
 
+double BoundaryCurve::y_at(double x) const {
+  double lo = 0.0, hi = 1.0;
+  if (x <= point(lo).x) return point(lo).y;
+  if (x >= point(hi).x) return point(hi).y;
+  // 60 halvings bring t to 1e-18, below the round-off of t itself.
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (point(mid).x < x ? lo : hi) = mid;
+  }
+  const Point2 a = point(lo), b = point(hi);
+  return b.x > a.x ? a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y) : a.y;
+}
+
 }  // namespace wheelsoil

@@ -68,6 +68,9 @@ class BoundaryCurve {
   Point2 derivative(double t) const;  // dP/dt (one-sided at polyline vertices)
   Point2 start() const { return point(0.0); }
   Point2 end() const { return point(1.0); }
+  // y of the curve at x, for a curve whose x grows along it (a surface that is a graph y(x)):
+  // P(t).x = x solved by bisection on t to round-off; the end values beyond the ends.
+  double y_at(double x) const;
   // The same curve run from end to start.
   BoundaryCurve reversed() const;
   // Points P(k/segments), k = 0..segments (polylines add their vertices): for plots and for

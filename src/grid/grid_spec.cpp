@@ -362,6 +362,30 @@ GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nod
   return spec;
 }
 
+BoundaryCurve runway_surface_curve(double element_length, double runway_end, const toml::table& surface_curve,
+                                   const std::filesystem::path& source_file) {
+  Echo echo;
+  TableReader r(&surface_curve, "domain.surface", source_file, echo.json);
+  BoundaryCurve surface;
+  try {
+    surface = as_grid_input_error([&] { return read_curve(r, element_length); });
+  } catch (const GridInputError& e) {
+    throw GridInputError(name_the_scenario_file(e.what(), source_file));
+  }
+  if (surface.start().x > surface.end().x) surface = surface.reversed();
+  const Point2 a = surface.start(), b = surface.end();
+  const double tol = 1e-9 * std::max(runway_end, 1.0);
+  if (std::abs(a.x) > tol || b.x < runway_end - tol) {
+    std::ostringstream found;
+    found << "(" << a.x << ", " << a.y << ") to (" << b.x << ", " << b.y << ")";
+    throw GridInputError(r.where_table() + ": expected a runway surface from x = 0 to at least x = " +
+                         std::to_string(runway_end) +
+                         " m (domain.length + domain.runway_length) with follow_wheel = true, found one from " +
+                         found.str());
+  }
+  return surface;
+}
+
 GridResult generate_grid(const GridSpec& spec) {
   GridResult out;
   RelaxationResult relaxed;

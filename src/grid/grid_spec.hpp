@@ -81,6 +81,12 @@ GridSpec grid_spec_for_surface(double length, double depth, int nodes_x, int nod
                                double line_packing_x, double line_packing_y, const toml::table& surface_curve,
                                const std::filesystem::path& source_file);
 
+// The surface curve of a window that follows the wheel (model.md 2.11, 6.5): the curve keys of
+// `surface_curve` as for grid_spec_for_surface, the curve running from x = 0 to at least
+// `runway_end` (m). Errors name `source_file` and the keys. Throws GridInputError.
+BoundaryCurve runway_surface_curve(double element_length, double runway_end, const toml::table& surface_curve,
+                                   const std::filesystem::path& source_file);
+
 // Generates the grid: algebraic initial grid, dynamic relaxation, quality. Does not throw for
 // non-convergence (check `converged`; `message` says why); throws GridInputError for a spec
 // that cannot be relaxed (fewer than 3 grid lines, bad relaxation settings).

@@ -50,8 +50,29 @@ GridSpec generated_grid_spec(const Scenario& s) {
 
 }  // namespace
 
+ColumnMesher column_mesher(const Scenario& s) {
+  const DomainParameters& d = s.domain;
+  const int nodes_x = refined_line_count(d.nodes_x, d.refine);
+  const int nodes_y = refined_line_count(d.nodes_y, d.refine);
+  ColumnMesher::Surface surface;
+  if (d.surface_curve) {
+    const std::filesystem::path source = s.file ? *s.file : std::filesystem::path("<scenario>");
+    const double runway_end = d.length + d.runway_length.value_or(0.0);
+    try {
+      BoundaryCurve curve = runway_surface_curve(d.length / double(nodes_x - 1), runway_end, *d.surface_curve, source);
+      // Beyond the curve's end (the last columns a run may reach past the runway), its end value.
+      surface = [curve = std::move(curve)](double x) { return curve.y_at(x); };
+    } catch (const GridInputError& e) {
+      throw InputError(e.what());
+    }
+  }
+  return ColumnMesher(d.length, d.depth, nodes_x, nodes_y, packing_per_interval(d.packing_y, nodes_y - 1),
+                      std::move(surface));
+}
+
 StructuredMesh build_mesh(const Scenario& s) {
   const DomainParameters& d = s.domain;
+  if (d.follow_wheel) return column_mesher(s).window();
   if (!d.grid_file && !d.surface_curve) return rectangle_mesh(d);  // checked by read_domain
   StructuredMesh mesh;
   try {

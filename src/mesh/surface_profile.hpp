@@ -3,6 +3,7 @@
 // interpolated linearly between them. Sinkage and the touch-down point are measured from it.
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "mesh/structured_mesh.hpp"
@@ -17,6 +18,8 @@ class SurfaceProfile {
       y_.push_back(mesh.y[mesh.node(i, 0)]);
     }
   }
+  // Surface nodes at x (ascending) and y.
+  SurfaceProfile(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {}
   // y0 at x; the end values beyond the ends.
   double y_at(double x) const {
     if (x <= x_.front()) return y_.front();

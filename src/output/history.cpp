@@ -12,7 +12,10 @@ namespace {
 void add_soil_history(HistorySection section, const SoilModel& soil, HistoryRecord& r) {
   const SoilEnergies& e = soil.energies();
   switch (section) {
-    case HistorySection::state: break;
+    case HistorySection::state:
+      // The runway x of a window that follows the wheel: its rear's reference x (model.md 2.11).
+      if (soil.follows_wheel()) r.add("window_x", soil.mesh().x[0]);
+      break;
     case HistorySection::kinetic: r.add("ke_soil", soil.kinetic_energy_after_update(), ColumnRole::kinetic); break;
     case HistorySection::internal:
       // The stress work less what plastic flow dissipated (model.md 12): stored and viscous.
@@ -29,6 +32,8 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
         r.add("energy_plastic", soil.plastic_dissipation(), ColumnRole::dissipated);
       // What the remaps of an ALE soil took from the stored energies (model.md 2.10).
       if (soil.settings().mesh_motion == MeshMotion::ale) r.add("energy_remap", e.remap, ColumnRole::dissipated);
+      // The kinetic energy the shifts of a window that follows the wheel took out (model.md 2.11).
+      if (soil.follows_wheel()) r.add("energy_window", e.window, ColumnRole::dissipated);
       break;
     case HistorySection::late_losses:
       r.add("energy_hourglass", e.hourglass, ColumnRole::dissipated);
@@ -45,7 +50,7 @@ void add_soil_history(HistorySection section, const SoilModel& soil, HistoryReco
 }
 
 void add_section(HistorySection section, const SoilSystem& system, HistoryRecord& r) {
-  if (section != HistorySection::state) add_soil_history(section, system.soil(), r);
+  add_soil_history(section, system.soil(), r);
   if (section == HistorySection::late_losses) return;
   for (const Body* b : system.bodies()) {
     r.set_prefix(b->history_prefix());

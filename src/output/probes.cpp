@@ -49,7 +49,7 @@ ProbeWriter::ProbeWriter(const SoilModel& soil, const std::vector<std::array<dou
       const double d = std::hypot(mesh.x[n] - x, mesh.y[n] - y);
       if (d < best) best = d, node = n;
     }
-    probes_.push_back({x, y, node, locate_element(mesh, x, y)});
+    probes_.push_back({x, y, node, locate_element(mesh, x, y), mesh.x[node]});
   }
 }
 
@@ -77,7 +77,9 @@ void ProbeWriter::write(const SoilModel& soil, double time) {
     append_number(row_, time, 9);
     row_ += ',';
     append_number(row_, (long long)p);
-    for (double v : {q.x, q.y, s.ux[q.node], s.uy[q.node], s.vx[q.node], s.vy[q.node], soil.sxx()[q.element],
+    // A window that follows the wheel carries its probes with it: their runway x grows.
+    const double x = q.x + (soil.mesh().x[q.node] - q.node_x0);
+    for (double v : {x, q.y, s.ux[q.node], s.uy[q.node], s.vx[q.node], s.vy[q.node], soil.sxx()[q.element],
                      soil.syy()[q.element], soil.sxy()[q.element]}) {
       row_ += ',';
       append_number(row_, v, 9);

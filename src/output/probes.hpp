@@ -30,6 +30,7 @@ class ProbeWriter {
   struct Probe {
     double x, y;
     std::size_t node, element;
+    double node_x0;  // the node's reference x at the start: a window that follows the wheel moves it
   };
   std::vector<Probe> probes_;
   std::FILE* file_ = nullptr;

@@ -11,6 +11,8 @@
 namespace wheelsoil {
 
 namespace {
+// Format 7: the soil's reference coordinates, its shifts and the window's record (a domain that
+// follows the wheel, model.md 2.11) and the soil energies' kinetic energy carried out of it.
 // Format 6: the records of a named wheel's parts carry its name (several wheels on one soil), and
 // the run's progress holds the peaks and measures of each wheel. Format 5: the arrays an ALE soil's
 // remap changes. Format 4: the contact holds points (surface nodes and edge points, model.md 5.2), not node
@@ -18,7 +20,7 @@ namespace {
 // progress the bottom's settlement history. Format 2: the central difference's half-step
 // velocities are stored after the kick of the step to come (solver/integrator.hpp), not before it
 // as in format 1.
-constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-6";
+constexpr char kCheckpointMagic[] = "wheelsoil-checkpoint-7";
 constexpr char kFormerMagicPrefix[] = "wheelsoil-checkpoint-";
 }  // namespace
 

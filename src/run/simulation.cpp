@@ -32,6 +32,7 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
     throw InputError(std::string("the scenario cannot be run: ") + e.what());
   }
   system_ = std::make_unique<SoilSystem>(*soil_);
+  if (scenario_.domain.follow_wheel) make_following_window();
   const SurfaceProfile surface(soil_->mesh());
   front_x_ = surface.front();
   rear_x_ = surface.rear();
@@ -43,6 +44,13 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)) {
   integrator_ = make_integrator(p.integrator, p.time_step, p.beta, p.gamma);
   integrator_->initialize(*system_, 0.0);
   initial_stable_dt_ = integrator_->stable_dt();
+  if (window_) {
+    for (WheelInstance& w : wheels_) window_contacts_.push_back(w.contact.get());
+    if (!wheels_.empty()) start_x_ = wheels_.front().wheel->x();
+    const DofLayout layout(system_->dof_blocks());
+    const std::vector<double*> v = integrator_->carried_velocities();
+    if (!v.empty()) window_vx_ = v[layout.index("soil.x")], window_vy_ = v[layout.index("soil.y")];
+  }
   if (scenario_.soil.mesh_motion == MeshMotion::ale) {
     ale_ = std::make_unique<AleRemapper>(*soil_, p.ale);
     ale_contacts_ = contacts();
@@ -67,7 +75,8 @@ void Simulation::add_wheel(const WheelSpec& spec, const SurfaceProfile& surface)
   w.spec = &spec;
   try {
     w.wheel = std::make_unique<RigidWheel>(spec.wheel, soil_->settings().gravity, surface, spec.instance);
-    w.contact = std::make_unique<SoilContactInterface>(*w.wheel, scenario_.contact, surface);
+    w.contact = std::make_unique<SoilContactInterface>(*w.wheel, scenario_.contact, surface,
+                                                       window_ ? &window_->runway() : nullptr);
   } catch (const std::invalid_argument& e) {
     throw InputError(table + ": " + e.what());
   }
@@ -93,15 +102,64 @@ std::vector<const SoilContactInterface*> Simulation::contacts() const {
   return c;
 }
 
+void Simulation::make_following_window() {
+  // model.md 2.11: a Lagrangian soil of whole per-element arrays whose entering columns start as
+  // the soil did.
+  const DomainParameters& d = scenario_.domain;
+  if (scenario_.soil.mesh_motion == MeshMotion::ale)
+    throw InputError("domain.follow_wheel = true needs solver.mesh_motion = \"lagrangian\": the window shifts "
+                     "the columns of a Lagrangian soil (model.md 2.11); found \"ale\"");
+  if (d.surface_curve && scenario_.soil_model.model == "modified-cam-clay")
+    throw InputError("domain.follow_wheel = true on a [domain.surface] curve needs a soil model whose history does "
+                     "not depend on its initial stress: modified-cam-clay sets each element's preconsolidation from "
+                     "it at the start, which an entering column of an uneven strip does not repeat (model.md 2.11); "
+                     "use a flat surface or another model");
+  window_ = std::make_unique<FollowingWindow>(column_mesher(scenario_), *soil_, *d.runway_length, d.lead());
+}
+
+bool Simulation::shift_window() {
+  if (!window_) throw std::logic_error("Simulation::shift_window: the domain does not follow the wheel");
+  if (trailing_patch_node() <= 1 || !window_->shift(*soil_, window_contacts_, window_vx_, window_vy_)) return false;
+  const StructuredMesh& mesh = soil_->mesh();
+  rear_x_ = mesh.x[mesh.node(0, 0)];
+  front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
+  return true;
+}
+
+int Simulation::trailing_patch_node() const {
+  int trailing = last_surface_node_;
+  for (const WheelInstance& w : wheels_)
+    for (const ContactNodeReport& c : w.contact->contact_nodes()) trailing = std::min(trailing, c.i);
+  return trailing;
+}
+
+void Simulation::follow_the_wheels() {
+  // The front of the leading wheel's contact patch (its lowest point in flight).
+  double leading = -HUGE_VAL;
+  for (const WheelInstance& w : wheels_) {
+    const std::vector<ContactNodeReport>& patch = w.contact->contact_nodes();
+    if (patch.empty()) leading = std::max(leading, w.wheel->surface().lowest_point().x);
+    for (const ContactNodeReport& c : patch) leading = std::max(leading, c.x);
+  }
+  if (wheels_.empty() || window_->after_step(*soil_, leading, trailing_patch_node(), window_contacts_, window_vx_, window_vy_) == 0) return;
+  const StructuredMesh& mesh = soil_->mesh();
+  rear_x_ = mesh.x[mesh.node(0, 0)];
+  front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
+}
+
 void Simulation::step() {
   integrator_->step(*system_);
   ++steps_;
   if (ale_) ale_->after_step(steps_, *soil_, ale_contacts_, ale_vx_, ale_vy_);
+  if (window_) follow_the_wheels();
 }
 
 std::optional<std::string> Simulation::stop_reason() const {
   if (integrator_->time() >= scenario_.solver.end_time * (1.0 - 1e-12)) return "end time reached";
   if (steps_ >= scenario_.solver.max_steps) return "max_steps reached";
+  if (window_)
+    if (auto reason = window_->stop_reason(wheels_.empty() ? 0.0 : wheels_.front().wheel->x() - start_x_))
+      return reason;
   return domain_end_reason();
 }
 
@@ -158,6 +216,16 @@ long long Simulation::run_until(double t) {
   return steps_ - start;
 }
 
+std::vector<SurfaceNodeState> Simulation::surface_state() const {
+  std::vector<SurfaceNodeState> out;
+  if (window_)
+    for (const SoilModel::DepartedSurfaceNode& d : window_->departed())
+      out.push_back({d.x0, d.x0 + d.ux, d.ux, d.uy, d.y0});
+  const std::vector<SurfaceNodeState> inside = wheelsoil::surface_state(*soil_);
+  out.insert(out.end(), inside.begin(), inside.end());
+  return out;
+}
+
 HistoryRecord Simulation::history_record() const { return make_history_record(time(), *system_); }
 
 double Simulation::kinetic_energy() const {
@@ -199,6 +267,13 @@ void Simulation::visit(Archive& a) {
   integrator_->visit(a);
   soil_->visit(a);
   if (ale_) ale_->visit(a);
+  if (window_) {
+    window_->visit(a);
+    a.value("window.start_x", start_x_);
+    const StructuredMesh& mesh = soil_->mesh();
+    rear_x_ = mesh.x[mesh.node(0, 0)];
+    front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
+  }
   // A named wheel's parts' records carry its name (InstanceName), so that two wheels' records
   // cannot be exchanged.
   for (Body* b : system_->bodies()) {

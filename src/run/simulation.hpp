@@ -18,8 +18,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/surface_rut.hpp"
 #include "run/ale_remapper.hpp"
 #include "run/checkpoint.hpp"
+#include "run/following_window.hpp"
 #include "run/progress_line.hpp"
 #include "scenario/scenario.hpp"
 #include "solver/history_record.hpp"
@@ -81,6 +83,10 @@ class Simulation {
 
   // Advances one time step. Throws InvertedElementError when an element inverts.
   void step();
+  // With a window that follows the wheel (domain.follow_wheel), shifts it by one column now, as a
+  // step does when the leading wheel nears its front; false when the runway has no column left.
+  // Throws std::logic_error for a fixed domain.
+  bool shift_window();
   // Steps until the time reaches `t` or the run cannot go on (stop_reason()); the steps taken.
   long long run_until(double t);
   // Why the run cannot take another step: the end time, max_steps, or a wheel at an end of the
@@ -93,6 +99,9 @@ class Simulation {
   long long steps() const { return steps_; }
   // The history row of the current state.
   HistoryRecord history_record() const;
+  // The surface the run leaves (surface.csv): every surface node of the window and, with a window
+  // that follows the wheel, before them those that left it, in runway order.
+  std::vector<SurfaceNodeState> surface_state() const;
   // Kinetic energy of the soil and the bodies with the evaluation velocities, J/m.
   double kinetic_energy() const;
 
@@ -110,6 +119,9 @@ class Simulation {
   const StrutCoupling* strut() const { return wheels_.empty() ? nullptr : wheels_.front().strut.get(); }
   // What the remaps of an ALE soil did (null for a Lagrangian soil).
   const AleRecord* ale_record() const { return ale_ ? &ale_->record() : nullptr; }
+  // The window that follows the wheel (domain.follow_wheel, model.md 2.11); null for a fixed
+  // domain.
+  const FollowingWindow* window() const { return window_.get(); }
   Integrator& integrator() { return *integrator_; }
   const Integrator& integrator() const { return *integrator_; }
   SoilSystem& system() { return *system_; }
@@ -138,6 +150,15 @@ class Simulation {
   std::unique_ptr<AleRemapper> ale_;
   double *ale_vx_ = nullptr, *ale_vy_ = nullptr;  // the integrator's half-step velocities of the soil
   std::vector<const SoilContactInterface*> ale_contacts_;  // whose held edges the mesh motion keeps
+  // The window that follows the wheel, the integrator's carried velocities of the soil it shifts
+  // (null when it carries none), every wheel's contact and the first wheel's x at the start.
+  std::unique_ptr<FollowingWindow> window_;
+  double *window_vx_ = nullptr, *window_vy_ = nullptr;
+  std::vector<SoilContactInterface*> window_contacts_;
+  double start_x_ = 0.0;
+  void make_following_window();
+  void follow_the_wheels();
+  int trailing_patch_node() const;  // the rear-most surface node of a contact patch
   double initial_stable_dt_ = 0.0;
   // The first wheel at an end of the domain, with the reason.
   std::optional<std::pair<const WheelInstance*, std::string>> domain_end() const;

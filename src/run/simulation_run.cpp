@@ -223,7 +223,7 @@ struct Simulation::Run {
     out.steps = sim.steps_;
     out.end_time = sim.time();
     out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    const std::vector<SurfaceNodeState> surface = surface_state(*sim.soil_);
+    const std::vector<SurfaceNodeState> surface = sim.surface_state();
     write_surface_csv(out.directory / "surface.csv", surface);
     SummaryParts parts = recorder.summary_parts(outputs->last_record(), surface, initial_kinetic, out.warnings);
     nlohmann::json warnings = sim.scenario_.warnings;

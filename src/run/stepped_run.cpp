@@ -92,7 +92,7 @@ void SteppedRun::close_history() {
 nlohmann::json SteppedRun::summary() const {
   const HistoryRecord now = sim_.history_record();
   std::vector<std::string> warnings;
-  SummaryParts parts = recorder_.summary_parts(now, surface_state(sim_.soil()), initial_kinetic_, warnings);
+  SummaryParts parts = recorder_.summary_parts(now, sim_.surface_state(), initial_kinetic_, warnings);
   const double wall = std::chrono::duration<double>(stepping_).count();
   const std::optional<std::string> reason = stop_reason();
   nlohmann::json all = sim_.scenario().warnings;

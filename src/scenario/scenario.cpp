@@ -71,6 +71,32 @@ void check_rectangle(const TableReader& r, const DomainParameters& d) {
          check.problem());
 }
 
+// domain.follow_wheel and its keys (model.md 2.11): a window of uniform columns.
+void read_following_window(TableReader& r, DomainParameters& d) {
+  d.follow_wheel = r.boolean("follow_wheel", d.follow_wheel);
+  d.runway_length = r.optional_quantity("runway_length", D::length, Range::positive());
+  d.window_lead = r.optional_quantity("window_lead", D::length, Range::positive());
+  if (!d.follow_wheel) {
+    for (const char* key : {"runway_length", "window_lead"})
+      if (r.has(key))
+        r.fail(key, "domain.follow_wheel = true (a fixed domain ends where its grid ends)", "follow_wheel = false");
+    return;
+  }
+  if (d.grid_file)
+    r.fail("follow_wheel", "a rectangle or a [domain.surface] with follow_wheel = true (entering columns are "
+                           "made by the column mesher, model.md 6.5), not a grid file", "domain.grid");
+  if (d.packing_x != 0.0)
+    r.fail("packing_x", "0 with follow_wheel = true (the window shifts by whole columns of one spacing)",
+           std::to_string(d.packing_x));
+  if (!d.runway_length)
+    r.fail("runway_length", "the travel after which a run with follow_wheel = true ends (length, m)", "none");
+  if (!(d.lead() < d.length))
+    r.fail(d.window_lead ? "window_lead" : "depth",
+           "a window lead (domain.window_lead, default domain.depth) below domain.length = " +
+               std::to_string(d.length) + " m, so that the window keeps soil behind the contact patch",
+           std::to_string(d.lead()) + " m");
+}
+
 void read_domain(TableReader& r, Scenario& s) {
   DomainParameters& d = s.domain;
   d.length = r.quantity("length", D::length, d.length, Range::positive());
@@ -99,6 +125,7 @@ void read_domain(TableReader& r, Scenario& s) {
     r.echo_value("surface", nlohmann::json::parse(json.str()));
   }
   if (!d.grid_file && !d.surface_curve) check_rectangle(r, d);
+  read_following_window(r, d);
   r.finish();
 }
 

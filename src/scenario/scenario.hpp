@@ -36,6 +36,13 @@ struct DomainParameters {
   std::optional<std::filesystem::path>
       grid_file;                             // a grid file (model.md 6.4) instead of the rectangle
   std::optional<toml::table> surface_curve;  // [domain.surface]: uneven surface curve
+  // A window that follows the wheel over a runway (model.md 2.11): its travel, m, after which
+  // the run ends, and how far ahead of the contact patch the front stays, m (domain.depth when
+  // not given).
+  bool follow_wheel = false;
+  std::optional<double> runway_length;
+  std::optional<double> window_lead;
+  double lead() const { return window_lead ? *window_lead : depth; }
 };
 
 struct SolverParameters {

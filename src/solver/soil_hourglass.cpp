@@ -37,18 +37,20 @@ bool SoilModel::hourglass_forces_active() const {
 }
 
 void SoilModel::initial_hourglass_shapes() {
+  hg_stiffness_.assign(element_count(), 0.0);
+  for (std::size_t e = 0; e < element_count(); ++e) initial_hourglass_shape(e);
+}
+
+void SoilModel::initial_hourglass_shape(std::size_t e) {
   // The constant shape and stiffness of the small-strain stiffness form (model.md 2.7.2).
   const double s = settings_.hourglass_strength, c11 = model_->constrained_modulus();
-  hg_stiffness_.assign(element_count(), 0.0);
-  for (std::size_t e = 0; e < element_count(); ++e) {
-    const auto nd = mesh_.element_nodes(e);
-    ElementGeometry g;
-    for (int q = 0; q < 4; ++q) g.x[q] = mesh_.x[nd[q]], g.y[q] = mesh_.y[nd[q]];
-    const MeanGradient grad = g.mean_gradient();
-    const HourglassCoefficients c = hourglass_coefficients(g, grad);
-    hg_c13_[e] = c.c13, hg_c24_[e] = c.c24;
-    hg_stiffness_[e] = s * c11 * hourglass_beta(grad, area0_[e]);
-  }
+  const auto nd = mesh_.element_nodes(e);
+  ElementGeometry g;
+  for (int q = 0; q < 4; ++q) g.x[q] = mesh_.x[nd[q]], g.y[q] = mesh_.y[nd[q]];
+  const MeanGradient grad = g.mean_gradient();
+  const HourglassCoefficients c = hourglass_coefficients(g, grad);
+  hg_c13_[e] = c.c13, hg_c24_[e] = c.c24;
+  hg_stiffness_[e] = s * c11 * hourglass_beta(grad, area0_[e]);
 }
 
 void SoilModel::apply_hourglass_correction(double* vx, double* vy) {

@@ -25,26 +25,16 @@ namespace wheelsoil {
 
 namespace {
 
-// Initial surface profile (j = 0), ascending in x: the geostatic stress uses the depth below it.
-class InitialSurface {
- public:
-  explicit InitialSurface(const StructuredMesh& mesh)
-      : x_(std::size_t(mesh.imax + 1)), y_(std::size_t(mesh.imax + 1)), imax_(mesh.imax) {
-    for (int i = 0; i <= mesh.imax; ++i)
-      x_[std::size_t(i)] = mesh.x[mesh.node(i, 0)], y_[std::size_t(i)] = mesh.y[mesh.node(i, 0)];
-  }
-  // Surface y above the point x (linear between surface nodes, constant beyond the ends).
-  double y_at(double xq) const {
-    const std::size_t k = std::size_t(std::clamp<std::ptrdiff_t>(
-        std::upper_bound(x_.begin(), x_.end(), xq) - x_.begin(), 1, imax_));
-    const double s = std::clamp((xq - x_[k - 1]) / (x_[k] - x_[k - 1]), 0.0, 1.0);
-    return y_[k - 1] + s * (y_[k] - y_[k - 1]);
-  }
-
- private:
-  std::vector<double> x_, y_;
-  int imax_;
-};
+// The initial surface (j = 0, the first imax + 1 reference positions) above the point x, linear
+// between surface nodes and constant beyond the ends: the geostatic stress uses the depth below it.
+double initial_surface_y(const StructuredMesh& mesh, double xq) {
+  const double* x = mesh.x.data();
+  const double* y = mesh.y.data();
+  const std::size_t k = std::size_t(
+      std::clamp<std::ptrdiff_t>(std::upper_bound(x, x + mesh.imax + 1, xq) - x, 1, mesh.imax));
+  const double s = std::clamp((xq - x[k - 1]) / (x[k] - x[k - 1]), 0.0, 1.0);
+  return y[k - 1] + s * (y[k] - y[k - 1]);
+}
 
 }  // namespace
 
@@ -77,42 +67,40 @@ void SoilModel::const_force_y_from_gravity_and_residual() {
 }
 
 void SoilModel::initialize_elements() {
-  const std::size_t ne = element_count();
-  const double rho0 = settings_.density;
   const double nu = model_->poisson_ratio();
   const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
-  const InitialSurface surface(mesh_);
+  for (std::size_t e = 0; e < element_count(); ++e) initialize_element(e, k0);
+}
+
+void SoilModel::initialize_element(std::size_t e, double k0) {
+  const double rho0 = settings_.density;
   // Element geometry, CV mass parts (3.10)-(3.13), mean-gradient coefficients (3.62)-(3.70).
-  for (std::size_t e = 0; e < ne; ++e) {
-    const auto nd = mesh_.element_nodes(e);
-    ElementGeometry g;
-    for (int k = 0; k < 4; ++k) g.x[k] = mesh_.x[nd[k]], g.y[k] = mesh_.y[nd[k]];
-    const double a = g.area();
-    if (!(min_corner_jacobian(g) > 0.0)) {  // a reflex or degenerate corner (model.md 2.9)
-      throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)),
-                                 int(e / std::size_t(mesh_.imax)), a, g);
-    }
-    area0_[e] = area_[e] = a;
-    density_[e] = rho0;
-    const double* x = g.x;
-    const double* y = g.y;
-    const double x0 = 0.25 * (x[0] + x[1] + x[2] + x[3]), y0 = 0.25 * (y[0] + y[1] + y[2] + y[3]);
-    for (int k = 0; k < 4; ++k) {
-      const int kp = (k + 1) % 4, km = (k + 3) % 4;
-      mk_[std::size_t(k)][e] =
-          rho0 * ((x[k] - x0) * (y[kp] - y[km]) - (y[k] - y0) * (x[kp] - x[km])) / 4.0;
-      nodes_.mass[nd[k]] += mk_[std::size_t(k)][e];
-    }
-    const MeanGradient g0 = g.mean_gradient_dividing(a);
-    gx13_[e] = g0.x13, gx24_[e] = g0.x24, gy13_[e] = g0.y13, gy24_[e] = g0.y24;
-    // Geostatic initial stress at the centroid depth (model.md 2.4): the depth below the initial
-    // surface above the centroid (y_c for a flat surface at y = 0).
-    if (settings_.initial_stress == InitialStress::geostatic) {
-      syy0_[e] = -rho0 * settings_.gravity * (y0 - surface.y_at(x0));
-      sxx0_[e] = szz0_[e] = k0 * syy0_[e];
-    }
-    sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
+  const auto nd = mesh_.element_nodes(e);
+  ElementGeometry g;
+  for (int k = 0; k < 4; ++k) g.x[k] = mesh_.x[nd[k]], g.y[k] = mesh_.y[nd[k]];
+  const double a = g.area();
+  if (!(min_corner_jacobian(g) > 0.0)) {  // a reflex or degenerate corner (model.md 2.9)
+    throw InvertedElementError(e, int(e % std::size_t(mesh_.imax)), int(e / std::size_t(mesh_.imax)), a, g);
   }
+  area0_[e] = area_[e] = a;
+  density_[e] = rho0;
+  const double* x = g.x;
+  const double* y = g.y;
+  const double x0 = 0.25 * (x[0] + x[1] + x[2] + x[3]), y0 = 0.25 * (y[0] + y[1] + y[2] + y[3]);
+  for (int k = 0; k < 4; ++k) {
+    const int kp = (k + 1) % 4, km = (k + 3) % 4;
+    mk_[std::size_t(k)][e] = rho0 * ((x[k] - x0) * (y[kp] - y[km]) - (y[k] - y0) * (x[kp] - x[km])) / 4.0;
+    nodes_.mass[nd[k]] += mk_[std::size_t(k)][e];
+  }
+  const MeanGradient g0 = g.mean_gradient_dividing(a);
+  gx13_[e] = g0.x13, gx24_[e] = g0.x24, gy13_[e] = g0.y13, gy24_[e] = g0.y24;
+  // Geostatic initial stress at the centroid depth (model.md 2.4): the depth below the initial
+  // surface above the centroid (y_c for a flat surface at y = 0).
+  if (settings_.initial_stress == InitialStress::geostatic) {
+    syy0_[e] = -rho0 * settings_.gravity * (y0 - initial_surface_y(mesh_, x0));
+    sxx0_[e] = szz0_[e] = k0 * syy0_[e];
+  }
+  sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
 }
 
 void SoilModel::prescribe_fixed_and_roller_sides() {

@@ -210,7 +210,9 @@ std::vector<std::vector<double>*> SoilModel::state_arrays() {
           &density_,  &hg_qx_,    &hg_qy_,    &fhg_x_,    &fhg_y_,
           // What the remap of an ALE soil changes (model.md 2.10), constant otherwise.
           &area0_, &mk_[0], &mk_[1], &mk_[2], &mk_[3], &nodes_.mass, &inv_mass_, &fres_x_, &fres_y_,
-          &fconst_y_, &sxx0_, &syy0_, &sxy0_, &szz0_};
+          &fconst_y_, &sxx0_, &syy0_, &sxy0_, &szz0_,
+          // What the shifts of a window that follows the wheel change (model.md 2.11).
+          &mesh_.x, &mesh_.y};
 }
 
 void SoilModel::visit(Archive& a) {
@@ -221,6 +223,8 @@ void SoilModel::visit(Archive& a) {
   a.value("soil.element_updates", element_updates_);
   a.value("soil.kinetic_after_update", kinetic_after_update_);
   a.value("soil.remaps", remaps_);
+  a.value("soil.window_shifts", window_shifts_);
+  a.value("soil.departed_dissipation", departed_dissipation_);
   // The last shape and hour-glass measurement (2.9), which the history reports until the next.
   for (double* v : {&quality_.min_scaled_jacobian, &quality_.min_corner_angle_deg, &quality_.max_corner_angle_deg,
                     &quality_.max_aspect_ratio, &quality_.worst_corner_angle_deg, &quality_.worst_centroid_x,
@@ -314,7 +318,8 @@ double SoilModel::kinetic_energy() const {
 
 double SoilModel::plastic_dissipation() const {
   const PlasticState* plastic = model_->plastic_state();
-  return plastic ? plastic->total_dissipation() : 0.0;
+  // With the columns that left a window that follows the wheel (model.md 2.11).
+  return plastic ? plastic->total_dissipation() + departed_dissipation_ : 0.0;
 }
 
 double SoilModel::constant_force_work() const {

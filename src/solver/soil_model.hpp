@@ -124,6 +124,9 @@ struct SoilEnergies {
   double surface_load_work = 0.0;    // work of the surface load
   double constant_force_work = 0.0;  // work of gravity and of the residual force
   double remap = 0.0;                // removed by the remaps of an ALE soil (model.md 2.10)
+  // Kinetic energy carried out of a window that follows the wheel by its shifts, less what the
+  // entering columns brought in (model.md 2.11).
+  double window = 0.0;
 };
 
 class SoilModel {
@@ -274,6 +277,33 @@ class SoilModel {
   // 2.7.2), J/m; 0 for the other controls.
   double hourglass_spring_energy(std::size_t begin, std::size_t end) const;
 
+  // A domain that follows the wheel (model.md 2.11; solver/soil_window_shift.cpp).
+  // prepare_window_shifts, once before the first shift: keeps the state of the front element
+  // column at the start (its stresses and the model's history), from which every entering
+  // column of the same reference geometry starts: the soil at rest, as at the start. Throws
+  // std::logic_error for an ALE soil or a model whose history is not whole per-element arrays.
+  void prepare_window_shifts();
+  // The surface node (i = 0, j = 0) a shift takes out of the window: its reference position and
+  // its displacement.
+  struct DepartedSurfaceNode {
+    double x0, y0, ux, uy;
+  };
+  // Shifts the window by one column toward +x: node column i takes the state of column i + 1 and
+  // element column i that of i + 1 (every array of the soil and the model's history, and the
+  // reference coordinates, so that nothing inside changes); node column 0 and element column 0
+  // leave; a column of undisturbed soil enters at the front, its nodes at (column_x, column_y)
+  // (jmax + 1 values each, surface first). The new rear nodes keep what the element column that
+  // left exerted on them (its current stress, hour-glass forces and weight) as a constant force,
+  // so that the cut emits no wave; the masses, the residual force (3.18) and the constant forces
+  // of the columns at both ends are rebuilt. carried_vx, carried_vy (may be null): the
+  // integrator's half-step velocities, shifted with the nodes (0 in the entering column); the
+  // kinetic energy of the balance is taken with them, else with the nodal velocities, and what
+  // the shift takes out is booked in energies().window. No allocation.
+  DepartedSurfaceNode shift_window(const double* column_x, const double* column_y, double* carried_vx,
+                                   double* carried_vy);
+  std::uint64_t window_shifts() const { return window_shifts_; }
+  bool follows_wheel() const { return !entering_y_.empty(); }
+
   // Checkpoints: every state variable that influences later steps.
   void visit(Archive& a);
 
@@ -297,6 +327,14 @@ class SoilModel {
   // (model.md 4.5); throws std::invalid_argument for a stratum not below the bottom.
   void make_firm_base();
   void compute_residual_force();
+  // Element e's geometry, CV mass parts (added to its nodes' masses), mean-gradient coefficients
+  // and geostatic initial stress (model.md 2.4), from the reference mesh.
+  void initialize_element(std::size_t e, double k0);
+  void initial_hourglass_shape(std::size_t e);
+  // The parts of shift_window (solver/soil_window_shift.cpp).
+  double keep_cut_as_constant_force(const double* vx, const double* vy);
+  void shift_arrays_one_column();
+  double enter_column(const double* column_x, const double* column_y, const double* vx, const double* vy);
   // The remap's parts (solver/soil_remap.cpp): F_int(sigma_0) + m g on the current mesh; the
   // corner and nodal masses of the current mesh and densities; the element means of a nodal
   // field, remapped; the change of those means given back to the nodes.
@@ -476,6 +514,13 @@ class SoilModel {
   std::vector<std::uint32_t> remap_node_stamp_;
   std::uint32_t remap_stamp_ = 0;
   std::uint64_t remaps_ = 0;
+  // A window that follows the wheel: the state every entering element column starts from (per
+  // row j: the front column's initial stresses, then the model's history arrays), the reference
+  // y of that column's nodes, the shifts so far and the plastic dissipation of the columns that
+  // left.
+  std::vector<double> entering_state_, entering_y_;
+  std::uint64_t window_shifts_ = 0;
+  double departed_dissipation_ = 0.0;
 };
 
 // Thrown by SoilModel::evaluate_forces for an element whose area is not positive (model.md 2.2,

@@ -9,12 +9,12 @@
 namespace wheelsoil {
 
 SoilContactInterface::SoilContactInterface(ContactBody& body, const ContactParameters& c,
-                                           const SurfaceProfile& surface)
+                                           const SurfaceProfile& surface, const SurfaceProfile* undisturbed)
     : body_(body),
       law_(make_friction_law(c)),
       centripetal_(c.centripetal),
       max_iterations_(c.max_iterations),
-      surface_(surface),
+      surface_(undisturbed ? *undisturbed : surface),
       imax_(int(surface.size()) - 1) {
   const std::size_t cap = std::size_t(imax_ + 1);
   in_contact_.assign(cap, 0);
@@ -593,6 +593,20 @@ void SoilContactInterface::add_history(HistorySection section, HistoryRecord& r)
 // next couple() has made them); the contact report is kept field by field
 // (its struct has padding, whose bytes must not reach the checkpoint): a restart that ends at
 // once still writes the end-of-run contacts.
+void SoilContactInterface::shift_window() {
+  auto shift = [](auto& v) {
+    if (v.empty()) return;
+    std::copy(v.begin() + 1, v.end(), v.begin());
+    v.back() = 0;
+  };
+  shift(in_contact_), shift(edge_in_contact_), shift(edge_allowed_depth_);
+  // The soil's marks moved with its nodes (surface nodes: n = i); the one of node 0 left.
+  coupled_.erase(std::remove(coupled_.begin(), coupled_.end(), std::size_t(0)), coupled_.end());
+  for (std::size_t& n : coupled_) --n;
+  for (ContactNodeReport& c : report_) --c.i;
+  for (ContactPoint& p : points_) --p.i, --p.n1, --p.n2;
+}
+
 void SoilContactInterface::visit(Archive& a) {
   std::size_t size = report_.size();
   a.value("contact.report_size", size);

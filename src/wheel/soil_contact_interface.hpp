@@ -76,7 +76,11 @@ class SoilContactInterface final : public Coupling {
  public:
   // `surface`: the undisturbed soil surface of `soil`'s mesh (the one the wheel was placed on).
   // `body`: the body it holds (the rigid wheel), which outlives it.
-  SoilContactInterface(ContactBody& body, const ContactParameters& contact, const SurfaceProfile& surface);
+  // `surface`: the soil's surface nodes (the window's); `undisturbed`: the surface the sinkage is
+  // measured from, when it reaches beyond the window (a domain that follows the wheel, model.md
+  // 2.11), else `surface`.
+  SoilContactInterface(ContactBody& body, const ContactParameters& contact, const SurfaceProfile& surface,
+                       const SurfaceProfile* undisturbed = nullptr);
 
   // A point of the soil surface that the body holds: a surface node (xi = 0, all of it on node
   // n1), or the point of an edge's interior deepest in the body (xi in (0, 1): 1 - xi of the
@@ -97,6 +101,9 @@ class SoilContactInterface final : public Coupling {
   void after_velocity_update(SoilModel& soil, const std::vector<double*>& v) override;
   void add_history(HistorySection section, HistoryRecord& record) const override;
   void visit(Archive& archive) override;
+  // The soil's window shifted by one column (SoilModel::shift_window, model.md 2.11): every
+  // per-node state moves with its node; the entering surface node is out of contact.
+  void shift_window();
 
   const ContactBody& body() const { return body_; }
   const FrictionLaw& friction_law() const { return *law_; }

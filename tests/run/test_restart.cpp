@@ -291,17 +291,17 @@ TEST(Restart, CheckpointOfAnotherScenarioOrVersionIsRefused) {
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);
   EXPECT_TRUE(read_bytes(dir / "summary.json") == summary);
 
-  // A checkpoint of the former format 5 (without a wheel's records named after it; the magic
+  // A checkpoint of the former format 6 (without the soil's reference coordinates; the magic
   // patched in place, the same length): refused with both formats named, not resumed.
   checkpoint = original;
-  const std::size_t magic_at = checkpoint.find("wheelsoil-checkpoint-6");
+  const std::size_t magic_at = checkpoint.find("wheelsoil-checkpoint-7");
   ASSERT_NE(magic_at, std::string::npos);
-  checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-5");
+  checkpoint.replace(magic_at, 22, "wheelsoil-checkpoint-6");
   write_checkpoint(checkpoint);
   const Result former = wheelsoil("run --restart " + dir.string() + " --quiet", dir.string() + ".log");
   EXPECT_EQ(former.status, 2);
-  EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-5\"; this wheelsoil reads "
-                               "\"wheelsoil-checkpoint-6\")"),
+  EXPECT_NE(former.output.find("another format (\"wheelsoil-checkpoint-6\"; this wheelsoil reads "
+                               "\"wheelsoil-checkpoint-7\")"),
             std::string::npos)
       << former.output;
   EXPECT_TRUE(read_bytes(dir / "history.csv") == history);

@@ -68,6 +68,22 @@ TEST(NoAllocation, AnAleLandingRemapsWithoutHeapAllocation) {
   EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 100 steps with remaps";
 }
 
+// A landing on a window that follows the wheel (model.md 2.11), its lead so long that the window
+// shifts as the wheel travels a column: the shifts move every array in place, the entering
+// column comes from the column mesher's scratch and the departed surface nodes' record was
+// reserved for the whole runway.
+TEST(NoAllocation, AWindowThatFollowsTheWheelShiftsWithoutHeapAllocation) {
+  Simulation sim(load_scenario(std::nullopt, {"output.vtk=false", "domain.follow_wheel=true",
+                                              "domain.runway_length=20.0", "domain.window_lead=2.8"}));
+  for (int s = 0; s < 20; ++s) sim.step();
+  ASSERT_GT(sim.contact()->observables().n_contact, 0);
+  const std::uint64_t shifts = sim.soil().window_shifts();
+  const long long before = g_allocations.load();
+  for (int s = 0; s < 100; ++s) sim.step();
+  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 100 steps with shifts";
+  EXPECT_GT(sim.soil().window_shifts(), shifts + 5);
+}
+
 // A 360 x 80 landing's raw snapshot is 8.2 MB. Its writer's room is 384 KiB (256 KiB of values,
 // 128 of bytes) whatever the mesh, and a snapshot's XML and sources a few kilobytes: the writer and
 // its first two snapshots allocate less than 1/8 of a file (the room 2.7 times over), and a later
