@@ -19,10 +19,14 @@ Runs `WHEELSOIL run` of each strip into STUDY_DIR (replaced) and prints two Mark
   - along the flat strip: the drag ratio, the sinkage, the strut force and the speed in 20 m
     stretches of the roll (means of the history rows whose axle is in the stretch), which show
     whether they reach a steady value;
+  - the flat roll again on windows that follow the tire (scenarios/ground-roll-follow-367-80.toml,
+    docs/model.md 2.11: its 20 m window with a 5 m lead, and 40 m windows with leads of 10 and
+    20 m) against the 100 m grid: the results, and the drag ratio and sinkage of each in the
+    stretches all cover;
 and, after them, the wall time of each run's time loop per metre of roll (one thread).
 Draws FIGURE_DIR/ground-roll-along.png (drag ratio, sinkage and strut force against the axle's x,
-every strip) and FIGURE_DIR/ground-roll-rut.png (the surface before and after the roll along the
-strip, flat and class C).
+every strip and the window) and FIGURE_DIR/ground-roll-rut.png (the surface before and after the
+roll along the strip: flat, class C, and the window's whole runway).
 """
 import argparse
 import csv
@@ -38,6 +42,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "scenarios" / "ground-roll-367-80.toml"
+# The same roll on a window that follows the tire (domain.follow_wheel, docs/model.md 2.11): the
+# scenario's 20 m window with a 5 m lead, and 40 m windows with 10 and 20 m leads (length m, lead
+# m), all of the strip's spacing (1/12 m).
+WINDOW_SCENARIO = ROOT / "scenarios" / "ground-roll-follow-367-80.toml"
+WINDOWS = [(20, 5), (40, 10), (40, 20)]
 # (label, ISO 8608 class or None, extra overrides): the strips, and the flat one with the lift of a
 # touch-down (14 CFR 25.473, K_L = 1) instead of the dumped lift of the scenario.
 STRIPS = [("flat", None, ())] + [(f"class {c}", c, ()) for c in "ABCD"] + [("flat, K_L = 1", None, ("gear.lift_factor=1.0",))]
@@ -48,10 +57,10 @@ def rough(letter):
     return f'domain.surface={{ type = "iso8608", from = [0.0, 0.0], to = [100.0, 0.0], class = "{letter}", seed = 1 }}'
 
 
-def run(program, sets, directory):
+def run(program, sets, directory, scenario=SCENARIO):
     """The run's summary; a run that stops (exit status 1) is reported with its status, bad input
     (2) is an error."""
-    command = [str(program), "run", str(SCENARIO), "-o", str(directory), "--overwrite", "--quiet", "--threads", "1"]
+    command = [str(program), "run", str(scenario), "-o", str(directory), "--overwrite", "--quiet", "--threads", "1"]
     for s in list(sets) + ["output.figures=false", "output.vtk=false"]:
         command += ["--set", s]
     done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -96,17 +105,54 @@ def strip_row(label, summary, h):
             f"{1e3 * r['rut_depth_max']:.1f} | {r['hourglass_energy_ratio']:.3f} |")
 
 
-def along_rows(h):
+def stretch_mean(h, key, start):
+    """The mean of `key` over the history rows whose axle lies in the stretch of the roll from
+    `start` (m from the axle's first x)."""
     x0 = h["x_w"][0]
-    rows = []
-    start = 0.0
-    while start + STRETCH <= h["x_w"][-1] - x0 + 1e-9:
-        inside = [k for k, x in enumerate(h["x_w"]) if start <= x - x0 < start + STRETCH]
-        pick = lambda key: [h[key][k] for k in inside]  # noqa: E731
-        rows.append(f"| {start:.0f}-{start + STRETCH:.0f} | {mean(pick('vx_w')):.1f} | {mean(pick('drag_ratio')):.3f} | "
-                    f"{1e3 * mean(pick('sinkage')):.1f} | {1e-3 * mean(pick('strut_force')):.0f} |")
+    return mean([h[key][k] for k, x in enumerate(h["x_w"]) if start <= x - x0 < start + STRETCH])
+
+
+def stretches(h):
+    """The starts of the whole stretches of the roll."""
+    starts, start = [], 0.0
+    while start + STRETCH <= h["x_w"][-1] - h["x_w"][0] + 1e-9:
+        starts.append(start)
         start += STRETCH
-    return rows
+    return starts
+
+
+def along_rows(h):
+    return [f"| {a:.0f}-{a + STRETCH:.0f} | {stretch_mean(h, 'vx_w', a):.1f} | {stretch_mean(h, 'drag_ratio', a):.3f} | "
+            f"{1e3 * stretch_mean(h, 'sinkage', a):.1f} | {1e-3 * stretch_mean(h, 'strut_force', a):.0f} |"
+            for a in stretches(h)]
+
+
+def window_tables(flat, windows, refine):
+    """The flat roll on the 100 m grid against the windows that follow the tire: the results, and
+    the stretches of the roll all cover."""
+    rows = []
+    for label, (_, summary, h, _) in [("100 m grid", flat)] + windows:
+        r, d = summary["results"], summary["derived"]
+        rows.append(f"| {label} | {d['elements']} | {h['x_w'][-1] - h['x_w'][0]:.1f} | {r['mean_drag_ratio']:.3f} | "
+                    f"{1e3 * r['peak_sinkage']:.1f} | {1e3 * r['rut_depth']:.1f} | {1e3 * r['rut_depth_max']:.1f} | "
+                    f"{r['hourglass_energy_ratio']:.3f} |")
+    results = [f"The flat roll on the 100 m grid and on windows that follow the tire (refine {refine})",
+               "",
+               "| domain | elements | roll (m) | mean drag ratio | peak sinkage (mm) | depression behind (mm) | deepest (mm) "
+               "| hour-glass energy ratio |",
+               "|---|---|---|---|---|---|---|---|"] + rows
+    every = [flat[2]] + [w[2] for _, w in windows]
+    common = [a for a in stretches(flat[2]) if all(a in stretches(h) for h in every)]
+    names = ["grid"] + [f"{length}/{lead} m" for length, lead in WINDOWS]
+    along = ["Along the flat roll, grid and windows, in 20 m stretches",
+             "",
+             "| roll (m) | " + " | ".join(f"drag ratio, {n}" for n in names) + " | "
+             + " | ".join(f"sinkage, {n} (mm)" for n in names) + " |",
+             "|---|" + "---|" * (2 * len(names))]
+    for a in common:
+        along.append(f"| {a:.0f}-{a + STRETCH:.0f} | " + " | ".join(f"{stretch_mean(h, 'drag_ratio', a):.3f}" for h in every)
+                     + " | " + " | ".join(f"{1e3 * stretch_mean(h, 'sinkage', a):.1f}" for h in every) + " |")
+    return "\n".join(results) + "\n\n" + "\n".join(along)
 
 
 def study(program, study_dir, figure_dir, refine, strips, extra_sets):
@@ -134,13 +180,26 @@ def study(program, study_dir, figure_dir, refine, strips, extra_sets):
                  "",
                  "| roll (m) | speed (m/s) | drag ratio | sinkage (mm) | strut force (kN) |",
                  "|---|---|---|---|---|"] + along_rows(runs[0][3])
-    if len(runs) == len(STRIPS):  # the figures of the whole study
+    window_text = ""
+    if not strips:  # the whole study: the flat roll again, on windows that follow the tire
+        windows = []
+        for length, lead in WINDOWS:
+            directory = study_dir / f"flat-window-{length}-{lead}"
+            sets = [f"domain.refine={refine}", f"domain.length={length}", f"domain.nodes_x={12 * length + 1}",
+                    f"domain.window_lead={lead}"] + list(extra_sets)
+            summary, wall = run(program, sets, directory, WINDOW_SCENARIO)
+            label = f"{length} m window, lead {lead} m"
+            windows.append((label, (directory, summary, history(directory), wall)))
+            runs.append((label, directory, summary, history(directory), wall))
+        window_text = "\n\n" + window_tables(runs[0][1:], windows, refine)
+    if not strips:  # the figures of the whole study
         draw_along(runs, figure_dir / "ground-roll-along.png")
-        draw_rut([runs[0], runs[3]], figure_dir / "ground-roll-rut.png")
+        draw_rut([runs[0], runs[3], runs[len(STRIPS)]], figure_dir / "ground-roll-rut.png")
     # The wall time of the time loop per metre of roll (summary.json run.wall_seconds; one thread):
     # not a table, as it is the machine's and not the model's.
     walls = ", ".join(f"{label} {1e3 * wall / (h['x_w'][-1] - h['x_w'][0]):.0f}" for label, _, _, h, wall in runs)
-    return "\n".join(table) + "\n\n" + "\n".join(along) + f"\n\nwall time per metre of roll (ms): {walls}"
+    return ("\n".join(table) + "\n\n" + "\n".join(along) + window_text +
+            f"\n\nwall time per metre of roll (ms): {walls}")
 
 
 def draw_along(runs, figure):

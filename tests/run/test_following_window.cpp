@@ -251,6 +251,25 @@ enabled = false
   EXPECT_EQ(mesh.y[mesh.node(mesh.imax, mesh.jmax)], 4.0);  // the flat bottom
 }
 
+// Two tires on one soil (scenarios/tandem-gear-367-80.toml, 1.42 m apart): the window follows the
+// front one's patch and keeps the rear one's inside; the run ends after the first wheel's runway.
+TEST(FollowingWindow, AWindowKeepsBothTiresOfATandemInside) {
+  Simulation sim(load_scenario(std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/tandem-gear-367-80.toml",
+                               {"domain.follow_wheel=true", "domain.runway_length=8", "domain.window_lead=2.0",
+                                "solver.end_time=0.3", "output.vtk=false", "output.figures=false"}));
+  sim.run_until(sim.scenario().solver.end_time);
+  ASSERT_TRUE(sim.stop_reason().has_value());
+  EXPECT_EQ(sim.stop_reason()->rfind("the wheel travelled the runway", 0), 0u) << *sim.stop_reason();
+  // The front patch reaches 2 m from the 9.1 m window's front after 4.8 of the 8 m: some 3.3 m of
+  // shifts, 40 columns of 8.3 cm.
+  EXPECT_GT(sim.soil().window_shifts(), 30u);
+  for (const SoilContactInterface* c : sim.contacts()) {
+    ASSERT_GT(c->observables().n_contact, 0);
+    EXPECT_GT(c->observables().first_node, 1);
+    EXPECT_LT(c->observables().last_node, sim.soil().mesh().imax);
+  }
+}
+
 // The column mesher on a flat surface is the rectangle: a `line` surface runs bit for bit as the
 // rectangle does.
 TEST(FollowingWindow, AFlatLineSurfaceGivesExactlyTheFlatResult) {

@@ -75,8 +75,8 @@ std::vector<DocumentedKey> documented_keys() {
   // A key row: "| `a.b` | ... |" with exactly five cells.
   const std::regex row(R"(^\|\s*`([A-Za-z0-9_]+(\.[A-Za-z0-9_]+)+)`\s*\|(.*)\|\s*$)");
   // "`model = "sls"`: ..." chooses for the keys of its section; "`wheel.motion = "gear"`: ..."
-  // names the key in full.
-  const std::regex chooser(R"re(^`([A-Za-z0-9_.]+) = "([^"]+)"`:.*)re");
+  // (or "`domain.follow_wheel = true`: ...") names the key in full.
+  const std::regex chooser(R"re(^`([A-Za-z0-9_.]+) = ("[^"]+"|true|false)`:.*)re");
   std::vector<DocumentedKey> keys;
   std::string selector, chosen;
   int n = 0;
@@ -100,8 +100,8 @@ std::vector<DocumentedKey> documented_keys() {
     const std::string prerequisite =
         selector.empty() ? ""
         : selector.find('.') != std::string::npos
-            ? selector + "=\"" + chosen + "\""
-            : key.substr(0, key.find('.')) + "." + selector + "=\"" + chosen + "\"";
+            ? selector + "=" + chosen
+            : key.substr(0, key.find('.')) + "." + selector + "=" + chosen;
     keys.push_back({key, def.substr(open + 1, close - open - 1), open == 0, n, prerequisite,
                     def.rfind("required", 0) == 0});
   }
