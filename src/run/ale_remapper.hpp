@@ -30,6 +30,8 @@ class AleRemapper {
   void after_step(long long steps, SoilModel& soil, const std::vector<const SoilContactInterface*>& contacts,
                   double* vx, double* vy);
   const AleRecord& record() const { return record_; }
+  // The soil of a window that follows the wheel shifted by one column (model.md 2.11).
+  void shift_window(const SoilModel& soil) { motion_.shift_window(soil.mesh()); }
   void visit(Archive& a) {  // checkpoints
     a.value("ale.record", record_);
     a.value("ale.quality_seen", quality_seen_);

@@ -25,21 +25,23 @@ FollowingWindow::FollowingWindow(ColumnMesher mesher, SoilModel& soil, double ru
 }
 
 int FollowingWindow::after_step(SoilModel& soil, double leading_x, int trailing_node,
-                                const std::vector<SoilContactInterface*>& contacts, double* vx, double* vy) {
+                                const std::vector<SoilContactInterface*>& contacts, double* vx, double* vy,
+                                AleRemapper* ale) {
   const StructuredMesh& mesh = soil.mesh();
   int made = 0;
   while (soil.x(mesh.node(mesh.imax, 0)) - leading_x < lead_ && trailing_node - made > 1 &&
-         shift(soil, contacts, vx, vy))
+         shift(soil, contacts, vx, vy, ale))
     ++made;
   return made;
 }
 
 bool FollowingWindow::shift(SoilModel& soil, const std::vector<SoilContactInterface*>& contacts, double* vx,
-                            double* vy) {
+                            double* vy, AleRemapper* ale) {
   if (shifts() >= capacity_) return false;
   mesher_.column(soil.mesh().imax + shifts() + 1, column_x_.data(), column_y_.data());
   departed_.push_back(soil.shift_window(column_x_.data(), column_y_.data(), vx, vy));
   for (SoilContactInterface* c : contacts) c->shift_window();
+  if (ale) ale->shift_window(soil);
   return true;
 }
 

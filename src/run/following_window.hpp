@@ -11,6 +11,7 @@
 
 #include "mesh/column_mesher.hpp"
 #include "mesh/surface_profile.hpp"
+#include "run/ale_remapper.hpp"
 #include "solver/soil_model.hpp"
 #include "solver/state_archive.hpp"
 #include "wheel/soil_contact_interface.hpp"
@@ -30,10 +31,12 @@ class FollowingWindow {
   // node of a contact patch, `trailing_node`, stays inside (a window too short for its wheels
   // stops at its rear end instead); the shifts made. vx, vy: the integrator's carried velocities
   // of the soil (null when it carries none). No allocation.
+  // `ale`: the remaps of an ALE soil, whose mesh motion shifts with it (null for a Lagrangian one).
   int after_step(SoilModel& soil, double leading_x, int trailing_node, const std::vector<SoilContactInterface*>& contacts,
-                 double* vx, double* vy);
+                 double* vx, double* vy, AleRemapper* ale);
   // One shift now (a caller's, or a test's); false when the runway has no column left.
-  bool shift(SoilModel& soil, const std::vector<SoilContactInterface*>& contacts, double* vx, double* vy);
+  bool shift(SoilModel& soil, const std::vector<SoilContactInterface*>& contacts, double* vx, double* vy,
+             AleRemapper* ale);
   // Why the run ends: the first wheel's `travel` (m) covers the runway, or the window cannot
   // shift further; nothing while it can go on.
   std::optional<std::string> stop_reason(double travel) const;

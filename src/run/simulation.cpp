@@ -103,12 +103,8 @@ std::vector<const SoilContactInterface*> Simulation::contacts() const {
 }
 
 void Simulation::make_following_window() {
-  // model.md 2.11: a Lagrangian soil of whole per-element arrays whose entering columns start as
-  // the soil did.
+  // model.md 2.11: a soil of whole per-element arrays whose entering columns start as the soil did.
   const DomainParameters& d = scenario_.domain;
-  if (scenario_.soil.mesh_motion == MeshMotion::ale)
-    throw InputError("domain.follow_wheel = true needs solver.mesh_motion = \"lagrangian\": the window shifts "
-                     "the columns of a Lagrangian soil (model.md 2.11); found \"ale\"");
   if (d.surface_curve && scenario_.soil_model.model == "modified-cam-clay")
     throw InputError("domain.follow_wheel = true on a [domain.surface] curve needs a soil model whose history does "
                      "not depend on its initial stress: modified-cam-clay sets each element's preconsolidation from "
@@ -119,7 +115,7 @@ void Simulation::make_following_window() {
 
 bool Simulation::shift_window() {
   if (!window_) throw std::logic_error("Simulation::shift_window: the domain does not follow the wheel");
-  if (trailing_patch_node() <= 1 || !window_->shift(*soil_, window_contacts_, window_vx_, window_vy_)) return false;
+  if (trailing_patch_node() <= 1 || !window_->shift(*soil_, window_contacts_, window_vx_, window_vy_, ale_.get())) return false;
   const StructuredMesh& mesh = soil_->mesh();
   rear_x_ = mesh.x[mesh.node(0, 0)];
   front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
@@ -141,7 +137,8 @@ void Simulation::follow_the_wheels() {
     if (patch.empty()) leading = std::max(leading, w.wheel->surface().lowest_point().x);
     for (const ContactNodeReport& c : patch) leading = std::max(leading, c.x);
   }
-  if (wheels_.empty() || window_->after_step(*soil_, leading, trailing_patch_node(), window_contacts_, window_vx_, window_vy_) == 0) return;
+  if (wheels_.empty() || window_->after_step(*soil_, leading, trailing_patch_node(), window_contacts_, window_vx_, window_vy_, ale_.get()) == 0)
+    return;
   const StructuredMesh& mesh = soil_->mesh();
   rear_x_ = mesh.x[mesh.node(0, 0)];
   front_x_ = mesh.x[mesh.node(mesh.imax, 0)];

@@ -1,6 +1,7 @@
 #include "solver/ale_mesh_motion.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 
 namespace wheelsoil {
@@ -25,14 +26,38 @@ AleMeshMotion::AleMeshMotion(const StructuredMesh& initial, AleSettings settings
   // that the initial grid (a tensor product of graded lines) is its fixed point.
   weights_.assign(initial.node_count(), Weights{});
   for (int j = 1; j < jmax_; ++j)
-    for (int i = 1; i < imax_; ++i) {
-      const std::size_t n = initial.node(i, j);
-      auto inverse = [&](std::size_t m) { return 1.0 / std::hypot(initial.x[m] - initial.x[n], initial.y[m] - initial.y[n]); };
-      Weights w{inverse(n - 1), inverse(n + 1), inverse(initial.node(i, j - 1)), inverse(initial.node(i, j + 1))};
-      const double sum = w.left + w.right + w.up + w.down;
-      weights_[n] = {w.left / sum, w.right / sum, w.up / sum, w.down / sum};
-    }
+    for (int i = 1; i < imax_; ++i) weights_[initial.node(i, j)] = laplacian_weights(initial, i, j);
   mark_remapped(initial.x, initial.y);
+}
+
+AleMeshMotion::Weights AleMeshMotion::laplacian_weights(const StructuredMesh& initial, int i, int j) {
+  const std::size_t n = initial.node(i, j);
+  auto inverse = [&](std::size_t m) { return 1.0 / std::hypot(initial.x[m] - initial.x[n], initial.y[m] - initial.y[n]); };
+  Weights w{inverse(n - 1), inverse(n + 1), inverse(initial.node(i, j - 1)), inverse(initial.node(i, j + 1))};
+  const double sum = w.left + w.right + w.up + w.down;
+  return {w.left / sum, w.right / sum, w.up / sum, w.down / sum};
+}
+
+void AleMeshMotion::shift_window(const StructuredMesh& reference) {
+  // Per node: the positions of the last remap and the Laplacian's weights move with their column;
+  // the entering column was last "remapped" at its reference positions, and the old front column,
+  // now inside, takes the weights of its reference neighbours.
+  auto shift = [](auto& v) {
+    if (v.size() > 1) std::copy(v.begin() + 1, v.end(), v.begin());
+  };
+  shift(last_x_), shift(last_y_), shift(weights_);
+  for (int j = 0; j <= jmax_; ++j) {
+    const std::size_t n = reference.node(imax_, j);
+    last_x_[n] = reference.x[n], last_y_[n] = reference.y[n];
+    weights_[n] = Weights{};
+    if (j > 0 && j < jmax_) weights_[reference.node(imax_ - 1, j)] = laplacian_weights(reference, imax_ - 1, j);
+  }
+  for (int i = 0; i <= imax_; ++i) x0_[std::size_t(i)] = reference.x[reference.node(i, 0)];
+  shortest_edges(last_x_, last_y_);
+  for (std::size_t n = 0; n < shortest_.size(); ++n) {
+    const double l = settings_.trigger_move * shortest_[n];
+    trigger2_[n] = l * l;
+  }
 }
 
 void AleMeshMotion::shortest_edges(const std::vector<double>& x, const std::vector<double>& y) {

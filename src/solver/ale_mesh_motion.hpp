@@ -68,9 +68,14 @@ class AleMeshMotion {
   // as those.
   bool moved_beyond_trigger(const double* x, const double* y) const;
   void mark_remapped(const std::vector<double>& x, const std::vector<double>& y);
+  // A window that follows the wheel shifted its soil by one column (SoilModel::shift_window,
+  // model.md 2.11); `reference`: the soil's reference mesh after the shift. No allocation.
+  void shift_window(const StructuredMesh& reference);
   void visit(Archive& a) {  // checkpoints: the positions of the last remap
     a.array("ale.last_x", last_x_);
     a.array("ale.last_y", last_y_);
+    a.array("ale.weights", weights_);  // a window that follows the wheel shifts them
+    a.array("ale.surface_x0", x0_);
     if (a.loading()) mark_remapped(std::vector<double>(last_x_), std::vector<double>(last_y_));
   }
 
@@ -85,6 +90,7 @@ class AleMeshMotion {
     double left = 0.0, right = 0.0, up = 0.0, down = 0.0;
   };
   std::vector<Weights> weights_;    // per interior node: the Laplacian's
+  static Weights laplacian_weights(const StructuredMesh& initial, int i, int j);
   std::vector<double> tx_, ty_;     // the interior's targets
   // An interior node whose target is closer than this fraction of its shortest edge stays: the
   // remap then leaves its elements' state bit for bit.

@@ -281,7 +281,7 @@ class SoilModel {
   // prepare_window_shifts, once before the first shift: keeps the state of the front element
   // column at the start (its stresses and the model's history), from which every entering
   // column of the same reference geometry starts: the soil at rest, as at the start. Throws
-  // std::logic_error for an ALE soil or a model whose history is not whole per-element arrays.
+  // std::logic_error for a model whose history is not whole per-element arrays.
   void prepare_window_shifts();
   // The surface node (i = 0, j = 0) a shift takes out of the window: its reference position and
   // its displacement.

@@ -30,8 +30,6 @@ std::size_t history_arrays(const ConstitutiveModel& model, std::size_t elements)
 }  // namespace
 
 void SoilModel::prepare_window_shifts() {
-  if (settings_.mesh_motion == MeshMotion::ale)
-    throw std::logic_error("a window that follows the wheel shifts a Lagrangian soil only");
   const std::size_t ne = element_count(), jmax = std::size_t(mesh_.jmax);
   if (model_->history_size() % ne != 0)
     throw std::logic_error("the model's history is not a set of per-element arrays: a window cannot shift it");

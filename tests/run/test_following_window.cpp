@@ -58,7 +58,12 @@ TEST(FollowingWindow, RefusesWhatCannotShiftByWholeColumns) {
   // The lead defaults to the depth (4 ft); a window no longer than it keeps nothing behind.
   EXPECT_NE(refusal(base + "length = 1.0\n").find("'domain.depth'"), std::string::npos);
   EXPECT_NE(refusal(base + "window_lead = 5.0\n").find("'domain.window_lead'"), std::string::npos);
-  EXPECT_NE(refusal(base + "[solver]\nmesh_motion = \"ale\"\n").find("needs solver.mesh_motion = \"lagrangian\""),
+  EXPECT_NE(refusal(base + "[domain.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [5.0, 0.0]\n")
+                .find("to at least x = 13.6576"),
+            std::string::npos);
+  EXPECT_NE(refusal(base + "[domain.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [20.0, 0.0]\n"
+                           "[soil]\nmodel = \"modified-cam-clay\"\n")
+                .find("modified-cam-clay"),
             std::string::npos);
 }
 
@@ -192,22 +197,30 @@ std::string state_of(Simulation& sim) {
 // run that was not interrupted, bit for bit: the window's offset (the soil's reference
 // coordinates), its record of the departed surface and the contact's shifted state are in it.
 TEST(FollowingWindow, RestartAcrossShiftsIsBitIdentical) {
-  const Scenario scenario = parse_scenario(
-      towed_scenario("length = 6.0\nnodes_x = 121\nfollow_wheel = true\nrunway_length = 4.0\nwindow_lead = 5.5\n"),
-      "restart.toml");
-  Simulation whole(scenario), first(scenario);
-  for (int s = 0; s < 150; ++s) first.step();
-  ASSERT_GT(first.soil().window_shifts(), 5u);
-  const std::string saved = state_of(first);
-  Simulation second(scenario);
-  ArchiveReader r(saved);
-  Archive a(r);
-  second.visit(a);
-  for (int s = 0; s < 300; ++s) whole.step();
-  for (int s = 0; s < 150; ++s) second.step();
-  EXPECT_GT(whole.soil().window_shifts(), first.soil().window_shifts());
-  EXPECT_TRUE(state_of(whole) == state_of(second));
-  EXPECT_EQ(whole.surface_state().size(), second.surface_state().size());
+  // A Lagrangian soil, and an ALE one remapped every 10 steps (its mesh motion shifts too).
+  for (const char* motion : {"", "[solver]\nmesh_motion = \"ale\"\n"}) {
+    SCOPED_TRACE(motion);
+    std::string text = towed_scenario(
+        "length = 6.0\nnodes_x = 121\nfollow_wheel = true\nrunway_length = 4.0\nwindow_lead = 5.5\n");
+    if (*motion) text.replace(text.find("[solver]\n"), 9, motion);
+    const Scenario scenario = parse_scenario(text, "restart.toml");
+    Simulation whole(scenario), first(scenario);
+    for (int s = 0; s < 150; ++s) first.step();
+    ASSERT_GT(first.soil().window_shifts(), 5u);
+    const std::string saved = state_of(first);
+    Simulation second(scenario);
+    ArchiveReader r(saved);
+    Archive a(r);
+    second.visit(a);
+    for (int s = 0; s < 300; ++s) whole.step();
+    for (int s = 0; s < 150; ++s) second.step();
+    EXPECT_GT(whole.soil().window_shifts(), first.soil().window_shifts());
+    if (*motion) {
+      EXPECT_GT(whole.ale_record()->remaps, first.ale_record()->remaps);
+    }
+    EXPECT_TRUE(state_of(whole) == state_of(second));
+    EXPECT_EQ(whole.surface_state().size(), second.surface_state().size());
+  }
 }
 
 // A rough strip (ISO 8608 class D) over the whole runway: the entering columns are meshed on the
@@ -268,6 +281,41 @@ TEST(FollowingWindow, AWindowKeepsBothTiresOfATandemInside) {
     EXPECT_GT(c->observables().first_node, 1);
     EXPECT_LT(c->observables().last_node, sim.soil().mesh().imax);
   }
+}
+
+// The plastic rut at 30 m/s (scenarios/plastic-speed-sweep.toml, plastic soil A, the ALE soil of
+// docs/large-deformation.md) on a 3 m window with a 1 m lead against the scenario's 6.1 m domain,
+// both over 2.9 m of travel: the two solve the same equations inside the window, which differ
+// only at its ends (1 m ahead of the patch, 2 m behind it, where the plastic rut has settled), and
+// the mean drag ratio agrees within 2 % (measured 0.4 %, 28 shifts), the rut behind the tire within
+// 5 % (measured 2.8 %: the window keeps each column's surface as it leaves, 2 m behind the patch,
+// where the soil has recovered all but the last of its elastic part).
+TEST(FollowingWindow, AnAleWindowCarriesThePlasticRutOfTheFixedDomain) {
+  const std::string file = std::string(WHEELSOIL_SOURCE_DIR) + "/scenarios/plastic-speed-sweep.toml";
+  const std::vector<std::string> at30{"wheel.speed=30", "wheel.omega=81.45", "solver.end_time=0.1",
+                                      "solver.mesh_motion=\"ale\"", "output.vtk=false", "output.figures=false"};
+  std::vector<std::string> windowed = at30;
+  for (const char* o : {"domain.length=3.048", "domain.nodes_x=41", "domain.follow_wheel=true",
+                        "domain.runway_length=2.9", "domain.window_lead=1.0"})
+    windowed.push_back(o);
+  Simulation fixed(load_scenario(file, at30)), window(load_scenario(file, windowed));
+  const std::vector<Sample> a = towed_run(window), b = towed_run(fixed);
+  EXPECT_GT(window.soil().window_shifts(), 20u);
+  EXPECT_GT(window.ale_record()->remaps, 100u);
+  const double end = std::min(a.back().t, b.back().t);
+  const double da = mean_of(a, 0.01, end, &Sample::drag_ratio), db = mean_of(b, 0.01, end, &Sample::drag_ratio);
+  EXPECT_NEAR(da, db, 0.02 * db);
+  auto rut = [](const Simulation& sim, double from, double to) {
+    double sum = 0.0;
+    int n = 0;
+    for (const SurfaceNodeState& s : sim.surface_state())
+      if (s.x0 >= from && s.x0 <= to) sum += s.uy, ++n;
+    return sum / n;
+  };
+  // The stretch both have left behind them: from one contact length after the touch-down to one
+  // before the rear of the patch at the end.
+  const double from = 1.0, to = window.wheel()->x() - 0.5;
+  EXPECT_NEAR(rut(window, from, to), rut(fixed, from, to), 0.05 * rut(fixed, from, to));
 }
 
 // The column mesher on a flat surface is the rectangle: a `line` surface runs bit for bit as the

@@ -72,9 +72,11 @@ TEST(NoAllocation, AnAleLandingRemapsWithoutHeapAllocation) {
 // shifts as the wheel travels a column: the shifts move every array in place, the entering
 // column comes from the column mesher's scratch and the departed surface nodes' record was
 // reserved for the whole runway.
-TEST(NoAllocation, AWindowThatFollowsTheWheelShiftsWithoutHeapAllocation) {
-  Simulation sim(load_scenario(std::nullopt, {"output.vtk=false", "domain.follow_wheel=true",
-                                              "domain.runway_length=20.0", "domain.window_lead=2.8"}));
+void expect_no_allocation_while_shifting(std::vector<std::string> overrides) {
+  for (const char* o : {"output.vtk=false", "domain.follow_wheel=true", "domain.runway_length=20.0",
+                        "domain.window_lead=2.8"})
+    overrides.push_back(o);
+  Simulation sim(load_scenario(std::nullopt, overrides));
   for (int s = 0; s < 20; ++s) sim.step();
   ASSERT_GT(sim.contact()->observables().n_contact, 0);
   const std::uint64_t shifts = sim.soil().window_shifts();
@@ -82,6 +84,13 @@ TEST(NoAllocation, AWindowThatFollowsTheWheelShiftsWithoutHeapAllocation) {
   for (int s = 0; s < 100; ++s) sim.step();
   EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 100 steps with shifts";
   EXPECT_GT(sim.soil().window_shifts(), shifts + 5);
+}
+
+TEST(NoAllocation, AWindowThatFollowsTheWheelShiftsWithoutHeapAllocation) { expect_no_allocation_while_shifting({}); }
+
+// The same with an ALE soil remapped at every step: its mesh motion shifts with the window.
+TEST(NoAllocation, AnAleWindowShiftsAndRemapsWithoutHeapAllocation) {
+  expect_no_allocation_while_shifting({"solver.mesh_motion=\"ale\"", "solver.ale.every=1"});
 }
 
 // A 360 x 80 landing's raw snapshot is 8.2 MB. Its writer's room is 384 KiB (256 KiB of values,
