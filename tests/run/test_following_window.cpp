@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "checkpoint_round_trip.hpp"
 #include "run/simulation.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -186,40 +187,24 @@ TEST(FollowingWindow, ShiftsChangeNothingTheWheelSees) {
   EXPECT_NEAR(s1, s0, 0.02 * s0);
 }
 
-std::string state_of(Simulation& sim) {
-  ArchiveWriter w;
-  Archive a(w);
-  sim.visit(a);
-  return w.bytes();
-}
-
-// A checkpoint written between shifts, read into a new simulation, continues to the state of the
-// run that was not interrupted, bit for bit: the window's offset (the soil's reference
+// A checkpoint written between shifts, read into a new simulation, continues to the history of
+// the run that was not interrupted, bit for bit: the window's offset (the soil's reference
 // coordinates), its record of the departed surface and the contact's shifted state are in it.
 TEST(FollowingWindow, RestartAcrossShiftsIsBitIdentical) {
-  // A Lagrangian soil, and an ALE one remapped every 10 steps (its mesh motion shifts too).
+  // A Lagrangian soil, and an ALE one remapped every 10 steps (its mesh motion shifts too). The
+  // window shifts from the first steps on (the lead reaches behind the wheel's start): by the
+  // checkpoint at step 150 and after it.
   for (const char* motion : {"", "[solver]\nmesh_motion = \"ale\"\n"}) {
     SCOPED_TRACE(motion);
     std::string text = towed_scenario(
         "length = 6.0\nnodes_x = 121\nfollow_wheel = true\nrunway_length = 4.0\nwindow_lead = 5.5\n");
     if (*motion) text.replace(text.find("[solver]\n"), 9, motion);
     const Scenario scenario = parse_scenario(text, "restart.toml");
-    Simulation whole(scenario), first(scenario);
-    for (int s = 0; s < 150; ++s) first.step();
-    ASSERT_GT(first.soil().window_shifts(), 5u);
-    const std::string saved = state_of(first);
-    Simulation second(scenario);
-    ArchiveReader r(saved);
-    Archive a(r);
-    second.visit(a);
-    for (int s = 0; s < 300; ++s) whole.step();
-    for (int s = 0; s < 150; ++s) second.step();
-    EXPECT_GT(whole.soil().window_shifts(), first.soil().window_shifts());
-    if (*motion) {
-      EXPECT_GT(whole.ale_record()->remaps, first.ale_record()->remaps);
-    }
-    EXPECT_TRUE(state_of(whole) == state_of(second));
-    EXPECT_EQ(whole.surface_state().size(), second.surface_state().size());
+    Simulation halfway(scenario);
+    for (int s = 0; s < 150; ++s) halfway.step();
+    ASSERT_GT(halfway.soil().window_shifts(), 5u);
+    const auto [saved, last] = testing::expect_checkpoint_continues(scenario, 150);
+    EXPECT_GT(last.value("window_x"), halfway.soil().mesh().x[0]);
   }
 }
 
