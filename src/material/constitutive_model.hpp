@@ -87,6 +87,10 @@ class ConstitutiveModel {
   // yield surface, before the residual force is formed (model.md 2.4, 3.3); returns the number
   // of elements it moved. Nothing to do for a model that does not yield.
   virtual std::size_t admit_initial_stress(ElementFields& /*f*/, std::size_t /*count*/) { return 0; }
+  // Whether admit_initial_stress sets the history from each element's initial stress (a
+  // preconsolidation through it): an element that starts later with another geostatic stress (an
+  // entering column of a window on an uneven strip, model.md 2.11) cannot take a neighbour's.
+  virtual bool history_from_initial_stress() const { return false; }
   // Returns the stresses of elements [0, count) that lie outside the yield surface to it, without
   // booking plastic strain (the remap of an ALE soil, model.md 2.10, whose averaging of a field on
   // the surface can leave it outside); the number of elements moved.

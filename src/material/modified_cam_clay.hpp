@@ -52,6 +52,7 @@ class ModifiedCamClay final : public ConstitutiveModel {
   double* history_data() override { return history_.data(); }
   const PlasticState* plastic_state() const override { return &plastic_; }
   std::size_t admit_initial_stress(ElementFields& f, std::size_t count) override;
+  bool history_from_initial_stress() const override { return true; }
   std::size_t return_to_yield_surface(ElementFields& f, std::size_t begin, std::size_t end) override;
   std::vector<std::pair<std::string, double>> derived_quantities() const override;
   // The void ratio e = v - 1 and the preconsolidation pressure p_c (Pa).

@@ -105,11 +105,11 @@ std::vector<const SoilContactInterface*> Simulation::contacts() const {
 void Simulation::make_following_window() {
   // model.md 2.11: a soil of whole per-element arrays whose entering columns start as the soil did.
   const DomainParameters& d = scenario_.domain;
-  if (d.surface_curve && scenario_.soil_model.model == "modified-cam-clay")
+  if (d.surface_curve && soil_->constitutive_model().history_from_initial_stress())
     throw InputError("domain.follow_wheel = true on a [domain.surface] curve needs a soil model whose history does "
-                     "not depend on its initial stress: modified-cam-clay sets each element's preconsolidation from "
-                     "it at the start, which an entering column of an uneven strip does not repeat (model.md 2.11); "
-                     "use a flat surface or another model");
+                     "not depend on its initial stress: soil.model = \"" + scenario_.soil_model.model +
+                     "\" sets each element's history (its preconsolidation) from it at the start, which an entering "
+                     "column of an uneven strip does not repeat (model.md 2.11); use a flat surface or another model");
   window_ = std::make_unique<FollowingWindow>(column_mesher(scenario_), *soil_, *d.runway_length, d.lead());
 }
 
