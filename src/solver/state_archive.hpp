@@ -38,7 +38,7 @@ class ArchiveWriter {
     out_.append(reinterpret_cast<const char*>(&tag_len), sizeof tag_len);
     out_.append(tag, tag_len);
     out_.append(reinterpret_cast<const char*>(&len), sizeof len);
-    out_.append(static_cast<const char*>(data), bytes);
+    if (bytes) out_.append(static_cast<const char*>(data), bytes);  // an empty record may have no data
   }
   std::string out_;
 };
@@ -69,7 +69,7 @@ class ArchiveReader {
     const std::string_view r = record(tag);
     if (r.size() != bytes)
       throw CheckpointError(std::string("checkpoint record '") + tag + "' has the wrong size");
-    std::memcpy(data, r.data(), bytes);
+    if (bytes) std::memcpy(data, r.data(), bytes);  // a model without history has no data
   }
   std::string text(const char* tag) { return std::string(record(tag)); }
 
