@@ -113,12 +113,16 @@ void Simulation::make_following_window() {
   window_ = std::make_unique<FollowingWindow>(column_mesher(scenario_), *soil_, *d.runway_length, d.lead());
 }
 
-bool Simulation::shift_window() {
-  if (!window_) throw std::logic_error("Simulation::shift_window: the domain does not follow the wheel");
-  if (trailing_patch_node() <= 1 || !window_->shift(*soil_, window_contacts_, window_vx_, window_vy_, ale_.get())) return false;
+void Simulation::window_moved() {
   const StructuredMesh& mesh = soil_->mesh();
   rear_x_ = mesh.x[mesh.node(0, 0)];
   front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
+}
+
+bool Simulation::shift_window() {
+  if (!window_) throw std::logic_error("Simulation::shift_window: the domain does not follow the wheel");
+  if (trailing_patch_node() <= 1 || !window_->shift(*soil_, window_contacts_, window_vx_, window_vy_, ale_.get())) return false;
+  window_moved();
   return true;
 }
 
@@ -139,9 +143,7 @@ void Simulation::follow_the_wheels() {
   }
   if (wheels_.empty() || window_->after_step(*soil_, leading, trailing_patch_node(), window_contacts_, window_vx_, window_vy_, ale_.get()) == 0)
     return;
-  const StructuredMesh& mesh = soil_->mesh();
-  rear_x_ = mesh.x[mesh.node(0, 0)];
-  front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
+  window_moved();
 }
 
 void Simulation::step() {
@@ -267,9 +269,7 @@ void Simulation::visit(Archive& a) {
   if (window_) {
     window_->visit(a);
     a.value("window.start_x", start_x_);
-    const StructuredMesh& mesh = soil_->mesh();
-    rear_x_ = mesh.x[mesh.node(0, 0)];
-    front_x_ = mesh.x[mesh.node(mesh.imax, 0)];
+    window_moved();
   }
   // A named wheel's parts' records carry its name (InstanceName), so that two wheels' records
   // cannot be exchanged.

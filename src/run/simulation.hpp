@@ -159,6 +159,7 @@ class Simulation {
   void make_following_window();
   void follow_the_wheels();
   int trailing_patch_node() const;  // the rear-most surface node of a contact patch
+  void window_moved();              // the domain's ends (domain_end) after shifts or a restart
   double initial_stable_dt_ = 0.0;
   // The first wheel at an end of the domain, with the reason.
   std::optional<std::pair<const WheelInstance*, std::string>> domain_end() const;

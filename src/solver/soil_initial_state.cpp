@@ -66,9 +66,13 @@ void SoilModel::const_force_y_from_gravity_and_residual() {
   for (std::size_t n = 0; n < node_count(); ++n) fconst_y_[n] = nodes_.mass[n] * g + fres_y_[n];
 }
 
-void SoilModel::initialize_elements() {
+double SoilModel::lateral_earth_pressure() const {
   const double nu = model_->poisson_ratio();
-  const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
+  return settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
+}
+
+void SoilModel::initialize_elements() {
+  const double k0 = lateral_earth_pressure();
   for (std::size_t e = 0; e < element_count(); ++e) initialize_element(e, k0);
 }
 

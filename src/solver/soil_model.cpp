@@ -223,7 +223,6 @@ void SoilModel::visit(Archive& a) {
   a.value("soil.element_updates", element_updates_);
   a.value("soil.kinetic_after_update", kinetic_after_update_);
   a.value("soil.remaps", remaps_);
-  a.value("soil.window_shifts", window_shifts_);
   a.value("soil.departed_dissipation", departed_dissipation_);
   // The last shape and hour-glass measurement (2.9), which the history reports until the next.
   for (double* v : {&quality_.min_scaled_jacobian, &quality_.min_corner_angle_deg, &quality_.max_corner_angle_deg,

@@ -301,7 +301,6 @@ class SoilModel {
   // the shift takes out is booked in energies().window. No allocation.
   DepartedSurfaceNode shift_window(const double* column_x, const double* column_y, double* carried_vx,
                                    double* carried_vy);
-  std::uint64_t window_shifts() const { return window_shifts_; }
   bool follows_wheel() const { return !entering_y_.empty(); }
 
   // Checkpoints: every state variable that influences later steps.
@@ -330,6 +329,7 @@ class SoilModel {
   // Element e's geometry, CV mass parts (added to its nodes' masses), mean-gradient coefficients
   // and geostatic initial stress (model.md 2.4), from the reference mesh.
   void initialize_element(std::size_t e, double k0);
+  double lateral_earth_pressure() const;  // K0 of the geostatic stress: soil.k0, or nu / (1 - nu)
   void initial_hourglass_shape(std::size_t e);
   // The parts of shift_window (solver/soil_window_shift.cpp).
   double keep_cut_as_constant_force(const double* vx, const double* vy);
@@ -516,10 +516,9 @@ class SoilModel {
   std::uint64_t remaps_ = 0;
   // A window that follows the wheel: the state every entering element column starts from (per
   // row j: the front column's initial stresses, then the model's history arrays), the reference
-  // y of that column's nodes, the shifts so far and the plastic dissipation of the columns that
+  // y of that column's nodes and the plastic dissipation of the columns that
   // left.
   std::vector<double> entering_state_, entering_y_;
-  std::uint64_t window_shifts_ = 0;
   double departed_dissipation_ = 0.0;
 };
 

@@ -111,8 +111,7 @@ double SoilModel::enter_column(const double* column_x, const double* column_y, c
   // The entering elements: the undisturbed soil of the start. A column of the front column's
   // reference geometry takes its initial stresses and history; another (an uneven strip) its own
   // geostatic stress, returned to the yield surface as at the start (model.md 2.4).
-  const double nu = model_->poisson_ratio();
-  const double k0 = settings_.k0 ? *settings_.k0 : nu / (1.0 - nu);
+  const double k0 = lateral_earth_pressure();
   const bool template_geometry = std::equal(entering_y_.begin(), entering_y_.end(), column_y);
   const std::size_t ne = element_count(), rows = std::size_t(jmax), arrays = entering_state_.size() / rows;
   double* history = model_->history_data();
@@ -131,8 +130,7 @@ double SoilModel::enter_column(const double* column_x, const double* column_y, c
     for (std::size_t a = 4; a < arrays; ++a) history[(a - 4) * ne + e] = entering_state_[a * rows + std::size_t(j)];
     if (template_geometry) {
       for (std::size_t a = 0; a < 4; ++a) (*stresses[a])[e] = entering_state_[a * rows + std::size_t(j)];
-    } else {
-      sxx_[e] = sxx0_[e], syy_[e] = syy0_[e], sxy_[e] = sxy0_[e], szz_[e] = szz0_[e];
+    } else {  // initialize_element set sigma = sigma_0
       model_->return_to_yield_surface(f, e, e + 1);
       sxx0_[e] = sxx_[e], syy0_[e] = syy_[e], sxy0_[e] = sxy_[e], szz0_[e] = szz_[e];
     }
@@ -181,7 +179,6 @@ SoilModel::DepartedSurfaceNode SoilModel::shift_window(const double* column_x, c
     }
   energies_.window += kinetic_out - kinetic_in;
   kinetic_after_update_ += kinetic_in - kinetic_out;
-  ++window_shifts_;
   return departed;
 }
 

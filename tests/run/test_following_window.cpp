@@ -83,7 +83,7 @@ TEST(FollowingWindow, ASoilAtRestShiftedAHundredTimesStaysAtRest) {
       ASSERT_TRUE(shifted.shift_window());
     }
   }
-  EXPECT_EQ(shifted.soil().window_shifts(), 100u);
+  EXPECT_EQ(shifted.window()->shifts(), 100);
   EXPECT_LT(largest_speed(still), 1e-8);
   EXPECT_LT(largest_speed(shifted), 1e-8);
   double column_mass = 0.0;
@@ -151,7 +151,7 @@ TEST(FollowingWindow, ATowedWheelOnTheWindowEqualsTheSameRunOnALongFixedDomain) 
       "follow.toml"));
   Simulation fixed(parse_scenario(towed_scenario("length = 10.0\nnodes_x = 201\n"), "fixed.toml"));
   const std::vector<Sample> a = towed_run(follow), b = towed_run(fixed);
-  EXPECT_GE(follow.soil().window_shifts(), 50u);
+  EXPECT_GE(follow.window()->shifts(), 50);
   const double end = std::min(a.back().t, b.back().t);
   for (double t = 0.05; t + 0.01 < end; t += 0.01) {
     const double sa = mean_of(a, t, t + 0.01, &Sample::sinkage), sb = mean_of(b, t, t + 0.01, &Sample::sinkage);
@@ -181,8 +181,8 @@ TEST(FollowingWindow, ShiftsChangeNothingTheWheelSees) {
       ASSERT_TRUE(shifted.shift_window());
     }
   }
-  EXPECT_EQ(plain.soil().window_shifts(), 0u);
-  EXPECT_EQ(shifted.soil().window_shifts(), 30u);
+  EXPECT_EQ(plain.window()->shifts(), 0);
+  EXPECT_EQ(shifted.window()->shifts(), 30);
   const double s0 = plain.contact()->observables().sinkage, s1 = shifted.contact()->observables().sinkage;
   EXPECT_NEAR(s1, s0, 0.02 * s0);
 }
@@ -202,7 +202,7 @@ TEST(FollowingWindow, RestartAcrossShiftsIsBitIdentical) {
     const Scenario scenario = parse_scenario(text, "restart.toml");
     Simulation halfway(scenario);
     for (int s = 0; s < 150; ++s) halfway.step();
-    ASSERT_GT(halfway.soil().window_shifts(), 5u);
+    ASSERT_GT(halfway.window()->shifts(), 5);
     const auto [saved, last] = testing::expect_checkpoint_continues(scenario, 150);
     EXPECT_GT(last.value("window_x"), halfway.soil().mesh().x[0]);
   }
@@ -260,7 +260,7 @@ TEST(FollowingWindow, AWindowKeepsBothTiresOfATandemInside) {
   EXPECT_EQ(sim.stop_reason()->rfind("the wheel travelled the runway", 0), 0u) << *sim.stop_reason();
   // The front patch reaches 2 m from the 9.1 m window's front after 4.8 of the 8 m: some 3.3 m of
   // shifts, 40 columns of 8.3 cm.
-  EXPECT_GT(sim.soil().window_shifts(), 30u);
+  EXPECT_GT(sim.window()->shifts(), 30);
   for (const SoilContactInterface* c : sim.contacts()) {
     ASSERT_GT(c->observables().n_contact, 0);
     EXPECT_GT(c->observables().first_node, 1);
@@ -285,7 +285,7 @@ TEST(FollowingWindow, AnAleWindowCarriesThePlasticRutOfTheFixedDomain) {
     windowed.push_back(o);
   Simulation fixed(load_scenario(file, at30)), window(load_scenario(file, windowed));
   const std::vector<Sample> a = towed_run(window), b = towed_run(fixed);
-  EXPECT_GT(window.soil().window_shifts(), 20u);
+  EXPECT_GT(window.window()->shifts(), 20);
   EXPECT_GT(window.ale_record()->remaps, 100u);
   const double end = std::min(a.back().t, b.back().t);
   const double da = mean_of(a, 0.01, end, &Sample::drag_ratio), db = mean_of(b, 0.01, end, &Sample::drag_ratio);
@@ -311,7 +311,7 @@ TEST(FollowingWindow, AFlatLineSurfaceGivesExactlyTheFlatResult) {
   Simulation line(parse_scenario(
       towed_scenario(window) + "[domain.surface]\ntype = \"line\"\nfrom = [0.0, 0.0]\nto = [8.0, 0.0]\n", "line.toml"));
   for (int k = 0; k < 200; ++k) flat.step(), line.step();
-  EXPECT_GT(flat.soil().window_shifts(), 5u);
+  EXPECT_GT(flat.window()->shifts(), 5);
   EXPECT_EQ(flat.soil().nodes().uy, line.soil().nodes().uy);
   EXPECT_EQ(flat.wheel()->y(), line.wheel()->y());
 }

@@ -79,11 +79,11 @@ void expect_no_allocation_while_shifting(std::vector<std::string> overrides) {
   Simulation sim(load_scenario(std::nullopt, overrides));
   for (int s = 0; s < 20; ++s) sim.step();
   ASSERT_GT(sim.contact()->observables().n_contact, 0);
-  const std::uint64_t shifts = sim.soil().window_shifts();
+  const long long shifts = sim.window()->shifts();
   const long long before = g_allocations.load();
   for (int s = 0; s < 100; ++s) sim.step();
   EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 100 steps with shifts";
-  EXPECT_GT(sim.soil().window_shifts(), shifts + 5);
+  EXPECT_GT(sim.window()->shifts(), shifts + 5);
 }
 
 TEST(NoAllocation, AWindowThatFollowsTheWheelShiftsWithoutHeapAllocation) { expect_no_allocation_while_shifting({}); }
